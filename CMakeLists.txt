@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.22)
+project(clusterlab VERSION 0.1.0 LANGUAGES C CXX)
+
+# Defaults for a build of this repository; a parent project that uses
+# add_subdirectory gets only the library.
+include(CMakeDependentOption)
+option(CLUSTERLAB_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(CLUSTERLAB_BUILD_BENCH "Build the Google Benchmark suites in bench/" ${PROJECT_IS_TOP_LEVEL})
+option(CLUSTERLAB_BUILD_HARNESS "Build the clusterlab command in harness/" ${PROJECT_IS_TOP_LEVEL})
+option(NVCLUSTER_BUILDER_SHARED "Build clusterlib as a shared library" OFF)
+option(CLUSTERLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CLUSTERLAB_WERROR "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES AND PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Warnings)
+include(Sanitizers)
+
+if(CLUSTERLAB_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(clusterlib)
+if(CLUSTERLAB_BUILD_HARNESS)
+  add_subdirectory(harness)
+endif()
+if(CLUSTERLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,550 @@
+// Recursive bisection. See bisection.hpp and cost_model.hpp for the model, and
+// ../../shared/spec/clusterlib-algorithm.md (sections 2.1 to 2.9) for what the
+// reference computes.
+//
+// Data, for n items:
+//   lists[3]   item indices sorted along x, y, z; lists[0] is the caller's output
+//              items array. Every tree node is the same contiguous range
+//              [begin, begin + count) in all three lists.
+//   sides[n]   per item: 1 if it goes to the left child of the node being split.
+//   temp[n]    stable-partition scratch, indexed like the lists, so nodes being
+//              split at the same time never share any of it.
+// The split sweep works in chunks of kSweepChunk positions with per-thread
+// scratch of that size, so its scratch stays in cache and does not grow with n.
+#include "bisection.hpp"
+
+#include "cost_model.hpp"
+#include "parallel.hpp"
+#include "presort.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+namespace nvcluster {
+namespace {
+
+constexpr uint32_t kSweepChunk       = 8192;   // positions per sweep chunk
+constexpr uint32_t kParallelMinItems = 32768;  // nodes smaller than this run on one thread
+constexpr uint32_t kPartitionChunk   = 32768;
+constexpr uint32_t kInvalid          = std::numeric_limits<uint32_t>::max();
+
+struct Node
+{
+  uint32_t begin   = 0;
+  uint32_t count   = 0;
+  uint32_t segment = 0;
+};
+
+struct Split
+{
+  float    cost     = std::numeric_limits<float>::max();
+  uint32_t axis     = kInvalid;
+  uint32_t position = kInvalid;
+
+  bool valid() const { return axis != kInvalid; }
+};
+
+// The reference keeps the first minimum in axis then position order; this
+// makes that a total order, so any reduction order picks the same split.
+bool isBetter(const Split& a, const Split& b)
+{
+  if(a.cost != b.cost)
+    return a.cost < b.cost;
+  if(a.axis != b.axis)
+    return a.axis < b.axis;
+  return a.position < b.position;
+}
+
+// m / divisor and m % divisor, stepped by one without dividing.
+struct DivMod
+{
+  uint32_t quot;
+  uint32_t rem;
+  uint32_t divisor;
+
+  DivMod(uint32_t m, uint32_t d)
+      : quot(m / d)
+      , rem(m % d)
+      , divisor(d)
+  {
+  }
+  void increment()
+  {
+    if(++rem == divisor)
+    {
+      rem = 0;
+      ++quot;
+    }
+  }
+  void decrement()
+  {
+    if(rem == 0)
+    {
+      rem = divisor;
+      --quot;
+    }
+    --rem;
+  }
+};
+
+Aabb toAabb(const nvcluster_AABB& b)
+{
+  return Aabb{{b.bboxMin[0], b.bboxMin[1], b.bboxMin[2]}, {b.bboxMax[0], b.bboxMax[1], b.bboxMax[2]}};
+}
+
+struct SweepScratch
+{
+  std::vector<Aabb> gathered;  // boxes of the chunk, in list order
+  std::vector<Aabb> right;     // right[k] = union of boxes [k, n) of the node
+};
+
+struct SweepChunk
+{
+  uint32_t axis;
+  uint32_t begin;  // first position of the chunk, relative to the node
+  uint32_t end;
+  Aabb     leftBefore;  // union of boxes [0, begin)
+  Aabb     rightAfter;  // union of boxes [end, n)
+};
+
+class Bisection
+{
+public:
+  Bisection(bool parallel, const SpatialConfig& config, const SpatialInput& input, std::span<uint32_t> items)
+      : m_parallel(parallel)
+      , m_config(config)
+      , m_boxes(input.boxes)
+      , m_centroids(input.centroids)
+      , m_listY(items.size())
+      , m_listZ(items.size())
+      , m_sides(items.size())
+      , m_temp(items.size())
+  {
+    m_lists[0] = items.data();
+    m_lists[1] = m_listY.data();
+    m_lists[2] = m_listZ.data();
+  }
+
+  nvcluster_Result build(std::span<const nvcluster_Range> segments, Clustering& clustering);
+
+private:
+  void presort(std::span<const nvcluster_Range> segments);
+  void collectRoots(Node node, std::vector<Node>& roots);
+  void processNode(Node node);
+  Split findBestSplit(const Node& node);
+  Split sweep(const Node& node, bool relaxed);
+  template <bool kOverlap>
+  Split sweepChunk(const Node& node, const SweepChunk& chunk, float nodeHalfArea, bool relaxed, SweepScratch& scratch) const;
+  Aabb unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
+  void applySplit(const Node& node, uint32_t axis, uint32_t position);
+  void stablePartition(uint32_t* list, const Node& node);
+  void emit(const Node& node) { m_emitted.local().push_back(node); }
+
+  bool                             m_parallel;
+  SpatialConfig                    m_config;
+  std::span<const nvcluster_AABB>  m_boxes;
+  std::span<const nvcluster_Vec3f> m_centroids;
+  std::vector<uint32_t>            m_listY;
+  std::vector<uint32_t>            m_listZ;
+  std::vector<uint8_t>             m_sides;
+  std::vector<uint32_t>            m_temp;
+  uint32_t*                        m_lists[3]{};
+
+  tbb::enumerable_thread_specific<SweepScratch>      m_sweepScratch;
+  tbb::enumerable_thread_specific<std::vector<Node>> m_emitted;
+};
+
+void Bisection::presort(std::span<const nvcluster_Range> segments)
+{
+  for(uint32_t axis = 0; axis < 3; ++axis)
+  {
+    uint32_t* list = m_lists[axis];
+    // Items outside every segment keep their place.
+    for(size_t k = 0; k < m_sides.size(); ++k)
+      list[k] = uint32_t(k);
+  }
+  // Large segments one at a time with a parallel sort inside; small ones in
+  // parallel with each other.
+  std::vector<uint32_t> small, large;
+  for(uint32_t s = 0; s < segments.size(); ++s)
+    (segments[s].count >= kParallelMinItems ? large : small).push_back(s);
+  SortScratch sortScratch;  // reused by the large segments, stays at one segment's size
+  for(uint32_t s : large)
+    for(uint32_t axis = 0; axis < 3; ++axis)
+      sortByCentroid(m_parallel, {m_lists[axis] + segments[s].offset, segments[s].count}, m_centroids, axis, sortScratch);
+  constexpr size_t kSegmentsPerTask = 64;
+  forEachChunk(m_parallel, (small.size() + kSegmentsPerTask - 1) / kSegmentsPerTask, [&](size_t c) {
+    SortScratch  localScratch;
+    const size_t end = std::min(small.size(), (c + 1) * kSegmentsPerTask);
+    for(size_t k = c * kSegmentsPerTask; k < end; ++k)
+    {
+      const nvcluster_Range& range = segments[small[k]];
+      for(uint32_t axis = 0; axis < 3; ++axis)
+        sortByCentroid(false, {m_lists[axis] + range.offset, range.count}, m_centroids, axis, localScratch);
+    }
+  });
+}
+
+// Pre-splitting (spec 2.5): halve nodes of at least P* = max(preSplitThreshold,
+// 2 * maxClusterSize) items along the longest side of their centroid bounds.
+// The reference cuts at the median, which can leave every half uncuttable into
+// [min, max] clusters and so one undersized cluster per half; clusterlib cuts at
+// the position nearest the median that keeps both halves cuttable (or, when the
+// node itself is not, the left half), so the whole segment still makes at most
+// one undersized cluster and the GetRequirements bound holds.
+void Bisection::collectRoots(Node node, std::vector<Node>& roots)
+{
+  const uint64_t threshold =
+      std::max<uint64_t>(m_config.preSplitThreshold, 2ull * uint64_t(m_config.maxClusterSize));
+  if(m_config.preSplitThreshold == 0 || node.count < threshold)
+  {
+    roots.push_back(node);
+    return;
+  }
+  float extent[3];
+  for(uint32_t axis = 0; axis < 3; ++axis)
+  {
+    const uint32_t* list  = m_lists[axis] + node.begin;
+    const auto      coord = [&](uint32_t item) {
+      const nvcluster_Vec3f& c = m_centroids[item];
+      return axis == 0 ? c.x : (axis == 1 ? c.y : c.z);
+    };
+    extent[axis] = coord(list[node.count - 1]) - coord(list[0]);
+  }
+  const uint32_t axis = (extent[0] > extent[1] && extent[0] > extent[2]) ? 0 : (extent[1] > extent[2] ? 1 : 2);
+
+  const uint32_t minSize = m_config.minClusterSize, maxSize = m_config.maxClusterSize;
+  const bool     relaxed = !canCutIntoClusters(node.count, minSize, maxSize);
+  const uint32_t middle  = node.count / 2;
+  uint32_t       position = kInvalid;
+  for(uint32_t d = 0; position == kInvalid && d <= middle; ++d)
+  {
+    for(const uint32_t candidate : {middle - d, middle + d})
+      if(candidate >= 1 && candidate < node.count && isAdmissibleSplit(candidate, node.count, minSize, maxSize, relaxed))
+      {
+        position = candidate;
+        break;
+      }
+  }
+  if(position == kInvalid)
+    position = middle;  // unreachable: minClusterSize itself is always admissible here
+  applySplit(node, axis, position);
+  collectRoots(Node{node.begin, position, node.segment}, roots);
+  collectRoots(Node{node.begin + position, node.count - position, node.segment}, roots);
+}
+
+nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clustering& clustering)
+{
+  presort(segments);
+
+  std::vector<Node> roots;
+  std::vector<uint32_t> rootsPerSegment(segments.size(), 0);
+  for(uint32_t s = 0; s < segments.size(); ++s)
+  {
+    const size_t before = roots.size();
+    collectRoots(Node{segments[s].offset, segments[s].count, s}, roots);
+    rootsPerSegment[s] = uint32_t(roots.size() - before);
+  }
+
+  {
+    TaskGroup tasks(m_parallel);
+    for(const Node& root : roots)
+      tasks.run([this, root] { processNode(root); });
+    tasks.wait();
+  }
+
+  // Tree order: clusters tile each segment, so ascending offset is tree order.
+  std::vector<Node> clusters;
+  for(const auto& local : m_emitted)
+    clusters.insert(clusters.end(), local.begin(), local.end());
+  std::sort(clusters.begin(), clusters.end(), [](const Node& a, const Node& b) {
+    return a.segment != b.segment ? a.segment < b.segment : a.begin < b.begin;
+  });
+
+  // At most one undersized cluster per root (segment or pre-split leaf).
+  std::vector<uint32_t> undersized(segments.size(), 0);
+  for(const Node& c : clusters)
+    if(c.count < m_config.minClusterSize && ++undersized[c.segment] > rootsPerSegment[c.segment])
+      return NVCLUSTER_ERROR_INTERNAL_MULTIPLE_UNDERFLOW;
+
+  clustering.clusterItemRanges.resize(clusters.size());
+  clustering.segmentClusterRanges.assign(segments.size(), nvcluster_Range{0, 0});
+  for(size_t k = 0; k < clusters.size(); ++k)
+  {
+    clustering.clusterItemRanges[k] = nvcluster_Range{clusters[k].begin, clusters[k].count};
+    nvcluster_Range& segmentRange   = clustering.segmentClusterRanges[clusters[k].segment];
+    if(segmentRange.count++ == 0)
+      segmentRange.offset = uint32_t(k);
+  }
+  // Segments without clusters point at the position their clusters would have.
+  uint32_t next = 0;
+  for(nvcluster_Range& r : clustering.segmentClusterRanges)
+  {
+    if(r.count == 0)
+      r.offset = next;
+    next = r.offset + r.count;
+  }
+  return NVCLUSTER_SUCCESS;
+}
+
+// Splits until every piece has at most maxClusterSize items. The larger child
+// is processed in this loop and the smaller one recursively (or as a task), so
+// the stack depth stays O(log n) even when a cost model peels off tiny nodes.
+void Bisection::processNode(Node node)
+{
+  TaskGroup tasks(m_parallel);
+  while(node.count > m_config.maxClusterSize)
+  {
+    const Split split = findBestSplit(node);
+    applySplit(node, split.axis, split.position);
+    Node left{node.begin, split.position, node.segment};
+    Node right{node.begin + split.position, node.count - split.position, node.segment};
+    const bool leftIsSmaller = left.count < right.count;
+    Node&      smaller       = leftIsSmaller ? left : right;
+    node                     = leftIsSmaller ? right : left;
+    if(smaller.count <= m_config.maxClusterSize)
+      emit(smaller);
+    else if(m_parallel && smaller.count >= 4096)
+      tasks.run([this, smaller] { processNode(smaller); });
+    else
+      processNode(smaller);
+  }
+  if(node.count > 0)
+    emit(node);
+  tasks.wait();
+}
+
+Split Bisection::findBestSplit(const Node& node)
+{
+  // A node that cannot be cut into [min, max] clusters has no split with both
+  // sides cuttable (their sum would be cuttable), so it goes straight to the
+  // relaxed rule: one side cuttable. That is where the one undersized cluster
+  // of a segment comes from.
+  const bool relaxed = !canCutIntoClusters(node.count, m_config.minClusterSize, m_config.maxClusterSize);
+  Split      best    = sweep(node, relaxed);
+  if(!best.valid() && !relaxed)
+    best = sweep(node, true);
+  if(!best.valid())
+  {
+    // Only reachable when every cost is NaN or infinite (boxes near FLT_MAX):
+    // cut at the first multiple of minClusterSize past the middle, which is
+    // admissible under the relaxed rule.
+    const uint32_t minSize = m_config.minClusterSize;
+    uint32_t       p       = std::max(minSize, (node.count / 2) / minSize * minSize);
+    best                   = Split{0.0f, 0, std::min(p, node.count - 1)};
+  }
+  return best;
+}
+
+Aabb Bisection::unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const
+{
+  Aabb b = kEmptyAabb;
+  for(uint32_t k = begin; k < end; ++k)
+    b = unite(b, toAabb(m_boxes[list[k]]));
+  return b;
+}
+
+Split Bisection::sweep(const Node& node, bool relaxed)
+{
+  const uint32_t n          = node.count;
+  const uint32_t chunkCount = (n + kSweepChunk - 1) / kSweepChunk;
+  const bool     parallel   = m_parallel && n >= kParallelMinItems;
+  const bool     overlap    = m_config.costOverlap != 0.0f;
+
+  std::vector<SweepChunk> chunks(size_t(chunkCount) * 3);
+  float                   nodeHalfArea = 0.0f;  // measured inside the chunk when there is one
+  if(chunkCount > 1)
+  {
+    std::vector<Aabb> chunkBoxes(chunks.size());
+    forEachChunk(parallel, chunks.size(), [&](size_t c) {
+      const uint32_t axis = uint32_t(c / chunkCount), k = uint32_t(c % chunkCount);
+      chunkBoxes[c] = unionOfBoxes(m_lists[axis] + node.begin, k * kSweepChunk, std::min(n, (k + 1) * kSweepChunk));
+    });
+    for(uint32_t axis = 0; axis < 3; ++axis)
+    {
+      const size_t base = size_t(axis) * chunkCount;
+      Aabb         left = kEmptyAabb;
+      for(uint32_t k = 0; k < chunkCount; ++k)
+      {
+        chunks[base + k] = SweepChunk{axis, k * kSweepChunk, std::min(n, (k + 1) * kSweepChunk), left, kEmptyAabb};
+        left             = unite(left, chunkBoxes[base + k]);
+      }
+      Aabb right = kEmptyAabb;
+      for(uint32_t k = chunkCount; k-- > 0;)
+      {
+        chunks[base + k].rightAfter = right;
+        right                       = unite(right, chunkBoxes[base + k]);
+      }
+      nodeHalfArea = halfArea(right);  // the same box on every axis
+    }
+  }
+  else
+  {
+    for(uint32_t axis = 0; axis < 3; ++axis)
+      chunks[axis] = SweepChunk{axis, 0, n, kEmptyAabb, kEmptyAabb};
+  }
+
+  std::vector<Split> best(chunks.size());
+  forEachChunk(parallel, chunks.size(), [&](size_t c) {
+    SweepScratch& scratch = m_sweepScratch.local();
+    best[c] = overlap ? sweepChunk<true>(node, chunks[c], nodeHalfArea, relaxed, scratch) :
+                        sweepChunk<false>(node, chunks[c], nodeHalfArea, relaxed, scratch);
+  });
+  Split result;
+  for(const Split& s : best)
+    if(isBetter(s, result))
+      result = s;
+  return result;
+}
+
+// The hot loop. Right boxes are a suffix scan from the chunk's end; the left box
+// grows as the sweep moves forward. Candidate i is "left = [0, i), right =
+// [i, n)"; the validity and underfill counters step with i instead of dividing.
+template <bool kOverlap>
+Split Bisection::sweepChunk(const Node& node, const SweepChunk& chunk, float nodeHalfArea, bool relaxed,
+                            SweepScratch& scratch) const
+{
+  const uint32_t  n     = node.count;
+  const uint32_t  size  = chunk.end - chunk.begin;
+  const uint32_t* list  = m_lists[chunk.axis] + node.begin;
+  if(scratch.right.size() < size)
+  {
+    scratch.right.resize(kSweepChunk);
+    scratch.gathered.resize(kSweepChunk);
+  }
+  Aabb* gathered = scratch.gathered.data();
+  Aabb* right    = scratch.right.data();
+
+  Aabb r = chunk.rightAfter;
+  for(uint32_t k = size; k-- > 0;)
+  {
+    gathered[k] = toAabb(m_boxes[list[chunk.begin + k]]);
+    r           = unite(r, gathered[k]);
+    right[k]    = r;
+  }
+  if(chunk.begin == 0 && chunk.end == n)
+    nodeHalfArea = halfArea(right[0]);
+
+  const uint32_t minSize = m_config.minClusterSize, maxSize = m_config.maxClusterSize;
+  const uint64_t range = uint64_t(maxSize - minSize);
+  const float    costUnderfill = m_config.costUnderfill, costOverlap = m_config.costOverlap;
+
+  // Counters for the left side (i items) and the right side (n - i items).
+  DivMod leftMin(chunk.begin, minSize), rightMin(n - chunk.begin, minSize);
+  DivMod leftMax(chunk.begin, maxSize), rightMax(n - chunk.begin, maxSize);
+
+  Split best;
+  Aabb  l = chunk.leftBefore;
+  for(uint32_t k = 0; k < size; ++k)
+  {
+    const uint32_t i = chunk.begin + k;
+    if(i >= 1)
+    {
+      const bool leftCuttable  = uint64_t(leftMin.rem) <= uint64_t(leftMin.quot) * range;
+      const bool rightCuttable = uint64_t(rightMin.rem) <= uint64_t(rightMin.quot) * range;
+      if(relaxed ? (leftCuttable || rightCuttable) : (leftCuttable && rightCuttable))
+      {
+        const uint32_t underfill = (leftMax.rem ? maxSize - leftMax.rem : 0) + (rightMax.rem ? maxSize - rightMax.rem : 0);
+        float cost = halfArea(l) * float(i) + halfArea(right[k]) * float(n - i);
+        cost += nodeHalfArea * float(underfill) * costUnderfill;
+        if constexpr(kOverlap)
+          cost += halfArea(overlapBox(l, right[k])) * float(n) * costOverlap;
+        if(cost < best.cost)
+          best = Split{cost, chunk.axis, i};
+      }
+    }
+    l = unite(l, gathered[k]);
+    leftMin.increment();
+    leftMax.increment();
+    rightMin.decrement();
+    rightMax.decrement();
+  }
+  return best;
+}
+
+void Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
+{
+  const uint32_t* list = m_lists[axis] + node.begin;
+  const uint32_t  n    = node.count;
+  const bool      parallel = m_parallel && n >= kParallelMinItems;
+  forEachChunk(parallel, (n + kPartitionChunk - 1) / kPartitionChunk, [&](size_t c) {
+    const uint32_t end = std::min(n, uint32_t(c + 1) * kPartitionChunk);
+    for(uint32_t k = uint32_t(c) * kPartitionChunk; k < end; ++k)
+      m_sides[list[k]] = k < position ? 1 : 0;
+  });
+  for(uint32_t other = 0; other < 3; ++other)
+    if(other != axis)
+      stablePartition(m_lists[other], node);
+}
+
+// Left items first, each side keeping its order: the children stay sorted.
+void Bisection::stablePartition(uint32_t* list, const Node& node)
+{
+  uint32_t*       items = list + node.begin;
+  uint32_t*       temp  = m_temp.data() + node.begin;
+  const uint32_t  n     = node.count;
+  const uint8_t*  sides = m_sides.data();
+  if(!m_parallel || n < kParallelMinItems)
+  {
+    uint32_t left = 0, right = 0;
+    for(uint32_t k = 0; k < n; ++k)
+    {
+      const uint32_t item = items[k];
+      if(sides[item])
+        items[left++] = item;
+      else
+        temp[right++] = item;
+    }
+    std::memcpy(items + left, temp, right * sizeof(uint32_t));
+    return;
+  }
+  const uint32_t        chunkCount = (n + kPartitionChunk - 1) / kPartitionChunk;
+  std::vector<uint32_t> leftCounts(chunkCount + 1, 0);
+  forEachChunk(true, chunkCount, [&](size_t c) {
+    const uint32_t end   = std::min(n, uint32_t(c + 1) * kPartitionChunk);
+    uint32_t       count = 0;
+    for(uint32_t k = uint32_t(c) * kPartitionChunk; k < end; ++k)
+      count += sides[items[k]];
+    leftCounts[c + 1] = count;
+  });
+  for(uint32_t c = 0; c < chunkCount; ++c)
+    leftCounts[c + 1] += leftCounts[c];
+  const uint32_t totalLeft = leftCounts[chunkCount];
+  forEachChunk(true, chunkCount, [&](size_t c) {
+    const uint32_t begin = uint32_t(c) * kPartitionChunk;
+    const uint32_t end   = std::min(n, begin + kPartitionChunk);
+    uint32_t       left  = leftCounts[c];
+    uint32_t       right = totalLeft + (begin - leftCounts[c]);
+    for(uint32_t k = begin; k < end; ++k)
+    {
+      const uint32_t item = items[k];
+      if(sides[item])
+        temp[left++] = item;
+      else
+        temp[right++] = item;
+    }
+  });
+  forEachChunk(true, chunkCount, [&](size_t c) {
+    const uint32_t begin = uint32_t(c) * kPartitionChunk;
+    const uint32_t end   = std::min(n, begin + kPartitionChunk);
+    std::memcpy(items + begin, temp + begin, (end - begin) * sizeof(uint32_t));
+  });
+}
+
+}  // namespace
+
+nvcluster_Result buildSpatialClusters(bool                             parallel,
+                                      const SpatialConfig&             config,
+                                      const SpatialInput&              input,
+                                      std::span<const nvcluster_Range> segments,
+                                      std::span<uint32_t>              items,
+                                      Clustering&                      clustering)
+{
+  Bisection bisection(parallel, config, input, items);
+  return bisection.build(segments, clustering);
+}
+
+}  // namespace nvcluster

@@ -1,0 +1,80 @@
+// The one place in clusterlib that knows about threads (TBB).
+//
+// Every helper takes `parallel`: false runs the work on the calling thread, in
+// order. Callers combine per-chunk results in chunk order, so the output never
+// depends on the thread count or on scheduling.
+#pragma once
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
+
+#include <cstddef>
+#include <utility>
+
+namespace nvcluster {
+
+// Calls body(chunkIndex) for chunkIndex in [0, chunkCount).
+template <class Body>
+void forEachChunk(bool parallel, size_t chunkCount, const Body& body)
+{
+  if(!parallel || chunkCount <= 1)
+  {
+    for(size_t c = 0; c < chunkCount; ++c)
+      body(c);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, chunkCount, 1),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for(size_t c = r.begin(); c != r.end(); ++c)
+                        body(c);
+                    },
+                    tbb::simple_partitioner());
+}
+
+template <class A, class B>
+void invokeBoth(bool parallel, const A& a, const B& b)
+{
+  if(parallel)
+    tbb::parallel_invoke(a, b);
+  else
+  {
+    a();
+    b();
+  }
+}
+
+// Runs tasks spawned with run() on worker threads, or at once on the calling
+// thread when not parallel. wait() returns when all have finished.
+class TaskGroup
+{
+public:
+  explicit TaskGroup(bool parallel)
+      : m_parallel(parallel)
+  {
+  }
+  TaskGroup(const TaskGroup&)            = delete;
+  TaskGroup& operator=(const TaskGroup&) = delete;
+  ~TaskGroup() { wait(); }
+
+  template <class F>
+  void run(F&& f)
+  {
+    if(m_parallel)
+      m_group.run(std::forward<F>(f));
+    else
+      f();
+  }
+  void wait()
+  {
+    if(m_parallel)
+      m_group.wait();
+  }
+
+private:
+  bool            m_parallel;
+  tbb::task_group m_group;
+};
+
+}  // namespace nvcluster

@@ -1,0 +1,149 @@
+// LSD radix sort on the primary coordinate (3 passes of 11 bits, stable, so
+// items with equal keys stay in index order), then each run of equal primary
+// keys is ordered by the remaining coordinates. Runs are short except on meshes
+// with many duplicate centroids, and there they are still sorted exactly.
+#include "presort.hpp"
+
+#include "parallel.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
+
+namespace nvcluster {
+namespace {
+
+constexpr uint32_t kDigitBits     = 11;
+constexpr uint32_t kBuckets       = 1u << kDigitBits;
+constexpr size_t   kRadixMinItems = 1024;   // below this, a comparison sort is faster
+constexpr size_t   kChunkItems    = 65536;  // items per parallel chunk
+constexpr size_t   kMaxChunks     = 16;
+
+float coordinate(const nvcluster_Vec3f& c, uint32_t axis)
+{
+  return axis == 0 ? c.x : (axis == 1 ? c.y : c.z);
+}
+
+// Maps floats to unsigned integers of the same order; -0 maps as +0.
+uint32_t sortableKey(float f)
+{
+  const uint32_t bits = std::bit_cast<uint32_t>(f + 0.0f);  // -0 + 0 = +0
+  return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
+}
+
+struct CentroidLess
+{
+  std::span<const nvcluster_Vec3f> centroids;
+  uint32_t                         axis;
+  bool operator()(uint32_t a, uint32_t b) const
+  {
+    for(uint32_t k = 0; k < 3; ++k)
+    {
+      const uint32_t axisK = (axis + k) % 3;
+      const float    ca    = coordinate(centroids[a], axisK);
+      const float    cb    = coordinate(centroids[b], axisK);
+      if(ca < cb)
+        return true;
+      if(cb < ca)
+        return false;
+    }
+    return a < b;
+  }
+};
+
+void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> keys, SortScratch& scratch)
+{
+  const size_t n          = items.size();
+  const size_t chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
+  const size_t chunkSize  = (n + chunkCount - 1) / chunkCount;
+  std::span<uint32_t> keysOut(scratch.keysTemp.data(), n);
+  std::span<uint32_t> itemsOut(scratch.itemsTemp.data(), n);
+  std::vector<std::array<uint32_t, kBuckets>> histograms(chunkCount);
+
+  for(uint32_t shift = 0; shift < 32; shift += kDigitBits)
+  {
+    forEachChunk(parallel, chunkCount, [&](size_t c) {
+      auto& h = histograms[c];
+      h.fill(0);
+      const size_t end = std::min(n, (c + 1) * chunkSize);
+      for(size_t k = c * chunkSize; k < end; ++k)
+        ++h[(keys[k] >> shift) & (kBuckets - 1)];
+    });
+    // Exclusive offsets, bucket-major then chunk order: a stable scatter.
+    uint32_t running = 0;
+    bool     onlyOneBucket = false;
+    for(uint32_t d = 0; d < kBuckets; ++d)
+    {
+      uint32_t bucketTotal = 0;
+      for(size_t c = 0; c < chunkCount; ++c)
+      {
+        const uint32_t count = histograms[c][d];
+        histograms[c][d]     = running;
+        running += count;
+        bucketTotal += count;
+      }
+      if(bucketTotal == n)
+        onlyOneBucket = true;
+    }
+    if(onlyOneBucket)
+      continue;  // every key has this digit: the pass would not move anything
+    forEachChunk(parallel, chunkCount, [&](size_t c) {
+      auto&        offsets = histograms[c];
+      const size_t end     = std::min(n, (c + 1) * chunkSize);
+      for(size_t k = c * chunkSize; k < end; ++k)
+      {
+        const uint32_t slot = offsets[(keys[k] >> shift) & (kBuckets - 1)]++;
+        keysOut[slot]       = keys[k];
+        itemsOut[slot]      = items[k];
+      }
+    });
+    std::memcpy(keys.data(), keysOut.data(), n * sizeof(uint32_t));
+    std::memcpy(items.data(), itemsOut.data(), n * sizeof(uint32_t));
+  }
+}
+
+}  // namespace
+
+void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
+                    uint32_t axis, SortScratch& scratch)
+{
+  const CentroidLess less{centroids, axis};
+  const size_t       n = items.size();
+  if(n < kRadixMinItems)
+  {
+    std::sort(items.begin(), items.end(), less);
+    return;
+  }
+  if(scratch.keys.size() < n)
+  {
+    scratch.keys.resize(n);
+    scratch.keysTemp.resize(n);
+    scratch.itemsTemp.resize(n);
+  }
+  std::span<uint32_t> keys(scratch.keys.data(), n);
+  for(size_t k = 0; k < n; ++k)
+    keys[k] = sortableKey(coordinate(centroids[items[k]], axis));
+
+  // The radix sort is stable, so it needs items ascending among equal keys to
+  // start with: sort them first unless they already are.
+  if(!std::is_sorted(items.begin(), items.end()))
+  {
+    std::sort(items.begin(), items.end());
+    for(size_t k = 0; k < n; ++k)
+      keys[k] = sortableKey(coordinate(centroids[items[k]], axis));
+  }
+  radixSort(parallel, items, keys, scratch);
+
+  for(size_t runBegin = 0; runBegin < n;)
+  {
+    size_t runEnd = runBegin + 1;
+    while(runEnd < n && keys[runEnd] == keys[runBegin])
+      ++runEnd;
+    if(runEnd - runBegin > 1)
+      std::sort(items.begin() + ptrdiff_t(runBegin), items.begin() + ptrdiff_t(runEnd), less);
+    runBegin = runEnd;
+  }
+}
+
+}  // namespace nvcluster

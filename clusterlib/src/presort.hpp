@@ -1,0 +1,27 @@
+// The per-axis presort of item centroids.
+#pragma once
+
+#include <nvcluster/nvcluster.h>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace nvcluster {
+
+// Scratch reused across the sorts of one build.
+struct SortScratch
+{
+  std::vector<uint32_t> keys;
+  std::vector<uint32_t> keysTemp;
+  std::vector<uint32_t> itemsTemp;
+};
+
+// Sorts `items` (item indices) by centroid along `axis`, with lexicographic keys
+// (axis, axis + 1, axis + 2, all mod 3) and the item index last, so the order is
+// total and the same in every mode: X sorts by (x, y, z, index), Y by
+// (y, z, x, index), Z by (z, x, y, index). -0 and +0 compare equal.
+void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
+                    uint32_t axis, SortScratch& scratch);
+
+}  // namespace nvcluster

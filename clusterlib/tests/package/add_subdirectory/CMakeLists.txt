@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.22)
+project(clusterlib_add_subdirectory_consumer CXX)
+add_subdirectory(${CLUSTERLAB_SOURCE_DIR} clusterlab)
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE nv_cluster_builder)

@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.22)
+project(clusterlib_find_package_consumer CXX)
+find_package(clusterlib CONFIG REQUIRED)
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE clusterlib::clusterlib)
+add_executable(consumer_drop_in ../consumer.cpp)
+target_link_libraries(consumer_drop_in PRIVATE nv_cluster_builder)
