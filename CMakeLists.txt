@@ -24,7 +24,8 @@ if(CLUSTERLAB_BUILD_TESTS)
 endif()
 
 add_subdirectory(clusterlib)
-if(CLUSTERLAB_BUILD_HARNESS)
+# harness/ also holds the scene modules that the tests and benchmarks link.
+if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_BUILD_TESTS OR CLUSTERLAB_BUILD_BENCH)
   add_subdirectory(harness)
 endif()
 if(CLUSTERLAB_BUILD_BENCH)

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(TBB REQUIRED)
 
 add_executable(clusterlib_tests
   test_api.cpp
@@ -6,11 +7,9 @@ add_executable(clusterlib_tests
   test_cost_model.cpp
   test_util.cpp
 )
-target_link_libraries(clusterlib_tests PRIVATE clusterlib GTest::gtest_main TBB::tbb)
+target_link_libraries(clusterlib_tests PRIVATE clusterlib clusterlab_scene GTest::gtest_main TBB::tbb)
 target_compile_definitions(clusterlib_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# tinygltf (for reading the shared scenes) is not warning-clean; only our files are checked.
 clusterlab_set_warnings(clusterlib_tests)
-set_source_files_properties(test_util.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-pedantic;-Wno-unused-parameter")
 include(GoogleTest)
 gtest_discover_tests(clusterlib_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -169,7 +169,7 @@ TEST(Properties, SharedScenes)
   for(const std::string& name : sharedSceneNames())
   {
     Mesh mesh;
-    if(name == "fg_terrain_reykjavik" || !loadGlb(sharedScenePath(name), mesh))
+    if(name == "fg_terrain_reykjavik" || !loadSharedScene(name, mesh))
       continue;  // the 1.4M-triangle terrain is covered by the benchmark
     ++loaded;
     const Items items = mesh.items();
@@ -222,7 +222,7 @@ TEST(Determinism, SharedScenes)
   for(const std::string& name : sharedSceneNames())
   {
     Mesh mesh;
-    if(name == "fg_terrain_reykjavik" || !loadGlb(sharedScenePath(name), mesh))
+    if(name == "fg_terrain_reykjavik" || !loadSharedScene(name, mesh))
       continue;
     ++loaded;
     SCOPED_TRACE(name);

@@ -1,10 +1,5 @@
 #include "test_util.hpp"
 
-#define TINYGLTF_IMPLEMENTATION
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#define TINYGLTF_NO_EXTERNAL_IMAGE
-#include <tiny_gltf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,20 +22,10 @@ nvcluster_AABB box(Vec3 lo, Vec3 hi)
 
 Items Mesh::items() const
 {
-  Items items;
-  items.boxes.reserve(triangles.size());
-  items.centroids.reserve(triangles.size());
-  for(const Tri& t : triangles)
-  {
-    Vec3 lo{positions[t[0]]}, hi{positions[t[0]]};
-    for(uint32_t v : {t[1], t[2]})
-      for(size_t k = 0; k < 3; ++k)
-      {
-        lo[k] = std::min(lo[k], positions[v][k]);
-        hi[k] = std::max(hi[k], positions[v][k]);
-      }
-    items.add(box(lo, hi));
-  }
+  clusterlab::ClusterItems triangles = clusterlab::triangleItems(*this);
+  Items                    items;
+  items.boxes     = std::move(triangles.boxes);
+  items.centroids = std::move(triangles.centroids);
   return items;
 }
 
@@ -159,28 +144,13 @@ std::vector<std::string> sharedSceneNames()
   return {"bunny", "kicad_samtec_fmc", "q3_oa_minia", "q3_oacmpctf3", "torcs_forza", "fg_terrain_reykjavik"};
 }
 
-bool loadGlb(const std::string& path, Mesh& mesh)
+bool loadSharedScene(const std::string& name, Mesh& mesh)
 {
-  tinygltf::Model    model;
-  tinygltf::TinyGLTF loader;
-  std::string        error, warning;
-  if(path.empty() || !loader.LoadBinaryFromFile(&model, &error, &warning, path))
+  const std::string path = sharedScenePath(name);
+  std::string       error;
+  if(path.empty())
     return false;
-  for(const tinygltf::Mesh& m : model.meshes)
-    for(const tinygltf::Primitive& prim : m.primitives)
-    {
-      const tinygltf::Accessor&   pa = model.accessors[size_t(prim.attributes.at("POSITION"))];
-      const tinygltf::BufferView& pv = model.bufferViews[size_t(pa.bufferView)];
-      const auto* positions = reinterpret_cast<const float*>(model.buffers[size_t(pv.buffer)].data.data() + pv.byteOffset + pa.byteOffset);
-      const uint32_t base = uint32_t(mesh.positions.size());
-      for(size_t v = 0; v < pa.count; ++v)
-        mesh.positions.push_back({positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]});
-      const tinygltf::Accessor&   ia = model.accessors[size_t(prim.indices)];
-      const tinygltf::BufferView& iv = model.bufferViews[size_t(ia.bufferView)];
-      const auto* indices = reinterpret_cast<const uint32_t*>(model.buffers[size_t(iv.buffer)].data.data() + iv.byteOffset + ia.byteOffset);
-      for(size_t t = 0; t + 2 < ia.count; t += 3)
-        mesh.triangles.push_back({base + indices[t], base + indices[t + 1], base + indices[t + 2]});
-    }
+  EXPECT_TRUE(clusterlab::loadGltf(path, mesh, error)) << error;
   return !mesh.triangles.empty();
 }
 

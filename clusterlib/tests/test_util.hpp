@@ -2,6 +2,8 @@
 // the shared real meshes, and the invariant checks every property test runs.
 #pragma once
 
+#include "mesh.hpp"
+
 #include <nvcluster/nvcluster.h>
 #include <nvcluster/nvcluster_storage.hpp>
 
@@ -51,14 +53,12 @@ struct Items
   }
 };
 
-using Vec3 = std::array<float, 3>;
-using Tri  = std::array<uint32_t, 3>;
+using clusterlab::Tri;
+using clusterlab::Vec3;
 
-struct Mesh
+struct Mesh : clusterlab::TriangleMesh
 {
-  std::vector<Vec3> positions;
-  std::vector<Tri>  triangles;
-  Items             items() const;  // one box per triangle
+  Items items() const;  // one box per triangle
 };
 
 nvcluster_AABB box(Vec3 lo, Vec3 hi);
@@ -69,10 +69,9 @@ Items zeroSizeBoxes(uint32_t count, uint32_t seed);
 Mesh  gridMesh(uint32_t cellsX, uint32_t cellsY);
 Mesh  icosphere(uint32_t subdivisions);
 
-// ../shared/scenes/NAME.glb: every primitive's triangles, concatenated. Empty
-// (and the caller skips) when the file is absent.
+// ../shared/scenes/NAME.glb, or empty when absent (callers then skip).
 std::string sharedScenePath(const std::string& name);
-bool        loadGlb(const std::string& path, Mesh& mesh);
+bool        loadSharedScene(const std::string& name, Mesh& mesh);
 std::vector<std::string> sharedSceneNames();
 
 // Checks the guarantees of a successful build of `segments` (or of all items

@@ -1,6 +1,9 @@
 // clusterlab: for now, a small example of the library. It clusters a built-in
 // generated mesh (a wavy terrain height field) and prints what it made. The
 // full harness (Embree structures, rays, images) replaces it.
+#include "cluster_stats.hpp"
+#include "mesh.hpp"
+
 #include <nvcluster/nvcluster.h>
 #include <nvcluster/nvcluster_storage.hpp>
 
@@ -79,38 +82,6 @@ bool parseOptions(int argc, char** argv, Options& options)
   return true;
 }
 
-// A grid of quads over a height field, two triangles per quad.
-void makeTerrain(uint32_t triangles, std::vector<nvcluster_AABB>& boxes, std::vector<nvcluster_Vec3f>& centroids)
-{
-  const uint32_t side   = std::max(1u, uint32_t(std::sqrt(double(triangles) / 2.0)));
-  auto           height = [](float x, float z) { return 3.0f * std::sin(x * 0.05f) * std::cos(z * 0.037f) + std::sin(x * 0.31f + z * 0.17f); };
-  for(uint32_t zi = 0; zi < side; ++zi)
-    for(uint32_t xi = 0; xi < side; ++xi)
-    {
-      const float x0 = float(xi), x1 = float(xi + 1), z0 = float(zi), z1 = float(zi + 1);
-      const float corners[4][3] = {{x0, height(x0, z0), z0}, {x1, height(x1, z0), z0}, {x1, height(x1, z1), z1}, {x0, height(x0, z1), z1}};
-      const int tris[2][3] = {{0, 1, 2}, {0, 2, 3}};
-      for(const auto& tri : tris)
-      {
-        nvcluster_AABB b{};
-        for(int k = 0; k < 3; ++k)
-        {
-          b.bboxMin[k] = std::min({corners[tri[0]][k], corners[tri[1]][k], corners[tri[2]][k]});
-          b.bboxMax[k] = std::max({corners[tri[0]][k], corners[tri[1]][k], corners[tri[2]][k]});
-        }
-        boxes.push_back(b);
-        centroids.push_back({(b.bboxMin[0] + b.bboxMax[0]) * 0.5f, (b.bboxMin[1] + b.bboxMax[1]) * 0.5f,
-                             (b.bboxMin[2] + b.bboxMax[2]) * 0.5f});
-      }
-    }
-}
-
-float halfArea(const nvcluster_AABB& b)
-{
-  const float sx = b.bboxMax[0] - b.bboxMin[0], sy = b.bboxMax[1] - b.bboxMin[1], sz = b.bboxMax[2] - b.bboxMin[2];
-  return sx * (sy + sz) + sy * sz;
-}
-
 }  // namespace
 
 int main(int argc, char** argv)
@@ -119,9 +90,8 @@ int main(int argc, char** argv)
   if(!parseOptions(argc, argv, options))
     return 2;
 
-  std::vector<nvcluster_AABB>  boxes;
-  std::vector<nvcluster_Vec3f> centroids;
-  makeTerrain(options.triangles, boxes, centroids);
+  const clusterlab::ClusterItems items = clusterlab::triangleItems(clusterlab::makeTerrain(options.triangles));
+  const std::vector<nvcluster_AABB>& boxes = items.boxes;
 
   nvcluster_ContextCreateInfo info{};
   info.parallelize          = options.parallel ? NVCLUSTER_TRUE : NVCLUSTER_FALSE;
@@ -136,10 +106,7 @@ int main(int argc, char** argv)
   config.maxClusterSize = options.maxSize;
   config.costUnderfill  = options.underfill;
   config.costOverlap    = options.overlap;
-  nvcluster_Input input{};
-  input.itemBoundingBoxes = boxes.data();
-  input.itemCentroids     = centroids.data();
-  input.itemCount         = uint32_t(boxes.size());
+  const nvcluster_Input input = items.input();
 
   nvcluster::ClusterStorage clusters;
   const auto                start  = std::chrono::steady_clock::now();
@@ -152,21 +119,11 @@ int main(int argc, char** argv)
     return 1;
   }
 
-  nvcluster_AABB root{};
-  double         clusterArea = 0.0;
-  uint32_t       smallest = ~0u, largest = 0;
+  const clusterlab::ClusterStats stats =
+      clusterlab::clusterStats(boxes, clusters.clusterItemRanges, clusters.items, config.maxClusterSize);
+  uint32_t smallest = ~0u, largest = 0;
   for(const nvcluster_Range& r : clusters.clusterItemRanges)
   {
-    nvcluster_AABB b{};
-    for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
-      for(int a = 0; a < 3; ++a)
-      {
-        b.bboxMin[a] = std::min(b.bboxMin[a], boxes[clusters.items[k]].bboxMin[a]);
-        b.bboxMax[a] = std::max(b.bboxMax[a], boxes[clusters.items[k]].bboxMax[a]);
-        root.bboxMin[a] = std::min(root.bboxMin[a], b.bboxMin[a]);
-        root.bboxMax[a] = std::max(root.bboxMax[a], b.bboxMax[a]);
-      }
-    clusterArea += halfArea(b);
     smallest = std::min(smallest, r.count);
     largest  = std::max(largest, r.count);
   }
@@ -175,9 +132,8 @@ int main(int argc, char** argv)
               input.itemCount, config.minClusterSize, config.maxClusterSize, double(config.costUnderfill),
               double(config.costOverlap), options.parallel ? "parallel" : "sequential");
   std::printf("  clusters      %zu (sizes %u to %u)\n", clusterCount, clusterCount ? smallest : 0, largest);
-  std::printf("  fill          %.4f\n", clusterCount ? double(input.itemCount) / (double(clusterCount) * config.maxClusterSize) : 0.0);
-  std::printf("  SA ratio      %.4f (sum of cluster box areas / root box area)\n",
-              clusterCount ? clusterArea / double(halfArea(root)) : 0.0);
+  std::printf("  fill          %.4f\n", stats.fill);
+  std::printf("  SA ratio      %.4f (sum of cluster box areas / root box area)\n", stats.saRatio);
   std::printf("  time          %.3f s (%.2f M triangles/s)\n", seconds, double(input.itemCount) / seconds * 1e-6);
   return 0;
 }

@@ -1,0 +1,244 @@
+// glTF 2.0 loading through tinygltf: the one file that includes it.
+#include "mesh.hpp"
+
+#define TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace clusterlab {
+namespace {
+
+using Matrix = std::array<double, 16>;  // column-major, as glTF stores it
+
+Matrix multiply(const Matrix& a, const Matrix& b)
+{
+  Matrix r{};
+  for(int c = 0; c < 4; ++c)
+    for(int row = 0; row < 4; ++row)
+      for(int k = 0; k < 4; ++k)
+        r[size_t(c * 4 + row)] += a[size_t(k * 4 + row)] * b[size_t(c * 4 + k)];
+  return r;
+}
+
+Matrix nodeMatrix(const tinygltf::Node& node)
+{
+  Matrix m{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  if(node.matrix.size() == 16)
+  {
+    std::copy(node.matrix.begin(), node.matrix.end(), m.begin());
+    return m;
+  }
+  Matrix t = m, r = m, s = m;
+  if(node.translation.size() == 3)
+    for(int k = 0; k < 3; ++k)
+      t[size_t(12 + k)] = node.translation[size_t(k)];
+  if(node.rotation.size() == 4)
+  {
+    const double x = node.rotation[0], y = node.rotation[1], z = node.rotation[2], w = node.rotation[3];
+    r = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),     0,
+         2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),     0,
+         2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y), 0,
+         0,                       0,                       0,                       1};
+  }
+  if(node.scale.size() == 3)
+    for(int k = 0; k < 3; ++k)
+      s[size_t(k * 5)] = node.scale[size_t(k)];
+  return multiply(t, multiply(r, s));
+}
+
+struct Loader
+{
+  const tinygltf::Model& model;
+  TriangleMesh&          mesh;
+  std::string&           error;
+
+  // A typed view of an accessor's elements, checked against its buffer.
+  bool accessorBytes(int index, int expectedType, const unsigned char*& data, size_t& stride, size_t& count, int& componentType)
+  {
+    if(index < 0 || size_t(index) >= model.accessors.size())
+      return fail("accessor index out of range");
+    const tinygltf::Accessor& a = model.accessors[size_t(index)];
+    if(a.type != expectedType)
+      return fail("accessor " + std::to_string(index) + " has an unexpected type");
+    if(a.sparse.isSparse)
+      return fail("sparse accessors are not supported");
+    if(a.bufferView < 0 || size_t(a.bufferView) >= model.bufferViews.size())
+      return fail("accessor " + std::to_string(index) + " has no valid buffer view");
+    const tinygltf::BufferView& v = model.bufferViews[size_t(a.bufferView)];
+    if(v.buffer < 0 || size_t(v.buffer) >= model.buffers.size())
+      return fail("buffer view " + std::to_string(a.bufferView) + " has no valid buffer");
+    const size_t componentSize = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType)));
+    const size_t components    = size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
+    if(componentSize == 0 || components == 0 || componentSize > 8)
+      return fail("accessor " + std::to_string(index) + " has an invalid component type");
+    const size_t elementSize = componentSize * components;
+    stride                   = v.byteStride ? v.byteStride : elementSize;
+    count                    = a.count;
+    componentType            = a.componentType;
+    const size_t bufferSize  = model.buffers[size_t(v.buffer)].data.size();
+    const size_t end = count == 0 ? 0 : a.byteOffset + (count - 1) * stride + elementSize;
+    if(v.byteOffset > bufferSize || v.byteLength > bufferSize - v.byteOffset || end > v.byteLength)
+      return fail("accessor " + std::to_string(index) + " reaches outside its buffer");
+    data = model.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
+    return true;
+  }
+
+  bool fail(const std::string& message)
+  {
+    error = message;
+    return false;
+  }
+
+  bool addPrimitive(const tinygltf::Primitive& prim, const Matrix& world, const std::string& meshName)
+  {
+    if(prim.extensions.count("KHR_draco_mesh_compression") || prim.extensions.count("EXT_meshopt_compression"))
+      return fail("mesh '" + meshName + "' uses a compression extension, which is not supported");
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if(mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
+      return true;  // points and lines have no surface to trace
+    const auto position = prim.attributes.find("POSITION");
+    if(position == prim.attributes.end())
+      return fail("mesh '" + meshName + "' has a primitive without POSITION");
+    const unsigned char* data = nullptr;
+    size_t               stride = 0, vertexCount = 0;
+    int                  componentType = 0;
+    if(!accessorBytes(position->second, TINYGLTF_TYPE_VEC3, data, stride, vertexCount, componentType))
+      return false;
+    if(componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+      return fail("mesh '" + meshName + "' has non-float positions");
+    const uint32_t base = uint32_t(mesh.positions.size());
+    for(size_t v = 0; v < vertexCount; ++v)
+    {
+      float p[3];
+      std::memcpy(p, data + v * stride, sizeof(p));
+      Vec3 w;
+      for(int row = 0; row < 3; ++row)
+        w[size_t(row)] = float(world[size_t(row)] * p[0] + world[size_t(4 + row)] * p[1] + world[size_t(8 + row)] * p[2]
+                               + world[size_t(12 + row)]);
+      if(!std::isfinite(w[0]) || !std::isfinite(w[1]) || !std::isfinite(w[2]))
+        return fail("mesh '" + meshName + "' has a non-finite vertex position");
+      mesh.positions.push_back(w);
+    }
+
+    std::vector<uint32_t> indices;
+    if(prim.indices >= 0)
+    {
+      size_t indexCount = 0;
+      if(!accessorBytes(prim.indices, TINYGLTF_TYPE_SCALAR, data, stride, indexCount, componentType))
+        return false;
+      indices.resize(indexCount);
+      for(size_t k = 0; k < indexCount; ++k)
+      {
+        const unsigned char* e = data + k * stride;
+        if(componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE)
+          indices[k] = *e;
+        else if(componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+        {
+          uint16_t i16;
+          std::memcpy(&i16, e, 2);
+          indices[k] = i16;
+        }
+        else if(componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+          std::memcpy(&indices[k], e, 4);
+        else
+          return fail("mesh '" + meshName + "' has indices of an invalid component type");
+        if(indices[k] >= vertexCount)
+          return fail("mesh '" + meshName + "' has an index out of range");
+      }
+    }
+    else
+    {
+      indices.resize(vertexCount);
+      for(size_t k = 0; k < vertexCount; ++k)
+        indices[k] = uint32_t(k);
+    }
+    // Strips and fans give n - 2 triangles with the specification's vertex
+    // order; nothing is dropped, so triangle ids stay stable.
+    const size_t n = indices.size();
+    if(mode == TINYGLTF_MODE_TRIANGLES)
+      for(size_t k = 0; k + 2 < n; k += 3)
+        mesh.triangles.push_back({base + indices[k], base + indices[k + 1], base + indices[k + 2]});
+    else if(mode == TINYGLTF_MODE_TRIANGLE_STRIP)
+      for(size_t k = 0; k + 2 < n; ++k)
+        mesh.triangles.push_back(k % 2 == 0 ? Tri{base + indices[k], base + indices[k + 1], base + indices[k + 2]} :
+                                              Tri{base + indices[k + 1], base + indices[k], base + indices[k + 2]});
+    else
+      for(size_t k = 1; k + 1 < n; ++k)
+        mesh.triangles.push_back({base + indices[k], base + indices[k + 1], base + indices[0]});
+    return true;
+  }
+
+  bool addNode(int index, const Matrix& parent, int depth)
+  {
+    if(index < 0 || size_t(index) >= model.nodes.size())
+      return fail("node index out of range");
+    if(depth > 256)
+      return fail("node hierarchy too deep or cyclic");
+    const tinygltf::Node& node  = model.nodes[size_t(index)];
+    const Matrix          world = multiply(parent, nodeMatrix(node));
+    if(node.mesh >= 0)
+    {
+      if(size_t(node.mesh) >= model.meshes.size())
+        return fail("mesh index out of range");
+      const tinygltf::Mesh& m = model.meshes[size_t(node.mesh)];
+      for(const tinygltf::Primitive& prim : m.primitives)
+        if(!addPrimitive(prim, world, m.name))
+          return false;
+    }
+    for(int child : node.children)
+      if(!addNode(child, world, depth + 1))
+        return false;
+    return true;
+  }
+};
+
+}  // namespace
+
+bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if(!fs::is_regular_file(path, ec))
+  {
+    error = path + ": no such file";
+    return false;
+  }
+  tinygltf::Model    model;
+  tinygltf::TinyGLTF loader;
+  std::string        warning, loadError;
+  const bool binary = fs::path(path).extension() == ".glb";
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &loadError, &warning, path) :
+                           loader.LoadASCIIFromFile(&model, &loadError, &warning, path);
+  if(!ok)
+  {
+    const size_t newline = loadError.find('\n');
+    error = path + ": " + (loadError.empty() ? "not a valid glTF file" : loadError.substr(0, newline));
+    return false;
+  }
+  Loader l{model, mesh, error};
+  const Matrix identity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  bool ok2 = true;
+  if(!model.scenes.empty())
+  {
+    const size_t scene = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
+    for(int node : model.scenes[scene].nodes)
+      ok2 = ok2 && l.addNode(node, identity, 0);
+  }
+  else
+    for(size_t m = 0; m < model.meshes.size() && ok2; ++m)
+      for(const tinygltf::Primitive& prim : model.meshes[m].primitives)
+        ok2 = ok2 && l.addPrimitive(prim, identity, model.meshes[m].name);
+  if(!ok2)
+  {
+    error = path + ": " + error;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace clusterlab
