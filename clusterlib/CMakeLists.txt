@@ -5,6 +5,7 @@ set(CLUSTERLIB_SOURCES
   src/api.cpp
   src/bisection.cpp
   src/presort.cpp
+  src/split_sweep.cpp
 )
 if(NVCLUSTER_BUILDER_SHARED)
   add_library(clusterlib SHARED ${CLUSTERLIB_SOURCES})

@@ -171,6 +171,10 @@ nvcluster_Result checkBuildInput(const nvcluster_Config& config, const nvcluster
   const bool usesVertices = hasVertexLimit(config) || input.itemVertices || input.connectionVertexBits;
   if(usesVertices && config.itemVertexCount > 8)
     return NVCLUSTER_ERROR_ITEM_VERTEX_COUNT_OVERFLOW;
+  // Positions inside a node are signed 32-bit in the sweep; vertex indices of
+  // all items must be addressable with 32 bits.
+  if(input.itemCount > uint32_t(INT32_MAX))
+    return NVCLUSTER_ERROR_INPUT_TOO_LARGE;
   if(input.itemVertices && uint64_t(input.itemCount) * config.itemVertexCount > 0xffffffffull)
     return NVCLUSTER_ERROR_INPUT_TOO_LARGE;
   return NVCLUSTER_SUCCESS;

@@ -9,19 +9,22 @@
 //   sides[n]   per item: 1 if it goes to the left child of the node being split.
 //   temp[n]    stable-partition scratch, indexed like the lists, so nodes being
 //              split at the same time never share any of it.
-// The split sweep works in chunks of kSweepChunk positions with per-thread
-// scratch of that size, so its scratch stays in cache and does not grow with n.
+// The split sweep (split_sweep.cpp) works in chunks of kSweepChunk positions
+// with per-thread scratch of that size, so its scratch stays in cache and does
+// not grow with n.
 #include "bisection.hpp"
 
 #include "cost_model.hpp"
 #include "parallel.hpp"
 #include "presort.hpp"
+#include "split_sweep.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
 #include <cstring>
 #include <limits>
+
 
 namespace nvcluster {
 namespace {
@@ -36,6 +39,7 @@ struct Node
   uint32_t begin   = 0;
   uint32_t count   = 0;
   uint32_t segment = 0;
+  Aabb     box     = kEmptyAabb;  // union of the node's item boxes
 };
 
 struct Split
@@ -43,6 +47,8 @@ struct Split
   float    cost     = std::numeric_limits<float>::max();
   uint32_t axis     = kInvalid;
   uint32_t position = kInvalid;
+  Aabb     left     = kEmptyAabb;  // the children's boxes
+  Aabb     right    = kEmptyAabb;
 
   bool valid() const { return axis != kInvalid; }
 };
@@ -90,16 +96,6 @@ struct DivMod
   }
 };
 
-Aabb toAabb(const nvcluster_AABB& b)
-{
-  return Aabb{{b.bboxMin[0], b.bboxMin[1], b.bboxMin[2]}, {b.bboxMax[0], b.bboxMax[1], b.bboxMax[2]}};
-}
-
-struct SweepScratch
-{
-  std::vector<Aabb> gathered;  // boxes of the chunk, in list order
-  std::vector<Aabb> right;     // right[k] = union of boxes [k, n) of the node
-};
 
 struct SweepChunk
 {
@@ -122,6 +118,7 @@ public:
       , m_listZ(items.size())
       , m_sides(items.size())
       , m_temp(items.size())
+      , m_underfill(items.size())
   {
     m_lists[0] = items.data();
     m_lists[1] = m_listY.data();
@@ -136,8 +133,7 @@ private:
   void processNode(Node node);
   Split findBestSplit(const Node& node);
   Split sweep(const Node& node, bool relaxed);
-  template <bool kOverlap>
-  Split sweepChunk(const Node& node, const SweepChunk& chunk, float nodeHalfArea, bool relaxed, SweepScratch& scratch) const;
+  void  fillUnderfill(const Node& node, bool relaxed);
   Aabb unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
   void applySplit(const Node& node, uint32_t axis, uint32_t position);
   void stablePartition(uint32_t* list, const Node& node);
@@ -151,6 +147,7 @@ private:
   std::vector<uint32_t>            m_listZ;
   std::vector<uint8_t>             m_sides;
   std::vector<uint32_t>            m_temp;
+  std::vector<int32_t>             m_underfill;  // per position, indexed like the lists (see kNotAdmissible)
   uint32_t*                        m_lists[3]{};
 
   tbb::enumerable_thread_specific<SweepScratch>      m_sweepScratch;
@@ -232,8 +229,9 @@ void Bisection::collectRoots(Node node, std::vector<Node>& roots)
   if(position == kInvalid)
     position = middle;  // unreachable: minClusterSize itself is always admissible here
   applySplit(node, axis, position);
-  collectRoots(Node{node.begin, position, node.segment}, roots);
-  collectRoots(Node{node.begin + position, node.count - position, node.segment}, roots);
+  const uint32_t* list = m_lists[axis] + node.begin;
+  collectRoots(Node{node.begin, position, node.segment, unionOfBoxes(list, 0, position)}, roots);
+  collectRoots(Node{node.begin + position, node.count - position, node.segment, unionOfBoxes(list, position, node.count)}, roots);
 }
 
 nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clustering& clustering)
@@ -245,7 +243,9 @@ nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clu
   for(uint32_t s = 0; s < segments.size(); ++s)
   {
     const size_t before = roots.size();
-    collectRoots(Node{segments[s].offset, segments[s].count, s}, roots);
+    const Node segment{segments[s].offset, segments[s].count, s,
+                       unionOfBoxes(m_lists[0] + segments[s].offset, 0, segments[s].count)};
+    collectRoots(segment, roots);
     rootsPerSegment[s] = uint32_t(roots.size() - before);
   }
 
@@ -300,8 +300,8 @@ void Bisection::processNode(Node node)
   {
     const Split split = findBestSplit(node);
     applySplit(node, split.axis, split.position);
-    Node left{node.begin, split.position, node.segment};
-    Node right{node.begin + split.position, node.count - split.position, node.segment};
+    Node left{node.begin, split.position, node.segment, split.left};
+    Node right{node.begin + split.position, node.count - split.position, node.segment, split.right};
     const bool leftIsSmaller = left.count < right.count;
     Node&      smaller       = leftIsSmaller ? left : right;
     node                     = leftIsSmaller ? right : left;
@@ -333,18 +333,66 @@ Split Bisection::findBestSplit(const Node& node)
     // cut at the first multiple of minClusterSize past the middle, which is
     // admissible under the relaxed rule.
     const uint32_t minSize = m_config.minClusterSize;
-    uint32_t       p       = std::max(minSize, (node.count / 2) / minSize * minSize);
-    best                   = Split{0.0f, 0, std::min(p, node.count - 1)};
+    const uint32_t  p    = std::min(std::max(minSize, (node.count / 2) / minSize * minSize), node.count - 1);
+    const uint32_t* list = m_lists[0] + node.begin;
+    best = Split{0.0f, 0, p, unionOfBoxes(list, 0, p), unionOfBoxes(list, p, node.count)};
   }
   return best;
 }
 
 Aabb Bisection::unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const
 {
-  Aabb b = kEmptyAabb;
-  for(uint32_t k = begin; k < end; ++k)
-    b = unite(b, toAabb(m_boxes[list[k]]));
-  return b;
+  return unionOfItemBoxes(m_boxes.data(), list + begin, end - begin);
+}
+
+// Fills m_underfill for the node's positions. With R = max - min > 0, every
+// m >= T = min * ceil((min - 1) / R) is cuttable, so on the middle positions
+// [T, n - T] every split is admissible and u(i) + u(n - i) repeats with period
+// maxClusterSize: one period is computed and copied. With R = 0 cuttable means
+// "a multiple of min", which repeats everywhere. The edges are computed one by
+// one.
+void Bisection::fillUnderfill(const Node& node, bool relaxed)
+{
+  const uint32_t n       = node.count;
+  const uint32_t minSize = m_config.minClusterSize, maxSize = m_config.maxClusterSize;
+  const uint64_t range   = uint64_t(maxSize - minSize);
+  int32_t*       out     = m_underfill.data() + node.begin;
+
+  auto fillExactly = [&](uint32_t begin, uint32_t end) {
+    // Counters for the left side (i items) and the right side (n - i items).
+    DivMod leftMin(begin, minSize), rightMin(n - begin, minSize);
+    DivMod leftMax(begin, maxSize), rightMax(n - begin, maxSize);
+    for(uint32_t i = begin; i < end; ++i)
+    {
+      const bool leftCuttable  = uint64_t(leftMin.rem) <= uint64_t(leftMin.quot) * range;
+      const bool rightCuttable = uint64_t(rightMin.rem) <= uint64_t(rightMin.quot) * range;
+      const bool admissible = i > 0 && (relaxed ? (leftCuttable || rightCuttable) : (leftCuttable && rightCuttable));
+      const uint32_t underfill = (leftMax.rem ? maxSize - leftMax.rem : 0) + (rightMax.rem ? maxSize - rightMax.rem : 0);
+      out[i] = admissible ? int32_t(underfill) : kNotAdmissible;
+      leftMin.increment();
+      leftMax.increment();
+      rightMin.decrement();
+      rightMax.decrement();
+    }
+  };
+
+  const uint64_t allCuttableFrom = range == 0 ? 0 : uint64_t(minSize) * ((uint64_t(minSize) - 1 + range - 1) / range);
+  const uint64_t middleBegin     = std::max<uint64_t>(allCuttableFrom, 1);
+  const uint64_t middleEnd       = n >= allCuttableFrom ? n - allCuttableFrom + 1 : 0;  // exclusive
+  if(middleEnd <= middleBegin + uint64_t(maxSize))
+  {
+    fillExactly(0, n);
+    return;
+  }
+  const uint32_t begin = uint32_t(middleBegin), end = uint32_t(middleEnd);
+  fillExactly(0, begin + maxSize);  // the left edge and one period
+  for(uint32_t filled = maxSize; begin + filled < end;)
+  {
+    const uint32_t count = std::min(filled, end - begin - filled);
+    std::memcpy(out + begin + filled, out + begin, count * sizeof(int32_t));
+    filled += count;
+  }
+  fillExactly(end, n);
 }
 
 Split Bisection::sweep(const Node& node, bool relaxed)
@@ -352,10 +400,9 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   const uint32_t n          = node.count;
   const uint32_t chunkCount = (n + kSweepChunk - 1) / kSweepChunk;
   const bool     parallel   = m_parallel && n >= kParallelMinItems;
-  const bool     overlap    = m_config.costOverlap != 0.0f;
 
+  fillUnderfill(node, relaxed);
   std::vector<SweepChunk> chunks(size_t(chunkCount) * 3);
-  float                   nodeHalfArea = 0.0f;  // measured inside the chunk when there is one
   if(chunkCount > 1)
   {
     std::vector<Aabb> chunkBoxes(chunks.size());
@@ -378,7 +425,6 @@ Split Bisection::sweep(const Node& node, bool relaxed)
         chunks[base + k].rightAfter = right;
         right                       = unite(right, chunkBoxes[base + k]);
       }
-      nodeHalfArea = halfArea(right);  // the same box on every axis
     }
   }
   else
@@ -388,81 +434,29 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   }
 
   std::vector<Split> best(chunks.size());
+  const float        nodeHalfArea = halfArea(node.box);
   forEachChunk(parallel, chunks.size(), [&](size_t c) {
-    SweepScratch& scratch = m_sweepScratch.local();
-    best[c] = overlap ? sweepChunk<true>(node, chunks[c], nodeHalfArea, relaxed, scratch) :
-                        sweepChunk<false>(node, chunks[c], nodeHalfArea, relaxed, scratch);
+    const SweepChunk& chunk = chunks[c];
+    const SweepInput  input{m_boxes.data(),
+                           m_lists[chunk.axis] + node.begin + chunk.begin,
+                           chunk.end - chunk.begin,
+                           chunk.begin,
+                           n,
+                           chunk.leftBefore,
+                           chunk.rightAfter,
+                           nodeHalfArea,
+                           m_underfill.data() + node.begin + chunk.begin,
+                           m_config.costUnderfill,
+                           m_config.costOverlap};
+    const SweepResult r = sweepChunk(input, m_sweepScratch.local());
+    if(r.position != kInvalid)
+      best[c] = Split{r.cost, chunk.axis, r.position, r.left, r.right};
   });
   Split result;
   for(const Split& s : best)
     if(isBetter(s, result))
       result = s;
   return result;
-}
-
-// The hot loop. Right boxes are a suffix scan from the chunk's end; the left box
-// grows as the sweep moves forward. Candidate i is "left = [0, i), right =
-// [i, n)"; the validity and underfill counters step with i instead of dividing.
-template <bool kOverlap>
-Split Bisection::sweepChunk(const Node& node, const SweepChunk& chunk, float nodeHalfArea, bool relaxed,
-                            SweepScratch& scratch) const
-{
-  const uint32_t  n     = node.count;
-  const uint32_t  size  = chunk.end - chunk.begin;
-  const uint32_t* list  = m_lists[chunk.axis] + node.begin;
-  if(scratch.right.size() < size)
-  {
-    scratch.right.resize(kSweepChunk);
-    scratch.gathered.resize(kSweepChunk);
-  }
-  Aabb* gathered = scratch.gathered.data();
-  Aabb* right    = scratch.right.data();
-
-  Aabb r = chunk.rightAfter;
-  for(uint32_t k = size; k-- > 0;)
-  {
-    gathered[k] = toAabb(m_boxes[list[chunk.begin + k]]);
-    r           = unite(r, gathered[k]);
-    right[k]    = r;
-  }
-  if(chunk.begin == 0 && chunk.end == n)
-    nodeHalfArea = halfArea(right[0]);
-
-  const uint32_t minSize = m_config.minClusterSize, maxSize = m_config.maxClusterSize;
-  const uint64_t range = uint64_t(maxSize - minSize);
-  const float    costUnderfill = m_config.costUnderfill, costOverlap = m_config.costOverlap;
-
-  // Counters for the left side (i items) and the right side (n - i items).
-  DivMod leftMin(chunk.begin, minSize), rightMin(n - chunk.begin, minSize);
-  DivMod leftMax(chunk.begin, maxSize), rightMax(n - chunk.begin, maxSize);
-
-  Split best;
-  Aabb  l = chunk.leftBefore;
-  for(uint32_t k = 0; k < size; ++k)
-  {
-    const uint32_t i = chunk.begin + k;
-    if(i >= 1)
-    {
-      const bool leftCuttable  = uint64_t(leftMin.rem) <= uint64_t(leftMin.quot) * range;
-      const bool rightCuttable = uint64_t(rightMin.rem) <= uint64_t(rightMin.quot) * range;
-      if(relaxed ? (leftCuttable || rightCuttable) : (leftCuttable && rightCuttable))
-      {
-        const uint32_t underfill = (leftMax.rem ? maxSize - leftMax.rem : 0) + (rightMax.rem ? maxSize - rightMax.rem : 0);
-        float cost = halfArea(l) * float(i) + halfArea(right[k]) * float(n - i);
-        cost += nodeHalfArea * float(underfill) * costUnderfill;
-        if constexpr(kOverlap)
-          cost += halfArea(overlapBox(l, right[k])) * float(n) * costOverlap;
-        if(cost < best.cost)
-          best = Split{cost, chunk.axis, i};
-      }
-    }
-    l = unite(l, gathered[k]);
-    leftMin.increment();
-    leftMax.increment();
-    rightMin.decrement();
-    rightMax.decrement();
-  }
-  return best;
 }
 
 void Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)

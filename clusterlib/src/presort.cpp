@@ -10,6 +10,7 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <utility>
 
 namespace nvcluster {
 namespace {
@@ -20,9 +21,11 @@ constexpr size_t   kRadixMinItems = 1024;   // below this, a comparison sort is 
 constexpr size_t   kChunkItems    = 65536;  // items per parallel chunk
 constexpr size_t   kMaxChunks     = 16;
 
-float coordinate(const nvcluster_Vec3f& c, uint32_t axis)
+// Centroid coordinate `axis` of item i, through one pointer offset.
+float coordinate(std::span<const nvcluster_Vec3f> centroids, uint32_t item, uint32_t axis)
 {
-  return axis == 0 ? c.x : (axis == 1 ? c.y : c.z);
+  static_assert(sizeof(nvcluster_Vec3f) == 3 * sizeof(float));
+  return (&centroids[item].x)[axis];
 }
 
 // Maps floats to unsigned integers of the same order; -0 maps as +0.
@@ -41,8 +44,8 @@ struct CentroidLess
     for(uint32_t k = 0; k < 3; ++k)
     {
       const uint32_t axisK = (axis + k) % 3;
-      const float    ca    = coordinate(centroids[a], axisK);
-      const float    cb    = coordinate(centroids[b], axisK);
+      const float    ca    = coordinate(centroids, a, axisK);
+      const float    cb    = coordinate(centroids, b, axisK);
       if(ca < cb)
         return true;
       if(cb < ca)
@@ -123,7 +126,7 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
   }
   std::span<uint32_t> keys(scratch.keys.data(), n);
   for(size_t k = 0; k < n; ++k)
-    keys[k] = sortableKey(coordinate(centroids[items[k]], axis));
+    keys[k] = sortableKey(coordinate(centroids, items[k], axis));
 
   // The radix sort is stable, so it needs items ascending among equal keys to
   // start with: sort them first unless they already are.
@@ -131,17 +134,32 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
   {
     std::sort(items.begin(), items.end());
     for(size_t k = 0; k < n; ++k)
-      keys[k] = sortableKey(coordinate(centroids[items[k]], axis));
+      keys[k] = sortableKey(coordinate(centroids, items[k], axis));
   }
   radixSort(parallel, items, keys, scratch);
 
+  // Runs of equal primary keys, ordered by (second key, third key, index):
+  // packed into 64-bit keys so the comparison is one integer compare.
+  std::vector<std::pair<uint64_t, uint32_t>> run;
   for(size_t runBegin = 0; runBegin < n;)
   {
     size_t runEnd = runBegin + 1;
     while(runEnd < n && keys[runEnd] == keys[runBegin])
       ++runEnd;
     if(runEnd - runBegin > 1)
-      std::sort(items.begin() + ptrdiff_t(runBegin), items.begin() + ptrdiff_t(runEnd), less);
+    {
+      run.clear();
+      for(size_t k = runBegin; k < runEnd; ++k)
+      {
+        const uint32_t item = items[k];
+        const uint64_t second = sortableKey(coordinate(centroids, item, (axis + 1) % 3));
+        const uint64_t third  = sortableKey(coordinate(centroids, item, (axis + 2) % 3));
+        run.emplace_back((second << 32) | third, item);
+      }
+      std::sort(run.begin(), run.end());
+      for(size_t k = runBegin; k < runEnd; ++k)
+        items[k] = run[k - runBegin].second;
+    }
     runBegin = runEnd;
   }
 }

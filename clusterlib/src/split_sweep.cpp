@@ -1,0 +1,275 @@
+// The split sweep, in two passes over a chunk:
+//   1. backward: gather the chunk's boxes and their suffix unions (right boxes);
+//   2. forward: grow the left box, and evaluate four positions at a time: their
+//      boxes transposed to x, y, z lanes, then splitCost()'s arithmetic, lane
+//      for lane.
+// MAXPS and MINPS compute exactly "a > b ? a : b" and "a < b ? a : b", and
+// every other operation is a single IEEE operation in the same order as the
+// scalar code, so both paths give the same bits (a test compares them).
+#include "split_sweep.hpp"
+
+#include <algorithm>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace nvcluster {
+namespace {
+
+// Box k of the scratch: lo xyz + pad, hi xyz + pad.
+constexpr size_t kFloatsPerBox = 8;
+
+float* growScratch(SweepScratch& scratch, uint32_t size)
+{
+  // Two arrays of boxes: the gathered boxes and the right boxes.
+  const size_t need = 2 * size_t(size) * kFloatsPerBox + 8;
+  if(scratch.boxes.size() < need)
+    scratch.boxes.resize(need);
+  return scratch.boxes.data();
+}
+
+}  // namespace
+
+SweepResult sweepChunkScalar(const SweepInput& in, SweepScratch& scratch)
+{
+  float* gathered = growScratch(scratch, in.size);
+  float* right    = gathered + size_t(in.size) * kFloatsPerBox;
+  Aabb   r        = in.rightAfter;
+  for(uint32_t k = in.size; k-- > 0;)
+  {
+    const nvcluster_AABB& b = in.boxes[in.items[k]];
+    const Aabb box{{b.bboxMin[0], b.bboxMin[1], b.bboxMin[2]}, {b.bboxMax[0], b.bboxMax[1], b.bboxMax[2]}};
+    r = unite(r, box);
+    for(int a = 0; a < 3; ++a)
+    {
+      gathered[k * kFloatsPerBox + size_t(a)]     = box.lo[a];
+      gathered[k * kFloatsPerBox + 4 + size_t(a)] = box.hi[a];
+      right[k * kFloatsPerBox + size_t(a)]        = r.lo[a];
+      right[k * kFloatsPerBox + 4 + size_t(a)]    = r.hi[a];
+    }
+  }
+  SweepResult best;
+  Aabb        l = in.leftBefore;
+  for(uint32_t k = 0; k < in.size; ++k)
+  {
+    const float* g = gathered + k * kFloatsPerBox;
+    const float* rk = right + k * kFloatsPerBox;
+    const Aabb   rBox{{rk[0], rk[1], rk[2]}, {rk[4], rk[5], rk[6]}};
+    const uint32_t i = in.chunkBegin + k;
+    if(i > 0 && in.underfill[k] != kNotAdmissible)
+    {
+      const float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]),
+                                   in.costUnderfill, in.costOverlap);
+      if(cost < best.cost)
+        best = SweepResult{cost, i, l, rBox};
+    }
+    l = unite(l, Aabb{{g[0], g[1], g[2]}, {g[4], g[5], g[6]}});
+  }
+  return best;
+}
+
+#if defined(__SSE2__)
+
+namespace {
+
+struct Box4
+{
+  __m128 lo, hi;
+};
+
+inline Box4 loadUserBox(const nvcluster_AABB& b)
+{
+  // Two 16-byte loads inside the 24-byte box: min xyz (+ max x) and
+  // (min z +) max xyz, shuffled to max xyz in lanes 0..2. Lane 3 is never read.
+  const __m128 lo = _mm_loadu_ps(&b.bboxMin[0]);
+  const __m128 hi = _mm_loadu_ps(&b.bboxMin[2]);
+  return Box4{lo, _mm_shuffle_ps(hi, hi, _MM_SHUFFLE(3, 3, 2, 1))};
+}
+
+// Lanes 0..2 of four boxes' lo (or hi) rows to x, y, z vectors over the boxes.
+inline void transpose3(__m128 a, __m128 b, __m128 c, __m128 d, __m128& x, __m128& y, __m128& z)
+{
+  const __m128 t0 = _mm_unpacklo_ps(a, b);  // ax bx ay by
+  const __m128 t1 = _mm_unpacklo_ps(c, d);  // cx dx cy dy
+  const __m128 t2 = _mm_unpackhi_ps(a, b);  // az bz ..
+  const __m128 t3 = _mm_unpackhi_ps(c, d);  // cz dz ..
+  x               = _mm_movelh_ps(t0, t1);
+  y               = _mm_movehl_ps(t1, t0);
+  z               = _mm_movelh_ps(t2, t3);
+}
+
+inline __m128 halfArea4(__m128 sx, __m128 sy, __m128 sz)
+{
+  return _mm_add_ps(_mm_mul_ps(sx, _mm_add_ps(sy, sz)), _mm_mul_ps(sy, sz));
+}
+
+template <bool kOverlap>
+SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
+{
+  float* gathered = growScratch(scratch, in.size);
+  float* right    = gathered + size_t(in.size) * kFloatsPerBox;
+  {
+    __m128 rLo = _mm_setr_ps(in.rightAfter.lo[0], in.rightAfter.lo[1], in.rightAfter.lo[2], 0.0f);
+    __m128 rHi = _mm_setr_ps(in.rightAfter.hi[0], in.rightAfter.hi[1], in.rightAfter.hi[2], 0.0f);
+    for(uint32_t k = in.size; k-- > 0;)
+    {
+      const Box4 b = loadUserBox(in.boxes[in.items[k]]);
+      // MINPS(b, r) = b < r ? b : r, as unite(r, b) does.
+      rLo = _mm_min_ps(b.lo, rLo);
+      rHi = _mm_max_ps(b.hi, rHi);
+      _mm_storeu_ps(gathered + k * kFloatsPerBox, b.lo);
+      _mm_storeu_ps(gathered + k * kFloatsPerBox + 4, b.hi);
+      _mm_storeu_ps(right + k * kFloatsPerBox, rLo);
+      _mm_storeu_ps(right + k * kFloatsPerBox + 4, rHi);
+    }
+  }
+
+  const __m128  nodeHalfArea = _mm_set1_ps(in.nodeHalfArea), costUnderfill = _mm_set1_ps(in.costUnderfill);
+  const __m128  nf = _mm_set1_ps(float(in.nodeCount)), costOverlap = _mm_set1_ps(in.costOverlap);
+  const __m128  zero     = _mm_setzero_ps();
+  const __m128  infinity = _mm_set1_ps(std::numeric_limits<float>::infinity());
+  const __m128i n4 = _mm_set1_epi32(int32_t(in.nodeCount)), lanes = _mm_setr_epi32(0, 1, 2, 3);
+  const __m128i notAdmissible = _mm_set1_epi32(kNotAdmissible);
+
+  SweepResult best;
+  __m128      lLo = _mm_setr_ps(in.leftBefore.lo[0], in.leftBefore.lo[1], in.leftBefore.lo[2], 0.0f);
+  __m128      lHi = _mm_setr_ps(in.leftBefore.hi[0], in.leftBefore.hi[1], in.leftBefore.hi[2], 0.0f);
+  uint32_t    k   = 0;
+  for(; k + 4 <= in.size; k += 4)
+  {
+    // Left boxes of positions k..k+3: before adding box k, k+1, ...
+    __m128 leftLo[4], leftHi[4];
+    for(int j = 0; j < 4; ++j)
+    {
+      leftLo[j] = lLo;
+      leftHi[j] = lHi;
+      lLo       = _mm_min_ps(_mm_loadu_ps(gathered + (k + uint32_t(j)) * kFloatsPerBox), lLo);
+      lHi       = _mm_max_ps(_mm_loadu_ps(gathered + (k + uint32_t(j)) * kFloatsPerBox + 4), lHi);
+    }
+    const float* r = right + k * kFloatsPerBox;
+    __m128 lx0, ly0, lz0, lx1, ly1, lz1, rx0, ry0, rz0, rx1, ry1, rz1;
+    transpose3(leftLo[0], leftLo[1], leftLo[2], leftLo[3], lx0, ly0, lz0);
+    transpose3(leftHi[0], leftHi[1], leftHi[2], leftHi[3], lx1, ly1, lz1);
+    transpose3(_mm_loadu_ps(r), _mm_loadu_ps(r + 8), _mm_loadu_ps(r + 16), _mm_loadu_ps(r + 24), rx0, ry0, rz0);
+    transpose3(_mm_loadu_ps(r + 4), _mm_loadu_ps(r + 12), _mm_loadu_ps(r + 20), _mm_loadu_ps(r + 28), rx1, ry1, rz1);
+
+    const __m128i ii = _mm_add_epi32(_mm_set1_epi32(int32_t(in.chunkBegin + k)), lanes);
+    const __m128  i  = _mm_cvtepi32_ps(ii);
+    const __m128  ni = _mm_cvtepi32_ps(_mm_sub_epi32(n4, ii));
+    const __m128  haL = halfArea4(_mm_sub_ps(lx1, lx0), _mm_sub_ps(ly1, ly0), _mm_sub_ps(lz1, lz0));
+    const __m128  haR = halfArea4(_mm_sub_ps(rx1, rx0), _mm_sub_ps(ry1, ry0), _mm_sub_ps(rz1, rz0));
+    __m128        c   = _mm_add_ps(_mm_mul_ps(haL, i), _mm_mul_ps(haR, ni));
+    const __m128i u   = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in.underfill + k));
+    c = _mm_add_ps(c, _mm_mul_ps(_mm_mul_ps(nodeHalfArea, _mm_cvtepi32_ps(u)), costUnderfill));
+    if constexpr(kOverlap)
+    {
+      auto overlapSize = [&](__m128 l0, __m128 l1, __m128 r0, __m128 r1) {
+        const __m128 lo    = _mm_max_ps(l0, r0);
+        const __m128 hiMin = _mm_min_ps(l1, r1);
+        return _mm_sub_ps(_mm_add_ps(lo, _mm_max_ps(_mm_sub_ps(hiMin, lo), zero)), lo);
+      };
+      const __m128 haI = halfArea4(overlapSize(lx0, lx1, rx0, rx1), overlapSize(ly0, ly1, ry0, ry1),
+                                   overlapSize(lz0, lz1, rz0, rz1));
+      c = _mm_add_ps(c, _mm_mul_ps(_mm_mul_ps(haI, nf), costOverlap));
+    }
+    // Not admissible, or position 0 (no split): infinity, never below best.
+    __m128i excluded = _mm_cmpeq_epi32(u, notAdmissible);
+    excluded         = _mm_or_si128(excluded, _mm_cmpeq_epi32(ii, _mm_setzero_si128()));
+    c = _mm_or_ps(_mm_and_ps(_mm_castsi128_ps(excluded), infinity), _mm_andnot_ps(_mm_castsi128_ps(excluded), c));
+    if(_mm_movemask_ps(_mm_cmplt_ps(c, _mm_set1_ps(best.cost))))
+    {
+      alignas(16) float costs[4];
+      _mm_store_ps(costs, c);
+      for(uint32_t j = 0; j < 4; ++j)
+        if(costs[j] < best.cost)
+        {
+          best.cost     = costs[j];
+          best.position = in.chunkBegin + k + j;
+        }
+    }
+  }
+  // The boxes of the best position: its right box is stored, its left box is
+  // the union before it.
+  const bool bestInVectorPart = best.position != std::numeric_limits<uint32_t>::max();
+  if(bestInVectorPart)
+  {
+    const uint32_t bestK = best.position - in.chunkBegin;
+    const float*   rk    = right + bestK * kFloatsPerBox;
+    best.right           = Aabb{{rk[0], rk[1], rk[2]}, {rk[4], rk[5], rk[6]}};
+    best.left            = in.leftBefore;
+    for(uint32_t j = 0; j < bestK; ++j)
+    {
+      const float* g = gathered + j * kFloatsPerBox;
+      best.left      = unite(best.left, Aabb{{g[0], g[1], g[2]}, {g[4], g[5], g[6]}});
+    }
+  }
+  // The last positions one at a time, with the scalar model.
+  if(k < in.size)
+  {
+    float lo[4], hi[4];
+    _mm_storeu_ps(lo, lLo);
+    _mm_storeu_ps(hi, lHi);
+    Aabb l{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
+    for(; k < in.size; ++k)
+    {
+      const float*   g  = gathered + k * kFloatsPerBox;
+      const float*   rk = right + k * kFloatsPerBox;
+      const Aabb     rBox{{rk[0], rk[1], rk[2]}, {rk[4], rk[5], rk[6]}};
+      const uint32_t i = in.chunkBegin + k;
+      if(i > 0 && in.underfill[k] != kNotAdmissible)
+      {
+        const float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]),
+                                     in.costUnderfill, kOverlap ? in.costOverlap : 0.0f);
+        if(cost < best.cost)
+          best = SweepResult{cost, i, l, rBox};
+      }
+      l = unite(l, Aabb{{g[0], g[1], g[2]}, {g[4], g[5], g[6]}});
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count)
+{
+  __m128 lo = _mm_set1_ps(kEmptyAabb.lo[0]), hi = _mm_set1_ps(kEmptyAabb.hi[0]);
+  for(uint32_t k = 0; k < count; ++k)
+  {
+    const Box4 b = loadUserBox(boxes[items[k]]);
+    lo           = _mm_min_ps(b.lo, lo);
+    hi           = _mm_max_ps(b.hi, hi);
+  }
+  float l[4], h[4];
+  _mm_storeu_ps(l, lo);
+  _mm_storeu_ps(h, hi);
+  return Aabb{{l[0], l[1], l[2]}, {h[0], h[1], h[2]}};
+}
+
+SweepResult sweepChunk(const SweepInput& input, SweepScratch& scratch)
+{
+  return input.costOverlap != 0.0f ? sweepSse<true>(input, scratch) : sweepSse<false>(input, scratch);
+}
+
+#else
+
+Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count)
+{
+  Aabb u = kEmptyAabb;
+  for(uint32_t k = 0; k < count; ++k)
+  {
+    const nvcluster_AABB& b = boxes[items[k]];
+    u = unite(u, Aabb{{b.bboxMin[0], b.bboxMin[1], b.bboxMin[2]}, {b.bboxMax[0], b.bboxMax[1], b.bboxMax[2]}});
+  }
+  return u;
+}
+
+SweepResult sweepChunk(const SweepInput& input, SweepScratch& scratch)
+{
+  return sweepChunkScalar(input, scratch);
+}
+
+#endif
+
+}  // namespace nvcluster

@@ -1,0 +1,60 @@
+// The split sweep: the cost of every split position of one chunk of a node's
+// sorted list, and the cheapest. This is the hot loop of clustering; the
+// recursion around it is in bisection.cpp, the cost model in cost_model.hpp.
+#pragma once
+
+#include "cost_model.hpp"
+
+#include <nvcluster/nvcluster.h>
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace nvcluster {
+
+// Per position i of a node: -1 when the split is not admissible, else the
+// underfill u(i) + u(n - i) in items.
+inline constexpr int32_t kNotAdmissible = -1;
+
+// Positions i in [chunkBegin, chunkBegin + size) of a node of nodeCount items;
+// candidate i puts items [0, i) left and [i, nodeCount) right.
+struct SweepInput
+{
+  const nvcluster_AABB* boxes;       // the caller's boxes, by item index
+  const uint32_t*       items;       // the chunk's items: the node's list from chunkBegin
+  uint32_t              size;        // positions in the chunk
+  uint32_t              chunkBegin;  // first position, relative to the node
+  uint32_t              nodeCount;
+  Aabb                  leftBefore;  // union of boxes [0, chunkBegin)
+  Aabb                  rightAfter;  // union of boxes [chunkBegin + size, nodeCount)
+  float                 nodeHalfArea;
+  const int32_t*        underfill;   // per position of the chunk; see kNotAdmissible
+  float                 costUnderfill;
+  float                 costOverlap;
+};
+
+struct SweepResult
+{
+  float    cost     = std::numeric_limits<float>::max();
+  uint32_t position = std::numeric_limits<uint32_t>::max();  // none when no admissible split
+  Aabb     left     = kEmptyAabb;
+  Aabb     right    = kEmptyAabb;
+};
+
+// Scratch of one thread, grown to the largest chunk seen.
+struct SweepScratch
+{
+  std::vector<float> boxes;  // the chunk's boxes and suffix unions, 8 floats each
+};
+
+// The union of the boxes of `count` items.
+Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count);
+
+// The cheapest admissible position (the first of equal costs). Uses SSE where
+// available; both paths compute splitCost()'s operations in its order and give
+// identical results.
+SweepResult sweepChunk(const SweepInput& input, SweepScratch& scratch);
+SweepResult sweepChunkScalar(const SweepInput& input, SweepScratch& scratch);
+
+}  // namespace nvcluster
