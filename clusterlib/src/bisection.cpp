@@ -378,7 +378,8 @@ void Bisection::fillUnderfill(const Node& node, bool relaxed)
 
   const uint64_t allCuttableFrom = range == 0 ? 0 : uint64_t(minSize) * ((uint64_t(minSize) - 1 + range - 1) / range);
   const uint64_t middleBegin     = std::max<uint64_t>(allCuttableFrom, 1);
-  const uint64_t middleEnd       = n >= allCuttableFrom ? n - allCuttableFrom + 1 : 0;  // exclusive
+  // Exclusive end: positions i <= n - T, and i <= n - 1.
+  const uint64_t middleEnd = n >= allCuttableFrom ? std::min<uint64_t>(n, n - allCuttableFrom + 1) : 0;
   if(middleEnd <= middleBegin + uint64_t(maxSize))
   {
     fillExactly(0, n);
@@ -433,11 +434,9 @@ Split Bisection::sweep(const Node& node, bool relaxed)
       chunks[axis] = SweepChunk{axis, 0, n, kEmptyAabb, kEmptyAabb};
   }
 
-  std::vector<Split> best(chunks.size());
-  const float        nodeHalfArea = halfArea(node.box);
-  forEachChunk(parallel, chunks.size(), [&](size_t c) {
-    const SweepChunk& chunk = chunks[c];
-    const SweepInput  input{m_boxes.data(),
+  const float nodeHalfArea = halfArea(node.box);
+  auto        sweepOne     = [&](const SweepChunk& chunk, float bound) {
+    const SweepInput input{m_boxes.data(),
                            m_lists[chunk.axis] + node.begin + chunk.begin,
                            chunk.end - chunk.begin,
                            chunk.begin,
@@ -447,11 +446,25 @@ Split Bisection::sweep(const Node& node, bool relaxed)
                            nodeHalfArea,
                            m_underfill.data() + node.begin + chunk.begin,
                            m_config.costUnderfill,
-                           m_config.costOverlap};
+                           m_config.costOverlap,
+                           bound};
     const SweepResult r = sweepChunk(input, m_sweepScratch.local());
-    if(r.position != kInvalid)
-      best[c] = Split{r.cost, chunk.axis, r.position, r.left, r.right};
-  });
+    return r.position == kInvalid ? Split{} : Split{r.cost, chunk.axis, r.position, r.left, r.right};
+  };
+  std::vector<Split> best(chunks.size());
+  if(parallel)
+    forEachChunk(true, chunks.size(), [&](size_t c) { best[c] = sweepOne(chunks[c], std::numeric_limits<float>::max()); });
+  else
+  {
+    // In order, each chunk bounded by the best of those before it.
+    float bound = std::numeric_limits<float>::max();
+    for(size_t c = 0; c < chunks.size(); ++c)
+    {
+      best[c] = sweepOne(chunks[c], bound);
+      if(best[c].valid())
+        bound = std::min(bound, best[c].cost);
+    }
+  }
   Split result;
   for(const Split& s : best)
     if(isBetter(s, result))

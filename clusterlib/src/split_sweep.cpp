@@ -50,6 +50,7 @@ SweepResult sweepChunkScalar(const SweepInput& in, SweepScratch& scratch)
     }
   }
   SweepResult best;
+  best.cost     = in.bound;
   Aabb        l = in.leftBefore;
   for(uint32_t k = 0; k < in.size; ++k)
   {
@@ -99,6 +100,14 @@ inline void transpose3(__m128 a, __m128 b, __m128 c, __m128 d, __m128& x, __m128
   z               = _mm_movelh_ps(t2, t3);
 }
 
+// halfArea() of one box whose sizes are in lanes 0..2, with the same operations.
+inline float halfArea3(__m128 size)
+{
+  const __m128 yzx = _mm_shuffle_ps(size, size, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m128 zxy = _mm_shuffle_ps(size, size, _MM_SHUFFLE(3, 1, 0, 2));
+  return _mm_cvtss_f32(_mm_add_ss(_mm_mul_ss(size, _mm_add_ss(yzx, zxy)), _mm_mul_ss(yzx, zxy)));
+}
+
 inline __m128 halfArea4(__m128 sx, __m128 sy, __m128 sz)
 {
   return _mm_add_ps(_mm_mul_ps(sx, _mm_add_ps(sy, sz)), _mm_mul_ps(sy, sz));
@@ -133,11 +142,40 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
   const __m128i notAdmissible = _mm_set1_epi32(kNotAdmissible);
 
   SweepResult best;
+  best.cost       = in.bound;
   __m128      lLo = _mm_setr_ps(in.leftBefore.lo[0], in.leftBefore.lo[1], in.leftBefore.lo[2], 0.0f);
   __m128      lHi = _mm_setr_ps(in.leftBefore.hi[0], in.leftBefore.hi[1], in.leftBefore.hi[2], 0.0f);
   uint32_t    k   = 0;
+  // Blocks of kBlock positions whose cost certainly exceeds the best so far
+  // are skipped: the left box only grows and the right box only shrinks along
+  // the sweep, and float rounding is monotone, so for i in [a, b)
+  //   cost(i) >= halfArea(left(a)) * a + halfArea(right(b - 1)) * (n - b + 1),
+  // given non-negative cost weights (the other terms are then >= 0). A skipped
+  // position is strictly worse than the best, so the result is unchanged.
+  constexpr uint32_t kBlock = 16;
+  const bool         prune  = in.costUnderfill >= 0.0f && in.costOverlap >= 0.0f;
+  uint32_t           blockEnd = 0;
   for(; k + 4 <= in.size; k += 4)
   {
+    if(prune && k >= blockEnd && k + kBlock <= in.size)
+    {
+      blockEnd               = k + kBlock;
+      const float* rLast     = right + (blockEnd - 1) * kFloatsPerBox;
+      const float  a         = float(int32_t(in.chunkBegin + k));
+      const float  rightSize = float(int32_t(in.nodeCount - (in.chunkBegin + blockEnd - 1)));
+      const float  bound     = halfArea3(_mm_sub_ps(lHi, lLo)) * a
+                          + halfArea3(_mm_sub_ps(_mm_loadu_ps(rLast + 4), _mm_loadu_ps(rLast))) * rightSize;
+      if(bound > best.cost)
+      {
+        for(; k < blockEnd; ++k)
+        {
+          lLo = _mm_min_ps(_mm_loadu_ps(gathered + k * kFloatsPerBox), lLo);
+          lHi = _mm_max_ps(_mm_loadu_ps(gathered + k * kFloatsPerBox + 4), lHi);
+        }
+        k -= 4;  // the loop adds it back
+        continue;
+      }
+    }
     // Left boxes of positions k..k+3: before adding box k, k+1, ...
     __m128 leftLo[4], leftHi[4];
     for(int j = 0; j < 4; ++j)

@@ -32,6 +32,9 @@ struct SweepInput
   const int32_t*        underfill;   // per position of the chunk; see kNotAdmissible
   float                 costUnderfill;
   float                 costOverlap;
+  // Only positions cheaper than this are looked for: the best cost of the axes
+  // swept before, so that the sweep can skip positions that cannot win.
+  float                 bound = std::numeric_limits<float>::max();
 };
 
 struct SweepResult
@@ -51,7 +54,8 @@ struct SweepScratch
 // The union of the boxes of `count` items.
 Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count);
 
-// The cheapest admissible position (the first of equal costs). Uses SSE where
+// The cheapest admissible position cheaper than input.bound (the first of
+// equal costs), or none. Uses SSE where
 // available; both paths compute splitCost()'s operations in its order and give
 // identical results.
 SweepResult sweepChunk(const SweepInput& input, SweepScratch& scratch);

@@ -5,6 +5,7 @@ add_executable(clusterlib_tests
   test_api.cpp
   test_clusters.cpp
   test_cost_model.cpp
+  test_reference_model.cpp
   test_util.cpp
 )
 target_link_libraries(clusterlib_tests PRIVATE clusterlib clusterlab_scene GTest::gtest_main TBB::tbb)

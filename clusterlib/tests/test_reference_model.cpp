@@ -1,0 +1,192 @@
+// The library against a naive implementation of the reference algorithm
+// (clusterlib-algorithm.md 2.1 to 2.4), written for clarity from the pure cost
+// model: full sorts, every position of every axis evaluated with splitCost(),
+// std::stable_partition. The library's SIMD sweep, its pruning of positions
+// that cannot win, its chunking and its parallel scheduling must all give
+// exactly the same clusters.
+#include "../src/cost_model.hpp"
+#include "../src/split_sweep.hpp"
+#include "test_util.hpp"
+
+#include <algorithm>
+#include <array>
+#include <random>
+
+using namespace test;
+
+namespace {
+
+struct NaiveClusterer
+{
+  const Items&                           items;
+  nvcluster_Config                       config;
+  std::array<std::vector<uint32_t>, 3>   lists;
+  std::vector<nvcluster_Range>           clusters;
+
+  nvcluster::Aabb box(uint32_t item) const
+  {
+    const nvcluster_AABB& b = items.boxes[item];
+    return {{b.bboxMin[0], b.bboxMin[1], b.bboxMin[2]}, {b.bboxMax[0], b.bboxMax[1], b.bboxMax[2]}};
+  }
+
+  void run()
+  {
+    const uint32_t n = items.size();
+    for(uint32_t axis = 0; axis < 3; ++axis)
+    {
+      lists[axis].resize(n);
+      for(uint32_t i = 0; i < n; ++i)
+        lists[axis][i] = i;
+      auto key = [&](uint32_t item) {
+        const nvcluster_Vec3f& c = items.centroids[item];
+        const float            v[3]{c.x + 0.0f, c.y + 0.0f, c.z + 0.0f};
+        return std::array<float, 3>{v[axis], v[(axis + 1) % 3], v[(axis + 2) % 3]};
+      };
+      std::sort(lists[axis].begin(), lists[axis].end(), [&](uint32_t a, uint32_t b) {
+        const auto ka = key(a), kb = key(b);
+        return ka != kb ? ka < kb : a < b;
+      });
+    }
+    if(n > 0)
+      split(0, n);
+    std::sort(clusters.begin(), clusters.end(), [](nvcluster_Range a, nvcluster_Range b) { return a.offset < b.offset; });
+  }
+
+  void split(uint32_t begin, uint32_t n)
+  {
+    if(n <= config.maxClusterSize)
+    {
+      clusters.push_back({begin, n});
+      return;
+    }
+    const uint32_t minSize = config.minClusterSize, maxSize = config.maxClusterSize;
+    float          bestCost = std::numeric_limits<float>::max();
+    uint32_t       bestAxis = ~0u, bestPosition = ~0u;
+    for(bool relaxed : {false, true})
+    {
+      for(uint32_t axis = 0; axis < 3 && true; ++axis)
+      {
+        const uint32_t*              list = lists[axis].data() + begin;
+        std::vector<nvcluster::Aabb> right(n + 1, nvcluster::kEmptyAabb);
+        for(uint32_t k = n; k-- > 0;)
+          right[k] = nvcluster::unite(right[k + 1], box(list[k]));
+        const float     nodeHalfArea = nvcluster::halfArea(right[0]);
+        nvcluster::Aabb left         = nvcluster::kEmptyAabb;
+        for(uint32_t i = 1; i < n; ++i)
+        {
+          left = nvcluster::unite(left, box(list[i - 1]));
+          if(!nvcluster::isAdmissibleSplit(i, n, minSize, maxSize, relaxed))
+            continue;
+          const uint32_t underfill = nvcluster::underfillItems(i, maxSize) + nvcluster::underfillItems(n - i, maxSize);
+          const float    cost = nvcluster::splitCost(i, n, left, right[i], nodeHalfArea, underfill, config.costUnderfill,
+                                                     config.costOverlap);
+          if(cost < bestCost)
+          {
+            bestCost     = cost;
+            bestAxis     = axis;
+            bestPosition = i;
+          }
+        }
+      }
+      if(bestAxis != ~0u)
+        break;
+    }
+    ASSERT_NE(bestAxis, ~0u);
+    std::vector<uint8_t> isLeft(items.size(), 0);
+    for(uint32_t k = 0; k < bestPosition; ++k)
+      isLeft[lists[bestAxis][begin + k]] = 1;
+    for(uint32_t axis = 0; axis < 3; ++axis)
+      std::stable_partition(lists[axis].begin() + begin, lists[axis].begin() + begin + n,
+                            [&](uint32_t item) { return isLeft[item] != 0; });
+    split(begin, bestPosition);
+    split(begin + bestPosition, n - bestPosition);
+  }
+};
+
+void expectSameAsNaive(const Items& items, const nvcluster_Config& config)
+{
+  NaiveClusterer naive{items, config, {}, {}};
+  naive.run();
+  for(bool parallel : {false, true})
+  {
+    const nvcluster::ClusterStorage result = cluster(items, config, parallel);
+    EXPECT_EQ(result.items, naive.lists[0]) << (parallel ? "parallel" : "sequential");
+    ASSERT_EQ(result.clusterItemRanges.size(), naive.clusters.size());
+    for(size_t c = 0; c < naive.clusters.size(); ++c)
+    {
+      EXPECT_EQ(result.clusterItemRanges[c].offset, naive.clusters[c].offset);
+      EXPECT_EQ(result.clusterItemRanges[c].count, naive.clusters[c].count);
+    }
+  }
+}
+
+}  // namespace
+
+TEST(ReferenceModel, SmallInputsManyConfigs)
+{
+  for(uint32_t seed = 1; seed <= 6; ++seed)
+    for(const nvcluster_Config& config : {makeConfig(1, 4), makeConfig(4, 4, 0, 0), makeConfig(3, 7, 0.3f, 0.7f),
+                                          makeConfig(8, 8), makeConfig(1, 16, 1.0f, 1.0f), makeConfig(5, 6, 0.0f, 0.1f)})
+    {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " [" + std::to_string(config.minClusterSize) + ","
+                   + std::to_string(config.maxClusterSize) + "]");
+      expectSameAsNaive(randomBoxes(97 + 31 * seed, seed, 4.0f), config);
+      expectSameAsNaive(duplicateCentroids(61 * seed, 5, seed), config);
+    }
+}
+
+TEST(ReferenceModel, NodesLargerThanOneSweepChunk)
+{
+  // 40K items: the top nodes are swept in several chunks, and in parallel.
+  expectSameAsNaive(randomBoxes(40000, 31, 2.0f), makeConfig(32, 128));
+  expectSameAsNaive(gridMesh(150, 140).items(), makeConfig(1, 64, 0.5f, 0.5f));
+  expectSameAsNaive(duplicateCentroids(30000, 900, 32), makeConfig(100, 100, 0.0f, 0.0f));
+}
+
+TEST(ReferenceModel, NegativeCostWeightsDisablePruningOnly)
+{
+  // Negative weights are outside the documented range but must not change
+  // which position is cheapest.
+  expectSameAsNaive(randomBoxes(3000, 41, 2.0f), makeConfig(8, 32, -0.2f, 0.1f));
+  expectSameAsNaive(randomBoxes(3000, 42, 2.0f), makeConfig(8, 32, 0.1f, -0.3f));
+}
+
+TEST(ReferenceModel, SimdSweepEqualsScalarSweep)
+{
+  // The sweep kernel alone, both paths, on random chunks with random bounds.
+  std::mt19937 engine(5);
+  auto         rng = [&engine] { return uint32_t(engine()); };
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    const uint32_t n = 2 + rng() % 300;
+    Items          items = randomBoxes(n, uint32_t(trial), 5.0f);
+    std::vector<uint32_t> order(n);
+    for(uint32_t i = 0; i < n; ++i)
+      order[i] = i;
+    std::shuffle(order.begin(), order.end(), engine);
+    std::vector<int32_t> underfill(n);
+    for(int32_t& u : underfill)
+      u = (rng() % 5 == 0) ? nvcluster::kNotAdmissible : int32_t(rng() % 64);
+    const uint32_t begin = rng() % 3 == 0 ? 0 : rng() % n;
+    const uint32_t size  = n - begin;
+    nvcluster::Aabb before = nvcluster::kEmptyAabb;
+    for(uint32_t k = 0; k < begin; ++k)
+      before = nvcluster::unite(before, nvcluster::Aabb{{items.boxes[order[k]].bboxMin[0], items.boxes[order[k]].bboxMin[1],
+                                                         items.boxes[order[k]].bboxMin[2]},
+                                                        {items.boxes[order[k]].bboxMax[0], items.boxes[order[k]].bboxMax[1],
+                                                         items.boxes[order[k]].bboxMax[2]}});
+    nvcluster::SweepInput in{items.boxes.data(), order.data() + begin, size, begin, n, before, nvcluster::kEmptyAabb,
+                             float(rng() % 1000), underfill.data() + begin, 0.1f * float(rng() % 4),
+                             0.1f * float(rng() % 4), trial % 2 ? std::numeric_limits<float>::max() : float(rng() % 5000)};
+    nvcluster::SweepScratch   s1, s2;
+    const nvcluster::SweepResult a = nvcluster::sweepChunk(in, s1);
+    const nvcluster::SweepResult b = nvcluster::sweepChunkScalar(in, s2);
+    ASSERT_EQ(a.position, b.position) << "trial " << trial;
+    ASSERT_EQ(a.cost, b.cost) << "trial " << trial;
+    for(int k = 0; k < 3; ++k)
+    {
+      ASSERT_EQ(a.left.lo[k], b.left.lo[k]);
+      ASSERT_EQ(a.right.hi[k], b.right.hi[k]);
+    }
+  }
+}
