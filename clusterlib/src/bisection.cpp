@@ -22,6 +22,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -435,6 +436,9 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   }
 
   const float nodeHalfArea = halfArea(node.box);
+  float       maxAbsCoordinate = 0.0f;
+  for(int a = 0; a < 3; ++a)
+    maxAbsCoordinate = std::max({maxAbsCoordinate, std::fabs(node.box.lo[a]), std::fabs(node.box.hi[a])});
   auto        sweepOne     = [&](const SweepChunk& chunk, float bound) {
     const SweepInput input{m_boxes.data(),
                            m_lists[chunk.axis] + node.begin + chunk.begin,
@@ -444,6 +448,7 @@ Split Bisection::sweep(const Node& node, bool relaxed)
                            chunk.leftBefore,
                            chunk.rightAfter,
                            nodeHalfArea,
+                           maxAbsCoordinate,
                            m_underfill.data() + node.begin + chunk.begin,
                            m_config.costUnderfill,
                            m_config.costOverlap,

@@ -147,13 +147,17 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
   __m128      lHi = _mm_setr_ps(in.leftBefore.hi[0], in.leftBefore.hi[1], in.leftBefore.hi[2], 0.0f);
   uint32_t    k   = 0;
   // Blocks of kBlock positions whose cost certainly exceeds the best so far
-  // are skipped: the left box only grows and the right box only shrinks along
-  // the sweep, and float rounding is monotone, so for i in [a, b)
-  //   cost(i) >= halfArea(left(a)) * a + halfArea(right(b - 1)) * (n - b + 1),
-  // given non-negative cost weights (the other terms are then >= 0). A skipped
-  // position is strictly worse than the best, so the result is unchanged.
+  // are skipped; the result is unchanged. For i in [a, b) the left box
+  // contains left(a) and the right box contains right(b - 1), and float
+  // rounding is monotone, so with non-negative cost weights each term of
+  // cost(i) is at least its value for those boxes: the SAH terms
+  // halfArea(left(a)) * a and halfArea(right(b - 1)) * (n - b + 1), the smallest
+  // underfill of the block, and the overlap of left(a) with right(b - 1). The
+  // overlap's extents are computed as (lo + d) - lo, which can round below d by
+  // a few ulps of the coordinates: its bound takes off 8 ulps of the largest.
   constexpr uint32_t kBlock = 16;
   const bool         prune  = in.costUnderfill >= 0.0f && in.costOverlap >= 0.0f;
+  const __m128       overlapSlack = _mm_set1_ps(8.0f * std::numeric_limits<float>::epsilon() * in.maxAbsCoordinate);
   uint32_t           blockEnd = 0;
   for(; k + 4 <= in.size; k += 4)
   {
@@ -161,10 +165,20 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
     {
       blockEnd               = k + kBlock;
       const float* rLast     = right + (blockEnd - 1) * kFloatsPerBox;
+      const __m128 rLastLo   = _mm_loadu_ps(rLast), rLastHi = _mm_loadu_ps(rLast + 4);
       const float  a         = float(int32_t(in.chunkBegin + k));
       const float  rightSize = float(int32_t(in.nodeCount - (in.chunkBegin + blockEnd - 1)));
-      const float  bound     = halfArea3(_mm_sub_ps(lHi, lLo)) * a
-                          + halfArea3(_mm_sub_ps(_mm_loadu_ps(rLast + 4), _mm_loadu_ps(rLast))) * rightSize;
+      float bound = halfArea3(_mm_sub_ps(lHi, lLo)) * a + halfArea3(_mm_sub_ps(rLastHi, rLastLo)) * rightSize;
+      int32_t minUnderfill = in.underfill[k];
+      for(uint32_t j = k + 1; j < blockEnd; ++j)
+        minUnderfill = std::min(minUnderfill, in.underfill[j]);
+      bound += in.nodeHalfArea * float(std::max(minUnderfill, 0)) * in.costUnderfill;
+      if(in.costOverlap > 0.0f)
+      {
+        const __m128 lo     = _mm_max_ps(lLo, rLastLo);
+        const __m128 extent = _mm_max_ps(_mm_sub_ps(_mm_sub_ps(_mm_min_ps(lHi, rLastHi), lo), overlapSlack), zero);
+        bound += halfArea3(extent) * float(in.nodeCount) * in.costOverlap;
+      }
       if(bound > best.cost)
       {
         for(; k < blockEnd; ++k)

@@ -29,6 +29,7 @@ struct SweepInput
   Aabb                  leftBefore;  // union of boxes [0, chunkBegin)
   Aabb                  rightAfter;  // union of boxes [chunkBegin + size, nodeCount)
   float                 nodeHalfArea;
+  float                 maxAbsCoordinate;  // of the node's box, for rounding bounds
   const int32_t*        underfill;   // per position of the chunk; see kNotAdmissible
   float                 costUnderfill;
   float                 costOverlap;

@@ -22,10 +22,13 @@ clusterlab_set_warnings(clusterlib_c_test)
 add_test(NAME clusterlib.c_api COMMAND clusterlib_c_test)
 
 # Packaging: install, then build a consumer with find_package(clusterlib CONFIG),
-# and another that uses add_subdirectory.
+# and another that uses add_subdirectory. (Not in sanitizer builds: the
+# consumers are built without the sanitizer runtime.)
+if(NOT CLUSTERLAB_SANITIZE)
 add_test(NAME clusterlib.package_consumer
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake)
 set_tests_properties(clusterlib.package_consumer PROPERTIES TIMEOUT 600)
+endif()
