@@ -55,13 +55,15 @@ struct CentroidLess
   }
 };
 
+// Sorts (keys, items) by keys, stably. The passes ping-pong between the
+// caller's arrays and the scratch arrays; the result ends in the caller's.
 void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> keys, SortScratch& scratch)
 {
   const size_t n          = items.size();
   const size_t chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
   const size_t chunkSize  = (n + chunkCount - 1) / chunkCount;
-  std::span<uint32_t> keysOut(scratch.keysTemp.data(), n);
-  std::span<uint32_t> itemsOut(scratch.itemsTemp.data(), n);
+  uint32_t*    keysIn = keys.data(), *itemsIn = items.data();
+  uint32_t*    keysOut = scratch.keysTemp.data(), *itemsOut = scratch.itemsTemp.data();
   std::vector<std::array<uint32_t, kBuckets>> histograms(chunkCount);
 
   for(uint32_t shift = 0; shift < 32; shift += kDigitBits)
@@ -71,10 +73,10 @@ void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> key
       h.fill(0);
       const size_t end = std::min(n, (c + 1) * chunkSize);
       for(size_t k = c * chunkSize; k < end; ++k)
-        ++h[(keys[k] >> shift) & (kBuckets - 1)];
+        ++h[(keysIn[k] >> shift) & (kBuckets - 1)];
     });
     // Exclusive offsets, bucket-major then chunk order: a stable scatter.
-    uint32_t running = 0;
+    uint32_t running       = 0;
     bool     onlyOneBucket = false;
     for(uint32_t d = 0; d < kBuckets; ++d)
     {
@@ -96,13 +98,51 @@ void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> key
       const size_t end     = std::min(n, (c + 1) * chunkSize);
       for(size_t k = c * chunkSize; k < end; ++k)
       {
-        const uint32_t slot = offsets[(keys[k] >> shift) & (kBuckets - 1)]++;
-        keysOut[slot]       = keys[k];
-        itemsOut[slot]      = items[k];
+        const uint32_t slot = offsets[(keysIn[k] >> shift) & (kBuckets - 1)]++;
+        keysOut[slot]       = keysIn[k];
+        itemsOut[slot]      = itemsIn[k];
       }
     });
-    std::memcpy(keys.data(), keysOut.data(), n * sizeof(uint32_t));
-    std::memcpy(items.data(), itemsOut.data(), n * sizeof(uint32_t));
+    std::swap(keysIn, keysOut);
+    std::swap(itemsIn, itemsOut);
+  }
+  if(keysIn != keys.data())
+  {
+    forEachChunk(parallel, chunkCount, [&](size_t c) {
+      const size_t begin = c * chunkSize, end = std::min(n, begin + chunkSize);
+      std::memcpy(keys.data() + begin, keysIn + begin, (end - begin) * sizeof(uint32_t));
+      std::memcpy(items.data() + begin, itemsIn + begin, (end - begin) * sizeof(uint32_t));
+    });
+  }
+}
+
+// Orders each run of equal primary keys in [begin, end) by (second key, third
+// key, index), packed into 64-bit keys so the comparison is one integer
+// compare. The range must start and end on run boundaries.
+void sortRuns(std::span<uint32_t> items, std::span<const uint32_t> keys, std::span<const nvcluster_Vec3f> centroids,
+              uint32_t axis, size_t begin, size_t end)
+{
+  std::vector<std::pair<uint64_t, uint32_t>> run;
+  for(size_t runBegin = begin; runBegin < end;)
+  {
+    size_t runEnd = runBegin + 1;
+    while(runEnd < end && keys[runEnd] == keys[runBegin])
+      ++runEnd;
+    if(runEnd - runBegin > 1)
+    {
+      run.clear();
+      for(size_t k = runBegin; k < runEnd; ++k)
+      {
+        const uint32_t item   = items[k];
+        const uint64_t second = sortableKey(coordinate(centroids, item, (axis + 1) % 3));
+        const uint64_t third  = sortableKey(coordinate(centroids, item, (axis + 2) % 3));
+        run.emplace_back((second << 32) | third, item);
+      }
+      std::sort(run.begin(), run.end());
+      for(size_t k = runBegin; k < runEnd; ++k)
+        items[k] = run[k - runBegin].second;
+    }
+    runBegin = runEnd;
   }
 }
 
@@ -125,43 +165,29 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
     scratch.itemsTemp.resize(n);
   }
   std::span<uint32_t> keys(scratch.keys.data(), n);
-  for(size_t k = 0; k < n; ++k)
-    keys[k] = sortableKey(coordinate(centroids, items[k], axis));
-
-  // The radix sort is stable, so it needs items ascending among equal keys to
-  // start with: sort them first unless they already are.
-  if(!std::is_sorted(items.begin(), items.end()))
-  {
-    std::sort(items.begin(), items.end());
-    for(size_t k = 0; k < n; ++k)
+  const size_t        chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
+  const size_t        chunkSize  = (n + chunkCount - 1) / chunkCount;
+  // The radix sort is stable: items come in ascending, so equal keys stay in
+  // index order.
+  forEachChunk(parallel, chunkCount, [&](size_t c) {
+    const size_t end = std::min(n, (c + 1) * chunkSize);
+    for(size_t k = c * chunkSize; k < end; ++k)
       keys[k] = sortableKey(coordinate(centroids, items[k], axis));
-  }
+  });
   radixSort(parallel, items, keys, scratch);
 
-  // Runs of equal primary keys, ordered by (second key, third key, index):
-  // packed into 64-bit keys so the comparison is one integer compare.
-  std::vector<std::pair<uint64_t, uint32_t>> run;
-  for(size_t runBegin = 0; runBegin < n;)
-  {
-    size_t runEnd = runBegin + 1;
-    while(runEnd < n && keys[runEnd] == keys[runBegin])
-      ++runEnd;
-    if(runEnd - runBegin > 1)
-    {
-      run.clear();
-      for(size_t k = runBegin; k < runEnd; ++k)
-      {
-        const uint32_t item = items[k];
-        const uint64_t second = sortableKey(coordinate(centroids, item, (axis + 1) % 3));
-        const uint64_t third  = sortableKey(coordinate(centroids, item, (axis + 2) % 3));
-        run.emplace_back((second << 32) | third, item);
-      }
-      std::sort(run.begin(), run.end());
-      for(size_t k = runBegin; k < runEnd; ++k)
-        items[k] = run[k - runBegin].second;
-    }
-    runBegin = runEnd;
-  }
+  // Runs of equal keys, in parallel: each chunk moves its start forward to a
+  // run boundary, so every run belongs to exactly one chunk.
+  auto runBoundaryAtOrAfter = [&](size_t k) {
+    while(k > 0 && k < n && keys[k] == keys[k - 1])
+      ++k;
+    return std::min(k, n);
+  };
+  forEachChunk(parallel, chunkCount, [&](size_t c) {
+    const size_t begin = runBoundaryAtOrAfter(c * chunkSize);
+    const size_t end   = runBoundaryAtOrAfter(std::min(n, (c + 1) * chunkSize));
+    sortRuns(items, keys, centroids, axis, begin, end);
+  });
 }
 
 }  // namespace nvcluster

@@ -19,7 +19,8 @@ struct SortScratch
 
 // Sorts `items` (item indices) by centroid along `axis`, with lexicographic keys
 // (axis, axis + 1, axis + 2, all mod 3) and the item index last, so the order is
-// total and the same in every mode: X sorts by (x, y, z, index), Y by
+// total and the same in every mode. `items` must come in ascending order (as
+// the identity of a segment does): X sorts by (x, y, z, index), Y by
 // (y, z, x, index), Z by (z, x, y, index). -0 and +0 compare equal.
 void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
                     uint32_t axis, SortScratch& scratch);
