@@ -501,14 +501,16 @@ void Bisection::stablePartition(uint32_t* list, const Node& node)
   const uint8_t*  sides = m_sides.data();
   if(!m_parallel || n < kParallelMinItems)
   {
+    // Branch-free: which side an item goes to is data, not a branch to predict.
     uint32_t left = 0, right = 0;
     for(uint32_t k = 0; k < n; ++k)
     {
       const uint32_t item = items[k];
-      if(sides[item])
-        items[left++] = item;
-      else
-        temp[right++] = item;
+      const uint32_t side = sides[item];
+      items[left]         = item;
+      temp[right]         = item;
+      left += side;
+      right += 1 - side;
     }
     std::memcpy(items + left, temp, right * sizeof(uint32_t));
     return;
@@ -533,10 +535,10 @@ void Bisection::stablePartition(uint32_t* list, const Node& node)
     for(uint32_t k = begin; k < end; ++k)
     {
       const uint32_t item = items[k];
-      if(sides[item])
-        temp[left++] = item;
-      else
-        temp[right++] = item;
+      const uint32_t side = sides[item];
+      temp[side ? left : right] = item;  // a select, not a branch
+      left += side;
+      right += 1 - side;
     }
   });
   forEachChunk(true, chunkCount, [&](size_t c) {
