@@ -12,6 +12,7 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#include <xmmintrin.h>
 #endif
 
 namespace nvcluster {
@@ -74,6 +75,8 @@ SweepResult sweepChunkScalar(const SweepInput& in, SweepScratch& scratch)
 
 namespace {
 
+constexpr uint32_t kPrefetchDistance = 32;
+
 struct Box4
 {
   __m128 lo, hi;
@@ -123,6 +126,10 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
     __m128 rHi = _mm_setr_ps(in.rightAfter.hi[0], in.rightAfter.hi[1], in.rightAfter.hi[2], 0.0f);
     for(uint32_t k = in.size; k-- > 0;)
     {
+      // Boxes are gathered in list order, which is random in memory for large
+      // nodes: ask for them a few dozen items ahead.
+      if(k >= kPrefetchDistance)
+        _mm_prefetch(reinterpret_cast<const char*>(&in.boxes[in.items[k - kPrefetchDistance]]), _MM_HINT_T0);
       const Box4 b = loadUserBox(in.boxes[in.items[k]]);
       // MINPS(b, r) = b < r ? b : r, as unite(r, b) does.
       rLo = _mm_min_ps(b.lo, rLo);
@@ -289,6 +296,8 @@ Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32
   __m128 lo = _mm_set1_ps(kEmptyAabb.lo[0]), hi = _mm_set1_ps(kEmptyAabb.hi[0]);
   for(uint32_t k = 0; k < count; ++k)
   {
+    if(k + kPrefetchDistance < count)
+      _mm_prefetch(reinterpret_cast<const char*>(&boxes[items[k + kPrefetchDistance]]), _MM_HINT_T0);
     const Box4 b = loadUserBox(boxes[items[k]]);
     lo           = _mm_min_ps(b.lo, lo);
     hi           = _mm_max_ps(b.hi, hi);
