@@ -155,15 +155,30 @@ private:
   tbb::enumerable_thread_specific<std::vector<Node>> m_emitted;
 };
 
+// Sorts each segment's range of the three lists. X is sorted fully; Z is X
+// re-sorted stably by z, and Y is Z re-sorted stably by y (see
+// resortByCentroid()), which spares two of the three tie fixings.
 void Bisection::presort(std::span<const nvcluster_Range> segments)
 {
-  for(uint32_t axis = 0; axis < 3; ++axis)
-  {
-    uint32_t* list = m_lists[axis];
-    // Items outside every segment keep their place.
-    for(size_t k = 0; k < m_sides.size(); ++k)
-      list[k] = uint32_t(k);
-  }
+  // Items outside every segment keep their place.
+  const size_t n = m_sides.size();
+  forEachChunk(m_parallel, (n + kPartitionChunk - 1) / kPartitionChunk, [&](size_t c) {
+    const size_t end = std::min(n, (c + 1) * kPartitionChunk);
+    for(size_t k = c * kPartitionChunk; k < end; ++k)
+      m_lists[0][k] = uint32_t(k);
+  });
+  auto sortSegment = [&](bool parallel, const nvcluster_Range& range, SortScratch& scratch) {
+    std::span<uint32_t> x(m_lists[0] + range.offset, range.count), y(m_lists[1] + range.offset, range.count),
+        z(m_lists[2] + range.offset, range.count);
+    sortByCentroid(parallel, x, m_centroids, 0, scratch);
+    std::copy(x.begin(), x.end(), z.begin());
+    resortByCentroid(parallel, z, m_centroids, 2, scratch);
+    std::copy(z.begin(), z.end(), y.begin());
+    resortByCentroid(parallel, y, m_centroids, 1, scratch);
+  };
+  // Items outside every segment: the same in every list.
+  std::memcpy(m_lists[1], m_lists[0], n * sizeof(uint32_t));
+  std::memcpy(m_lists[2], m_lists[0], n * sizeof(uint32_t));
   // Large segments one at a time with a parallel sort inside; small ones in
   // parallel with each other.
   std::vector<uint32_t> small, large;
@@ -171,18 +186,13 @@ void Bisection::presort(std::span<const nvcluster_Range> segments)
     (segments[s].count >= kParallelMinItems ? large : small).push_back(s);
   SortScratch sortScratch;  // reused by the large segments, stays at one segment's size
   for(uint32_t s : large)
-    for(uint32_t axis = 0; axis < 3; ++axis)
-      sortByCentroid(m_parallel, {m_lists[axis] + segments[s].offset, segments[s].count}, m_centroids, axis, sortScratch);
+    sortSegment(m_parallel, segments[s], sortScratch);
   constexpr size_t kSegmentsPerTask = 64;
   forEachChunk(m_parallel, (small.size() + kSegmentsPerTask - 1) / kSegmentsPerTask, [&](size_t c) {
     SortScratch  localScratch;
     const size_t end = std::min(small.size(), (c + 1) * kSegmentsPerTask);
     for(size_t k = c * kSegmentsPerTask; k < end; ++k)
-    {
-      const nvcluster_Range& range = segments[small[k]];
-      for(uint32_t axis = 0; axis < 3; ++axis)
-        sortByCentroid(false, {m_lists[axis] + range.offset, range.count}, m_centroids, axis, localScratch);
-    }
+      sortSegment(false, segments[small[k]], localScratch);
   });
 }
 

@@ -148,16 +148,15 @@ void sortRuns(std::span<uint32_t> items, std::span<const uint32_t> keys, std::sp
 
 }  // namespace
 
-void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
-                    uint32_t axis, SortScratch& scratch)
+// Radix-sorts `items` by their coordinate along `axis`, stably; returns the
+// keys (in scratch.keys) for the caller's tie handling. Small inputs are left
+// to the caller (false).
+bool radixSortByCoordinate(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
+                           uint32_t axis, SortScratch& scratch)
 {
-  const CentroidLess less{centroids, axis};
-  const size_t       n = items.size();
+  const size_t n = items.size();
   if(n < kRadixMinItems)
-  {
-    std::sort(items.begin(), items.end(), less);
-    return;
-  }
+    return false;
   if(scratch.keys.size() < n)
   {
     scratch.keys.resize(n);
@@ -167,14 +166,33 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
   std::span<uint32_t> keys(scratch.keys.data(), n);
   const size_t        chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
   const size_t        chunkSize  = (n + chunkCount - 1) / chunkCount;
-  // The radix sort is stable: items come in ascending, so equal keys stay in
-  // index order.
   forEachChunk(parallel, chunkCount, [&](size_t c) {
     const size_t end = std::min(n, (c + 1) * chunkSize);
     for(size_t k = c * chunkSize; k < end; ++k)
+    {
+      if(k + 32 < end)
+        __builtin_prefetch(&centroids[items[k + 32]]);
       keys[k] = sortableKey(coordinate(centroids, items[k], axis));
+    }
   });
   radixSort(parallel, items, keys, scratch);
+  return true;
+}
+
+void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
+                    uint32_t axis, SortScratch& scratch)
+{
+  const size_t n = items.size();
+  // The radix sort is stable: items come in ascending, so equal keys stay in
+  // index order.
+  if(!radixSortByCoordinate(parallel, items, centroids, axis, scratch))
+  {
+    std::sort(items.begin(), items.end(), CentroidLess{centroids, axis});
+    return;
+  }
+  std::span<const uint32_t> keys(scratch.keys.data(), n);
+  const size_t              chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
+  const size_t              chunkSize  = (n + chunkCount - 1) / chunkCount;
 
   // Runs of equal keys, in parallel: each chunk moves its start forward to a
   // run boundary, so every run belongs to exactly one chunk.
@@ -188,6 +206,19 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
     const size_t end   = runBoundaryAtOrAfter(std::min(n, (c + 1) * chunkSize));
     sortRuns(items, keys, centroids, axis, begin, end);
   });
+}
+
+void resortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
+                      uint32_t axis, SortScratch& scratch)
+{
+  if(!radixSortByCoordinate(parallel, items, centroids, axis, scratch))
+  {
+    // Small: the input order is the tie order, so a stable sort on the
+    // coordinate alone (-0 equal to +0) does the same.
+    std::stable_sort(items.begin(), items.end(), [&](uint32_t a, uint32_t b) {
+      return coordinate(centroids, a, axis) < coordinate(centroids, b, axis);
+    });
+  }
 }
 
 }  // namespace nvcluster

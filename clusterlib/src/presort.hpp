@@ -25,4 +25,12 @@ struct SortScratch
 void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
                     uint32_t axis, SortScratch& scratch);
 
+// Sorts `items` along `axis` by that coordinate alone, keeping the input order
+// among equal coordinates. Given the list sorted along axis + 1 (mod 3), that
+// order is (axis + 1, axis + 2, index) among items of equal `axis`, so the
+// result is the full lexicographic order of sortByCentroid() for `axis`,
+// without its tie fixing: X sorted fully gives Z, and Z gives Y.
+void resortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
+                      uint32_t axis, SortScratch& scratch);
+
 }  // namespace nvcluster
