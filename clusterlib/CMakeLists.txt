@@ -51,3 +51,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/clusterlibConfig.cmake
 if(CLUSTERLAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# A libFuzzer binary (needs clang): cmake -DCMAKE_CXX_COMPILER=clang++ -DCLUSTERLAB_LIBFUZZER=ON
+option(CLUSTERLAB_LIBFUZZER "Build the libFuzzer target clusterlib_fuzz (clang only)" OFF)
+if(CLUSTERLAB_LIBFUZZER)
+  add_executable(clusterlib_fuzz fuzz/libfuzzer_main.cpp fuzz/fuzz_api.cpp)
+  target_compile_options(clusterlib_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(clusterlib_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(clusterlib_fuzz PRIVATE clusterlib)
+endif()

@@ -5,6 +5,8 @@ add_executable(clusterlib_tests
   test_api.cpp
   test_clusters.cpp
   test_cost_model.cpp
+  test_fuzz.cpp
+  ../fuzz/fuzz_api.cpp
   test_reference_model.cpp
   test_util.cpp
 )
