@@ -1,5 +1,7 @@
 # clusterlib: the nvcluster-compatible clustering library.
 find_package(TBB REQUIRED)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 set(CLUSTERLIB_SOURCES
   src/api.cpp
@@ -31,8 +33,6 @@ target_link_libraries(clusterlib PRIVATE TBB::tbb)
 clusterlab_set_warnings(clusterlib)
 
 # Installation and the package config: find_package(clusterlib CONFIG).
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
 install(TARGETS clusterlib EXPORT clusterlibTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
