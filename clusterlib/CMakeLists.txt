@@ -8,6 +8,7 @@ set(CLUSTERLIB_SOURCES
   src/bisection.cpp
   src/presort.cpp
   src/split_sweep.cpp
+  src/connectivity.cpp
 )
 if(NVCLUSTER_BUILDER_SHARED)
   add_library(clusterlib SHARED ${CLUSTERLIB_SOURCES})

@@ -227,22 +227,46 @@ nvcluster_Result build(nvcluster_Context context, const nvcluster_Config& config
   // fits) makes the build purely spatial.
   const bool limitCannotBind =
       uint64_t(config.maxClusterSize) * uint64_t(config.itemVertexCount) <= uint64_t(config.maxClusterVertices);
-  if(hasVertexLimit(config) && !limitCannotBind)
-    return NVCLUSTER_ERROR_MAX_CLUSTER_VERTICES_WITHOUT_CONNECTION_BITS;  // connectivity: see issue 3
+  const bool vertexLimit = hasVertexLimit(config) && !limitCannotBind;
 
-  nvcluster::SpatialConfig spatial;
-  spatial.minClusterSize    = config.minClusterSize;
-  spatial.maxClusterSize    = config.maxClusterSize;
-  spatial.costUnderfill     = config.costUnderfill;
-  spatial.costOverlap       = config.costOverlap;
-  spatial.preSplitThreshold = config.preSplitThreshold;
-  const nvcluster::SpatialInput spatialInput{{input.itemBoundingBoxes, input.itemCount},
-                                             {input.itemCentroids, input.itemCount}};
-  nvcluster::Clustering clustering;
+  nvcluster::BisectionConfig bisection;
+  bisection.minClusterSize        = config.minClusterSize;
+  bisection.maxClusterSize        = config.maxClusterSize;
+  bisection.costUnderfill         = config.costUnderfill;
+  bisection.costOverlap           = config.costOverlap;
+  bisection.preSplitThreshold     = config.preSplitThreshold;
+  bisection.maxClusterVertices    = vertexLimit ? config.maxClusterVertices : 0;
+  bisection.costUnderfillVertices = config.costUnderfillVertices;
+  bisection.itemVertexCount       = config.itemVertexCount;
+  nvcluster::BisectionInput bisectionInput{{input.itemBoundingBoxes, input.itemCount},
+                                           {input.itemCentroids, input.itemCount},
+                                           {}};
+  nvcluster::Clustering      clustering;
+  nvcluster::MeshConnections meshConnections;
   try
   {
-    const nvcluster_Result r = nvcluster::buildSpatialClusters(parallel, spatial, spatialInput, segments,
-                                                               {output.items, input.itemCount}, clustering);
+    if(input.itemVertices)
+    {
+      // Connections from shared vertices, only where a limit can bind.
+      if(vertexLimit)
+      {
+        meshConnections = nvcluster::makeMeshConnections(parallel, {input.itemVertices, size_t(input.itemCount) * config.itemVertexCount},
+                                                         input.itemCount, config.itemVertexCount, input.vertexCount);
+        bisectionInput.connections = meshConnections.view();
+      }
+    }
+    else if(input.itemConnectionRanges && (input.connectionWeights || vertexLimit))
+    {
+      nvcluster::Connections& c = bisectionInput.connections;
+      c.ranges                  = {input.itemConnectionRanges, input.itemCount};
+      c.targets                 = {input.connectionTargetItems, input.connectionCount};
+      if(input.connectionWeights)
+        c.weights = {input.connectionWeights, input.connectionCount};
+      if(input.connectionVertexBits)
+        c.vertexBits = {input.connectionVertexBits, input.connectionCount};
+    }
+    const nvcluster_Result r = nvcluster::buildClusters(parallel, bisection, bisectionInput, segments,
+                                                        {output.items, input.itemCount}, clustering);
     if(r != NVCLUSTER_SUCCESS)
       return r;
   }

@@ -9,6 +9,12 @@
 //   sides[n]   per item: 1 if it goes to the left child of the node being split.
 //   temp[n]    stable-partition scratch, indexed like the lists, so nodes being
 //              split at the same time never share any of it.
+//   positions[3], with connectivity: per item, its position in each list,
+//              written for a node's items before its connections are read
+//              (and checked against the list, since entries of items outside
+//              the node are stale).
+//   extra[3]   with weights or vertex underfill: the per-position costs they
+//              add, per axis, indexed like the lists.
 // The split sweep (split_sweep.cpp) works in chunks of kSweepChunk positions
 // with per-thread scratch of that size, so its scratch stays in cache and does
 // not grow with n.
@@ -22,6 +28,8 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
+#include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -110,11 +118,12 @@ struct SweepChunk
 class Bisection
 {
 public:
-  Bisection(bool parallel, const SpatialConfig& config, const SpatialInput& input, std::span<uint32_t> items)
+  Bisection(bool parallel, const BisectionConfig& config, const BisectionInput& input, std::span<uint32_t> items)
       : m_parallel(parallel)
       , m_config(config)
       , m_boxes(input.boxes)
       , m_centroids(input.centroids)
+      , m_connections(input.connections)
       , m_listY(items.size())
       , m_listZ(items.size())
       , m_sides(items.size())
@@ -124,6 +133,15 @@ public:
     m_lists[0] = items.data();
     m_lists[1] = m_listY.data();
     m_lists[2] = m_listZ.data();
+    m_vertexUnderfill = config.hasVertexLimit() && config.costUnderfillVertices != 0.0f && !input.connections.vertexBits.empty();
+    m_connectionCosts = m_vertexUnderfill || !input.connections.weights.empty();
+    for(int a = 0; a < 3; ++a)
+    {
+      if(!input.connections.empty())
+        m_positions[a].resize(items.size());
+      if(m_connectionCosts)
+        m_extra[a].resize(items.size());
+    }
   }
 
   nvcluster_Result build(std::span<const nvcluster_Range> segments, Clustering& clustering);
@@ -139,17 +157,27 @@ private:
   void applySplit(const Node& node, uint32_t axis, uint32_t position);
   void stablePartition(uint32_t* list, const Node& node);
   void emit(const Node& node) { m_emitted.local().push_back(node); }
+  bool isComplete(const Node& node, uint32_t axis);
+  void writePositions(const Node& node, uint32_t axis);
+  uint32_t positionInNode(const Node& node, uint32_t axis, uint32_t item) const;
+  uint32_t uniqueVertices(const Node& node, uint32_t axis, uint32_t stopAbove);
+  void     computeConnectionCosts(const Node& node, uint32_t axis);
 
   bool                             m_parallel;
-  SpatialConfig                    m_config;
+  BisectionConfig                  m_config;
   std::span<const nvcluster_AABB>  m_boxes;
   std::span<const nvcluster_Vec3f> m_centroids;
+  Connections                      m_connections;
+  bool                             m_vertexUnderfill = false;  // vertex underfill replaces item underfill
+  bool                             m_connectionCosts = false;  // weights or vertex underfill: m_extra is used
   std::vector<uint32_t>            m_listY;
   std::vector<uint32_t>            m_listZ;
   std::vector<uint8_t>             m_sides;
   std::vector<uint32_t>            m_temp;
   std::vector<int32_t>             m_underfill;  // per position, indexed like the lists (see kNotAdmissible)
   uint32_t*                        m_lists[3]{};
+  std::vector<uint32_t>            m_positions[3];
+  std::vector<float>               m_extra[3];
 
   tbb::enumerable_thread_specific<SweepScratch>      m_sweepScratch;
   tbb::enumerable_thread_specific<std::vector<Node>> m_emitted;
@@ -278,7 +306,8 @@ nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clu
   // At most one undersized cluster per root (segment or pre-split leaf).
   std::vector<uint32_t> undersized(segments.size(), 0);
   for(const Node& c : clusters)
-    if(c.count < m_config.minClusterSize && ++undersized[c.segment] > rootsPerSegment[c.segment])
+    if(!m_config.hasVertexLimit() && c.count < m_config.minClusterSize
+       && ++undersized[c.segment] > rootsPerSegment[c.segment])
       return NVCLUSTER_ERROR_INTERNAL_MULTIPLE_UNDERFLOW;
 
   clustering.clusterItemRanges.resize(clusters.size());
@@ -307,7 +336,10 @@ nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clu
 void Bisection::processNode(Node node)
 {
   TaskGroup tasks(m_parallel);
-  while(node.count > m_config.maxClusterSize)
+  if(node.count == 0)
+    return;
+  bool complete = isComplete(node, 0);
+  while(!complete)
   {
     const Split split = findBestSplit(node);
     applySplit(node, split.axis, split.position);
@@ -316,16 +348,148 @@ void Bisection::processNode(Node node)
     const bool leftIsSmaller = left.count < right.count;
     Node&      smaller       = leftIsSmaller ? left : right;
     node                     = leftIsSmaller ? right : left;
-    if(smaller.count <= m_config.maxClusterSize)
+    if(isComplete(smaller, split.axis))
       emit(smaller);
     else if(m_parallel && smaller.count >= 4096)
       tasks.run([this, smaller] { processNode(smaller); });
     else
       processNode(smaller);
+    complete = isComplete(node, split.axis);
   }
-  if(node.count > 0)
-    emit(node);
+  emit(node);
   tasks.wait();
+}
+
+// A node is a cluster when it has at most maxClusterSize items and, under a
+// vertex limit, at most maxClusterVertices unique vertices, counted along
+// `axis` (the axis it was cut on; spec 2.3.6).
+bool Bisection::isComplete(const Node& node, uint32_t axis)
+{
+  if(node.count > m_config.maxClusterSize)
+    return false;
+  if(!m_config.hasVertexLimit()
+     || uint64_t(node.count) * m_config.itemVertexCount <= uint64_t(m_config.maxClusterVertices))
+    return true;
+  return uniqueVertices(node, axis, m_config.maxClusterVertices) <= m_config.maxClusterVertices;
+}
+
+// Positions are written and read through atomic_ref: other threads write the
+// entries of their own nodes' items, which this node may read (and reject).
+void Bisection::writePositions(const Node& node, uint32_t axis)
+{
+  const uint32_t* list      = m_lists[axis];
+  uint32_t*       positions = m_positions[axis].data();
+  for(uint32_t p = node.begin; p < node.begin + node.count; ++p)
+    std::atomic_ref<uint32_t>(positions[list[p]]).store(p, std::memory_order_relaxed);
+}
+
+// The position of `item` relative to the node along `axis`, or kInvalid when
+// the item is not in the node.
+uint32_t Bisection::positionInNode(const Node& node, uint32_t axis, uint32_t item) const
+{
+  const uint32_t p =
+      std::atomic_ref<uint32_t>(const_cast<uint32_t&>(m_positions[axis][item])).load(std::memory_order_relaxed);
+  const uint32_t relative = p - node.begin;  // wraps for positions before the node
+  return relative < node.count && m_lists[axis][p] == item ? relative : kInvalid;
+}
+
+// Unique vertices of the node: in list order, each item adds the vertices it
+// does not share with an item before it (spec 2.3.2). Stops once past
+// stopAbove.
+uint32_t Bisection::uniqueVertices(const Node& node, uint32_t axis, uint32_t stopAbove)
+{
+  writePositions(node, axis);
+  const uint32_t* list       = m_lists[axis] + node.begin;
+  const uint32_t  vertexMask = (1u << m_config.itemVertexCount) - 1u;
+  uint32_t        total      = 0;
+  for(uint32_t k = 0; k < node.count && total <= stopAbove; ++k)
+  {
+    const uint32_t        item = list[k];
+    const nvcluster_Range r    = m_connections.ranges[item];
+    uint32_t              shared = 0;
+    for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+    {
+      const uint32_t position = positionInNode(node, axis, m_connections.targets[c]);
+      if(position < k)
+        shared |= m_connections.vertexBits[c];
+    }
+    total += m_config.itemVertexCount - uint32_t(std::popcount(shared & vertexMask));
+  }
+  return total;
+}
+
+// Per position of the node along `axis`, into m_extra[axis]:
+//   ratio cut (weights): cut(i) * (1 / i + 1 / (n - i)) * n^2, where cut(i) is
+//     the weight of connections crossing position i: the exclusive prefix sum
+//     of +w to neighbours after each item and -w to those before it;
+//   vertex underfill: halfArea(node) times each side's sideUnderfillCost(),
+//     from the exact unique-vertex counts of [0, i) and [i, n).
+// Sums run in position order, so the result does not depend on threads.
+void Bisection::computeConnectionCosts(const Node& node, uint32_t axis)
+{
+  writePositions(node, axis);
+  const uint32_t  n     = node.count;
+  const uint32_t* list  = m_lists[axis] + node.begin;
+  float*          extra = m_extra[axis].data() + node.begin;
+  std::fill(extra, extra + n, 0.0f);
+
+  if(m_vertexUnderfill)
+  {
+    // leftUnique[i]: unique vertices of [0, i); rightUnique[i]: of [i, n).
+    std::vector<uint32_t> leftUnique(n + 1, 0), rightUnique(n + 1, 0);
+    const uint32_t        vertexMask = (1u << m_config.itemVertexCount) - 1u;
+    for(uint32_t k = 0; k < n; ++k)
+    {
+      const uint32_t        item = list[k];
+      const nvcluster_Range r    = m_connections.ranges[item];
+      uint32_t              before = 0, after = 0;
+      for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+      {
+        const uint32_t position = positionInNode(node, axis, m_connections.targets[c]);
+        if(position == kInvalid || position == k)
+          continue;
+        (position < k ? before : after) |= m_connections.vertexBits[c];
+      }
+      leftUnique[k + 1] = leftUnique[k] + m_config.itemVertexCount - uint32_t(std::popcount(before & vertexMask));
+      rightUnique[k]    = m_config.itemVertexCount - uint32_t(std::popcount(after & vertexMask));
+    }
+    for(uint32_t k = n; k-- > 0;)
+      rightUnique[k] += rightUnique[k + 1];
+    // The vertices a cut duplicates, on average over the positions.
+    float cutSum = 0.0f;
+    for(uint32_t i = 1; i < n; ++i)
+      cutSum += float(leftUnique[i] + rightUnique[i] - rightUnique[0]);
+    const float averageCut = n > 1 ? cutSum / float(n - 1) : 0.0f;
+    const VertexUnderfillConfig c{m_config.maxClusterSize, m_config.maxClusterVertices, m_config.costUnderfill,
+                                  m_config.costUnderfillVertices};
+    const float nodeHalfArea = halfArea(node.box);
+    for(uint32_t i = 1; i < n; ++i)
+      extra[i] = nodeHalfArea * sideUnderfillCost(i, leftUnique[i], averageCut, c)
+                 + nodeHalfArea * sideUnderfillCost(n - i, rightUnique[i], averageCut, c);
+  }
+
+  if(!m_connections.weights.empty())
+  {
+    const float scale = float(n) * float(n);
+    float       cut   = 0.0f;
+    for(uint32_t k = 0; k < n; ++k)
+    {
+      if(k > 0)
+        extra[k] += (cut / float(k) + cut / float(n - k)) * scale;
+      const uint32_t        item  = list[k];
+      const nvcluster_Range r     = m_connections.ranges[item];
+      float                 delta = 0.0f;
+      for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+      {
+        const uint32_t position = positionInNode(node, axis, m_connections.targets[c]);
+        if(position == kInvalid || position == k)
+          continue;  // outside the node, or a self-connection
+        const float w = m_connections.weights[c];
+        delta += position > k ? w : -w;
+      }
+      cut += delta;
+    }
+  }
 }
 
 Split Bisection::findBestSplit(const Node& node)
@@ -334,7 +498,8 @@ Split Bisection::findBestSplit(const Node& node)
   // sides cuttable (their sum would be cuttable), so it goes straight to the
   // relaxed rule: one side cuttable. That is where the one undersized cluster
   // of a segment comes from.
-  const bool relaxed = !canCutIntoClusters(node.count, m_config.minClusterSize, m_config.maxClusterSize);
+  const bool relaxed = !m_config.hasVertexLimit()
+                       && !canCutIntoClusters(node.count, m_config.minClusterSize, m_config.maxClusterSize);
   Split      best    = sweep(node, relaxed);
   if(!best.valid() && !relaxed)
     best = sweep(node, true);
@@ -365,7 +530,9 @@ Aabb Bisection::unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end)
 void Bisection::fillUnderfill(const Node& node, bool relaxed)
 {
   const uint32_t n       = node.count;
-  const uint32_t minSize = m_config.minClusterSize, maxSize = m_config.maxClusterSize;
+  // Under a vertex limit minClusterSize is ignored: every split is admissible.
+  const uint32_t minSize = m_config.hasVertexLimit() ? 1 : m_config.minClusterSize;
+  const uint32_t maxSize = m_config.maxClusterSize;
   const uint64_t range   = uint64_t(maxSize - minSize);
   int32_t*       out     = m_underfill.data() + node.begin;
 
@@ -414,6 +581,8 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   const bool     parallel   = m_parallel && n >= kParallelMinItems;
 
   fillUnderfill(node, relaxed);
+  if(m_connectionCosts)
+    forEachChunk(parallel, 3, [&](size_t axis) { computeConnectionCosts(node, uint32_t(axis)); });
   std::vector<SweepChunk> chunks(size_t(chunkCount) * 3);
   if(chunkCount > 1)
   {
@@ -460,8 +629,9 @@ Split Bisection::sweep(const Node& node, bool relaxed)
                            nodeHalfArea,
                            maxAbsCoordinate,
                            m_underfill.data() + node.begin + chunk.begin,
-                           m_config.costUnderfill,
+                           m_vertexUnderfill ? 0.0f : m_config.costUnderfill,
                            m_config.costOverlap,
+                           m_connectionCosts ? m_extra[chunk.axis].data() + node.begin + chunk.begin : nullptr,
                            bound};
     const SweepResult r = sweepChunk(input, m_sweepScratch.local());
     return r.position == kInvalid ? Split{} : Split{r.cost, chunk.axis, r.position, r.left, r.right};
@@ -560,13 +730,20 @@ void Bisection::stablePartition(uint32_t* list, const Node& node)
 
 }  // namespace
 
-nvcluster_Result buildSpatialClusters(bool                             parallel,
-                                      const SpatialConfig&             config,
-                                      const SpatialInput&              input,
+nvcluster_Result buildClusters(bool                             parallel,
+                               const BisectionConfig&           config,
+                               const BisectionInput&            input,
                                       std::span<const nvcluster_Range> segments,
                                       std::span<uint32_t>              items,
                                       Clustering&                      clustering)
 {
+  if(items.empty())
+  {
+    // Nothing to cluster; every segment is empty.
+    clustering.clusterItemRanges.clear();
+    clustering.segmentClusterRanges.assign(segments.size(), nvcluster_Range{0, 0});
+    return NVCLUSTER_SUCCESS;
+  }
   Bisection bisection(parallel, config, input, items);
   return bisection.build(segments, clustering);
 }

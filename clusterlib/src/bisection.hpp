@@ -3,8 +3,12 @@
 // three axes, cut at the cheapest admissible one, keep all three lists sorted by
 // stable partitioning, stop at maxClusterSize.
 //
-// Inputs are validated by the C boundary (api.cpp); nothing here re-checks them.
+// Connectivity (connectivity.hpp) adds the ratio cut of weighted connections
+// and vertex limits. Inputs are validated by the C boundary (api.cpp); nothing
+// here re-checks them.
 #pragma once
+
+#include "connectivity.hpp"
 
 #include <nvcluster/nvcluster.h>
 
@@ -14,19 +18,25 @@
 
 namespace nvcluster {
 
-struct SpatialConfig
+struct BisectionConfig
 {
-  uint32_t minClusterSize    = 1;
-  uint32_t maxClusterSize    = ~0u;
-  float    costUnderfill     = 0.1f;
-  float    costOverlap       = 0.1f;
-  uint32_t preSplitThreshold = 0;
+  uint32_t minClusterSize        = 1;    // ignored under a vertex limit
+  uint32_t maxClusterSize        = ~0u;
+  float    costUnderfill         = 0.1f;
+  float    costOverlap           = 0.1f;
+  uint32_t preSplitThreshold     = 0;
+  uint32_t maxClusterVertices    = 0;  // 0: no vertex limit (needs vertex bits)
+  float    costUnderfillVertices = 0.0f;
+  uint32_t itemVertexCount       = 3;
+
+  bool hasVertexLimit() const { return maxClusterVertices != 0; }
 };
 
-struct SpatialInput
+struct BisectionInput
 {
   std::span<const nvcluster_AABB>  boxes;
   std::span<const nvcluster_Vec3f> centroids;
+  Connections                      connections;  // optional
 };
 
 struct Clustering
@@ -41,9 +51,9 @@ struct Clustering
 // Writes the item permutation to `items` (all input items; items outside every
 // segment keep their place) and returns the clusters. Segments must be valid:
 // inside [0, items.size()), not overlapping.
-[[nodiscard]] nvcluster_Result buildSpatialClusters(bool                             parallel,
-                                                    const SpatialConfig&             config,
-                                                    const SpatialInput&              input,
+[[nodiscard]] nvcluster_Result buildClusters(bool                             parallel,
+                                             const BisectionConfig&           config,
+                                             const BisectionInput&            input,
                                                     std::span<const nvcluster_Range> segments,
                                                     std::span<uint32_t>              items,
                                                     Clustering&                      clustering);

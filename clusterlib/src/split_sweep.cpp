@@ -61,8 +61,10 @@ SweepResult sweepChunkScalar(const SweepInput& in, SweepScratch& scratch)
     const uint32_t i = in.chunkBegin + k;
     if(i > 0 && in.underfill[k] != kNotAdmissible)
     {
-      const float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]),
-                                   in.costUnderfill, in.costOverlap);
+      float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]),
+                             in.costUnderfill, in.costOverlap);
+      if(in.extra)
+        cost += in.extra[k];
       if(cost < best.cost)
         best = SweepResult{cost, i, l, rBox};
     }
@@ -186,6 +188,13 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
         const __m128 extent = _mm_max_ps(_mm_sub_ps(_mm_sub_ps(_mm_min_ps(lHi, rLastHi), lo), overlapSlack), zero);
         bound += halfArea3(extent) * float(in.nodeCount) * in.costOverlap;
       }
+      if(in.extra)
+      {
+        float minExtra = in.extra[k];
+        for(uint32_t j = k + 1; j < blockEnd; ++j)
+          minExtra = std::min(minExtra, in.extra[j]);
+        bound += minExtra;
+      }
       if(bound > best.cost)
       {
         for(; k < blockEnd; ++k)
@@ -232,6 +241,8 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
                                    overlapSize(lz0, lz1, rz0, rz1));
       c = _mm_add_ps(c, _mm_mul_ps(_mm_mul_ps(haI, nf), costOverlap));
     }
+    if(in.extra)
+      c = _mm_add_ps(c, _mm_loadu_ps(in.extra + k));
     // Not admissible, or position 0 (no split): infinity, never below best.
     __m128i excluded = _mm_cmpeq_epi32(u, notAdmissible);
     excluded         = _mm_or_si128(excluded, _mm_cmpeq_epi32(ii, _mm_setzero_si128()));
@@ -278,8 +289,10 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
       const uint32_t i = in.chunkBegin + k;
       if(i > 0 && in.underfill[k] != kNotAdmissible)
       {
-        const float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]),
-                                     in.costUnderfill, kOverlap ? in.costOverlap : 0.0f);
+        float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]),
+                               in.costUnderfill, kOverlap ? in.costOverlap : 0.0f);
+        if(in.extra)
+          cost += in.extra[k];
         if(cost < best.cost)
           best = SweepResult{cost, i, l, rBox};
       }

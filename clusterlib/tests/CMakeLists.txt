@@ -4,6 +4,7 @@ find_package(TBB REQUIRED)
 add_executable(clusterlib_tests
   test_api.cpp
   test_clusters.cpp
+  test_connectivity.cpp
   test_cost_model.cpp
   test_fuzz.cpp
   ../fuzz/fuzz_api.cpp
