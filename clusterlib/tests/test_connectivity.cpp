@@ -252,7 +252,8 @@ TEST(VertexLimit, ZeroMeansNoLimit)
   EXPECT_EQ(a.items, b.items);
   EXPECT_EQ(a.clusterItemRanges.size(), b.clusterItemRanges.size());
   // And with both, clusters can hold more than 64 vertices: the limit is off.
-  EXPECT_GT(*std::max_element(clusterVertexCounts(a, vertices, 3).begin(), clusterVertexCounts(a, vertices, 3).end()), 64u);
+  const std::vector<uint32_t> counts = clusterVertexCounts(a, vertices, 3);
+  EXPECT_GT(*std::max_element(counts.begin(), counts.end()), 64u);
 }
 
 namespace {
