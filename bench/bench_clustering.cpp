@@ -14,17 +14,20 @@
 // Counters: Mtris_per_s (triangles per second, millions), clusters, fill,
 // sa_ratio (sum of cluster box half areas / root box half area), and
 // bytes_per_item (peak heap growth during one build, output arrays included,
-// over the item count).
+// over the item count); with a vertex limit, vertex_fill (mean unique vertices
+// per cluster / maxClusterVertices, counted from the index buffer).
 #include "cluster_stats.hpp"
 #include "heap_counter.hpp"
 #include "mesh.hpp"
 
 #include <nvcluster/nvcluster.h>
+#include <nvcluster/nvcluster_connections.hpp>
 #include <nvcluster/nvcluster_storage.hpp>
 
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -58,6 +61,24 @@ struct NamedItems
 {
   std::string              name;
   clusterlab::ClusterItems items;
+  std::vector<uint32_t>    indices;  // 3 per triangle
+  uint32_t                 vertexCount = 0;
+};
+
+void setMesh(NamedItems& named, const clusterlab::TriangleMesh& mesh)
+{
+  named.items = clusterlab::triangleItems(mesh);
+  named.indices.clear();
+  for(const clusterlab::Tri& t : mesh.triangles)
+    named.indices.insert(named.indices.end(), t.begin(), t.end());
+  named.vertexCount = uint32_t(mesh.positions.size());
+}
+
+enum class Adjacency
+{
+  none,
+  edges,
+  vertices,
 };
 
 // Loads or generates one mesh; exits with a message on a bad argument.
@@ -72,8 +93,8 @@ std::shared_ptr<NamedItems> loadMesh(const std::string& spec)
       std::fprintf(stderr, "bench_clustering: bad mesh size in '%s'\n", spec.c_str());
       std::exit(2);
     }
-    result->items = clusterlab::triangleItems(clusterlab::makeTerrain(uint32_t(triangles)));
-    result->name  = "terrain" + std::to_string(result->items.boxes.size());
+    setMesh(*result, clusterlab::makeTerrain(uint32_t(triangles)));
+    result->name = "terrain" + std::to_string(result->items.boxes.size());
     return result;
   }
   std::string path = std::filesystem::exists(spec) ? spec : sharedScenePath(spec);
@@ -86,8 +107,8 @@ std::shared_ptr<NamedItems> loadMesh(const std::string& spec)
     std::fprintf(stderr, "bench_clustering: %s\n", error.c_str());
     std::exit(2);
   }
-  result->items = clusterlab::triangleItems(mesh);
-  result->name  = std::filesystem::path(path).stem().string();
+  setMesh(*result, mesh);
+  result->name = std::filesystem::path(path).stem().string();
   return result;
 }
 
@@ -106,7 +127,24 @@ bool parseConfig(const std::string& spec, nvcluster_Config& config)
   return true;
 }
 
-void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> mesh, nvcluster_Config config, int threads)
+double meanVertexFill(const NamedItems& mesh, const nvcluster::ClusterStorage& s, uint32_t maxVertices)
+{
+  double                fill = 0.0;
+  std::vector<uint32_t> vertices;
+  for(const nvcluster_Range& r : s.clusterItemRanges)
+  {
+    vertices.clear();
+    for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
+      for(uint32_t j = 0; j < 3; ++j)
+        vertices.push_back(mesh.indices[size_t(s.items[k]) * 3 + j]);
+    std::sort(vertices.begin(), vertices.end());
+    fill += double(std::unique(vertices.begin(), vertices.end()) - vertices.begin()) / double(maxVertices);
+  }
+  return s.clusterItemRanges.empty() ? 0.0 : fill / double(s.clusterItemRanges.size());
+}
+
+void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> mesh, nvcluster_Config config, int threads,
+                         Adjacency adjacency)
 {
   std::unique_ptr<tbb::global_control> limit;
   if(threads > 1)
@@ -115,7 +153,21 @@ void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> me
   info.parallelize          = threads > 1 ? NVCLUSTER_TRUE : NVCLUSTER_FALSE;
   nvcluster_Context context = nullptr;
   nvclusterCreateContext(&info, &context);
-  const nvcluster_Input input = mesh->items.input();
+  nvcluster_Input            input = mesh->items.input();
+  nvcluster::ItemConnections connections;
+  if(adjacency != Adjacency::none)
+  {
+    connections = nvcluster::makeTriangleConnections(mesh->indices.data(), uint32_t(mesh->items.boxes.size()),
+                                                     adjacency == Adjacency::edges ? nvcluster::TriangleAdjacency::SharedEdges :
+                                                                                     nvcluster::TriangleAdjacency::SharedVertices);
+    connections.attach(input);
+  }
+  const bool vertexLimit = config.maxClusterVertices != 0 && config.maxClusterVertices != ~0u;
+  if(vertexLimit && adjacency == Adjacency::none)
+  {
+    input.itemVertices = mesh->indices.data();
+    input.vertexCount  = mesh->vertexCount;
+  }
 
   nvcluster::ClusterStorage storage;
   size_t                    peakBytes = 0;
@@ -144,6 +196,8 @@ void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> me
   state.counters["fill"]           = stats.fill;
   state.counters["sa_ratio"]       = stats.saRatio;
   state.counters["bytes_per_item"] = double(peakBytes) / n;
+  if(vertexLimit)
+    state.counters["vertex_fill"] = meanVertexFill(*mesh, storage, config.maxClusterVertices);
 }
 
 }  // namespace
@@ -153,6 +207,8 @@ int main(int argc, char** argv)
   std::string meshList = "terrain:1000000,terrain:4000000,bunny,kicad_samtec_fmc,q3_oa_minia,q3_oacmpctf3,torcs_forza,fg_terrain_reykjavik";
   std::string configList = "32/128/0.1/0.1";
   std::string threadList = "1,2";
+  std::string adjacencyList = "none";
+  std::string vertexList    = "0";
   std::vector<char*> rest{argv[0]};
   for(int i = 1; i < argc; ++i)
   {
@@ -163,6 +219,10 @@ int main(int argc, char** argv)
       configList = arg.substr(9);
     else if(arg.rfind("--threads=", 0) == 0)
       threadList = arg.substr(10);
+    else if(arg.rfind("--adjacency=", 0) == 0)
+      adjacencyList = arg.substr(12);
+    else if(arg.rfind("--max-vertices=", 0) == 0)
+      vertexList = arg.substr(15);
     else
       rest.push_back(argv[i]);
   }
@@ -190,16 +250,29 @@ int main(int argc, char** argv)
       std::fprintf(stderr, "bench_clustering: skipping '%s': not found in ../shared/scenes\n", spec.c_str());
       continue;
     }
-    for(const nvcluster_Config& config : configs)
-      for(const std::string& t : splitList(threadList, ','))
-      {
-        const int   threads = std::max(1, std::atoi(t.c_str()));
-        char        name[256];
-        std::snprintf(name, sizeof(name), "Clustering/%s/[%u,%u]/u%g/o%g/p%u/threads:%d", mesh->name.c_str(),
-                      config.minClusterSize, config.maxClusterSize, double(config.costUnderfill),
-                      double(config.costOverlap), config.preSplitThreshold, threads);
-        benchmark::RegisterBenchmark(name, benchmarkClustering, mesh, config, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
-      }
+    for(nvcluster_Config config : configs)
+      for(const std::string& adjacencyName : splitList(adjacencyList, ','))
+        for(const std::string& vertices : splitList(vertexList, ','))
+          for(const std::string& t : splitList(threadList, ','))
+          {
+            const Adjacency adjacency = adjacencyName == "edges" ? Adjacency::edges :
+                                        adjacencyName == "vertices" ? Adjacency::vertices : Adjacency::none;
+            if(adjacency == Adjacency::none && adjacencyName != "none")
+            {
+              std::fprintf(stderr, "bench_clustering: bad --adjacency '%s' (none, edges or vertices)\n", adjacencyName.c_str());
+              return 2;
+            }
+            config.maxClusterVertices = uint32_t(std::stoul(vertices));
+            const int threads         = std::max(1, std::atoi(t.c_str()));
+            char      name[320];
+            std::snprintf(name, sizeof(name), "Clustering/%s/[%u,%u]/u%g/o%g/p%u/adj:%s/v%u/threads:%d", mesh->name.c_str(),
+                          config.minClusterSize, config.maxClusterSize, double(config.costUnderfill),
+                          double(config.costOverlap), config.preSplitThreshold, adjacencyName.c_str(),
+                          config.maxClusterVertices, threads);
+            benchmark::RegisterBenchmark(name, benchmarkClustering, mesh, config, threads, adjacency)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+          }
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

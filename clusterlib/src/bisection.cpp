@@ -179,7 +179,8 @@ private:
   std::vector<uint32_t>            m_positions[3];
   std::vector<float>               m_extra[3];
 
-  tbb::enumerable_thread_specific<SweepScratch>      m_sweepScratch;
+  tbb::enumerable_thread_specific<SweepScratch>       m_sweepScratch;
+  tbb::enumerable_thread_specific<std::vector<float>> m_cutScratch;
   tbb::enumerable_thread_specific<std::vector<Node>> m_emitted;
 };
 
@@ -470,25 +471,36 @@ void Bisection::computeConnectionCosts(const Node& node, uint32_t axis)
 
   if(!m_connections.weights.empty())
   {
-    const float scale = float(n) * float(n);
-    float       cut   = 0.0f;
+    // cut(k) for every position first (a prefix sum, in order), then the ratio
+    // cut, which has no dependency between positions and vectorises.
+    std::vector<float>& cuts = m_cutScratch.local();
+    cuts.resize(n);
+    const nvcluster_Range* ranges  = m_connections.ranges.data();
+    const uint32_t*        targets = m_connections.targets.data();
+    const float*           weights = m_connections.weights.data();
+    const uint32_t*        positions = m_positions[axis].data();
+    float                  cut       = 0.0f;
     for(uint32_t k = 0; k < n; ++k)
     {
-      if(k > 0)
-        extra[k] += (cut / float(k) + cut / float(n - k)) * scale;
-      const uint32_t        item  = list[k];
-      const nvcluster_Range r     = m_connections.ranges[item];
+      if(k + 8 < n)
+        __builtin_prefetch(&ranges[list[k + 8]]);
+      cuts[k]                     = cut;
+      const nvcluster_Range r     = ranges[list[k]];
       float                 delta = 0.0f;
       for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
       {
-        const uint32_t position = positionInNode(node, axis, m_connections.targets[c]);
-        if(position == kInvalid || position == k)
+        // positionInNode(), inlined: the node-relative position, or >= n.
+        const uint32_t target = targets[c];
+        const uint32_t p = std::atomic_ref<const uint32_t>(positions[target]).load(std::memory_order_relaxed) - node.begin;
+        if(p >= n || p == k || list[p] != target)
           continue;  // outside the node, or a self-connection
-        const float w = m_connections.weights[c];
-        delta += position > k ? w : -w;
+        delta += p > k ? weights[c] : -weights[c];
       }
       cut += delta;
     }
+    const float scale = float(n) * float(n);
+    for(uint32_t k = 1; k < n; ++k)
+      extra[k] += (cuts[k] / float(k) + cuts[k] / float(n - k)) * scale;
   }
 }
 
