@@ -9,7 +9,7 @@
 //   sides[n]   per item: 1 if it goes to the left child of the node being split.
 //   temp[n]    stable-partition scratch, indexed like the lists, so nodes being
 //              split at the same time never share any of it.
-//   positions[3], with connectivity: per item, its position in each list,
+//   positions, with connectivity: per item, its position in each list,
 //              written for a node's items before its connections are read
 //              (and checked against the list, since entries of items outside
 //              the node are stale).
@@ -135,10 +135,10 @@ public:
     m_lists[2] = m_listZ.data();
     m_vertexUnderfill = config.hasVertexLimit() && config.costUnderfillVertices != 0.0f && !input.connections.vertexBits.empty();
     m_connectionCosts = m_vertexUnderfill || !input.connections.weights.empty();
+    if(!input.connections.empty())
+      m_positions.resize(3 * items.size());
     for(int a = 0; a < 3; ++a)
     {
-      if(!input.connections.empty())
-        m_positions[a].resize(items.size());
       if(m_connectionCosts)
         m_extra[a].resize(items.size());
     }
@@ -162,6 +162,7 @@ private:
   uint32_t positionInNode(const Node& node, uint32_t axis, uint32_t item) const;
   uint32_t uniqueVertices(const Node& node, uint32_t axis, uint32_t stopAbove);
   void     computeConnectionCosts(const Node& node, uint32_t axis);
+  void     addRatioCut(const Node& node);
 
   bool                             m_parallel;
   BisectionConfig                  m_config;
@@ -176,7 +177,7 @@ private:
   std::vector<uint32_t>            m_temp;
   std::vector<int32_t>             m_underfill;  // per position, indexed like the lists (see kNotAdmissible)
   uint32_t*                        m_lists[3]{};
-  std::vector<uint32_t>            m_positions[3];
+  std::vector<uint32_t>            m_positions;  // 3 per item (x, y, z), so one cache line holds all three
   std::vector<float>               m_extra[3];
 
   tbb::enumerable_thread_specific<SweepScratch>       m_sweepScratch;
@@ -379,17 +380,16 @@ bool Bisection::isComplete(const Node& node, uint32_t axis)
 void Bisection::writePositions(const Node& node, uint32_t axis)
 {
   const uint32_t* list      = m_lists[axis];
-  uint32_t*       positions = m_positions[axis].data();
+  uint32_t*       positions = m_positions.data() + axis;
   for(uint32_t p = node.begin; p < node.begin + node.count; ++p)
-    std::atomic_ref<uint32_t>(positions[list[p]]).store(p, std::memory_order_relaxed);
+    std::atomic_ref<uint32_t>(positions[3 * size_t(list[p])]).store(p, std::memory_order_relaxed);
 }
 
 // The position of `item` relative to the node along `axis`, or kInvalid when
 // the item is not in the node.
 uint32_t Bisection::positionInNode(const Node& node, uint32_t axis, uint32_t item) const
 {
-  const uint32_t p =
-      std::atomic_ref<uint32_t>(const_cast<uint32_t&>(m_positions[axis][item])).load(std::memory_order_relaxed);
+  const uint32_t p = std::atomic_ref<const uint32_t>(m_positions[3 * size_t(item) + axis]).load(std::memory_order_relaxed);
   const uint32_t relative = p - node.begin;  // wraps for positions before the node
   return relative < node.count && m_lists[axis][p] == item ? relative : kInvalid;
 }
@@ -419,20 +419,15 @@ uint32_t Bisection::uniqueVertices(const Node& node, uint32_t axis, uint32_t sto
   return total;
 }
 
-// Per position of the node along `axis`, into m_extra[axis]:
-//   ratio cut (weights): cut(i) * (1 / i + 1 / (n - i)) * n^2, where cut(i) is
-//     the weight of connections crossing position i: the exclusive prefix sum
-//     of +w to neighbours after each item and -w to those before it;
-//   vertex underfill: halfArea(node) times each side's sideUnderfillCost(),
-//     from the exact unique-vertex counts of [0, i) and [i, n).
-// Sums run in position order, so the result does not depend on threads.
+// Adds the vertex underfill per position of the node along `axis` to
+// m_extra[axis]: halfArea(node) times each side's sideUnderfillCost(), from
+// the exact unique-vertex counts of [0, i) and [i, n). Sums run in position
+// order, so the result does not depend on threads. Positions must be written.
 void Bisection::computeConnectionCosts(const Node& node, uint32_t axis)
 {
-  writePositions(node, axis);
   const uint32_t  n     = node.count;
   const uint32_t* list  = m_lists[axis] + node.begin;
   float*          extra = m_extra[axis].data() + node.begin;
-  std::fill(extra, extra + n, 0.0f);
 
   if(m_vertexUnderfill)
   {
@@ -465,43 +460,73 @@ void Bisection::computeConnectionCosts(const Node& node, uint32_t axis)
                                   m_config.costUnderfillVertices};
     const float nodeHalfArea = halfArea(node.box);
     for(uint32_t i = 1; i < n; ++i)
-      extra[i] = nodeHalfArea * sideUnderfillCost(i, leftUnique[i], averageCut, c)
+      extra[i] += nodeHalfArea * sideUnderfillCost(i, leftUnique[i], averageCut, c)
                  + nodeHalfArea * sideUnderfillCost(n - i, rightUnique[i], averageCut, c);
   }
 
-  if(!m_connections.weights.empty())
-  {
-    // cut(k) for every position first (a prefix sum, in order), then the ratio
-    // cut, which has no dependency between positions and vectorises.
-    std::vector<float>& cuts = m_cutScratch.local();
-    cuts.resize(n);
-    const nvcluster_Range* ranges  = m_connections.ranges.data();
-    const uint32_t*        targets = m_connections.targets.data();
-    const float*           weights = m_connections.weights.data();
-    const uint32_t*        positions = m_positions[axis].data();
-    float                  cut       = 0.0f;
-    for(uint32_t k = 0; k < n; ++k)
+}
+
+// The ratio cut of all three axes: one pass over the node's connections gives
+// each item's delta (+w to neighbours after it, -w to those before, in each
+// axis's order), stored at its position in each list; then per axis the
+// prefix sum in position order gives cut(i), and
+//   extra[i] += cut(i) * (1 / i + 1 / (n - i)) * n^2.
+void Bisection::addRatioCut(const Node& node)
+{
+  const uint32_t         n         = node.count;
+  const nvcluster_Range* ranges    = m_connections.ranges.data();
+  const uint32_t*        targets   = m_connections.targets.data();
+  const float*           weights   = m_connections.weights.data();
+  const uint32_t*        listX     = m_lists[0] + node.begin;
+  const uint32_t*        positions = m_positions.data();
+  auto                   position  = [&](int axis, uint32_t item) {
+    return std::atomic_ref<const uint32_t>(positions[3 * size_t(item) + size_t(axis)]).load(std::memory_order_relaxed)
+           - node.begin;
+  };
+  // The deltas are written into each axis's extra costs, then turned into the
+  // ratio cut in place.
+  float* deltas[3]{m_extra[0].data() + node.begin, m_extra[1].data() + node.begin, m_extra[2].data() + node.begin};
+  const bool parallel = m_parallel && n >= kParallelMinItems;
+  forEachChunk(parallel, (n + kPartitionChunk - 1) / kPartitionChunk, [&](size_t chunk) {
+    const uint32_t end = std::min(n, uint32_t(chunk + 1) * kPartitionChunk);
+    for(uint32_t kx = uint32_t(chunk) * kPartitionChunk; kx < end; ++kx)
     {
-      if(k + 8 < n)
-        __builtin_prefetch(&ranges[list[k + 8]]);
-      cuts[k]                     = cut;
-      const nvcluster_Range r     = ranges[list[k]];
-      float                 delta = 0.0f;
+      if(kx + 8 < end)
+        __builtin_prefetch(&ranges[listX[kx + 8]]);
+      const uint32_t        item = listX[kx];
+      const uint32_t        k[3]{kx, position(1, item), position(2, item)};
+      float                 delta[3]{0.0f, 0.0f, 0.0f};
+      const nvcluster_Range r = ranges[item];
       for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
       {
-        // positionInNode(), inlined: the node-relative position, or >= n.
         const uint32_t target = targets[c];
-        const uint32_t p = std::atomic_ref<const uint32_t>(positions[target]).load(std::memory_order_relaxed) - node.begin;
-        if(p >= n || p == k || list[p] != target)
+        const uint32_t px     = position(0, target);
+        if(px >= n || px == kx || listX[px] != target)
           continue;  // outside the node, or a self-connection
-        delta += p > k ? weights[c] : -weights[c];
+        const float    w = weights[c];
+        const uint32_t p[3]{px, position(1, target), position(2, target)};
+        for(int a = 0; a < 3; ++a)
+          delta[a] += p[a] > k[a] ? w : -w;
       }
+      for(int a = 0; a < 3; ++a)
+        deltas[a][k[a]] = delta[a];
+    }
+  });
+  const float scale = float(n) * float(n);
+  forEachChunk(parallel, 3, [&](size_t a) {
+    float* values = deltas[a];
+    // cut(k): the exclusive prefix sum, in position order.
+    float cut = 0.0f;
+    for(uint32_t k = 0; k < n; ++k)
+    {
+      const float delta = values[k];
+      values[k]         = cut;
       cut += delta;
     }
-    const float scale = float(n) * float(n);
     for(uint32_t k = 1; k < n; ++k)
-      extra[k] += (cuts[k] / float(k) + cuts[k] / float(n - k)) * scale;
-  }
+      values[k] = (values[k] / float(k) + values[k] / float(n - k)) * scale;
+    values[0] = 0.0f;
+  });
 }
 
 Split Bisection::findBestSplit(const Node& node)
@@ -594,7 +619,17 @@ Split Bisection::sweep(const Node& node, bool relaxed)
 
   fillUnderfill(node, relaxed);
   if(m_connectionCosts)
-    forEachChunk(parallel, 3, [&](size_t axis) { computeConnectionCosts(node, uint32_t(axis)); });
+  {
+    forEachChunk(parallel, 3, [&](size_t axis) { writePositions(node, uint32_t(axis)); });
+    if(!m_connections.weights.empty())
+      addRatioCut(node);
+    else
+      forEachChunk(parallel, 3, [&](size_t axis) {
+        std::fill(m_extra[axis].data() + node.begin, m_extra[axis].data() + node.begin + node.count, 0.0f);
+      });
+    if(m_vertexUnderfill)
+      forEachChunk(parallel, 3, [&](size_t axis) { computeConnectionCosts(node, uint32_t(axis)); });
+  }
   std::vector<SweepChunk> chunks(size_t(chunkCount) * 3);
   if(chunkCount > 1)
   {
