@@ -1,21 +1,48 @@
 # The clusterlab command and the modules it is made of.
-#
-# clusterlab_scene: meshes (procedural and glTF) and their clustering items;
-# linked by the command, the benchmarks and the tests.
-add_library(clusterlab_scene STATIC src/mesh.cpp src/gltf_loader.cpp src/cluster_stats.cpp)
+find_package(TBB REQUIRED)
+
+# clusterlab_scene: meshes (procedural and glTF) and cluster statistics;
+# linked by the command, the benchmarks and the library tests.
+add_library(clusterlab_scene STATIC src/mesh.cpp src/procedural.cpp src/gltf_loader.cpp src/cluster_stats.cpp)
 target_include_directories(clusterlab_scene PUBLIC src)
 target_link_libraries(clusterlab_scene PUBLIC clusterlib)
 clusterlab_set_warnings(clusterlab_scene)
 # tinygltf's header is not clean under our warnings; only its one file is relaxed.
 set_source_files_properties(src/gltf_loader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-pedantic;-Wno-unused-parameter")
 
-# Until the harness issue lands the command is a small example: it clusters a
-# built-in generated mesh and prints what it made.
 if(CLUSTERLAB_BUILD_HARNESS)
+  find_package(embree 3 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  # Debian 12's OpenImageIO CMake config is broken (missing OpenCV headers):
+  # pkg-config finds it instead.
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  find_package(nlohmann_json REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_library(MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
+
+  execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE CLUSTERLAB_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT CLUSTERLAB_GIT_COMMIT)
+    set(CLUSTERLAB_GIT_COMMIT unknown)
+  endif()
+
+  # Everything of the command but main(), so tests and benchmarks link the
+  # same code.
+  add_library(clusterlab_harness STATIC
+    src/embree_layer.cpp src/environment.cpp src/images.cpp src/methods.cpp src/metrics.cpp src/run.cpp src/tracing.cpp)
+  target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
+                                                  ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
+  target_compile_definitions(clusterlab_harness PRIVATE CLUSTERLAB_GIT_COMMIT="${CLUSTERLAB_GIT_COMMIT}"
+                                                        CLUSTERLAB_VERSION="${PROJECT_VERSION}")
+  clusterlab_set_warnings(clusterlab_harness)
+  # OpenImageIO's headers are not clean under -Wconversion.
+  set_source_files_properties(src/images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-sign-conversion")
+
   add_executable(clusterlab src/main.cpp)
-  target_link_libraries(clusterlab PRIVATE clusterlab_scene)
+  target_link_libraries(clusterlab PRIVATE clusterlab_harness CLI11::CLI11)
   clusterlab_set_warnings(clusterlab)
+
   if(CLUSTERLAB_BUILD_TESTS)
-    add_test(NAME harness.example_runs COMMAND clusterlab --triangles 20000)
+    add_subdirectory(tests)
   endif()
 endif()

@@ -7,7 +7,9 @@
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 namespace clusterlab {
@@ -51,11 +53,33 @@ Matrix nodeMatrix(const tinygltf::Node& node)
   return multiply(t, multiply(r, s));
 }
 
+// External files must be inside the glTF file's folder: tinygltf calls this
+// for every buffer URI, with the folder prepended.
+thread_local std::filesystem::path t_allowedFolder;
+
+bool readFileInsideFolder(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path  file   = fs::weakly_canonical(fs::path(path), ec);
+  const fs::path  folder = fs::weakly_canonical(t_allowedFolder, ec);
+  const auto      mismatch = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
+  if(ec || mismatch.first != folder.end())
+  {
+    if(err)
+      *err = "external file '" + path + "' is outside the glTF file's folder";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, path, user);
+}
+
 struct Loader
 {
-  const tinygltf::Model& model;
-  TriangleMesh&          mesh;
-  std::string&           error;
+  const tinygltf::Model&    model;
+  TriangleMesh&             mesh;
+  std::string&              error;
+  std::vector<Camera>*      cameras;
+  std::vector<std::string>* warnings;
 
   // A typed view of an accessor's elements, checked against its buffer.
   bool accessorBytes(int index, int expectedType, const unsigned char*& data, size_t& stride, size_t& count, int& componentType)
@@ -100,7 +124,12 @@ struct Loader
       return fail("mesh '" + meshName + "' uses a compression extension, which is not supported");
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if(mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
-      return true;  // points and lines have no surface to trace
+    {
+      // Points and lines have no surface to trace.
+      if(warnings)
+        warnings->push_back("skipping a primitive of mesh '" + meshName + "': mode " + std::to_string(mode) + " is not triangles");
+      return true;
+    }
     const auto position = prim.attributes.find("POSITION");
     if(position == prim.attributes.end())
       return fail("mesh '" + meshName + "' has a primitive without POSITION");
@@ -181,6 +210,20 @@ struct Loader
       return fail("node hierarchy too deep or cyclic");
     const tinygltf::Node& node  = model.nodes[size_t(index)];
     const Matrix          world = multiply(parent, nodeMatrix(node));
+    if(node.camera >= 0 && cameras && size_t(node.camera) < model.cameras.size()
+       && model.cameras[size_t(node.camera)].type == "perspective")
+    {
+      // glTF cameras look down -z with +y up, in the node's frame.
+      Camera c;
+      for(int row = 0; row < 3; ++row)
+      {
+        c.position[size_t(row)] = float(world[size_t(12 + row)]);
+        c.forward[size_t(row)]  = float(-world[size_t(8 + row)]);
+        c.up[size_t(row)]       = float(world[size_t(4 + row)]);
+      }
+      c.yfov = float(model.cameras[size_t(node.camera)].perspective.yfov);
+      cameras->push_back(c);
+    }
     if(node.mesh >= 0)
     {
       if(size_t(node.mesh) >= model.meshes.size())
@@ -199,7 +242,8 @@ struct Loader
 
 }  // namespace
 
-bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error)
+bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error, std::vector<Camera>* cameras,
+              std::vector<std::string>* warnings)
 {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -212,6 +256,10 @@ bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error)
   tinygltf::TinyGLTF loader;
   std::string        warning, loadError;
   const bool binary = fs::path(path).extension() == ".glb";
+  tinygltf::FsCallbacks callbacks{&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readFileInsideFolder,
+                                  &tinygltf::WriteWholeFile, nullptr};
+  t_allowedFolder = fs::absolute(fs::path(path)).parent_path();
+  loader.SetFsCallbacks(callbacks);
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &loadError, &warning, path) :
                            loader.LoadASCIIFromFile(&model, &loadError, &warning, path);
   if(!ok)
@@ -220,7 +268,13 @@ bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error)
     error = path + ": " + (loadError.empty() ? "not a valid glTF file" : loadError.substr(0, newline));
     return false;
   }
-  Loader l{model, mesh, error};
+  for(const std::string& extension : model.extensionsRequired)
+    if(extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression" || extension == "KHR_mesh_quantization")
+    {
+      error = path + ": requires the extension " + extension + ", which is not supported";
+      return false;
+    }
+  Loader l{model, mesh, error, cameras, warnings};
   const Matrix identity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   bool ok2 = true;
   if(!model.scenes.empty())

@@ -1,139 +1,94 @@
-// clusterlab: for now, a small example of the library. It clusters a built-in
-// generated mesh (a wavy terrain height field) and prints what it made. The
-// full harness (Embree structures, rays, images) replaces it.
-#include "cluster_stats.hpp"
-#include "mesh.hpp"
+// clusterlab: measure what clusterings cost a ray tracer. The command line
+// only; the pipeline is in run.cpp.
+#include "methods.hpp"
+#include "run.hpp"
 
-#include <nvcluster/nvcluster.h>
-#include <nvcluster/nvcluster_storage.hpp>
+#include <CLI/CLI.hpp>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <string>
-#include <vector>
-
-namespace {
-
-struct Options
-{
-  uint32_t triangles = 1'000'000;
-  uint32_t minSize   = 32;
-  uint32_t maxSize   = 128;
-  float    underfill = 0.1f;
-  float    overlap   = 0.1f;
-  bool     parallel  = true;
-};
-
-void printUsage()
-{
-  std::printf(
-      "usage: clusterlab [options]\n"
-      "Clusters a built-in terrain mesh with clusterlib and prints the clusters' statistics.\n"
-      "  --triangles N   triangles in the terrain (default 1000000)\n"
-      "  --min-size N    minClusterSize (default 32)\n"
-      "  --max-size N    maxClusterSize (default 128)\n"
-      "  --underfill F   costUnderfill (default 0.1)\n"
-      "  --overlap F     costOverlap (default 0.1)\n"
-      "  --sequential    run on the calling thread only\n"
-      "  --help          this text\n");
-}
-
-bool parseOptions(int argc, char** argv, Options& options)
-{
-  for(int i = 1; i < argc; ++i)
-  {
-    const std::string arg   = argv[i];
-    const bool        hasValue = i + 1 < argc;
-    char*             end   = nullptr;
-    auto number = [&](double lo, double hi, double& out) {
-      if(!hasValue)
-        return false;
-      out = std::strtod(argv[++i], &end);
-      return end != argv[i] && *end == '\0' && out >= lo && out <= hi;
-    };
-    double value = 0;
-    if(arg == "--help" || arg == "-h")
-    {
-      printUsage();
-      std::exit(0);
-    }
-    else if(arg == "--sequential")
-      options.parallel = false;
-    else if(arg == "--triangles" && number(2, 1e9, value))
-      options.triangles = uint32_t(value);
-    else if(arg == "--min-size" && number(1, 1e9, value))
-      options.minSize = uint32_t(value);
-    else if(arg == "--max-size" && number(1, 1e9, value))
-      options.maxSize = uint32_t(value);
-    else if(arg == "--underfill" && number(0, 1e6, value))
-      options.underfill = float(value);
-    else if(arg == "--overlap" && number(0, 1e6, value))
-      options.overlap = float(value);
-    else
-    {
-      std::fprintf(stderr, "clusterlab: bad option or value: %s (see --help)\n", arg.c_str());
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
+#include <sstream>
+#include <stdexcept>
 
 int main(int argc, char** argv)
 {
-  Options options;
-  if(!parseOptions(argc, argv, options))
-    return 2;
+  using namespace clusterlab;
+  CLI::App app{"clusterlab: groups triangles into clusters for ray tracing and measures, with Embree, what the clusters "
+               "cost a ray tracer against no clustering (flat) and naive clusterings."};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help for every subcommand");
 
-  const clusterlab::ClusterItems items = clusterlab::triangleItems(clusterlab::makeTerrain(options.triangles));
-  const std::vector<nvcluster_AABB>& boxes = items.boxes;
+  RunOptions  options;
+  std::string methodList = "clusterlib,morton,index";
+  CLI::App*   run        = app.add_subcommand("run", "Cluster a scene, trace it, write a results folder (run.json, images, summary)");
+  run->add_option("--scene", options.scene, "A built-in scene (clusterlab scenes) or a .gltf/.glb file")->capture_default_str();
+  run->add_option("--triangles", options.triangles, "Triangle budget of a built-in scene")->capture_default_str()->check(CLI::Range(2u, 100000000u));
+  run->add_option("--method", methodList, "Comma-separated methods: clusterlib, index, morton, random, meshopt, flat")->capture_default_str();
+  run->add_option("--min-size", options.cluster.minSize, "clusterlib minClusterSize")->capture_default_str()->check(CLI::PositiveNumber);
+  run->add_option("--max-size", options.cluster.maxSize, "Triangles per cluster at most (all methods)")->capture_default_str()->check(CLI::PositiveNumber);
+  run->add_option("--underfill", options.cluster.underfill, "clusterlib costUnderfill")->capture_default_str()->check(CLI::Range(0.0f, 1000.0f));
+  run->add_option("--overlap", options.cluster.overlap, "clusterlib costOverlap")->capture_default_str()->check(CLI::Range(0.0f, 1000.0f));
+  run->add_option("--presplit", options.cluster.presplit, "clusterlib preSplitThreshold (0: off)")->capture_default_str();
+  run->add_option("--max-vertices", options.cluster.maxVertices, "Unique vertices per cluster at most (0: no limit; clusterlib, meshopt)")->capture_default_str();
+  run->add_option("--underfill-vertices", options.cluster.underfillVertices, "clusterlib costUnderfillVertices")->capture_default_str();
+  run->add_option("--adjacency", options.cluster.adjacency, "clusterlib connection weights: none, edges, vertices")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"none", "edges", "vertices"}));
+  run->add_option("--clusters", options.clustersFile, "Evaluate this .clu clustering instead of making one")->check(CLI::ExistingFile);
+  run->add_option("--export-clusters", options.exportClusters, "Write METHOD.clu for each method run into this folder");
+  run->add_option("--width", options.trace.width, "Image width")->capture_default_str()->check(CLI::Range(1u, 16384u));
+  run->add_option("--height", options.trace.height, "Image height")->capture_default_str()->check(CLI::Range(1u, 16384u));
+  run->add_option("--views", options.views, "Automatic views: 1 oblique, 2 + front, 3 + top (glTF cameras when the file has them)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 3u));
+  run->add_option("--ao-samples", options.trace.aoSamples, "Ambient-occlusion rays per primary hit")->capture_default_str()->check(CLI::Range(0u, 1024u));
+  run->add_option("--ao-distance", options.trace.aoDistance, "AO ray length, as a fraction of the scene's diagonal")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0f, 10.0f));
+  run->add_option("--threads", options.trace.threads, "Threads for tracing and Embree builds (0: all)")->capture_default_str()->check(CLI::Range(0, 1024));
+  run->add_option("--out", options.out, "Results folder (default: results/runs/SCENE-TIME)");
+  run->add_flag("!--no-images", options.images, "Skip the images");
 
-  nvcluster_ContextCreateInfo info{};
-  info.parallelize          = options.parallel ? NVCLUSTER_TRUE : NVCLUSTER_FALSE;
-  nvcluster_Context context = nullptr;
-  if(nvcluster_Result r = nvclusterCreateContext(&info, &context); r != NVCLUSTER_SUCCESS)
+  app.add_subcommand("scenes", "List the built-in scenes");
+
+  try
   {
-    std::fprintf(stderr, "clusterlab: %s\n", nvclusterResultString(r));
+    app.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    return app.exit(e);
+  }
+
+  if(app.got_subcommand("scenes"))
+  {
+    for(const BuiltinScene& s : builtinScenes())
+      std::printf("%-10s %s\n", s.name, s.description);
+    return 0;
+  }
+
+  try
+  {
+    options.methods.clear();
+    std::stringstream list(methodList);
+    for(std::string m; std::getline(list, m, ',');)
+    {
+      if(!isClusteringMethod(m))
+        throw std::runtime_error("unknown method '" + m + "' (clusterlib, index, morton, random, meshopt, flat)");
+      options.methods.push_back(m);
+    }
+    if(options.methods.empty())
+      throw std::runtime_error("--method lists no method");
+    if(options.cluster.minSize > options.cluster.maxSize)
+      throw std::runtime_error("--min-size must not exceed --max-size");
+    for(int i = 0; i < argc; ++i)
+      options.commandLine += (i ? " " : "") + std::string(argv[i]);
+    const std::string folder = runClusterlab(options);
+    std::printf("results: %s\n", folder.c_str());
+    return 0;
+  }
+  catch(const std::exception& e)
+  {
+    std::fprintf(stderr, "clusterlab: %s\n", e.what());
     return 1;
   }
-  nvcluster_Config config{};
-  config.minClusterSize = options.minSize;
-  config.maxClusterSize = options.maxSize;
-  config.costUnderfill  = options.underfill;
-  config.costOverlap    = options.overlap;
-  const nvcluster_Input input = items.input();
-
-  nvcluster::ClusterStorage clusters;
-  const auto                start  = std::chrono::steady_clock::now();
-  const nvcluster_Result    result = nvcluster::generateClusters(context, config, input, clusters);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nvclusterDestroyContext(context);
-  if(result != NVCLUSTER_SUCCESS)
-  {
-    std::fprintf(stderr, "clusterlab: clustering failed: %s\n", nvclusterResultString(result));
-    return 1;
-  }
-
-  const clusterlab::ClusterStats stats =
-      clusterlab::clusterStats(boxes, clusters.clusterItemRanges, clusters.items, config.maxClusterSize);
-  uint32_t smallest = ~0u, largest = 0;
-  for(const nvcluster_Range& r : clusters.clusterItemRanges)
-  {
-    smallest = std::min(smallest, r.count);
-    largest  = std::max(largest, r.count);
-  }
-  const size_t clusterCount = clusters.clusterItemRanges.size();
-  std::printf("clusterlab example: built-in terrain, %u triangles, config [%u,%u] underfill %.3g overlap %.3g, %s\n",
-              input.itemCount, config.minClusterSize, config.maxClusterSize, double(config.costUnderfill),
-              double(config.costOverlap), options.parallel ? "parallel" : "sequential");
-  std::printf("  clusters      %zu (sizes %u to %u)\n", clusterCount, clusterCount ? smallest : 0, largest);
-  std::printf("  fill          %.4f\n", stats.fill);
-  std::printf("  SA ratio      %.4f (sum of cluster box areas / root box area)\n", stats.saRatio);
-  std::printf("  time          %.3f s (%.2f M triangles/s)\n", seconds, double(input.itemCount) / seconds * 1e-6);
-  return 0;
 }

@@ -32,13 +32,36 @@ struct ClusterItems
 
 ClusterItems triangleItems(const TriangleMesh& mesh);
 
-// A fractal-ish height field of about `triangles` triangles (two per grid
-// quad), deterministic.
-TriangleMesh makeTerrain(uint32_t triangles);
+// Built-in procedural scenes (procedural.cpp), deterministic, of about
+// `triangles` triangles.
+TriangleMesh makeTerrain(uint32_t triangles);  // a height field, two triangles per grid quad
+TriangleMesh makeCity(uint32_t triangles);     // boxes of mixed sizes on a grid
+TriangleMesh makeFoliage(uint32_t triangles);  // trunks with many thin leaf triangles
+TriangleMesh makeSpheres(uint32_t triangles);  // scattered tessellated spheres of mixed sizes
+
+struct BuiltinScene
+{
+  const char* name;
+  const char* description;
+  TriangleMesh (*make)(uint32_t triangles);
+};
+const std::vector<BuiltinScene>& builtinScenes();
+
+// A pinhole camera: position, the direction it looks, its up vector and
+// vertical field of view (radians).
+struct Camera
+{
+  Vec3  position{0, 0, 0};
+  Vec3  forward{0, 0, -1};
+  Vec3  up{0, 1, 0};
+  float yfov = 0.8f;
+};
 
 // Loads every triangle primitive of a glTF 2.0 file (.glb or .gltf), in scene
-// order with node transforms applied. On failure returns false and sets error
-// to one line.
-bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error);
+// order with node transforms applied, and the file's perspective cameras.
+// Primitives that are not triangles are skipped with a warning. On failure
+// returns false and sets error to one line.
+bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error, std::vector<Camera>* cameras = nullptr,
+              std::vector<std::string>* warnings = nullptr);
 
 }  // namespace clusterlab

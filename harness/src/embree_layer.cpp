@@ -1,0 +1,282 @@
+#include "embree_layer.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A triangle geometry of `count` triangles: triangle k is mesh triangle
+// triangleOf(k). Vertices are copied per triangle (3 per triangle), so a
+// cluster's geometry holds only its own triangles.
+template <class TriangleOf>
+RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh, uint32_t count, TriangleOf triangleOf)
+{
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto*       vertices = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), size_t(count) * 3));
+  auto* indices = static_cast<uint32_t*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), count));
+  if(vertices == nullptr || indices == nullptr)
+  {
+    rtcReleaseGeometry(geometry);
+    throw std::runtime_error("Embree could not allocate a geometry buffer");
+  }
+  for(uint32_t k = 0; k < count; ++k)
+  {
+    const Tri& t = mesh.triangles[triangleOf(k)];
+    for(uint32_t j = 0; j < 3; ++j)
+    {
+      const Vec3& p = mesh.positions[t[j]];
+      for(uint32_t a = 0; a < 3; ++a)
+        vertices[(size_t(k) * 3 + j) * 3 + a] = p[a];
+      indices[size_t(k) * 3 + j] = k * 3 + j;
+    }
+  }
+  rtcCommitGeometry(geometry);
+  return geometry;
+}
+
+void checkError(EmbreeDevice& device, const char* what)
+{
+  const std::string error = device.takeError();
+  if(!error.empty())
+    throw std::runtime_error(std::string(what) + ": " + error);
+}
+
+// Counting structure callbacks (N = 1: single rays only).
+void clusterBounds(const RTCBoundsFunctionArguments* args)
+{
+  *args->bounds_o = static_cast<const ClusteredStructures::ClusterUserData*>(args->geometryUserPtr)->bounds;
+}
+
+void clusterIntersect(const RTCIntersectFunctionNArguments* args)
+{
+  if(args->N != 1 || args->valid[0] != -1)
+    return;
+  auto*     data   = static_cast<const ClusteredStructures::ClusterUserData*>(args->geometryUserPtr);
+  auto*     ctx    = reinterpret_cast<CountingContext*>(args->context);
+  auto*     rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  const float before = rayhit->ray.tfar;
+  ++ctx->visits;
+  RTCRayHit inner = *rayhit;
+  inner.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCIntersectContext plain;
+  rtcInitIntersectContext(&plain);
+  rtcIntersect1(data->bottom, &plain, &inner);
+  if(inner.hit.geomID != RTC_INVALID_GEOMETRY_ID && inner.ray.tfar < before)
+  {
+    rayhit->ray.tfar  = inner.ray.tfar;
+    rayhit->hit       = inner.hit;
+    rayhit->hit.geomID = args->geomID;  // the cluster; primID is the triangle within it
+  }
+}
+
+void clusterOccluded(const RTCOccludedFunctionNArguments* args)
+{
+  if(args->N != 1 || args->valid[0] != -1)
+    return;
+  auto* data = static_cast<const ClusteredStructures::ClusterUserData*>(args->geometryUserPtr);
+  auto* ctx  = reinterpret_cast<CountingContext*>(args->context);
+  auto* ray  = reinterpret_cast<RTCRay*>(args->ray);
+  ++ctx->visits;
+  RTCIntersectContext plain;
+  rtcInitIntersectContext(&plain);
+  rtcOccluded1(data->bottom, &plain, ray);
+}
+
+}  // namespace
+
+EmbreeDevice::EmbreeDevice(int threads)
+{
+  const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : std::string();
+  m_device                 = rtcNewDevice(config.c_str());
+  if(m_device == nullptr)
+    throw std::runtime_error("Embree could not create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  rtcSetDeviceErrorFunction(m_device, &EmbreeDevice::errorCallback, this);
+  rtcSetDeviceMemoryMonitorFunction(m_device, &EmbreeDevice::memoryCallback, this);
+}
+
+EmbreeDevice::~EmbreeDevice()
+{
+  rtcReleaseDevice(m_device);
+}
+
+std::string EmbreeDevice::takeError()
+{
+  std::string error;
+  std::swap(error, m_error);
+  return error;
+}
+
+void EmbreeDevice::errorCallback(void* user, RTCError code, const char* message)
+{
+  auto* device = static_cast<EmbreeDevice*>(user);
+  if(device->m_error.empty())
+    device->m_error = "Embree error " + std::to_string(int(code)) + (message ? std::string(": ") + message : std::string());
+}
+
+bool EmbreeDevice::memoryCallback(void* user, ssize_t bytes, bool)
+{
+  static_cast<EmbreeDevice*>(user)->m_bytes.fetch_add(int64_t(bytes), std::memory_order_relaxed);
+  return true;
+}
+
+FlatStructure::FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh)
+{
+  const int64_t bytesBefore = device.bytesInUse();
+  const auto    start       = std::chrono::steady_clock::now();
+  m_scene                   = EmbreeScene(rtcNewScene(device.handle()));
+  rtcSetSceneBuildQuality(m_scene.handle(), RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geometry = makeTriangles(device.handle(), mesh, uint32_t(mesh.triangles.size()), [](uint32_t k) { return k; });
+  rtcAttachGeometry(m_scene.handle(), geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(m_scene.handle());
+  m_stats.seconds = secondsSince(start);
+  m_stats.bytes   = device.bytesInUse() - bytesBefore;
+  checkError(device, "building the flat structure");
+}
+
+ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, const Clustering& clustering,
+                                         bool parallel)
+    : m_clustering(clustering)
+{
+  const size_t clusterCount = clustering.ranges.size();
+  m_bottomScenes.resize(clusterCount);
+  m_userData.resize(clusterCount);
+
+  // Bottom level: one scene per cluster, committed in parallel.
+  int64_t bytesBefore = device.bytesInUse();
+  auto    start       = std::chrono::steady_clock::now();
+  auto    buildOne    = [&](size_t c) {
+    const nvcluster_Range r     = clustering.ranges[c];
+    RTCScene              scene = rtcNewScene(device.handle());
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry geometry = makeTriangles(device.handle(), mesh, r.count, [&](uint32_t k) { return clustering.items[r.offset + k]; });
+    rtcAttachGeometry(scene, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(scene);
+    m_bottomScenes[c] = EmbreeScene(scene);
+    RTCBounds bounds;
+    rtcGetSceneBounds(scene, &bounds);
+    m_userData[c] = ClusterUserData{scene, bounds};
+  };
+  if(parallel)
+    tbb::parallel_for(size_t(0), clusterCount, buildOne);
+  else
+    for(size_t c = 0; c < clusterCount; ++c)
+      buildOne(c);
+  m_bottom.seconds = secondsSince(start);
+  m_bottom.bytes   = device.bytesInUse() - bytesBefore;
+  checkError(device, "building the bottom-level scenes");
+
+  // Top level of instances; instance c is cluster c (attach order = geomID).
+  const float identity[12]{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  bytesBefore = device.bytesInUse();
+  start       = std::chrono::steady_clock::now();
+  m_twoLevel  = EmbreeScene(rtcNewScene(device.handle()));
+  rtcSetSceneBuildQuality(m_twoLevel.handle(), RTC_BUILD_QUALITY_HIGH);
+  for(size_t c = 0; c < clusterCount; ++c)
+  {
+    RTCGeometry instance = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(instance, m_bottomScenes[c].handle());
+    rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
+    rtcCommitGeometry(instance);
+    rtcAttachGeometryByID(m_twoLevel.handle(), instance, unsigned(c));
+    rtcReleaseGeometry(instance);
+  }
+  rtcCommitScene(m_twoLevel.handle());
+  m_top.seconds = secondsSince(start);
+  m_top.bytes   = device.bytesInUse() - bytesBefore;
+  checkError(device, "building the top-level scene");
+
+  // Counting top level: user geometries over the same bottom scenes.
+  bytesBefore = device.bytesInUse();
+  start       = std::chrono::steady_clock::now();
+  m_counting  = EmbreeScene(rtcNewScene(device.handle()));
+  rtcSetSceneBuildQuality(m_counting.handle(), RTC_BUILD_QUALITY_HIGH);
+  for(size_t c = 0; c < clusterCount; ++c)
+  {
+    RTCGeometry user = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(user, 1);
+    rtcSetGeometryUserData(user, &m_userData[c]);
+    rtcSetGeometryBoundsFunction(user, &clusterBounds, nullptr);
+    rtcSetGeometryIntersectFunction(user, &clusterIntersect);
+    rtcSetGeometryOccludedFunction(user, &clusterOccluded);
+    rtcCommitGeometry(user);
+    rtcAttachGeometryByID(m_counting.handle(), user, unsigned(c));
+    rtcReleaseGeometry(user);
+  }
+  rtcCommitScene(m_counting.handle());
+  m_countingTop.seconds = secondsSince(start);
+  m_countingTop.bytes   = device.bytesInUse() - bytesBefore;
+  checkError(device, "building the counting structure");
+}
+
+Hit intersect(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const float origin[3],
+              const float direction[3], float tfar, uint32_t* visits)
+{
+  RTCRayHit rh{};
+  rh.ray.org_x = origin[0], rh.ray.org_y = origin[1], rh.ray.org_z = origin[2];
+  rh.ray.dir_x = direction[0], rh.ray.dir_y = direction[1], rh.ray.dir_z = direction[2];
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar  = tfar;
+  rh.ray.mask  = 0xffffffffu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  CountingContext ctx;
+  rtcInitIntersectContext(&ctx.context);
+  rtcIntersect1(scene, &ctx.context, &rh);
+  if(visits)
+    *visits = ctx.visits;
+  Hit hit;
+  if(rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+    return hit;
+  hit.t         = rh.ray.tfar;
+  hit.normal[0] = rh.hit.Ng_x, hit.normal[1] = rh.hit.Ng_y, hit.normal[2] = rh.hit.Ng_z;
+  switch(kind)
+  {
+    case Structure::flat:
+      hit.triangle = rh.hit.primID;  // one geometry, triangles in mesh order
+      break;
+    case Structure::twoLevel:
+      hit.triangle = clusters->triangle(rh.hit.instID[0], rh.hit.primID);
+      break;
+    case Structure::counting:
+      hit.triangle = clusters->triangle(rh.hit.geomID, rh.hit.primID);
+      break;
+  }
+  return hit;
+}
+
+bool occluded(RTCScene scene, Structure, const float origin[3], const float direction[3], float tnear, float tfar,
+              uint32_t* visits)
+{
+  RTCRay ray{};
+  ray.org_x = origin[0], ray.org_y = origin[1], ray.org_z = origin[2];
+  ray.dir_x = direction[0], ray.dir_y = direction[1], ray.dir_z = direction[2];
+  ray.tnear = tnear;
+  ray.tfar  = tfar;
+  ray.mask  = 0xffffffffu;
+  CountingContext ctx;
+  rtcInitIntersectContext(&ctx.context);
+  rtcOccluded1(scene, &ctx.context, &ray);
+  if(visits)
+    *visits = ctx.visits;
+  return ray.tfar < 0.0f;  // set to -inf when blocked
+}
+
+std::string embreeVersion()
+{
+  return RTC_VERSION_STRING;
+}
+
+}  // namespace clusterlab

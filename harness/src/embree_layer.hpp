@@ -1,0 +1,177 @@
+// The Embree layer: RAII handles and the three structures the harness traces.
+//
+//   flat        one scene holding every triangle;
+//   two-level   one bottom-level scene per cluster, each attached to a top-level
+//               scene as an instance with the identity transform (the GPU
+//               cluster-acceleration-structure layout);
+//   counting    the same bottom-level scenes under a top level of user
+//               geometries, one per cluster with the cluster's box as bounds:
+//               its callbacks count the visit and trace into the cluster's
+//               scene, so a ray's visit count is the number of cluster boxes
+//               it entered.
+// Every Embree call of the project is in embree_layer.cpp. Lifetimes follow
+// Embree's rules: geometries are committed, attached, then released (the
+// scene keeps them); scenes are committed before they are traced.
+#pragma once
+
+#include "mesh.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace clusterlab {
+
+// A clustering: cluster c is triangles items[ranges[c].offset ...][count].
+struct Clustering
+{
+  std::string                  method;
+  std::vector<nvcluster_Range> ranges;
+  std::vector<uint32_t>        items;
+};
+
+class EmbreeDevice
+{
+public:
+  explicit EmbreeDevice(int threads);
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&)            = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+
+  RTCDevice   handle() const { return m_device; }
+  int64_t     bytesInUse() const { return m_bytes.load(); }
+  std::string takeError();  // the last error Embree reported, or empty
+
+private:
+  static void errorCallback(void* user, RTCError code, const char* message);
+  static bool memoryCallback(void* user, ssize_t bytes, bool post);
+
+  RTCDevice            m_device = nullptr;
+  std::atomic<int64_t> m_bytes{0};
+  std::string          m_error;
+};
+
+class EmbreeScene
+{
+public:
+  EmbreeScene() = default;
+  explicit EmbreeScene(RTCScene scene)
+      : m_scene(scene)
+  {
+  }
+  ~EmbreeScene() { reset(); }
+  EmbreeScene(EmbreeScene&& o) noexcept
+      : m_scene(o.m_scene)
+  {
+    o.m_scene = nullptr;
+  }
+  EmbreeScene& operator=(EmbreeScene&& o) noexcept
+  {
+    reset();
+    m_scene   = o.m_scene;
+    o.m_scene = nullptr;
+    return *this;
+  }
+  RTCScene handle() const { return m_scene; }
+  void     reset()
+  {
+    if(m_scene)
+      rtcReleaseScene(m_scene);
+    m_scene = nullptr;
+  }
+
+private:
+  RTCScene m_scene = nullptr;
+};
+
+struct BuildStats
+{
+  double  seconds = 0.0;
+  int64_t bytes   = 0;  // Embree memory held by the structure, by its monitor
+};
+
+// A triangle hit: the triangle's index in the mesh, or kNoHit.
+inline constexpr uint32_t kNoHit = 0xffffffffu;
+
+class FlatStructure
+{
+public:
+  FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh);
+  RTCScene          scene() const { return m_scene.handle(); }
+  const BuildStats& stats() const { return m_stats; }
+
+private:
+  EmbreeScene m_scene;
+  BuildStats  m_stats;
+};
+
+// Per-ray data of the counting structure, carried in the intersect context.
+struct CountingContext
+{
+  RTCIntersectContext context;  // first: Embree passes this pointer back
+  uint32_t            visits = 0;
+};
+
+class ClusteredStructures
+{
+public:
+  ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, const Clustering& clustering, bool parallel);
+
+  RTCScene          twoLevel() const { return m_twoLevel.handle(); }
+  RTCScene          counting() const { return m_counting.handle(); }
+  const BuildStats& bottomStats() const { return m_bottom; }
+  const BuildStats& topStats() const { return m_top; }
+  const BuildStats& countingStats() const { return m_countingTop; }
+  // The mesh triangle of a hit in cluster `cluster` at local triangle `local`.
+  uint32_t triangle(uint32_t cluster, uint32_t local) const
+  {
+    return m_clustering.items[m_clustering.ranges[cluster].offset + local];
+  }
+
+  // What the counting structure's callbacks need of cluster c.
+  struct ClusterUserData
+  {
+    RTCScene bottom;
+    RTCBounds bounds;
+  };
+
+private:
+  const Clustering&                m_clustering;
+  std::vector<EmbreeScene>         m_bottomScenes;
+  std::vector<ClusterUserData>     m_userData;
+  EmbreeScene                      m_twoLevel;
+  EmbreeScene                      m_counting;
+  BuildStats                       m_bottom, m_top, m_countingTop;
+};
+
+// A primary-ray result: distance and mesh triangle (kNoHit for a miss), and
+// the geometric normal (not normalised).
+struct Hit
+{
+  float    t        = 0.0f;
+  uint32_t triangle = kNoHit;
+  float    normal[3]{0, 0, 0};
+};
+
+enum class Structure
+{
+  flat,
+  twoLevel,
+  counting,
+};
+
+// Closest hit of one ray; for the counting structure `visits` receives the
+// cluster boxes entered.
+Hit intersect(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const float origin[3],
+              const float direction[3], float tfar, uint32_t* visits = nullptr);
+// Whether a ray segment is blocked.
+bool occluded(RTCScene scene, Structure kind, const float origin[3], const float direction[3], float tnear, float tfar,
+              uint32_t* visits = nullptr);
+
+std::string embreeVersion();
+
+}  // namespace clusterlab

@@ -1,0 +1,290 @@
+#include "methods.hpp"
+
+#include <nvcluster/nvcluster.h>
+#include <nvcluster/nvcluster_connections.hpp>
+#include <nvcluster/nvcluster_storage.hpp>
+
+#include <meshoptimizer.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+Clustering chunks(const std::string& method, std::vector<uint32_t> order, uint32_t size)
+{
+  Clustering c;
+  c.method = method;
+  c.items  = std::move(order);
+  for(uint32_t offset = 0; offset < c.items.size(); offset += size)
+    c.ranges.push_back({offset, std::min<uint32_t>(size, uint32_t(c.items.size()) - offset)});
+  return c;
+}
+
+// 10 bits per axis, interleaved.
+uint32_t spreadBits(uint32_t v)
+{
+  v = (v | (v << 16)) & 0x030000FFu;
+  v = (v | (v << 8)) & 0x0300F00Fu;
+  v = (v | (v << 4)) & 0x030C30C3u;
+  v = (v | (v << 2)) & 0x09249249u;
+  return v;
+}
+
+Clustering mortonChunks(const ClusterItems& items, uint32_t size)
+{
+  float lo[3]{3e38f, 3e38f, 3e38f}, hi[3]{-3e38f, -3e38f, -3e38f};
+  for(const nvcluster_Vec3f& c : items.centroids)
+  {
+    const float v[3]{c.x, c.y, c.z};
+    for(int a = 0; a < 3; ++a)
+      lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+  }
+  // Cubic cells (the largest extent on every axis), so flat scenes keep
+  // compact chunks.
+  const float cube = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  std::vector<std::pair<uint32_t, uint32_t>> keyed(items.centroids.size());
+  for(size_t i = 0; i < keyed.size(); ++i)
+  {
+    const nvcluster_Vec3f& c = items.centroids[i];
+    const float            v[3]{c.x, c.y, c.z};
+    uint32_t               code = 0;
+    for(int a = 0; a < 3; ++a)
+    {
+      const uint32_t q = cube > 0 ? std::min(1023u, uint32_t((v[a] - lo[a]) / cube * 1024.0f)) : 0u;
+      code |= spreadBits(q) << (2 - a);
+    }
+    keyed[i] = {code, uint32_t(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<uint32_t> order(keyed.size());
+  for(size_t i = 0; i < keyed.size(); ++i)
+    order[i] = keyed[i].second;
+  return chunks("morton", std::move(order), size);
+}
+
+// Fisher-Yates with splitmix64: the same order on every platform.
+Clustering randomChunks(uint32_t count, uint32_t size)
+{
+  std::vector<uint32_t> order(count);
+  std::iota(order.begin(), order.end(), 0u);
+  uint64_t state = 0x9e3779b97f4a7c15ull;
+  auto     next  = [&state] {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z          = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z          = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  for(uint32_t i = count; i > 1; --i)
+    std::swap(order[i - 1], order[next() % i]);
+  return chunks("random", std::move(order), size);
+}
+
+Clustering clusterlibClusters(const TriangleMesh& mesh, const ClusterItems& items, const ClusterSettings& s, bool parallel)
+{
+  nvcluster_Config config{};
+  config.minClusterSize        = s.minSize;
+  config.maxClusterSize        = s.maxSize;
+  config.costUnderfill         = s.underfill;
+  config.costOverlap           = s.overlap;
+  config.preSplitThreshold     = s.presplit;
+  config.maxClusterVertices    = s.maxVertices == 0 ? ~0u : s.maxVertices;
+  config.costUnderfillVertices = s.underfillVertices;
+  nvcluster_Input            input = items.input();
+  nvcluster::ItemConnections connections;
+  std::vector<uint32_t>      indices;
+  if(s.adjacency != "none" || s.maxVertices != 0)
+    for(const Tri& t : mesh.triangles)
+      indices.insert(indices.end(), t.begin(), t.end());
+  if(s.adjacency == "edges" || s.adjacency == "vertices")
+  {
+    connections = nvcluster::makeTriangleConnections(indices.data(), uint32_t(mesh.triangles.size()),
+                                                     s.adjacency == "edges" ? nvcluster::TriangleAdjacency::SharedEdges :
+                                                                              nvcluster::TriangleAdjacency::SharedVertices);
+    connections.attach(input);
+  }
+  else if(s.maxVertices != 0)
+  {
+    input.itemVertices = indices.data();
+    input.vertexCount  = uint32_t(mesh.positions.size());
+  }
+  nvcluster_ContextCreateInfo info{};
+  info.parallelize          = parallel ? NVCLUSTER_TRUE : NVCLUSTER_FALSE;
+  nvcluster_Context context = nullptr;
+  if(nvcluster_Result r = nvclusterCreateContext(&info, &context); r != NVCLUSTER_SUCCESS)
+    throw std::runtime_error(std::string("clusterlib: ") + nvclusterResultString(r));
+  nvcluster::ClusterStorage storage;
+  const nvcluster_Result    result = nvcluster::generateClusters(context, config, input, storage);
+  nvclusterDestroyContext(context);
+  if(result != NVCLUSTER_SUCCESS)
+    throw std::runtime_error(std::string("clusterlib: ") + nvclusterResultString(result));
+  return Clustering{"clusterlib", std::move(storage.clusterItemRanges), std::move(storage.items)};
+}
+
+Clustering meshoptClusters(const TriangleMesh& mesh, const ClusterSettings& s)
+{
+  const size_t maxTriangles = std::clamp<size_t>(s.maxSize / 4 * 4, 4, 512);
+  const size_t maxVertices  = std::clamp<size_t>(s.maxVertices == 0 ? 255 : s.maxVertices, 3, 255);
+  std::vector<uint32_t> indices;
+  for(const Tri& t : mesh.triangles)
+    indices.insert(indices.end(), t.begin(), t.end());
+  const size_t                 bound = meshopt_buildMeshletsBound(indices.size(), maxVertices, maxTriangles);
+  std::vector<meshopt_Meshlet> meshlets(bound);
+  std::vector<unsigned int>    meshletVertices(bound * maxVertices);
+  std::vector<unsigned char>   meshletTriangles(bound * maxTriangles * 3);
+  const size_t count = meshopt_buildMeshlets(meshlets.data(), meshletVertices.data(), meshletTriangles.data(), indices.data(),
+                                             indices.size(), &mesh.positions[0][0], mesh.positions.size(), sizeof(Vec3),
+                                             maxVertices, maxTriangles, 0.0f);
+  // Meshlets list their triangles by vertex: find each one's id again (a
+  // triangle's corners in order, any rotation; duplicates are taken in turn).
+  std::map<std::array<uint32_t, 3>, std::vector<uint32_t>> byCorners;
+  auto key = [](uint32_t a, uint32_t b, uint32_t c) {
+    std::array<uint32_t, 3> k{a, b, c};
+    std::rotate(k.begin(), std::min_element(k.begin(), k.end()), k.end());
+    return k;
+  };
+  for(uint32_t t = uint32_t(mesh.triangles.size()); t-- > 0;)
+    byCorners[key(mesh.triangles[t][0], mesh.triangles[t][1], mesh.triangles[t][2])].push_back(t);
+  Clustering c;
+  c.method = "meshopt";
+  for(size_t m = 0; m < count; ++m)
+  {
+    const meshopt_Meshlet& meshlet = meshlets[m];
+    c.ranges.push_back({uint32_t(c.items.size()), meshlet.triangle_count});
+    for(uint32_t t = 0; t < meshlet.triangle_count; ++t)
+    {
+      const unsigned char* corner = &meshletTriangles[meshlet.triangle_offset + t * 3];
+      const uint32_t*      v      = &meshletVertices[meshlet.vertex_offset];
+      auto&                ids    = byCorners[key(v[corner[0]], v[corner[1]], v[corner[2]])];
+      if(ids.empty())
+        throw std::runtime_error("meshopt: a meshlet triangle does not match the mesh");
+      c.items.push_back(ids.back());
+      ids.pop_back();
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+const std::vector<std::string>& clusteringMethods()
+{
+  static const std::vector<std::string> methods{"clusterlib", "index", "morton", "random", "meshopt", "flat"};
+  return methods;
+}
+
+bool isClusteringMethod(const std::string& name)
+{
+  const auto& m = clusteringMethods();
+  return std::find(m.begin(), m.end(), name) != m.end();
+}
+
+Clustering makeClustering(const std::string& method, const TriangleMesh& mesh, const ClusterItems& items,
+                          const ClusterSettings& settings, bool parallel, double& seconds)
+{
+  const auto     start = std::chrono::steady_clock::now();
+  const uint32_t n     = uint32_t(mesh.triangles.size());
+  Clustering     c;
+  if(method == "clusterlib")
+    c = clusterlibClusters(mesh, items, settings, parallel);
+  else if(method == "index")
+  {
+    std::vector<uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    c = chunks("index", std::move(order), settings.maxSize);
+  }
+  else if(method == "morton")
+    c = mortonChunks(items, settings.maxSize);
+  else if(method == "random")
+    c = randomChunks(n, settings.maxSize);
+  else if(method == "meshopt")
+    c = meshoptClusters(mesh, settings);
+  else
+    throw std::runtime_error("unknown clustering method '" + method + "'");
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return c;
+}
+
+void validateClustering(const Clustering& c, uint32_t triangleCount, uint32_t maxSize)
+{
+  const std::string who = "clustering '" + c.method + "': ";
+  if(c.items.size() != triangleCount)
+    throw std::runtime_error(who + std::to_string(c.items.size()) + " items for " + std::to_string(triangleCount) + " triangles");
+  std::vector<uint8_t> seen(triangleCount, 0);
+  uint64_t             covered = 0;
+  for(const nvcluster_Range& r : c.ranges)
+  {
+    if(r.count == 0 || uint64_t(r.offset) + r.count > c.items.size())
+      throw std::runtime_error(who + "a cluster range is empty or outside the items");
+    if(maxSize != 0 && r.count > maxSize)
+      throw std::runtime_error(who + "a cluster of " + std::to_string(r.count) + " triangles exceeds " + std::to_string(maxSize));
+    for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
+    {
+      const uint32_t t = c.items[k];
+      if(t >= triangleCount || seen[t]++)
+        throw std::runtime_error(who + "triangle " + std::to_string(t) + " is out of range or in two clusters");
+    }
+    covered += r.count;
+  }
+  if(covered != triangleCount)
+    throw std::runtime_error(who + std::to_string(triangleCount - covered) + " triangles are in no cluster");
+}
+
+void writeClu(const std::string& path, const Clustering& c)
+{
+  std::ofstream out(path, std::ios::binary);
+  auto          u32 = [&](uint32_t v) {
+    const unsigned char b[4]{uint8_t(v), uint8_t(v >> 8), uint8_t(v >> 16), uint8_t(v >> 24)};
+    out.write(reinterpret_cast<const char*>(b), 4);
+  };
+  out.write("CLU1", 4);
+  u32(uint32_t(c.ranges.size()));
+  u32(uint32_t(c.items.size()));
+  for(const nvcluster_Range& r : c.ranges)
+    u32(r.offset), u32(r.count);
+  for(uint32_t item : c.items)
+    u32(item);
+  if(!out)
+    throw std::runtime_error(path + ": cannot write");
+}
+
+Clustering readClu(const std::string& path, uint32_t triangleCount)
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
+    throw std::runtime_error(path + ": cannot open");
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t at  = 0;
+  auto   u32 = [&] {
+    const uint32_t v = uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8 | uint32_t(bytes[at + 2]) << 16 | uint32_t(bytes[at + 3]) << 24;
+    at += 4;
+    return v;
+  };
+  if(bytes.size() < 12 || std::memcmp(bytes.data(), "CLU1", 4) != 0)
+    throw std::runtime_error(path + ": not a .clu file (no CLU1 header)");
+  at                    = 4;
+  const uint32_t clusters = u32(), items = u32();
+  if(bytes.size() != 12 + 8 * uint64_t(clusters) + 4 * uint64_t(items))
+    throw std::runtime_error(path + ": the file's size does not match its " + std::to_string(clusters) + " clusters and "
+                             + std::to_string(items) + " items");
+  if(items != triangleCount)
+    throw std::runtime_error(path + ": " + std::to_string(items) + " items, but the scene has " + std::to_string(triangleCount) + " triangles");
+  Clustering c;
+  c.method = "file";
+  c.ranges.resize(clusters);
+  for(nvcluster_Range& r : c.ranges)
+    r.offset = u32(), r.count = u32();
+  c.items.resize(items);
+  for(uint32_t& item : c.items)
+    item = u32();
+  validateClustering(c, triangleCount, 0);
+  return c;
+}
+
+}  // namespace clusterlab

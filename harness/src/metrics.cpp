@@ -1,0 +1,197 @@
+#include "metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace clusterlab {
+namespace {
+
+double halfAreaOf(const nvcluster_AABB& b)
+{
+  const double sx = double(b.bboxMax[0]) - b.bboxMin[0], sy = double(b.bboxMax[1]) - b.bboxMin[1],
+               sz = double(b.bboxMax[2]) - b.bboxMin[2];
+  return sx * (sy + sz) + sy * sz;
+}
+
+void grow(nvcluster_AABB& into, const nvcluster_AABB& b)
+{
+  for(int k = 0; k < 3; ++k)
+  {
+    into.bboxMin[k] = std::min(into.bboxMin[k], b.bboxMin[k]);
+    into.bboxMax[k] = std::max(into.bboxMax[k], b.bboxMax[k]);
+  }
+}
+
+// Binned SAH (16 bins on centroids, the longest centroid axis), recursive
+// over an index range.
+struct SahBuilder
+{
+  const std::vector<nvcluster_AABB>& boxes;
+  std::vector<uint32_t>              order;
+  uint32_t                           leafSize;
+  double                             cost = 0.0;
+
+  float centre(uint32_t i, int a) const { return (boxes[i].bboxMin[a] + boxes[i].bboxMax[a]) * 0.5f; }
+
+  void build(uint32_t begin, uint32_t end, int depth)
+  {
+    nvcluster_AABB box{};
+    float          lo[3]{3e38f, 3e38f, 3e38f}, hi[3]{-3e38f, -3e38f, -3e38f};
+    for(uint32_t k = begin; k < end; ++k)
+    {
+      grow(box, boxes[order[k]]);
+      for(int a = 0; a < 3; ++a)
+        lo[a] = std::min(lo[a], centre(order[k], a)), hi[a] = std::max(hi[a], centre(order[k], a));
+    }
+    const uint32_t n = end - begin;
+    if(n <= leafSize || depth > 64)
+    {
+      cost += double(n) * halfAreaOf(box);
+      return;
+    }
+    cost += halfAreaOf(box);  // traversal of this inner node
+    const int   axis   = (hi[0] - lo[0] >= hi[1] - lo[1] && hi[0] - lo[0] >= hi[2] - lo[2]) ? 0 : (hi[1] - lo[1] >= hi[2] - lo[2] ? 1 : 2);
+    const float extent = hi[axis] - lo[axis];
+    uint32_t    middle = begin + n / 2;
+    if(extent > 0)
+    {
+      constexpr int  kBins = 16;
+      nvcluster_AABB binBox[kBins];
+      uint32_t       binCount[kBins]{};
+      auto           binOf = [&](uint32_t i) {
+        return std::min(kBins - 1, int((centre(i, axis) - lo[axis]) / extent * kBins));
+      };
+      for(uint32_t k = begin; k < end; ++k)
+      {
+        const int b = binOf(order[k]);
+        grow(binBox[b], boxes[order[k]]);
+        ++binCount[b];
+      }
+      double         best = 1e300;
+      int            bestSplit = kBins / 2;
+      nvcluster_AABB left{};
+      uint32_t       leftCount = 0;
+      for(int s = 1; s < kBins; ++s)
+      {
+        grow(left, binBox[s - 1]);
+        leftCount += binCount[s - 1];
+        nvcluster_AABB right{};
+        uint32_t       rightCount = 0;
+        for(int b = s; b < kBins; ++b)
+          grow(right, binBox[b]), rightCount += binCount[b];
+        if(leftCount == 0 || rightCount == 0)
+          continue;
+        const double c = halfAreaOf(left) * leftCount + halfAreaOf(right) * rightCount;
+        if(c < best)
+          best = c, bestSplit = s;
+      }
+      const auto split = std::partition(order.begin() + begin, order.begin() + end,
+                                        [&](uint32_t i) { return binOf(i) < bestSplit; });
+      middle           = uint32_t(split - order.begin());
+    }
+    if(middle == begin || middle == end)
+    {
+      // All centroids in one bin: split in the middle of the sorted order.
+      std::nth_element(order.begin() + begin, order.begin() + begin + n / 2, order.begin() + end,
+                       [&](uint32_t a, uint32_t b) { return centre(a, axis) < centre(b, axis); });
+      middle = begin + n / 2;
+    }
+    build(begin, middle, depth + 1);
+    build(middle, end, depth + 1);
+  }
+};
+
+}  // namespace
+
+double sahCost(const std::vector<nvcluster_AABB>& boxes, uint32_t leafSize, double rootHalfArea)
+{
+  if(boxes.empty() || rootHalfArea <= 0)
+    return 0.0;
+  SahBuilder builder{boxes, std::vector<uint32_t>(boxes.size()), leafSize};
+  for(uint32_t i = 0; i < boxes.size(); ++i)
+    builder.order[i] = i;
+  builder.build(0, uint32_t(boxes.size()), 0);
+  return builder.cost / rootHalfArea;
+}
+
+double flatSahCost(const ClusterItems& items)
+{
+  nvcluster_AABB root{};
+  for(const nvcluster_AABB& b : items.boxes)
+    grow(root, b);
+  return sahCost(items.boxes, 4, halfAreaOf(root));
+}
+
+ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& items, const Clustering& clustering,
+                              uint32_t maxClusterSize, double flatCost)
+{
+  ClusterMetrics m;
+  m.basic = clusterStats(items.boxes, clustering.ranges, clustering.items, maxClusterSize);
+  nvcluster_AABB root{};
+  for(const nvcluster_AABB& b : items.boxes)
+    grow(root, b);
+  const double rootHalfArea = halfAreaOf(root);
+
+  std::vector<nvcluster_AABB> clusterBoxes(clustering.ranges.size());
+  std::vector<uint32_t>       vertices;
+  double                      bottomCost = 0.0;
+  for(size_t c = 0; c < clustering.ranges.size(); ++c)
+  {
+    const nvcluster_Range       r = clustering.ranges[c];
+    std::vector<nvcluster_AABB> own;
+    vertices.clear();
+    for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
+    {
+      const uint32_t t = clustering.items[k];
+      grow(clusterBoxes[c], items.boxes[t]);
+      own.push_back(items.boxes[t]);
+      vertices.insert(vertices.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
+    }
+    std::sort(vertices.begin(), vertices.end());
+    const uint32_t unique = uint32_t(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
+    m.meanUniqueVertices += unique;
+    m.maxUniqueVertices = std::max(m.maxUniqueVertices, unique);
+    if(m.sizeHistogram.size() <= r.count)
+      m.sizeHistogram.resize(r.count + 1, 0);
+    ++m.sizeHistogram[r.count];
+    bottomCost += sahCost(own, 4, rootHalfArea);
+  }
+  if(!clustering.ranges.empty())
+    m.meanUniqueVertices /= double(clustering.ranges.size());
+
+  // Pairwise overlaps: sweep along x over clusters sorted by their min x.
+  std::vector<uint32_t> order(clusterBoxes.size());
+  for(uint32_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return clusterBoxes[a].bboxMin[0] < clusterBoxes[b].bboxMin[0]; });
+  double overlap = 0.0;
+  for(size_t i = 0; i < order.size(); ++i)
+  {
+    const nvcluster_AABB& a = clusterBoxes[order[i]];
+    for(size_t j = i + 1; j < order.size() && clusterBoxes[order[j]].bboxMin[0] <= a.bboxMax[0]; ++j)
+    {
+      const nvcluster_AABB& b = clusterBoxes[order[j]];
+      nvcluster_AABB        x;
+      bool                  empty = false;
+      for(int k = 0; k < 3; ++k)
+      {
+        x.bboxMin[k] = std::max(a.bboxMin[k], b.bboxMin[k]);
+        x.bboxMax[k] = std::min(a.bboxMax[k], b.bboxMax[k]);
+        empty |= x.bboxMin[k] > x.bboxMax[k];
+      }
+      if(!empty)
+        overlap += halfAreaOf(x);
+    }
+  }
+  m.overlapRatio = rootHalfArea > 0 ? overlap / rootHalfArea : 0.0;
+  // Two-level cost: the top tree over cluster boxes (a cluster per leaf,
+  // its leaf cost replaced by the cluster's own tree), plus those trees.
+  const double topCost = sahCost(clusterBoxes, 1, rootHalfArea);
+  double       topLeaves = 0.0;
+  for(const nvcluster_AABB& b : clusterBoxes)
+    topLeaves += halfAreaOf(b) / rootHalfArea;
+  m.sahCostRatio = flatCost > 0 ? (topCost - topLeaves + bottomCost) / flatCost : 0.0;
+  return m;
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,267 @@
+#include "tracing.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#if defined(__x86_64__) || defined(_M_X64)
+#include <x86intrin.h>
+#endif
+
+namespace clusterlab {
+namespace {
+
+constexpr uint32_t kTile = 16;
+
+uint64_t cycleCounter()
+{
+#if defined(__x86_64__) || defined(_M_X64)
+  return __rdtsc();
+#else
+  return uint64_t(std::chrono::steady_clock::now().time_since_epoch().count());
+#endif
+}
+
+Vec3 normalize(Vec3 v)
+{
+  const float length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  return length > 0 ? Vec3{v[0] / length, v[1] / length, v[2] / length} : Vec3{0, 0, 1};
+}
+
+Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+uint32_t hash(uint32_t x)
+{
+  // lowbias32 (Chris Wellons): a well-mixed 32-bit integer hash.
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+// Runs body(tile) over the image's tiles in parallel, in an arena of the
+// requested thread count.
+template <class Body>
+void forEachTile(uint32_t width, uint32_t height, int threads, const Body& body)
+{
+  const uint32_t tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
+      const uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+      for(uint32_t y = y0; y < std::min(height, y0 + kTile); ++y)
+        for(uint32_t x = x0; x < std::min(width, x0 + kTile); ++x)
+          body(x, y);
+    });
+  });
+}
+
+// The hit point and the normal facing the viewer.
+void hitFrame(const Camera& camera, const float direction[3], const Hit& hit, float point[3], float normal[3])
+{
+  Vec3 n = normalize({hit.normal[0], hit.normal[1], hit.normal[2]});
+  if(n[0] * direction[0] + n[1] * direction[1] + n[2] * direction[2] > 0)
+    n = {-n[0], -n[1], -n[2]};
+  for(int a = 0; a < 3; ++a)
+  {
+    point[a]  = camera.position[size_t(a)] + hit.t * direction[a];
+    normal[a] = n[size_t(a)];
+  }
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+float Bounds::diagonal() const
+{
+  const float dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+Bounds meshBounds(const TriangleMesh& mesh)
+{
+  Bounds b;
+  for(const Vec3& p : mesh.positions)
+    for(size_t a = 0; a < 3; ++a)
+      b.lo[a] = std::min(b.lo[a], p[a]), b.hi[a] = std::max(b.hi[a], p[a]);
+  return b;
+}
+
+std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count)
+{
+  const Vec3  centre{(bounds.lo[0] + bounds.hi[0]) / 2, (bounds.lo[1] + bounds.hi[1]) / 2, (bounds.lo[2] + bounds.hi[2]) / 2};
+  const float radius   = std::max(bounds.diagonal() / 2, 1e-6f);
+  const float yfov     = 0.7f;
+  const float distance = radius / std::sin(yfov / 2) * 1.05f;
+  // Directions from the centre to the eye: oblique, front, top.
+  const Vec3 eyes[3]{normalize({0.8f, 0.65f, 1.0f}), {0, 0, 1}, normalize({0.0f, 1.0f, 0.001f})};
+  std::vector<Camera> views;
+  for(uint32_t v = 0; v < std::min(count, 3u); ++v)
+  {
+    Camera c;
+    for(size_t a = 0; a < 3; ++a)
+      c.position[a] = centre[a] + eyes[v][a] * distance;
+    c.forward = {-eyes[v][0], -eyes[v][1], -eyes[v][2]};
+    c.up      = {0, 1, 0};
+    c.yfov    = yfov;
+    views.push_back(c);
+  }
+  return views;
+}
+
+void primaryRay(const Camera& camera, uint32_t width, uint32_t height, uint32_t x, uint32_t y, float direction[3])
+{
+  const Vec3  forward = normalize(camera.forward);
+  const Vec3  right   = normalize(cross(forward, camera.up));
+  const Vec3  up      = cross(right, forward);
+  const float scale   = std::tan(camera.yfov / 2);
+  const float aspect  = float(width) / float(height);
+  const float u       = (2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * scale * aspect;
+  const float v       = (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * scale;
+  const Vec3  d       = normalize({forward[0] + u * right[0] + v * up[0], forward[1] + u * right[1] + v * up[1],
+                                   forward[2] + u * right[2] + v * up[2]});
+  direction[0] = d[0], direction[1] = d[1], direction[2] = d[2];
+}
+
+void aoDirection(const float normal[3], uint32_t view, uint32_t pixel, uint32_t sample, float direction[3])
+{
+  const uint32_t h1 = hash(pixel * 0x9e3779b9u ^ hash(view * 977u + sample));
+  const uint32_t h2 = hash(h1 ^ 0x68e31da4u);
+  const float    u1 = float(h1 >> 8) * (1.0f / 16777216.0f), u2 = float(h2 >> 8) * (1.0f / 16777216.0f);
+  // Cosine-weighted: a uniform point on the unit disc, lifted to the hemisphere.
+  const float r = std::sqrt(u1), phi = 2.0f * 3.14159265f * u2;
+  const float lx = r * std::cos(phi), ly = r * std::sin(phi), lz = std::sqrt(std::max(0.0f, 1.0f - u1));
+  const Vec3  n{normal[0], normal[1], normal[2]};
+  const Vec3  t = normalize(std::fabs(n[0]) > 0.5f ? cross(n, {0, 1, 0}) : cross(n, {1, 0, 0}));
+  const Vec3  b = cross(n, t);
+  for(size_t a = 0; a < 3; ++a)
+    direction[a] = lx * t[a] + ly * b[a] + lz * n[a];
+}
+
+TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
+                     uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s)
+{
+  TracedView out;
+  out.primary.width  = s.width;
+  out.primary.height = s.height;
+  const size_t pixels = size_t(s.width) * s.height;
+  out.primary.hits.resize(pixels);
+  out.ao.assign(pixels, 1.0f);
+  out.cycles.assign(pixels, 0.0f);
+  const float far = 3e38f;
+
+  auto start = std::chrono::steady_clock::now();
+  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+    float          d[3];
+    const uint64_t c0 = cycleCounter();
+    primaryRay(camera, s.width, s.height, x, y, d);
+    const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
+    out.primary.hits[size_t(y) * s.width + x] = intersect(scene, kind, clusters, o, d, far);
+    out.cycles[size_t(y) * s.width + x]       = float(cycleCounter() - c0);
+  });
+  out.times.primarySeconds = secondsSince(start);
+  out.times.primaryRays    = pixels;
+
+  const float aoDistance = s.aoDistance * bounds.diagonal();
+  const float epsilon    = 1e-5f * bounds.diagonal();
+  uint64_t    aoRays     = 0;
+  for(const Hit& h : out.primary.hits)
+    aoRays += h.triangle != kNoHit ? s.aoSamples : 0;
+  start = std::chrono::steady_clock::now();
+  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+    const uint32_t pixel = y * s.width + x;
+    const Hit&     hit   = out.primary.hits[pixel];
+    if(hit.triangle == kNoHit || s.aoSamples == 0)
+      return;
+    const uint64_t c0 = cycleCounter();
+    float          d[3], p[3], n[3];
+    primaryRay(camera, s.width, s.height, x, y, d);
+    hitFrame(camera, d, hit, p, n);
+    uint32_t open = 0;
+    for(uint32_t k = 0; k < s.aoSamples; ++k)
+    {
+      float a[3];
+      aoDirection(n, viewIndex, pixel, k, a);
+      open += occluded(scene, kind, p, a, epsilon, aoDistance) ? 0 : 1;
+    }
+    out.ao[pixel] = float(open) / float(s.aoSamples);
+    out.cycles[pixel] += float(cycleCounter() - c0);
+  });
+  out.times.aoSeconds = secondsSince(start);
+  out.times.aoRays    = aoRays;
+  return out;
+}
+
+VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+                      const TraceSettings& s)
+{
+  VisitView out;
+  out.primary.width  = s.width;
+  out.primary.height = s.height;
+  const size_t pixels = size_t(s.width) * s.height;
+  out.primary.hits.resize(pixels);
+  out.primaryVisits.assign(pixels, 0);
+  out.aoVisits.assign(pixels, 0);
+  const float aoDistance = s.aoDistance * bounds.diagonal();
+  const float epsilon    = 1e-5f * bounds.diagonal();
+  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+    const uint32_t pixel = y * s.width + x;
+    float          d[3];
+    primaryRay(camera, s.width, s.height, x, y, d);
+    const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
+    const Hit   hit = intersect(clusters.counting(), Structure::counting, &clusters, o, d, 3e38f, &out.primaryVisits[pixel]);
+    out.primary.hits[pixel] = hit;
+    if(hit.triangle == kNoHit)
+      return;
+    float p[3], n[3];
+    hitFrame(camera, d, hit, p, n);
+    for(uint32_t k = 0; k < s.aoSamples; ++k)
+    {
+      float    a[3];
+      uint32_t visits = 0;
+      aoDirection(n, viewIndex, pixel, k, a);
+      occluded(clusters.counting(), Structure::counting, p, a, epsilon, aoDistance, &visits);
+      out.aoVisits[pixel] += visits;
+    }
+  });
+  for(const Hit& h : out.primary.hits)
+    out.aoRays += h.triangle != kNoHit ? s.aoSamples : 0;
+  return out;
+}
+
+Agreement compareHits(const PrimaryFrame& reference, const PrimaryFrame& other)
+{
+  Agreement a;
+  for(size_t k = 0; k < reference.hits.size() && k < other.hits.size(); ++k)
+  {
+    const Hit& r = reference.hits[k];
+    const Hit& o = other.hits[k];
+    ++a.rays;
+    const bool rMiss = r.triangle == kNoHit, oMiss = o.triangle == kNoHit;
+    if(rMiss || oMiss)
+    {
+      a.agreeing += rMiss == oMiss ? 1 : 0;
+      continue;
+    }
+    if(std::fabs(r.t - o.t) <= 1e-4f * std::max(r.t, o.t))
+    {
+      ++a.agreeing;
+      a.ties += r.triangle != o.triangle ? 1 : 0;
+    }
+  }
+  return a;
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,92 @@
+// Cameras, primary and ambient-occlusion rays, and the per-pixel buffers the
+// metrics and images are made from.
+#pragma once
+
+#include "embree_layer.hpp"
+#include "mesh.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace clusterlab {
+
+struct Bounds
+{
+  Vec3 lo{3e38f, 3e38f, 3e38f};
+  Vec3 hi{-3e38f, -3e38f, -3e38f};
+  float diagonal() const;
+};
+Bounds meshBounds(const TriangleMesh& mesh);
+
+// Views framed on the bounds, deterministic: oblique, front, top (the first
+// `count`, at most 3).
+std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count);
+
+struct TraceSettings
+{
+  uint32_t width      = 1024;
+  uint32_t height     = 768;
+  uint32_t aoSamples  = 8;
+  float    aoDistance = 0.1f;  // fraction of the scene's diagonal
+  int      threads    = 0;     // 0: all
+};
+
+// One view's primary hits (reference: the flat structure).
+struct PrimaryFrame
+{
+  uint32_t         width = 0, height = 0;
+  std::vector<Hit> hits;
+};
+
+// Ray direction of pixel (x, y) through its centre.
+void primaryRay(const Camera& camera, uint32_t width, uint32_t height, uint32_t x, uint32_t y, float direction[3]);
+
+// The AO sample directions are cosine-weighted around the normal facing the
+// viewer; their random numbers hash (view, pixel, sample), so every run and
+// every structure traces the same rays.
+void aoDirection(const float normal[3], uint32_t view, uint32_t pixel, uint32_t sample, float direction[3]);
+
+struct TraceTimes
+{
+  double primarySeconds = 0.0;
+  double aoSeconds      = 0.0;
+  uint64_t primaryRays  = 0;
+  uint64_t aoRays       = 0;
+};
+
+// Traces a view with a structure: primary hits, AO (fraction unoccluded) per
+// pixel, trace cycles per pixel (primary and AO), and the wall times.
+struct TracedView
+{
+  PrimaryFrame          primary;
+  std::vector<float>    ao;
+  std::vector<float>    cycles;
+  TraceTimes            times;
+};
+TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
+                     uint32_t viewIndex, const Bounds& bounds, const TraceSettings& settings);
+
+// Cluster visits of every primary ray and the sum over each pixel's AO rays,
+// through the counting structure; also its primary hits, for the agreement
+// check. Deterministic.
+struct VisitView
+{
+  PrimaryFrame          primary;
+  std::vector<uint32_t> primaryVisits;
+  std::vector<uint32_t> aoVisits;
+  uint64_t              aoRays = 0;
+};
+VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+                      const TraceSettings& settings);
+
+// Hits agree when both miss, or both hit at distances within a relative
+// 1e-4; a different triangle at the same distance is a tie (shared edge or
+// duplicated surface).
+struct Agreement
+{
+  uint64_t rays = 0, agreeing = 0, ties = 0;
+  double   fraction() const { return rays ? double(agreeing) / double(rays) : 1.0; }
+};
+Agreement compareHits(const PrimaryFrame& reference, const PrimaryFrame& other);
+
+}  // namespace clusterlab
