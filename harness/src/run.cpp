@@ -307,18 +307,21 @@ std::string runClusterlab(const RunOptions& options)
       hit[p] = flatViews[0].primary.hits[p].triangle != kNoHit;
     writePng((out / "ao.png").string(), aoImage(flatViews[0].ao, hit, w, h));
     imagesJson["ao"] = "ao.png";
-    float maxVisits = 1.0f, maxCycles = 1.0f;
-    std::vector<float> sorted;
+    // Shared scales: the 99th percentile over all methods, so that a few
+    // outliers (interrupted pixels, grazing rays) do not flatten the maps.
+    auto percentile99 = [](std::vector<float> values) {
+      if(values.empty())
+        return 1.0f;
+      std::nth_element(values.begin(), values.begin() + ptrdiff_t(values.size() * 99 / 100), values.end());
+      return std::max(1.0f, values[values.size() * 99 / 100]);
+    };
+    std::vector<float> allVisits, allCycles(flatViews[0].cycles);
     for(const MethodPictures& p : pictures)
     {
-      maxVisits = std::max(maxVisits, *std::max_element(p.visits.begin(), p.visits.end()));
-      sorted.insert(sorted.end(), p.cycles.begin(), p.cycles.end());
+      allVisits.insert(allVisits.end(), p.visits.begin(), p.visits.end());
+      allCycles.insert(allCycles.end(), p.cycles.begin(), p.cycles.end());
     }
-    sorted.insert(sorted.end(), flatViews[0].cycles.begin(), flatViews[0].cycles.end());
-    // The time scale is the 99th percentile, so a few interrupted pixels do
-    // not flatten the map.
-    std::nth_element(sorted.begin(), sorted.begin() + ptrdiff_t(sorted.size() * 99 / 100), sorted.end());
-    maxCycles = std::max(1.0f, sorted[sorted.size() * 99 / 100]);
+    const float maxVisits = percentile99(std::move(allVisits)), maxCycles = percentile99(std::move(allCycles));
     std::vector<SheetRow> rows;
     rows.push_back({"flat\n(no clusters)", {aoImage(flatViews[0].ao, hit, w, h), Image(w, h + std::max(28u, h / 12), 0.08f),
                                             heatmapImage(flatViews[0].cycles, w, h, maxCycles, "trace time (cycles)")}});

@@ -104,7 +104,9 @@ std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count)
   const Vec3  centre{(bounds.lo[0] + bounds.hi[0]) / 2, (bounds.lo[1] + bounds.hi[1]) / 2, (bounds.lo[2] + bounds.hi[2]) / 2};
   const float radius   = std::max(bounds.diagonal() / 2, 1e-6f);
   const float yfov     = 0.7f;
-  const float distance = radius / std::sin(yfov / 2) * 1.05f;
+  // The bounding sphere fits the view at radius / sin(fov / 2); scenes are
+  // rarely spheres, so come a little closer.
+  const float distance = radius / std::sin(yfov / 2) * 0.8f;
   // Directions from the centre to the eye: oblique, front, top.
   const Vec3 eyes[3]{normalize({0.8f, 0.65f, 1.0f}), {0, 0, 1}, normalize({0.0f, 1.0f, 0.001f})};
   std::vector<Camera> views;

@@ -1,1 +1,13 @@
+find_package(GTest REQUIRED)
+add_executable(harness_tests test_harness.cpp)
+target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
+target_compile_definitions(harness_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+clusterlab_set_warnings(harness_tests)
+include(GoogleTest)
+gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
+# The command itself: --help, a small run, and a clear error for a bad scene.
+add_test(NAME harness.help COMMAND clusterlab --help)
+add_test(NAME harness.run_small COMMAND clusterlab run --triangles 20000 --width 64 --height 48 --out ${CMAKE_CURRENT_BINARY_DIR}/run_small)
+add_test(NAME harness.bad_scene COMMAND clusterlab run --scene no-such-file.glb --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad)
+set_tests_properties(harness.bad_scene PROPERTIES WILL_FAIL TRUE)
