@@ -221,59 +221,6 @@ ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMes
   checkError(device, "building the counting structure");
 }
 
-Hit intersect(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const float origin[3],
-              const float direction[3], float tfar, uint32_t* visits)
-{
-  RTCRayHit rh{};
-  rh.ray.org_x = origin[0], rh.ray.org_y = origin[1], rh.ray.org_z = origin[2];
-  rh.ray.dir_x = direction[0], rh.ray.dir_y = direction[1], rh.ray.dir_z = direction[2];
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar  = tfar;
-  rh.ray.mask  = 0xffffffffu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  CountingContext ctx;
-  rtcInitIntersectContext(&ctx.context);
-  rtcIntersect1(scene, &ctx.context, &rh);
-  if(visits)
-    *visits = ctx.visits;
-  Hit hit;
-  if(rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
-    return hit;
-  hit.t         = rh.ray.tfar;
-  hit.normal[0] = rh.hit.Ng_x, hit.normal[1] = rh.hit.Ng_y, hit.normal[2] = rh.hit.Ng_z;
-  switch(kind)
-  {
-    case Structure::flat:
-      hit.triangle = rh.hit.primID;  // one geometry, triangles in mesh order
-      break;
-    case Structure::twoLevel:
-      hit.triangle = clusters->triangle(rh.hit.instID[0], rh.hit.primID);
-      break;
-    case Structure::counting:
-      hit.triangle = clusters->triangle(rh.hit.geomID, rh.hit.primID);
-      break;
-  }
-  return hit;
-}
-
-bool occluded(RTCScene scene, Structure, const float origin[3], const float direction[3], float tnear, float tfar,
-              uint32_t* visits)
-{
-  RTCRay ray{};
-  ray.org_x = origin[0], ray.org_y = origin[1], ray.org_z = origin[2];
-  ray.dir_x = direction[0], ray.dir_y = direction[1], ray.dir_z = direction[2];
-  ray.tnear = tnear;
-  ray.tfar  = tfar;
-  ray.mask  = 0xffffffffu;
-  CountingContext ctx;
-  rtcInitIntersectContext(&ctx.context);
-  rtcOccluded1(scene, &ctx.context, &ray);
-  if(visits)
-    *visits = ctx.visits;
-  return ray.tfar < 0.0f;  // set to -inf when blocked
-}
-
 std::string embreeVersion()
 {
   return RTC_VERSION_STRING;

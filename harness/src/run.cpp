@@ -57,9 +57,9 @@ struct ViewTotals
     aoSeconds += v.times.aoSeconds;
     primaryRays += v.times.primaryRays;
     aoRays += v.times.aoRays;
-    for(size_t p = 0; p < v.ao.size(); ++p)
+    for(size_t p = 0; p < v.primary.hits.size(); ++p)
       if(v.primary.hits[p].triangle != kNoHit)
-        aoSum += v.ao[p], ++aoPixels;
+        aoSum += v.ao.empty() ? 1.0 : v.ao[p], ++aoPixels;
   }
   double primaryMrays() const { return primarySeconds > 0 ? double(primaryRays) / primarySeconds * 1e-6 : 0.0; }
   double aoMrays() const { return aoSeconds > 0 ? double(aoRays) / aoSeconds * 1e-6 : 0.0; }
@@ -173,6 +173,14 @@ std::string runClusterlab(const RunOptions& options)
     progress("tracing view " + std::to_string(v + 1) + "/" + std::to_string(views.size()) + " (flat)");
     flatViews.push_back(traceView(flat.scene(), Structure::flat, nullptr, views[v], v, bounds, trace));
     flatTotals.add(flatViews.back());
+    if(v == 0 && options.images)
+    {
+      // Per-pixel times in a pass of their own, so the counter does not slow
+      // the measured rays.
+      TraceSettings timedTrace = trace;
+      timedTrace.pixelTimes    = true;
+      flatViews[0].cycles = traceView(flat.scene(), Structure::flat, nullptr, views[0], 0, bounds, timedTrace).cycles;
+    }
   }
 
   json methods = json::array();
@@ -244,8 +252,11 @@ std::string runClusterlab(const RunOptions& options)
         aoVisits += x;
       primaryRays += visits.primaryVisits.size();
       aoRays += visits.aoRays;
-      if(v == 0)
+      if(v == 0 && options.images)
       {
+        TraceSettings timedTrace = trace;
+        timedTrace.pixelTimes    = true;
+        traced.cycles = traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[0], 0, bounds, timedTrace).cycles;
         std::vector<uint32_t> clusterOfTriangle(triangleCount);
         for(uint32_t c = 0; c < clustering.ranges.size(); ++c)
           for(uint32_t k = 0; k < clustering.ranges[c].count; ++k)
@@ -302,6 +313,12 @@ std::string runClusterlab(const RunOptions& options)
   {
     progress("writing images");
     const uint32_t w = trace.width, h = trace.height;
+    // Without AO rays every hit is open.
+    if(flatViews[0].ao.empty())
+      flatViews[0].ao.assign(size_t(w) * h, 1.0f);
+    for(MethodPictures& p : pictures)
+      if(p.ao.empty())
+        p.ao.assign(size_t(w) * h, 1.0f);
     std::vector<bool> hit(size_t(w) * h);
     for(size_t p = 0; p < hit.size(); ++p)
       hit[p] = flatViews[0].primary.hits[p].triangle != kNoHit;

@@ -4,6 +4,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
@@ -53,15 +54,21 @@ template <class Body>
 void forEachTile(uint32_t width, uint32_t height, int threads, const Body& body)
 {
   const uint32_t tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
+  auto           tiles  = [&] {
     tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
       const uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       for(uint32_t y = y0; y < std::min(height, y0 + kTile); ++y)
         for(uint32_t x = x0; x < std::min(width, x0 + kTile); ++x)
           body(x, y);
     });
-  });
+  };
+  if(threads > 0)
+  {
+    tbb::task_arena arena(threads);
+    arena.execute(tiles);
+  }
+  else
+    tiles();
 }
 
 // The hit point and the normal facing the viewer.
@@ -156,38 +163,51 @@ TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* 
                      uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s)
 {
   TracedView out;
+  traceView(scene, kind, clusters, camera, viewIndex, bounds, s, out);
+  return out;
+}
+
+void traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
+               uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s, TracedView& out)
+{
   out.primary.width  = s.width;
   out.primary.height = s.height;
   const size_t pixels = size_t(s.width) * s.height;
   out.primary.hits.resize(pixels);
-  out.ao.assign(pixels, 1.0f);
-  out.cycles.assign(pixels, 0.0f);
+  out.ao.resize(s.aoSamples > 0 ? pixels : 0);
+  out.cycles.resize(s.pixelTimes ? pixels : 0);
   const float far = 3e38f;
 
   auto start = std::chrono::steady_clock::now();
+  const bool timed = s.pixelTimes;
   forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
     float          d[3];
-    const uint64_t c0 = cycleCounter();
+    const uint64_t c0 = timed ? cycleCounter() : 0;
     primaryRay(camera, s.width, s.height, x, y, d);
     const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
     out.primary.hits[size_t(y) * s.width + x] = intersect(scene, kind, clusters, o, d, far);
-    out.cycles[size_t(y) * s.width + x]       = float(cycleCounter() - c0);
+    if(timed)
+      out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
   });
   out.times.primarySeconds = secondsSince(start);
   out.times.primaryRays    = pixels;
 
   const float aoDistance = s.aoDistance * bounds.diagonal();
   const float epsilon    = 1e-5f * bounds.diagonal();
-  uint64_t    aoRays     = 0;
-  for(const Hit& h : out.primary.hits)
-    aoRays += h.triangle != kNoHit ? s.aoSamples : 0;
+  out.times.aoRays    = 0;
+  out.times.aoSeconds = 0.0;
+  if(s.aoSamples == 0)
+    return;
+  std::atomic<uint64_t> aoRays{0};
   start = std::chrono::steady_clock::now();
   forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
     const uint32_t pixel = y * s.width + x;
     const Hit&     hit   = out.primary.hits[pixel];
-    if(hit.triangle == kNoHit || s.aoSamples == 0)
+    out.ao[pixel]        = 1.0f;
+    if(hit.triangle == kNoHit)
       return;
-    const uint64_t c0 = cycleCounter();
+    aoRays.fetch_add(s.aoSamples, std::memory_order_relaxed);
+    const uint64_t c0 = timed ? cycleCounter() : 0;
     float          d[3], p[3], n[3];
     primaryRay(camera, s.width, s.height, x, y, d);
     hitFrame(camera, d, hit, p, n);
@@ -199,11 +219,11 @@ TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* 
       open += occluded(scene, kind, p, a, epsilon, aoDistance) ? 0 : 1;
     }
     out.ao[pixel] = float(open) / float(s.aoSamples);
-    out.cycles[pixel] += float(cycleCounter() - c0);
+    if(timed)
+      out.cycles[pixel] += float(cycleCounter() - c0);
   });
   out.times.aoSeconds = secondsSince(start);
-  out.times.aoRays    = aoRays;
-  return out;
+  out.times.aoRays    = aoRays.load();
 }
 
 VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,

@@ -29,6 +29,10 @@ struct TraceSettings
   uint32_t aoSamples  = 8;
   float    aoDistance = 0.1f;  // fraction of the scene's diagonal
   int      threads    = 0;     // 0: all
+  // Read the cycle counter around every pixel (for the trace-time heatmap).
+  // Off for the passes that measure rays per second: in a virtual machine the
+  // counter can cost as much as a ray.
+  bool     pixelTimes = false;
 };
 
 // One view's primary hits (reference: the flat structure).
@@ -55,7 +59,8 @@ struct TraceTimes
 };
 
 // Traces a view with a structure: primary hits, AO (fraction unoccluded) per
-// pixel, trace cycles per pixel (primary and AO), and the wall times.
+// pixel (empty without AO samples), trace cycles per pixel (primary and AO;
+// empty without pixelTimes), and the wall times.
 struct TracedView
 {
   PrimaryFrame          primary;
@@ -65,6 +70,9 @@ struct TracedView
 };
 TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
                      uint32_t viewIndex, const Bounds& bounds, const TraceSettings& settings);
+// The same into `out`, reusing its storage (no allocation when traced again).
+void traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
+               uint32_t viewIndex, const Bounds& bounds, const TraceSettings& settings, TracedView& out);
 
 // Cluster visits of every primary ray and the sum over each pixel's AO rays,
 // through the counting structure; also its primary hits, for the agreement

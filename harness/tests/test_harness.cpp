@@ -355,10 +355,18 @@ TEST(Gltf, BrokenFilesGiveOneClearError)
   }
   // A buffer URI outside the file's folder.
   {
-    GltfWriter o = w;
-    o.uri        = "../outside.bin";
-    EXPECT_EQ(loadTriangles(o.writeGltf("outside"), error), size_t(-1));
-    EXPECT_FALSE(error.empty());
+    // The file exists (a copy of the real buffer one folder up), so only the
+    // folder rule refuses it.
+    GltfWriter        o    = w;
+    const std::string path = o.writeGltf("outside");
+    fs::copy_file(fs::path(path).parent_path() / "outside.bin", fs::path(path).parent_path().parent_path() / "outside.bin",
+                  fs::copy_options::overwrite_existing);
+    nlohmann::json j;
+    std::ifstream(path) >> j;
+    j["buffers"][0]["uri"] = "../outside.bin";
+    std::ofstream(path) << j.dump();
+    EXPECT_EQ(loadTriangles(path, error), size_t(-1));
+    EXPECT_NE(error.find("outside"), std::string::npos) << error;
   }
   // A Draco-compressed primitive.
   {

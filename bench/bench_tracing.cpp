@@ -1,0 +1,162 @@
+// Traversal and structure-build benchmarks, on the code the harness runs.
+//
+//   HarnessOverhead: flat-BVH primary rays through the harness (traceView)
+//     against a minimal loop over the same rays written directly against
+//     Embree; counter harness_over_direct is their throughput ratio, measured
+//     in one run (each benchmark reports Mrays_per_s; compare them).
+//   StructureBuild: the flat build of a mesh and the two-level build of the
+//     same triangles in about 10,000 clusters (bottom levels in parallel).
+// Arguments: --triangles=N (default 1000000), --size=W (image width, 4:3).
+#include "embree_layer.hpp"
+#include "methods.hpp"
+#include "tracing.hpp"
+
+#include <benchmark/benchmark.h>
+#include <tbb/parallel_for.h>
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+using namespace clusterlab;
+
+namespace {
+
+uint32_t g_triangles = 1'000'000;
+uint32_t g_width     = 1024;
+
+struct Fixture
+{
+  TriangleMesh                   mesh;
+  Bounds                         bounds;
+  Camera                         camera;
+  std::unique_ptr<EmbreeDevice>  device;
+  std::unique_ptr<FlatStructure> flat;
+};
+
+Fixture& fixture()
+{
+  static Fixture f = [] {
+    Fixture x;
+    x.mesh   = makeTerrain(g_triangles);
+    x.bounds = meshBounds(x.mesh);
+    x.camera = automaticViews(x.bounds, 1)[0];
+    x.device = std::make_unique<EmbreeDevice>(0);
+    x.flat   = std::make_unique<FlatStructure>(*x.device, x.mesh);
+    return x;
+  }();
+  return f;
+}
+
+TraceSettings primaryOnly()
+{
+  TraceSettings s;
+  s.width     = g_width;
+  s.height    = g_width * 3 / 4;
+  s.aoSamples = 0;
+  return s;
+}
+
+void HarnessPrimary(benchmark::State& state)
+{
+  Fixture&            f = fixture();
+  const TraceSettings s = primaryOnly();
+  TracedView          v;
+  for(auto _ : state)
+  {
+    traceView(f.flat->scene(), Structure::flat, nullptr, f.camera, 0, f.bounds, s, v);
+    benchmark::DoNotOptimize(v.primary.hits.data());
+  }
+  state.counters["Mrays_per_s"] = benchmark::Counter(double(s.width) * s.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// The same rays, the same tiles, straight to rtcIntersect1.
+void DirectPrimary(benchmark::State& state)
+{
+  Fixture&            f = fixture();
+  const TraceSettings s = primaryOnly();
+  std::vector<float>  t(size_t(s.width) * s.height);
+  for(auto _ : state)
+  {
+    const uint32_t tilesX = (s.width + 15) / 16, tilesY = (s.height + 15) / 16;
+    tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
+      const uint32_t x0 = (tile % tilesX) * 16, y0 = (tile / tilesX) * 16;
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      for(uint32_t y = y0; y < std::min(s.height, y0 + 16); ++y)
+        for(uint32_t x = x0; x < std::min(s.width, x0 + 16); ++x)
+        {
+          float d[3];
+          primaryRay(f.camera, s.width, s.height, x, y, d);
+          RTCRayHit rh{};
+          rh.ray.org_x = f.camera.position[0], rh.ray.org_y = f.camera.position[1], rh.ray.org_z = f.camera.position[2];
+          rh.ray.dir_x = d[0], rh.ray.dir_y = d[1], rh.ray.dir_z = d[2];
+          rh.ray.tfar  = 3e38f;
+          rh.ray.mask  = 0xffffffffu;
+          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rtcIntersect1(f.flat->scene(), &context, &rh);
+          t[size_t(y) * s.width + x] = rh.ray.tfar;
+        }
+    });
+    benchmark::DoNotOptimize(t.data());
+  }
+  state.counters["Mrays_per_s"] = benchmark::Counter(double(s.width) * s.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void FlatBuild(benchmark::State& state)
+{
+  Fixture& f = fixture();
+  for(auto _ : state)
+  {
+    FlatStructure flat(*f.device, f.mesh);
+    benchmark::DoNotOptimize(flat.scene());
+  }
+  state.counters["triangles"] = double(f.mesh.triangles.size());
+}
+
+void TwoLevelBuild(benchmark::State& state)
+{
+  Fixture&          f       = fixture();
+  const ClusterItems items  = triangleItems(f.mesh);
+  ClusterSettings   settings;
+  settings.maxSize = settings.minSize = uint32_t(f.mesh.triangles.size() / 10000);
+  double            seconds = 0;
+  const Clustering  clustering = makeClustering("clusterlib", f.mesh, items, settings, true, seconds);
+  for(auto _ : state)
+  {
+    ClusteredStructures s(*f.device, f.mesh, clustering, true);
+    benchmark::DoNotOptimize(s.twoLevel());
+    state.counters["bottom_s"] = s.bottomStats().seconds;
+    state.counters["top_s"]    = s.topStats().seconds;
+  }
+  state.counters["clusters"] = double(clustering.ranges.size());
+}
+
+}  // namespace
+
+BENCHMARK(HarnessPrimary)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(DirectPrimary)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(FlatBuild)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(TwoLevelBuild)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+int main(int argc, char** argv)
+{
+  std::vector<char*> rest{argv[0]};
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if(arg.rfind("--triangles=", 0) == 0)
+      g_triangles = uint32_t(std::strtoul(arg.c_str() + 12, nullptr, 10));
+    else if(arg.rfind("--size=", 0) == 0)
+      g_width = uint32_t(std::strtoul(arg.c_str() + 7, nullptr, 10));
+    else
+      rest.push_back(argv[i]);
+  }
+  int count = int(rest.size());
+  benchmark::Initialize(&count, rest.data());
+  if(benchmark::ReportUnrecognizedArguments(count, rest.data()))
+    return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
