@@ -9,10 +9,11 @@
 //   sides[n]   per item: 1 if it goes to the left child of the node being split.
 //   temp[n]    stable-partition scratch, indexed like the lists, so nodes being
 //              split at the same time never share any of it.
-//   positions, with connectivity: per item, its position in each list,
-//              written for a node's items before its connections are read
-//              (and checked against the list, since entries of items outside
-//              the node are stale).
+//   positions, with connectivity: per item, its position in each list and
+//              the number of the node that wrote them, written for a node's
+//              items before its connections are read; an entry with another
+//              number belongs to an item outside the node. One 16-byte record
+//              per item, so a neighbour costs one cache line.
 //   extra[3]   with weights or vertex underfill: the per-position costs they
 //              add, per axis, indexed like the lists.
 // The split sweep (split_sweep.cpp) works in chunks of kSweepChunk positions
@@ -136,7 +137,7 @@ public:
     m_vertexUnderfill = config.hasVertexLimit() && config.costUnderfillVertices != 0.0f && !input.connections.vertexBits.empty();
     m_connectionCosts = m_vertexUnderfill || !input.connections.weights.empty();
     if(!input.connections.empty())
-      m_positions.resize(3 * items.size());
+      m_positions.resize(4 * items.size());
     for(int a = 0; a < 3; ++a)
     {
       if(m_connectionCosts)
@@ -158,11 +159,12 @@ private:
   void stablePartition(uint32_t* list, const Node& node);
   void emit(const Node& node) { m_emitted.local().push_back(node); }
   bool isComplete(const Node& node, uint32_t axis);
-  void writePositions(const Node& node, uint32_t axis);
-  uint32_t positionInNode(const Node& node, uint32_t axis, uint32_t item) const;
+  uint32_t newStamp() { return m_nextStamp.fetch_add(1, std::memory_order_relaxed); }
+  void     writePositions(const Node& node, uint32_t axis, uint32_t stamp);
+  uint32_t positionInNode(const Node& node, uint32_t axis, uint32_t item, uint32_t stamp) const;
   uint32_t uniqueVertices(const Node& node, uint32_t axis, uint32_t stopAbove);
-  void     computeConnectionCosts(const Node& node, uint32_t axis);
-  void     addRatioCut(const Node& node);
+  void     computeConnectionCosts(const Node& node, uint32_t axis, uint32_t stamp);
+  void     addRatioCut(const Node& node, uint32_t stamp);
 
   bool                             m_parallel;
   BisectionConfig                  m_config;
@@ -177,7 +179,10 @@ private:
   std::vector<uint32_t>            m_temp;
   std::vector<int32_t>             m_underfill;  // per position, indexed like the lists (see kNotAdmissible)
   uint32_t*                        m_lists[3]{};
-  std::vector<uint32_t>            m_positions;  // 3 per item (x, y, z), so one cache line holds all three
+  // Per item {x, y, z, stamp}: its position in each list, written for a node
+  // (stamped with the node's number) before the node's connections are read.
+  std::vector<uint32_t>            m_positions;
+  std::atomic<uint32_t>            m_nextStamp{1};
   std::vector<float>               m_extra[3];
 
   tbb::enumerable_thread_specific<SweepScratch>       m_sweepScratch;
@@ -376,22 +381,28 @@ bool Bisection::isComplete(const Node& node, uint32_t axis)
 }
 
 // Positions are written and read through atomic_ref: other threads write the
-// entries of their own nodes' items, which this node may read (and reject).
-void Bisection::writePositions(const Node& node, uint32_t axis)
+// records of their own nodes' items, which this node may read (and reject by
+// their stamp).
+void Bisection::writePositions(const Node& node, uint32_t axis, uint32_t stamp)
 {
-  const uint32_t* list      = m_lists[axis];
-  uint32_t*       positions = m_positions.data() + axis;
+  const uint32_t* list    = m_lists[axis];
+  uint32_t*       records = m_positions.data();
   for(uint32_t p = node.begin; p < node.begin + node.count; ++p)
-    std::atomic_ref<uint32_t>(positions[3 * size_t(list[p])]).store(p, std::memory_order_relaxed);
+  {
+    uint32_t* record = records + 4 * size_t(list[p]);
+    std::atomic_ref<uint32_t>(record[axis]).store(p, std::memory_order_relaxed);
+    std::atomic_ref<uint32_t>(record[3]).store(stamp, std::memory_order_relaxed);
+  }
 }
 
 // The position of `item` relative to the node along `axis`, or kInvalid when
 // the item is not in the node.
-uint32_t Bisection::positionInNode(const Node& node, uint32_t axis, uint32_t item) const
+uint32_t Bisection::positionInNode(const Node& node, uint32_t axis, uint32_t item, uint32_t stamp) const
 {
-  const uint32_t p = std::atomic_ref<const uint32_t>(m_positions[3 * size_t(item) + axis]).load(std::memory_order_relaxed);
-  const uint32_t relative = p - node.begin;  // wraps for positions before the node
-  return relative < node.count && m_lists[axis][p] == item ? relative : kInvalid;
+  const uint32_t* record = m_positions.data() + 4 * size_t(item);
+  if(std::atomic_ref<const uint32_t>(record[3]).load(std::memory_order_relaxed) != stamp)
+    return kInvalid;
+  return std::atomic_ref<const uint32_t>(record[axis]).load(std::memory_order_relaxed) - node.begin;
 }
 
 // Unique vertices of the node: in list order, each item adds the vertices it
@@ -399,7 +410,8 @@ uint32_t Bisection::positionInNode(const Node& node, uint32_t axis, uint32_t ite
 // stopAbove.
 uint32_t Bisection::uniqueVertices(const Node& node, uint32_t axis, uint32_t stopAbove)
 {
-  writePositions(node, axis);
+  const uint32_t stamp = newStamp();
+  writePositions(node, axis, stamp);
   const uint32_t* list       = m_lists[axis] + node.begin;
   const uint32_t  vertexMask = (1u << m_config.itemVertexCount) - 1u;
   uint32_t        total      = 0;
@@ -410,7 +422,7 @@ uint32_t Bisection::uniqueVertices(const Node& node, uint32_t axis, uint32_t sto
     uint32_t              shared = 0;
     for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
     {
-      const uint32_t position = positionInNode(node, axis, m_connections.targets[c]);
+      const uint32_t position = positionInNode(node, axis, m_connections.targets[c], stamp);
       if(position < k)
         shared |= m_connections.vertexBits[c];
     }
@@ -423,7 +435,7 @@ uint32_t Bisection::uniqueVertices(const Node& node, uint32_t axis, uint32_t sto
 // m_extra[axis]: halfArea(node) times each side's sideUnderfillCost(), from
 // the exact unique-vertex counts of [0, i) and [i, n). Sums run in position
 // order, so the result does not depend on threads. Positions must be written.
-void Bisection::computeConnectionCosts(const Node& node, uint32_t axis)
+void Bisection::computeConnectionCosts(const Node& node, uint32_t axis, uint32_t stamp)
 {
   const uint32_t  n     = node.count;
   const uint32_t* list  = m_lists[axis] + node.begin;
@@ -441,7 +453,7 @@ void Bisection::computeConnectionCosts(const Node& node, uint32_t axis)
       uint32_t              before = 0, after = 0;
       for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
       {
-        const uint32_t position = positionInNode(node, axis, m_connections.targets[c]);
+        const uint32_t position = positionInNode(node, axis, m_connections.targets[c], stamp);
         if(position == kInvalid || position == k)
           continue;
         (position < k ? before : after) |= m_connections.vertexBits[c];
@@ -471,17 +483,20 @@ void Bisection::computeConnectionCosts(const Node& node, uint32_t axis)
 // axis's order), stored at its position in each list; then per axis the
 // prefix sum in position order gives cut(i), and
 //   extra[i] += cut(i) * (1 / i + 1 / (n - i)) * n^2.
-void Bisection::addRatioCut(const Node& node)
+void Bisection::addRatioCut(const Node& node, uint32_t stamp)
 {
   const uint32_t         n         = node.count;
   const nvcluster_Range* ranges    = m_connections.ranges.data();
   const uint32_t*        targets   = m_connections.targets.data();
   const float*           weights   = m_connections.weights.data();
   const uint32_t*        listX     = m_lists[0] + node.begin;
-  const uint32_t*        positions = m_positions.data();
+  const uint32_t*        records   = m_positions.data();
   auto                   position  = [&](int axis, uint32_t item) {
-    return std::atomic_ref<const uint32_t>(positions[3 * size_t(item) + size_t(axis)]).load(std::memory_order_relaxed)
+    return std::atomic_ref<const uint32_t>(records[4 * size_t(item) + size_t(axis)]).load(std::memory_order_relaxed)
            - node.begin;
+  };
+  auto inNode = [&](uint32_t item) {
+    return std::atomic_ref<const uint32_t>(records[4 * size_t(item) + 3]).load(std::memory_order_relaxed) == stamp;
   };
   // The deltas are written into each axis's extra costs, then turned into the
   // ratio cut in place.
@@ -500,9 +515,9 @@ void Bisection::addRatioCut(const Node& node)
       for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
       {
         const uint32_t target = targets[c];
-        const uint32_t px     = position(0, target);
-        if(px >= n || px == kx || listX[px] != target)
-          continue;  // outside the node, or a self-connection
+        if(target == item || !inNode(target))
+          continue;  // a self-connection, or outside the node
+        const uint32_t px = position(0, target);
         const float    w = weights[c];
         const uint32_t p[3]{px, position(1, target), position(2, target)};
         for(int a = 0; a < 3; ++a)
@@ -620,15 +635,16 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   fillUnderfill(node, relaxed);
   if(m_connectionCosts)
   {
-    forEachChunk(parallel, 3, [&](size_t axis) { writePositions(node, uint32_t(axis)); });
+    const uint32_t stamp = newStamp();
+    forEachChunk(parallel, 3, [&](size_t axis) { writePositions(node, uint32_t(axis), stamp); });
     if(!m_connections.weights.empty())
-      addRatioCut(node);
+      addRatioCut(node, stamp);
     else
       forEachChunk(parallel, 3, [&](size_t axis) {
         std::fill(m_extra[axis].data() + node.begin, m_extra[axis].data() + node.begin + node.count, 0.0f);
       });
     if(m_vertexUnderfill)
-      forEachChunk(parallel, 3, [&](size_t axis) { computeConnectionCosts(node, uint32_t(axis)); });
+      forEachChunk(parallel, 3, [&](size_t axis) { computeConnectionCosts(node, uint32_t(axis), stamp); });
   }
   std::vector<SweepChunk> chunks(size_t(chunkCount) * 3);
   if(chunkCount > 1)

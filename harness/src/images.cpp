@@ -29,9 +29,13 @@ Image fromBuf(const OIIO::ImageBuf& buf)
   return image;
 }
 
-// Text on an image; without the font the image stays unlabelled.
+// Text on an image, when its baseline is inside the image (OpenImageIO
+// asserts on text entirely outside); without the font the image stays
+// unlabelled.
 void label(OIIO::ImageBuf& buf, int x, int y, const std::string& text, int size, float grey = 1.0f)
 {
+  if(text.empty() || x < 0 || x >= buf.spec().width || y - size < 0 || y >= buf.spec().height)
+    return;
   const float colour[3]{grey, grey, grey};
   OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, kFont, colour);
 }
@@ -109,6 +113,9 @@ Image comparisonSheet(const std::vector<SheetRow>& rows, const std::vector<std::
     for(const Image& i : r.images)
       cellW = std::max(cellW, i.width), cellH = std::max(cellH, i.height);
   }
+  // Rows are as tall as their images or their caption lines, whichever is more.
+  for(const SheetRow& r : rows)
+    cellH = std::max(cellH, 40u + 24u * uint32_t(std::count(r.label.begin(), r.label.end(), '\n') + 1));
   const uint32_t labelW = 220, titleH = 36, gap = 6;
   Image          sheet(labelW + columns * (cellW + gap), titleH + uint32_t(rows.size()) * (cellH + gap), 0.15f);
   for(size_t r = 0; r < rows.size(); ++r)
