@@ -289,8 +289,20 @@ nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clu
   for(uint32_t s = 0; s < segments.size(); ++s)
   {
     const size_t before = roots.size();
-    const Node segment{segments[s].offset, segments[s].count, s,
-                       unionOfBoxes(m_lists[0] + segments[s].offset, 0, segments[s].count)};
+    // The segment's box, in parallel chunks for large segments (min and max
+    // are exact, so any chunking gives the same box).
+    const uint32_t    count      = segments[s].count;
+    const uint32_t    chunkCount = m_parallel && count >= kParallelMinItems ? (count + kPartitionChunk - 1) / kPartitionChunk : 1;
+    std::vector<Aabb> chunkBoxes(chunkCount);
+    forEachChunk(m_parallel, chunkCount, [&](size_t c) {
+      const uint32_t begin = uint32_t(c) * kPartitionChunk;
+      const uint32_t end   = chunkCount == 1 ? count : std::min(count, begin + kPartitionChunk);
+      chunkBoxes[c]        = unionOfBoxes(m_lists[0] + segments[s].offset, begin, end);
+    });
+    Aabb box = kEmptyAabb;
+    for(const Aabb& b : chunkBoxes)
+      box = unite(box, b);
+    const Node segment{segments[s].offset, count, s, box};
     collectRoots(segment, roots);
     rootsPerSegment[s] = uint32_t(roots.size() - before);
   }
