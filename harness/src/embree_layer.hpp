@@ -219,6 +219,62 @@ inline bool occluded(RTCScene scene, Structure, const float origin[3], const flo
   return ray.tfar < 0.0f;  // set to -inf when blocked
 }
 
+// Packets of up to 4 rays (active[i] false for unused lanes), for flat and
+// two-level structures: closest hits into hits[i], and occlusion.
+inline void intersect4(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const bool active[4],
+                       const float origin[4][3], const float direction[4][3], float tfar, Hit hits[4])
+{
+  alignas(16) int valid[4];
+  alignas(16) RTCRayHit4 rh{};
+  for(int i = 0; i < 4; ++i)
+  {
+    valid[i]        = active[i] ? -1 : 0;
+    rh.ray.org_x[i] = origin[i][0], rh.ray.org_y[i] = origin[i][1], rh.ray.org_z[i] = origin[i][2];
+    rh.ray.dir_x[i] = direction[i][0], rh.ray.dir_y[i] = direction[i][1], rh.ray.dir_z[i] = direction[i][2];
+    rh.ray.tnear[i] = 0.0f;
+    rh.ray.tfar[i]  = tfar;
+    rh.ray.mask[i]  = 0xffffffffu;
+    rh.hit.geomID[i]    = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect4(valid, scene, &context, &rh);
+  for(int i = 0; i < 4; ++i)
+  {
+    hits[i] = Hit{};
+    if(!active[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
+      continue;
+    hits[i].t         = rh.ray.tfar[i];
+    hits[i].normal[0] = rh.hit.Ng_x[i], hits[i].normal[1] = rh.hit.Ng_y[i], hits[i].normal[2] = rh.hit.Ng_z[i];
+    hits[i].triangle  = kind == Structure::twoLevel ? clusters->triangle(rh.hit.instID[0][i], rh.hit.primID[i]) : rh.hit.primID[i];
+  }
+}
+
+// Returns a mask of the blocked lanes.
+inline uint32_t occluded4(RTCScene scene, const bool active[4], const float origin[3], const float direction[4][3],
+                          float tnear, float tfar)
+{
+  alignas(16) int valid[4];
+  alignas(16) RTCRay4 ray{};
+  for(int i = 0; i < 4; ++i)
+  {
+    valid[i]     = active[i] ? -1 : 0;
+    ray.org_x[i] = origin[0], ray.org_y[i] = origin[1], ray.org_z[i] = origin[2];
+    ray.dir_x[i] = direction[i][0], ray.dir_y[i] = direction[i][1], ray.dir_z[i] = direction[i][2];
+    ray.tnear[i] = tnear;
+    ray.tfar[i]  = tfar;
+    ray.mask[i]  = 0xffffffffu;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcOccluded4(valid, scene, &context, &ray);
+  uint32_t blocked = 0;
+  for(int i = 0; i < 4; ++i)
+    blocked |= (active[i] && ray.tfar[i] < 0.0f) ? (1u << i) : 0u;
+  return blocked;
+}
+
 std::string embreeVersion();
 
 }  // namespace clusterlab

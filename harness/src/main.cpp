@@ -44,6 +44,7 @@ int main(int argc, char** argv)
   run->add_option("--ao-distance", options.trace.aoDistance, "AO ray length, as a fraction of the scene's diagonal")
       ->capture_default_str()
       ->check(CLI::Range(0.0f, 10.0f));
+  run->add_flag("--packets", options.trace.packets, "Trace flat and two-level in packets of 4 rays (visit counts stay single rays)");
   run->add_option("--threads", options.trace.threads, "Threads for tracing and Embree builds (0: all)")->capture_default_str()->check(CLI::Range(0, 1024));
   run->add_option("--out", options.out, "Results folder (default: results/runs/SCENE-TIME)");
   run->add_flag("!--no-images", options.images, "Skip the images");

@@ -141,7 +141,7 @@ std::string runClusterlab(const RunOptions& options)
   const ClusterItems  items = triangleItems(mesh);
   const Bounds        bounds = meshBounds(mesh);
   const uint32_t      triangleCount = uint32_t(mesh.triangles.size());
-  std::vector<Camera> views = scene.cameras.empty() ? automaticViews(bounds, options.views) : scene.cameras;
+  std::vector<Camera> views = scene.cameras.empty() ? automaticViews(bounds, options.views, float(options.trace.width) / float(std::max(1u, options.trace.height))) : scene.cameras;
   if(views.size() > options.views)
     views.resize(std::max(1u, options.views));
   const TraceSettings& trace = options.trace;
@@ -165,6 +165,12 @@ std::string runClusterlab(const RunOptions& options)
   FlatStructure flat(device, mesh);
   progress("flat SAH cost");
   const double flatCost = flatSahCost(items);
+
+  // A small untimed trace first: thread start-up and Embree's lazy set-up
+  // must not land in the first measured view.
+  TraceSettings warmUp = trace;
+  warmUp.width = std::min(trace.width, 64u), warmUp.height = std::min(trace.height, 48u), warmUp.pixelTimes = false;
+  traceView(flat.scene(), Structure::flat, nullptr, views[0], 0, bounds, warmUp);
 
   std::vector<TracedView> flatViews;
   ViewTotals              flatTotals;
@@ -231,6 +237,7 @@ std::string runClusterlab(const RunOptions& options)
     progress(method + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
     ClusteredStructures structures(device, mesh, clustering, true);
 
+    traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[0], 0, bounds, warmUp);
     ViewTotals twoLevelTotals;
     Agreement  twoLevelAgreement, countingAgreement;
     uint64_t   primaryVisits = 0, aoVisits = 0, primaryRays = 0, aoRays = 0;
@@ -378,7 +385,7 @@ std::string runClusterlab(const RunOptions& options)
            {"settings",
             {{"width", trace.width}, {"height", trace.height}, {"views", views.size()},
              {"camera_source", scene.cameras.empty() ? "automatic" : "gltf"}, {"ao_samples", trace.aoSamples},
-             {"ao_distance", trace.aoDistance}}},
+             {"ao_distance", trace.aoDistance}, {"packets", trace.packets}}},
            {"flat",
             {{"build_seconds", flat.stats().seconds}, {"memory_bytes", flat.stats().bytes},
              {"primary_mrays", flatTotals.primaryMrays()}, {"ao_mrays", flatTotals.aoMrays()}, {"sah_cost", flatCost},

@@ -106,25 +106,35 @@ Bounds meshBounds(const TriangleMesh& mesh)
   return b;
 }
 
-std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count)
+std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count, float aspect)
 {
   const Vec3  centre{(bounds.lo[0] + bounds.hi[0]) / 2, (bounds.lo[1] + bounds.hi[1]) / 2, (bounds.lo[2] + bounds.hi[2]) / 2};
-  const float radius   = std::max(bounds.diagonal() / 2, 1e-6f);
-  const float yfov     = 0.7f;
-  // The bounding sphere fits the view at radius / sin(fov / 2); scenes are
-  // rarely spheres, so come a little closer.
-  const float distance = radius / std::sin(yfov / 2) * 0.8f;
+  const float yfov = 0.7f, tanV = std::tan(yfov / 2), tanH = tanV * aspect;
   // Directions from the centre to the eye: oblique, front, top.
   const Vec3 eyes[3]{normalize({0.8f, 0.65f, 1.0f}), {0, 0, 1}, normalize({0.0f, 1.0f, 0.001f})};
   std::vector<Camera> views;
   for(uint32_t v = 0; v < std::min(count, 3u); ++v)
   {
     Camera c;
-    for(size_t a = 0; a < 3; ++a)
-      c.position[a] = centre[a] + eyes[v][a] * distance;
     c.forward = {-eyes[v][0], -eyes[v][1], -eyes[v][2]};
     c.up      = {0, 1, 0};
     c.yfov    = yfov;
+    // The eye sits at centre - forward * d, with d the smallest distance at
+    // which every corner of the box is inside the view (a corner at (x, y, z)
+    // in camera axes needs d + z >= |x| / tanH and >= |y| / tanV).
+    const Vec3 forward = normalize(c.forward), right = normalize(cross(forward, c.up)), up = cross(right, forward);
+    float      distance = 1e-6f;
+    for(int corner = 0; corner < 8; ++corner)
+    {
+      const Vec3 p{(corner & 1) ? bounds.hi[0] : bounds.lo[0], (corner & 2) ? bounds.hi[1] : bounds.lo[1],
+                   (corner & 4) ? bounds.hi[2] : bounds.lo[2]};
+      const Vec3 o{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+      auto       dot = [&](const Vec3& a) { return a[0] * o[0] + a[1] * o[1] + a[2] * o[2]; };
+      distance = std::max({distance, std::fabs(dot(right)) / tanH - dot(forward), std::fabs(dot(up)) / tanV - dot(forward)});
+    }
+    distance *= 1.05f;
+    for(size_t a = 0; a < 3; ++a)
+      c.position[a] = centre[a] - forward[a] * distance;
     views.push_back(c);
   }
   return views;
@@ -180,15 +190,43 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
 
   auto start = std::chrono::steady_clock::now();
   const bool timed = s.pixelTimes;
-  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-    float          d[3];
-    const uint64_t c0 = timed ? cycleCounter() : 0;
-    primaryRay(camera, s.width, s.height, x, y, d);
-    const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
-    out.primary.hits[size_t(y) * s.width + x] = intersect(scene, kind, clusters, o, d, far);
-    if(timed)
-      out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
-  });
+  if(s.packets && kind != Structure::counting)
+  {
+    // Four horizontally adjacent pixels per packet: each tile row of 16.
+    forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+      if(x % 4 != 0)
+        return;
+      bool  active[4];
+      float origins[4][3], directions[4][3];
+      for(uint32_t i = 0; i < 4; ++i)
+      {
+        active[i] = x + i < s.width;
+        for(int a = 0; a < 3; ++a)
+          origins[i][a] = camera.position[size_t(a)];
+        primaryRay(camera, s.width, s.height, std::min(x + i, s.width - 1), y, directions[i]);
+      }
+      const uint64_t c0 = timed ? cycleCounter() : 0;
+      Hit            hits[4];
+      intersect4(scene, kind, clusters, active, origins, directions, far, hits);
+      const float share = timed ? float(cycleCounter() - c0) / 4.0f : 0.0f;
+      for(uint32_t i = 0; i < 4 && x + i < s.width; ++i)
+      {
+        out.primary.hits[size_t(y) * s.width + x + i] = hits[i];
+        if(timed)
+          out.cycles[size_t(y) * s.width + x + i] = share;
+      }
+    });
+  }
+  else
+    forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+      float          d[3];
+      const uint64_t c0 = timed ? cycleCounter() : 0;
+      primaryRay(camera, s.width, s.height, x, y, d);
+      const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
+      out.primary.hits[size_t(y) * s.width + x] = intersect(scene, kind, clusters, o, d, far);
+      if(timed)
+        out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
+    });
   out.times.primarySeconds = secondsSince(start);
   out.times.primaryRays    = pixels;
 
@@ -212,12 +250,27 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
     primaryRay(camera, s.width, s.height, x, y, d);
     hitFrame(camera, d, hit, p, n);
     uint32_t open = 0;
-    for(uint32_t k = 0; k < s.aoSamples; ++k)
-    {
-      float a[3];
-      aoDirection(n, viewIndex, pixel, k, a);
-      open += occluded(scene, kind, p, a, epsilon, aoDistance) ? 0 : 1;
-    }
+    if(s.packets && kind != Structure::counting)
+      for(uint32_t k = 0; k < s.aoSamples; k += 4)
+      {
+        bool  active[4];
+        float a[4][3];
+        for(uint32_t i = 0; i < 4; ++i)
+        {
+          active[i] = k + i < s.aoSamples;
+          aoDirection(n, viewIndex, pixel, std::min(k + i, s.aoSamples - 1), a[i]);
+        }
+        const uint32_t blocked = occluded4(scene, active, p, a, epsilon, aoDistance);
+        for(uint32_t i = 0; i < 4; ++i)
+          open += (active[i] && !(blocked & (1u << i))) ? 1 : 0;
+      }
+    else
+      for(uint32_t k = 0; k < s.aoSamples; ++k)
+      {
+        float a[3];
+        aoDirection(n, viewIndex, pixel, k, a);
+        open += occluded(scene, kind, p, a, epsilon, aoDistance) ? 0 : 1;
+      }
     out.ao[pixel] = float(open) / float(s.aoSamples);
     if(timed)
       out.cycles[pixel] += float(cycleCounter() - c0);

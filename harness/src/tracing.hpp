@@ -19,8 +19,9 @@ struct Bounds
 Bounds meshBounds(const TriangleMesh& mesh);
 
 // Views framed on the bounds, deterministic: oblique, front, top (the first
-// `count`, at most 3).
-std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count);
+// `count`, at most 3), each as close as the box's corners allow at the
+// image's aspect ratio.
+std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count, float aspect = 4.0f / 3.0f);
 
 struct TraceSettings
 {
@@ -29,6 +30,9 @@ struct TraceSettings
   uint32_t aoSamples  = 8;
   float    aoDistance = 0.1f;  // fraction of the scene's diagonal
   int      threads    = 0;     // 0: all
+  // Trace in packets of 4 rays (rtcIntersect4 / rtcOccluded4) instead of
+  // single rays. Visit counts always use single rays.
+  bool     packets    = false;
   // Read the cycle counter around every pixel (for the trace-time heatmap).
   // Off for the passes that measure rays per second: in a virtual machine the
   // counter can cost as much as a ray.
