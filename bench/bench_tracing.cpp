@@ -2,8 +2,8 @@
 //
 //   HarnessOverhead: flat-BVH primary rays through the harness (traceView)
 //     against a minimal loop over the same rays written directly against
-//     Embree; counter harness_over_direct is their throughput ratio, measured
-//     in one run (each benchmark reports Mrays_per_s; compare them).
+//     Embree, alternating in one run; counter harness_over_direct is their
+//     throughput ratio. HarnessPrimary and DirectPrimary time each alone.
 //   StructureBuild: the flat build of a mesh and the two-level build of the
 //     same triangles in about 10,000 clusters (bottom levels in parallel).
 // Arguments: --triangles=N (default 1000000), --size=W (image width, 4:3).
@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/parallel_for.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -71,12 +72,8 @@ void HarnessPrimary(benchmark::State& state)
 }
 
 // The same rays, the same tiles, straight to rtcIntersect1.
-void DirectPrimary(benchmark::State& state)
+void directTrace(Fixture& f, const TraceSettings& s, std::vector<float>& t)
 {
-  Fixture&            f = fixture();
-  const TraceSettings s = primaryOnly();
-  std::vector<float>  t(size_t(s.width) * s.height);
-  for(auto _ : state)
   {
     const uint32_t tilesX = (s.width + 15) / 16, tilesY = (s.height + 15) / 16;
     tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
@@ -100,7 +97,39 @@ void DirectPrimary(benchmark::State& state)
     });
     benchmark::DoNotOptimize(t.data());
   }
+}
+
+void DirectPrimary(benchmark::State& state)
+{
+  Fixture&            f = fixture();
+  const TraceSettings s = primaryOnly();
+  std::vector<float>  t(size_t(s.width) * s.height);
+  for(auto _ : state)
+    directTrace(f, s, t);
   state.counters["Mrays_per_s"] = benchmark::Counter(double(s.width) * s.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Both loops alternately in every iteration, so that the machine's drift hits
+// both alike: harness_over_direct is the harness's throughput over the
+// direct loop's, measured in one run.
+void HarnessOverhead(benchmark::State& state)
+{
+  Fixture&            f = fixture();
+  const TraceSettings s = primaryOnly();
+  std::vector<float>  t(size_t(s.width) * s.height);
+  TracedView          v;
+  double              harnessSeconds = 0, directSeconds = 0;
+  for(auto _ : state)
+  {
+    auto start = std::chrono::steady_clock::now();
+    traceView(f.flat->scene(), Structure::flat, nullptr, f.camera, 0, f.bounds, s, v);
+    auto middle = std::chrono::steady_clock::now();
+    directTrace(f, s, t);
+    auto end = std::chrono::steady_clock::now();
+    harnessSeconds += std::chrono::duration<double>(middle - start).count();
+    directSeconds += std::chrono::duration<double>(end - middle).count();
+  }
+  state.counters["harness_over_direct"] = directSeconds / harnessSeconds;
 }
 
 void FlatBuild(benchmark::State& state)
@@ -134,6 +163,7 @@ void TwoLevelBuild(benchmark::State& state)
 
 }  // namespace
 
+BENCHMARK(HarnessOverhead)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(4.0);
 BENCHMARK(HarnessPrimary)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(DirectPrimary)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(FlatBuild)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);

@@ -166,25 +166,30 @@ enum class Structure
 
 // Closest hit of one ray; for the counting structure `visits` receives the
 // cluster boxes entered. Inline: it is the inner loop of every trace.
-inline Hit intersect(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const float origin[3],
-              const float direction[3], float tfar, uint32_t* visits = nullptr)
+inline void intersect(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const float origin[3],
+                      const float direction[3], float tfar, Hit& hit, uint32_t* visits = nullptr)
 {
-  RTCRayHit rh{};
+  RTCRayHit rh;
   rh.ray.org_x = origin[0], rh.ray.org_y = origin[1], rh.ray.org_z = origin[2];
   rh.ray.dir_x = direction[0], rh.ray.dir_y = direction[1], rh.ray.dir_z = direction[2];
   rh.ray.tnear = 0.0f;
   rh.ray.tfar  = tfar;
+  rh.ray.time  = 0.0f;
   rh.ray.mask  = 0xffffffffu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.ray.id    = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID    = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   CountingContext ctx;
   rtcInitIntersectContext(&ctx.context);
   rtcIntersect1(scene, &ctx.context, &rh);
   if(visits)
     *visits = ctx.visits;
-  Hit hit;
   if(rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
-    return hit;
+  {
+    hit.triangle = kNoHit;
+    return;
+  }
   hit.t         = rh.ray.tfar;
   hit.normal[0] = rh.hit.Ng_x, hit.normal[1] = rh.hit.Ng_y, hit.normal[2] = rh.hit.Ng_z;
   switch(kind)
@@ -199,6 +204,13 @@ inline Hit intersect(RTCScene scene, Structure kind, const ClusteredStructures* 
       hit.triangle = clusters->triangle(rh.hit.geomID, rh.hit.primID);
       break;
   }
+}
+
+inline Hit intersect(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const float origin[3],
+                     const float direction[3], float tfar, uint32_t* visits = nullptr)
+{
+  Hit hit;
+  intersect(scene, kind, clusters, origin, direction, tfar, hit, visits);
   return hit;
 }
 

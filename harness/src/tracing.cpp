@@ -223,7 +223,7 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
       const uint64_t c0 = timed ? cycleCounter() : 0;
       primaryRay(camera, s.width, s.height, x, y, d);
       const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
-      out.primary.hits[size_t(y) * s.width + x] = intersect(scene, kind, clusters, o, d, far);
+      intersect(scene, kind, clusters, o, d, far, out.primary.hits[size_t(y) * s.width + x]);
       if(timed)
         out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
     });
