@@ -740,7 +740,11 @@ void Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
   forEachChunk(parallel, (n + kPartitionChunk - 1) / kPartitionChunk, [&](size_t c) {
     const uint32_t end = std::min(n, uint32_t(c + 1) * kPartitionChunk);
     for(uint32_t k = uint32_t(c) * kPartitionChunk; k < end; ++k)
+    {
+      if(k + 64 < end)
+        __builtin_prefetch(&m_sides[list[k + 64]], 1);
       m_sides[list[k]] = k < position ? 1 : 0;
+    }
   });
   for(uint32_t other = 0; other < 3; ++other)
     if(other != axis)
@@ -760,6 +764,8 @@ void Bisection::stablePartition(uint32_t* list, const Node& node)
     uint32_t left = 0, right = 0;
     for(uint32_t k = 0; k < n; ++k)
     {
+      if(k + 64 < n)
+        __builtin_prefetch(&sides[items[k + 64]]);
       const uint32_t item = items[k];
       const uint32_t side = sides[item];
       items[left]         = item;
@@ -789,6 +795,8 @@ void Bisection::stablePartition(uint32_t* list, const Node& node)
     uint32_t       right = totalLeft + (begin - leftCounts[c]);
     for(uint32_t k = begin; k < end; ++k)
     {
+      if(k + 64 < end)
+        __builtin_prefetch(&sides[items[k + 64]]);
       const uint32_t item = items[k];
       const uint32_t side = sides[item];
       temp[side ? left : right] = item;  // a select, not a branch
