@@ -119,15 +119,20 @@ void HarnessOverhead(benchmark::State& state)
   std::vector<float>  t(size_t(s.width) * s.height);
   TracedView          v;
   double              harnessSeconds = 0, directSeconds = 0;
+  bool harnessFirst = true;  // alternated, so neither always runs on warm caches
   for(auto _ : state)
   {
-    auto start = std::chrono::steady_clock::now();
-    traceView(f.flat->scene(), Structure::flat, nullptr, f.camera, 0, f.bounds, s, v);
-    auto middle = std::chrono::steady_clock::now();
-    directTrace(f, s, t);
-    auto end = std::chrono::steady_clock::now();
-    harnessSeconds += std::chrono::duration<double>(middle - start).count();
-    directSeconds += std::chrono::duration<double>(end - middle).count();
+    for(int pass = 0; pass < 2; ++pass)
+    {
+      const bool harness = (pass == 0) == harnessFirst;
+      const auto start   = std::chrono::steady_clock::now();
+      if(harness)
+        traceView(f.flat->scene(), Structure::flat, nullptr, f.camera, 0, f.bounds, s, v);
+      else
+        directTrace(f, s, t);
+      (harness ? harnessSeconds : directSeconds) += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    harnessFirst = !harnessFirst;
   }
   state.counters["harness_over_direct"] = directSeconds / harnessSeconds;
 }
