@@ -3,16 +3,15 @@
 #include <algorithm>
 
 namespace clusterlab {
-namespace {
 
-double halfArea(const nvcluster_AABB& b)
+double boxHalfArea(const nvcluster_AABB& b)
 {
   const double sx = double(b.bboxMax[0]) - b.bboxMin[0], sy = double(b.bboxMax[1]) - b.bboxMin[1],
                sz = double(b.bboxMax[2]) - b.bboxMin[2];
   return sx * (sy + sz) + sy * sz;
 }
 
-void grow(nvcluster_AABB& into, const nvcluster_AABB& b)
+void growBox(nvcluster_AABB& into, const nvcluster_AABB& b)
 {
   for(int k = 0; k < 3; ++k)
   {
@@ -20,8 +19,6 @@ void grow(nvcluster_AABB& into, const nvcluster_AABB& b)
     into.bboxMax[k] = std::max(into.bboxMax[k], b.bboxMax[k]);
   }
 }
-
-}  // namespace
 
 ClusterStats clusterStats(std::span<const nvcluster_AABB> boxes, std::span<const nvcluster_Range> clusters,
                           std::span<const uint32_t> items, uint32_t maxClusterSize)
@@ -34,14 +31,14 @@ ClusterStats clusterStats(std::span<const nvcluster_AABB> boxes, std::span<const
   {
     nvcluster_AABB b{};
     for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
-      grow(b, boxes[items[k]]);
-    grow(root, b);
-    clusterArea += halfArea(b);
+      growBox(b, boxes[items[k]]);
+    growBox(root, b);
+    clusterArea += boxHalfArea(b);
     clustered += r.count;
   }
   stats.clusterCount = uint32_t(clusters.size());
   stats.fill         = clusters.empty() ? 0.0 : double(clustered) / (double(clusters.size()) * maxClusterSize);
-  stats.saRatio      = clusters.empty() ? 0.0 : clusterArea / halfArea(root);
+  stats.saRatio      = clusters.empty() ? 0.0 : clusterArea / boxHalfArea(root);
   return stats;
 }
 

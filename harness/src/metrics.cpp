@@ -6,22 +6,6 @@
 namespace clusterlab {
 namespace {
 
-double halfAreaOf(const nvcluster_AABB& b)
-{
-  const double sx = double(b.bboxMax[0]) - b.bboxMin[0], sy = double(b.bboxMax[1]) - b.bboxMin[1],
-               sz = double(b.bboxMax[2]) - b.bboxMin[2];
-  return sx * (sy + sz) + sy * sz;
-}
-
-void grow(nvcluster_AABB& into, const nvcluster_AABB& b)
-{
-  for(int k = 0; k < 3; ++k)
-  {
-    into.bboxMin[k] = std::min(into.bboxMin[k], b.bboxMin[k]);
-    into.bboxMax[k] = std::max(into.bboxMax[k], b.bboxMax[k]);
-  }
-}
-
 // Binned SAH (16 bins on centroids, the longest centroid axis), recursive
 // over an index range.
 struct SahBuilder
@@ -39,17 +23,17 @@ struct SahBuilder
     float          lo[3]{3e38f, 3e38f, 3e38f}, hi[3]{-3e38f, -3e38f, -3e38f};
     for(uint32_t k = begin; k < end; ++k)
     {
-      grow(box, boxes[order[k]]);
+      growBox(box, boxes[order[k]]);
       for(int a = 0; a < 3; ++a)
         lo[a] = std::min(lo[a], centre(order[k], a)), hi[a] = std::max(hi[a], centre(order[k], a));
     }
     const uint32_t n = end - begin;
     if(n <= leafSize || depth > 64)
     {
-      cost += double(n) * halfAreaOf(box);
+      cost += double(n) * boxHalfArea(box);
       return;
     }
-    cost += halfAreaOf(box);  // traversal of this inner node
+    cost += boxHalfArea(box);  // traversal of this inner node
     const int   axis   = (hi[0] - lo[0] >= hi[1] - lo[1] && hi[0] - lo[0] >= hi[2] - lo[2]) ? 0 : (hi[1] - lo[1] >= hi[2] - lo[2] ? 1 : 2);
     const float extent = hi[axis] - lo[axis];
     uint32_t    middle = begin + n / 2;
@@ -64,7 +48,7 @@ struct SahBuilder
       for(uint32_t k = begin; k < end; ++k)
       {
         const int b = binOf(order[k]);
-        grow(binBox[b], boxes[order[k]]);
+        growBox(binBox[b], boxes[order[k]]);
         ++binCount[b];
       }
       double         best = 1e300;
@@ -73,15 +57,15 @@ struct SahBuilder
       uint32_t       leftCount = 0;
       for(int s = 1; s < kBins; ++s)
       {
-        grow(left, binBox[s - 1]);
+        growBox(left, binBox[s - 1]);
         leftCount += binCount[s - 1];
         nvcluster_AABB right{};
         uint32_t       rightCount = 0;
         for(int b = s; b < kBins; ++b)
-          grow(right, binBox[b]), rightCount += binCount[b];
+          growBox(right, binBox[b]), rightCount += binCount[b];
         if(leftCount == 0 || rightCount == 0)
           continue;
-        const double c = halfAreaOf(left) * leftCount + halfAreaOf(right) * rightCount;
+        const double c = boxHalfArea(left) * leftCount + boxHalfArea(right) * rightCount;
         if(c < best)
           best = c, bestSplit = s;
       }
@@ -118,8 +102,8 @@ double flatSahCost(const ClusterItems& items)
 {
   nvcluster_AABB root{};
   for(const nvcluster_AABB& b : items.boxes)
-    grow(root, b);
-  return sahCost(items.boxes, 4, halfAreaOf(root));
+    growBox(root, b);
+  return sahCost(items.boxes, 4, boxHalfArea(root));
 }
 
 ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& items, const Clustering& clustering,
@@ -129,8 +113,8 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
   m.basic = clusterStats(items.boxes, clustering.ranges, clustering.items, maxClusterSize);
   nvcluster_AABB root{};
   for(const nvcluster_AABB& b : items.boxes)
-    grow(root, b);
-  const double rootHalfArea = halfAreaOf(root);
+    growBox(root, b);
+  const double rootHalfArea = boxHalfArea(root);
 
   std::vector<nvcluster_AABB> clusterBoxes(clustering.ranges.size());
   std::vector<uint32_t>       vertices;
@@ -143,7 +127,7 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
     for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
     {
       const uint32_t t = clustering.items[k];
-      grow(clusterBoxes[c], items.boxes[t]);
+      growBox(clusterBoxes[c], items.boxes[t]);
       own.push_back(items.boxes[t]);
       vertices.insert(vertices.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
     }
@@ -180,7 +164,7 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
         empty |= x.bboxMin[k] > x.bboxMax[k];
       }
       if(!empty)
-        overlap += halfAreaOf(x);
+        overlap += boxHalfArea(x);
     }
   }
   m.overlapRatio = rootHalfArea > 0 ? overlap / rootHalfArea : 0.0;
@@ -189,7 +173,7 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
   const double topCost = sahCost(clusterBoxes, 1, rootHalfArea);
   double       topLeaves = 0.0;
   for(const nvcluster_AABB& b : clusterBoxes)
-    topLeaves += halfAreaOf(b) / rootHalfArea;
+    topLeaves += boxHalfArea(b) / rootHalfArea;
   m.sahCostRatio = flatCost > 0 ? (topCost - topLeaves + bottomCost) / flatCost : 0.0;
   return m;
 }
