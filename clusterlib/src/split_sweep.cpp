@@ -30,6 +30,29 @@ float* growScratch(SweepScratch& scratch, uint32_t size)
   return scratch.boxes.data();
 }
 
+// Positions [k, size) one at a time with the scalar model, the left box
+// starting as l: the whole of the scalar sweep, and the tail of the SSE one.
+void sweepScalarFrom(const SweepInput& in, const float* gathered, const float* right, uint32_t k, Aabb l, SweepResult& best)
+{
+  for(; k < in.size; ++k)
+  {
+    const float*   g  = gathered + k * kFloatsPerBox;
+    const float*   rk = right + k * kFloatsPerBox;
+    const Aabb     rBox{{rk[0], rk[1], rk[2]}, {rk[4], rk[5], rk[6]}};
+    const uint32_t i = in.chunkBegin + k;
+    if(i > 0 && in.underfill[k] != kNotAdmissible)
+    {
+      float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]), in.costUnderfill,
+                             in.costOverlap);
+      if(in.extra)
+        cost += in.extra[k];
+      if(cost < best.cost)
+        best = SweepResult{cost, i, l, rBox};
+    }
+    l = unite(l, Aabb{{g[0], g[1], g[2]}, {g[4], g[5], g[6]}});
+  }
+}
+
 }  // namespace
 
 SweepResult sweepChunkScalar(const SweepInput& in, SweepScratch& scratch)
@@ -51,25 +74,8 @@ SweepResult sweepChunkScalar(const SweepInput& in, SweepScratch& scratch)
     }
   }
   SweepResult best;
-  best.cost     = in.bound;
-  Aabb        l = in.leftBefore;
-  for(uint32_t k = 0; k < in.size; ++k)
-  {
-    const float* g = gathered + k * kFloatsPerBox;
-    const float* rk = right + k * kFloatsPerBox;
-    const Aabb   rBox{{rk[0], rk[1], rk[2]}, {rk[4], rk[5], rk[6]}};
-    const uint32_t i = in.chunkBegin + k;
-    if(i > 0 && in.underfill[k] != kNotAdmissible)
-    {
-      float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]),
-                             in.costUnderfill, in.costOverlap);
-      if(in.extra)
-        cost += in.extra[k];
-      if(cost < best.cost)
-        best = SweepResult{cost, i, l, rBox};
-    }
-    l = unite(l, Aabb{{g[0], g[1], g[2]}, {g[4], g[5], g[6]}});
-  }
+  best.cost = in.bound;
+  sweepScalarFrom(in, gathered, right, 0, in.leftBefore, best);
   return best;
 }
 
@@ -280,24 +286,7 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
     float lo[4], hi[4];
     _mm_storeu_ps(lo, lLo);
     _mm_storeu_ps(hi, lHi);
-    Aabb l{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
-    for(; k < in.size; ++k)
-    {
-      const float*   g  = gathered + k * kFloatsPerBox;
-      const float*   rk = right + k * kFloatsPerBox;
-      const Aabb     rBox{{rk[0], rk[1], rk[2]}, {rk[4], rk[5], rk[6]}};
-      const uint32_t i = in.chunkBegin + k;
-      if(i > 0 && in.underfill[k] != kNotAdmissible)
-      {
-        float cost = splitCost(i, in.nodeCount, l, rBox, in.nodeHalfArea, uint32_t(in.underfill[k]),
-                               in.costUnderfill, kOverlap ? in.costOverlap : 0.0f);
-        if(in.extra)
-          cost += in.extra[k];
-        if(cost < best.cost)
-          best = SweepResult{cost, i, l, rBox};
-      }
-      l = unite(l, Aabb{{g[0], g[1], g[2]}, {g[4], g[5], g[6]}});
-    }
+    sweepScalarFrom(in, gathered, right, k, Aabb{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}}, best);
   }
   return best;
 }
