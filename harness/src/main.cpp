@@ -4,8 +4,10 @@
 #include "run.hpp"
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include <cstdio>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -45,7 +47,7 @@ int main(int argc, char** argv)
       ->capture_default_str()
       ->check(CLI::Range(0.0f, 10.0f));
   run->add_flag("--packets", options.trace.packets, "Trace flat and two-level in packets of 4 rays (visit counts stay single rays)");
-  run->add_option("--threads", options.trace.threads, "Threads for tracing and Embree builds (0: all)")->capture_default_str()->check(CLI::Range(0, 1024));
+  run->add_option("--threads", options.trace.threads, "Threads for clustering, builds and tracing (0: all)")->capture_default_str()->check(CLI::Range(0, 1024));
   run->add_option("--out", options.out, "Results folder (default: results/runs/SCENE-TIME)");
   run->add_flag("!--no-images", options.images, "Skip the images");
 
@@ -83,6 +85,10 @@ int main(int argc, char** argv)
       throw std::runtime_error("--min-size must not exceed --max-size");
     for(int i = 0; i < argc; ++i)
       options.commandLine += (i ? " " : "") + std::string(argv[i]);
+    // --threads limits every parallel step: clustering, builds and tracing.
+    std::unique_ptr<tbb::global_control> threadLimit;
+    if(options.trace.threads > 0)
+      threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(options.trace.threads));
     const std::string folder = runClusterlab(options);
     std::printf("results: %s\n", folder.c_str());
     return 0;
