@@ -83,6 +83,8 @@ int main(int argc, char** argv)
       throw std::runtime_error("--method lists no method");
     if(options.cluster.minSize > options.cluster.maxSize)
       throw std::runtime_error("--min-size must not exceed --max-size");
+    if(options.cluster.maxVertices != 0 && options.cluster.maxVertices < 3)
+      throw std::runtime_error("--max-vertices must be 0 (no limit) or at least 3, a triangle's vertices");
     for(int i = 0; i < argc; ++i)
       options.commandLine += (i ? " " : "") + std::string(argv[i]);
     // --threads limits every parallel step: clustering, builds and tracing.
