@@ -9,6 +9,8 @@
 //   sides[n]   per item: 1 if it goes to the left child of the node being split.
 //   temp[n]    stable-partition scratch, indexed like the lists, so nodes being
 //              split at the same time never share any of it.
+//   underfill[n] per position of the node being split: kNotAdmissible, or the
+//              items missing to fill both sides (shared by the three axes).
 //   positions, with connectivity: per item, its position in each list and
 //              the number of the node that wrote them, written for a node's
 //              items before its connections are read; an entry with another
@@ -34,7 +36,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-
 
 namespace nvcluster {
 namespace {
