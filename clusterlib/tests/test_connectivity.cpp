@@ -80,6 +80,25 @@ std::vector<uint32_t> flatIndices(const Mesh& mesh)
   return indices;
 }
 
+// A mesh's triangle items with its index buffer as itemVertices.
+struct MeshInput
+{
+  Items                 items;
+  std::vector<uint32_t> vertices;
+  nvcluster_Input       input;
+
+  explicit MeshInput(const Mesh& mesh)
+      : items(mesh.items())
+      , vertices(flatIndices(mesh))
+      , input(items.input())
+  {
+    input.itemVertices = vertices.data();
+    input.vertexCount  = uint32_t(mesh.positions.size());
+  }
+  MeshInput(const MeshInput&)            = delete;  // input points into the members
+  MeshInput& operator=(const MeshInput&) = delete;
+};
+
 nvcluster_Config limitConfig(uint32_t maxSize, uint32_t maxVertices, float costUnderfillVertices = 0.0f)
 {
   nvcluster_Config config    = makeConfig(1, maxSize);
@@ -240,11 +259,9 @@ TEST(VertexLimit, DisconnectedQuadsOnePerCluster)
 TEST(VertexLimit, ZeroMeansNoLimit)
 {
   const Mesh            mesh     = gridMesh(20, 20);
-  const Items           items    = mesh.items();
-  std::vector<uint32_t> vertices = flatIndices(mesh);
-  nvcluster_Input       input    = items.input();
-  input.itemVertices             = vertices.data();
-  input.vertexCount              = uint32_t(mesh.positions.size());
+  const MeshInput       meshInput(mesh);
+  const std::vector<uint32_t>& vertices = meshInput.vertices;
+  const nvcluster_Input input    = meshInput.input;
   nvcluster_Config noLimit       = makeConfig(32, 128);
   nvcluster_Config zero          = noLimit;
   zero.maxClusterVertices        = 0;
@@ -260,15 +277,14 @@ namespace {
 
 void expectLimitsHold(const Mesh& mesh, const std::string& name)
 {
-  const Items           items    = mesh.items();
-  std::vector<uint32_t> vertices = flatIndices(mesh);
+  const MeshInput              meshInput(mesh);
+  const Items&                 items    = meshInput.items;
+  const std::vector<uint32_t>& vertices = meshInput.vertices;
   for(uint32_t maxSize : {64u, 128u, 256u})
     for(uint32_t maxVertices : {64u, 128u, 255u, 256u})
     {
       SCOPED_TRACE(name + " size " + std::to_string(maxSize) + " vertices " + std::to_string(maxVertices));
-      nvcluster_Input input = items.input();
-      input.itemVertices    = vertices.data();
-      input.vertexCount     = uint32_t(mesh.positions.size());
+      const nvcluster_Input input = meshInput.input;
       const nvcluster_Config          config = limitConfig(maxSize, maxVertices);
       const nvcluster::ClusterStorage result = build(input, config);
       // Every item once, contiguous tiling.
@@ -315,11 +331,8 @@ TEST(VertexLimit, PropertiesOnSharedScenes)
 TEST(VertexLimit, Deterministic)
 {
   const Mesh            mesh     = gridMesh(220, 210);
-  const Items           items    = mesh.items();
-  std::vector<uint32_t> vertices = flatIndices(mesh);
-  nvcluster_Input       input    = items.input();
-  input.itemVertices             = vertices.data();
-  input.vertexCount              = uint32_t(mesh.positions.size());
+  const MeshInput       meshInput(mesh);
+  const nvcluster_Input input    = meshInput.input;
   for(const nvcluster_Config& config : {limitConfig(128, 128), limitConfig(64, 64, 0.5f)})
   {
     const nvcluster::ClusterStorage sequential = build(input, config, false);
@@ -341,11 +354,9 @@ TEST(VertexLimit, UnderfillVerticesFillsClustersBetter)
   // costUnderfillVertices = 1 the splits favour full vertex counts, so the
   // mean unique-vertex fill rises and the cluster count does not.
   const Mesh            mesh     = gridMesh(64, 64);
-  const Items           items    = mesh.items();
-  std::vector<uint32_t> vertices = flatIndices(mesh);
-  nvcluster_Input       input    = items.input();
-  input.itemVertices             = vertices.data();
-  input.vertexCount              = uint32_t(mesh.positions.size());
+  const MeshInput       meshInput(mesh);
+  const std::vector<uint32_t>& vertices = meshInput.vertices;
+  const nvcluster_Input input    = meshInput.input;
   auto stats = [&](float costUnderfillVertices) {
     const nvcluster::ClusterStorage result = build(input, limitConfig(128, 64, costUnderfillVertices));
     const std::vector<uint32_t>     counts = clusterVertexCounts(result, vertices, 3);
