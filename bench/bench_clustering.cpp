@@ -51,7 +51,8 @@ std::vector<std::string> splitList(const std::string& s, char separator)
 
 std::string sharedScenePath(const std::string& name)
 {
-  for(const std::string& root : {std::string(CLUSTERLAB_SOURCE_DIR) + "/../shared/scenes/", std::string("../shared/scenes/")})
+  for(const std::string& root :
+      {std::string(CLUSTERLAB_SOURCE_DIR) + "/../shared/scenes/", std::string("../shared/scenes/")})
     if(std::filesystem::exists(root + name + ".glb"))
       return root + name + ".glb";
   return {};
@@ -143,8 +144,8 @@ double meanVertexFill(const NamedItems& mesh, const nvcluster::ClusterStorage& s
   return s.clusterItemRanges.empty() ? 0.0 : fill / double(s.clusterItemRanges.size());
 }
 
-void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> mesh, nvcluster_Config config, int threads,
-                         Adjacency adjacency)
+void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> mesh, nvcluster_Config config,
+                         int threads, Adjacency adjacency)
 {
   std::unique_ptr<tbb::global_control> limit;
   if(threads > 1)
@@ -158,8 +159,9 @@ void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> me
   if(adjacency != Adjacency::none)
   {
     connections = nvcluster::makeTriangleConnections(mesh->indices.data(), uint32_t(mesh->items.boxes.size()),
-                                                     adjacency == Adjacency::edges ? nvcluster::TriangleAdjacency::SharedEdges :
-                                                                                     nvcluster::TriangleAdjacency::SharedVertices);
+                                                     adjacency == Adjacency::edges
+                                                         ? nvcluster::TriangleAdjacency::SharedEdges
+                                                         : nvcluster::TriangleAdjacency::SharedVertices);
     connections.attach(input);
   }
   const bool vertexLimit = config.maxClusterVertices != 0 && config.maxClusterVertices != ~0u;
@@ -173,11 +175,11 @@ void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> me
   size_t                    peakBytes = 0;
   for(auto _ : state)
   {
-    storage = {};
+    storage             = {};
     const size_t before = clusterlab::bench::heapBytesInUse();
     clusterlab::bench::resetHeapPeak();
     const nvcluster_Result result = nvcluster::generateClusters(context, config, input, storage);
-    peakBytes = std::max(peakBytes, clusterlab::bench::heapPeakBytes() - before);
+    peakBytes                     = std::max(peakBytes, clusterlab::bench::heapPeakBytes() - before);
     if(result != NVCLUSTER_SUCCESS)
     {
       state.SkipWithError(nvclusterResultString(result));
@@ -189,7 +191,7 @@ void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> me
 
   const clusterlab::ClusterStats stats =
       clusterlab::clusterStats(mesh->items.boxes, storage.clusterItemRanges, storage.items, config.maxClusterSize);
-  const double n            = double(input.itemCount);
+  const double n                   = double(input.itemCount);
   state.counters["Mtris_per_s"]    = benchmark::Counter(n * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["triangles"]      = n;
   state.counters["clusters"]       = stats.clusterCount;
@@ -204,9 +206,10 @@ void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> me
 
 int main(int argc, char** argv)
 {
-  std::string meshList = "terrain:1000000,terrain:4000000,bunny,kicad_samtec_fmc,q3_oa_minia,q3_oacmpctf3,torcs_forza,fg_terrain_reykjavik";
-  std::string configList = "32/128/0.1/0.1";
-  std::string threadList = "1,2";
+  std::string meshList = "terrain:1000000,terrain:4000000,bunny,kicad_samtec_fmc,q3_oa_minia,q3_oacmpctf3,torcs_forza,"
+                         "fg_terrain_reykjavik";
+  std::string configList    = "32/128/0.1/0.1";
+  std::string threadList    = "1,2";
   std::string adjacencyList = "none";
   std::string vertexList    = "0";
   std::vector<char*> rest{argv[0]};
@@ -237,7 +240,8 @@ int main(int argc, char** argv)
     nvcluster_Config config{};
     if(!parseConfig(spec, config))
     {
-      std::fprintf(stderr, "bench_clustering: bad --config entry '%s' (want MIN/MAX/UNDERFILL/OVERLAP[/PRESPLIT])\n", spec.c_str());
+      std::fprintf(stderr, "bench_clustering: bad --config entry '%s' (want MIN/MAX/UNDERFILL/OVERLAP[/PRESPLIT])\n",
+                   spec.c_str());
       return 2;
     }
     configs.push_back(config);
@@ -255,20 +259,22 @@ int main(int argc, char** argv)
         for(const std::string& vertices : splitList(vertexList, ','))
           for(const std::string& t : splitList(threadList, ','))
           {
-            const Adjacency adjacency = adjacencyName == "edges" ? Adjacency::edges :
-                                        adjacencyName == "vertices" ? Adjacency::vertices : Adjacency::none;
+            const Adjacency adjacency = adjacencyName == "edges"      ? Adjacency::edges
+                                        : adjacencyName == "vertices" ? Adjacency::vertices
+                                                                      : Adjacency::none;
             if(adjacency == Adjacency::none && adjacencyName != "none")
             {
-              std::fprintf(stderr, "bench_clustering: bad --adjacency '%s' (none, edges or vertices)\n", adjacencyName.c_str());
+              std::fprintf(stderr, "bench_clustering: bad --adjacency '%s' (none, edges or vertices)\n",
+                           adjacencyName.c_str());
               return 2;
             }
             config.maxClusterVertices = uint32_t(std::stoul(vertices));
             const int threads         = std::max(1, std::atoi(t.c_str()));
             char      name[320];
-            std::snprintf(name, sizeof(name), "Clustering/%s/[%u,%u]/u%g/o%g/p%u/adj:%s/v%u/threads:%d", mesh->name.c_str(),
-                          config.minClusterSize, config.maxClusterSize, double(config.costUnderfill),
-                          double(config.costOverlap), config.preSplitThreshold, adjacencyName.c_str(),
-                          config.maxClusterVertices, threads);
+            std::snprintf(name, sizeof(name), "Clustering/%s/[%u,%u]/u%g/o%g/p%u/adj:%s/v%u/threads:%d",
+                          mesh->name.c_str(), config.minClusterSize, config.maxClusterSize,
+                          double(config.costUnderfill), double(config.costOverlap), config.preSplitThreshold,
+                          adjacencyName.c_str(), config.maxClusterVertices, threads);
             benchmark::RegisterBenchmark(name, benchmarkClustering, mesh, config, threads, adjacency)
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();

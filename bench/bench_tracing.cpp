@@ -68,7 +68,8 @@ void HarnessPrimary(benchmark::State& state)
     traceView(f.flat->scene(), Structure::flat, nullptr, f.camera, 0, f.bounds, s, v);
     benchmark::DoNotOptimize(v.primary.hits.data());
   }
-  state.counters["Mrays_per_s"] = benchmark::Counter(double(s.width) * s.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mrays_per_s"] =
+      benchmark::Counter(double(s.width) * s.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The same rays, the same tiles, straight to rtcIntersect1.
@@ -77,7 +78,7 @@ void directTrace(Fixture& f, const TraceSettings& s, std::vector<float>& t)
   {
     const uint32_t tilesX = (s.width + 15) / 16, tilesY = (s.height + 15) / 16;
     tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
-      const uint32_t x0 = (tile % tilesX) * 16, y0 = (tile / tilesX) * 16;
+      const uint32_t      x0 = (tile % tilesX) * 16, y0 = (tile / tilesX) * 16;
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
       for(uint32_t y = y0; y < std::min(s.height, y0 + 16); ++y)
@@ -88,8 +89,8 @@ void directTrace(Fixture& f, const TraceSettings& s, std::vector<float>& t)
           RTCRayHit rh{};
           rh.ray.org_x = f.camera.position[0], rh.ray.org_y = f.camera.position[1], rh.ray.org_z = f.camera.position[2];
           rh.ray.dir_x = d[0], rh.ray.dir_y = d[1], rh.ray.dir_z = d[2];
-          rh.ray.tfar  = 3e38f;
-          rh.ray.mask  = 0xffffffffu;
+          rh.ray.tfar   = 3e38f;
+          rh.ray.mask   = 0xffffffffu;
           rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
           rtcIntersect1(f.flat->scene(), &context, &rh);
           t[size_t(y) * s.width + x] = rh.ray.tfar;
@@ -106,7 +107,8 @@ void DirectPrimary(benchmark::State& state)
   std::vector<float>  t(size_t(s.width) * s.height);
   for(auto _ : state)
     directTrace(f, s, t);
-  state.counters["Mrays_per_s"] = benchmark::Counter(double(s.width) * s.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mrays_per_s"] =
+      benchmark::Counter(double(s.width) * s.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // Both loops alternately in every iteration, so that the machine's drift hits
@@ -119,7 +121,7 @@ void HarnessOverhead(benchmark::State& state)
   std::vector<float>  t(size_t(s.width) * s.height);
   TracedView          v;
   double              harnessSeconds = 0, directSeconds = 0;
-  bool harnessFirst = true;  // alternated, so neither always runs on warm caches
+  bool                harnessFirst = true;  // alternated, so neither always runs on warm caches
   for(auto _ : state)
   {
     for(int pass = 0; pass < 2; ++pass)
@@ -130,7 +132,8 @@ void HarnessOverhead(benchmark::State& state)
         traceView(f.flat->scene(), Structure::flat, nullptr, f.camera, 0, f.bounds, s, v);
       else
         directTrace(f, s, t);
-      (harness ? harnessSeconds : directSeconds) += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      (harness ? harnessSeconds : directSeconds) +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     harnessFirst = !harnessFirst;
   }
@@ -150,12 +153,12 @@ void FlatBuild(benchmark::State& state)
 
 void TwoLevelBuild(benchmark::State& state)
 {
-  Fixture&          f       = fixture();
-  const ClusterItems items  = triangleItems(f.mesh);
-  ClusterSettings   settings;
+  Fixture&           f     = fixture();
+  const ClusterItems items = triangleItems(f.mesh);
+  ClusterSettings    settings;
   settings.maxSize = settings.minSize = uint32_t(f.mesh.triangles.size() / 10000);
-  double            seconds = 0;
-  const Clustering  clustering = makeClustering("clusterlib", f.mesh, items, settings, true, seconds);
+  double           seconds            = 0;
+  const Clustering clustering         = makeClustering("clusterlib", f.mesh, items, settings, true, seconds);
   for(auto _ : state)
   {
     ClusteredStructures s(*f.device, f.mesh, clustering, true);

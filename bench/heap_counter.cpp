@@ -18,8 +18,8 @@ void* countedAllocate(size_t size)
   if(block == nullptr)
     throw std::bad_alloc();
   *static_cast<size_t*>(block) = size;
-  const size_t now = g_inUse.fetch_add(size, std::memory_order_relaxed) + size;
-  size_t       peak = g_peak.load(std::memory_order_relaxed);
+  const size_t now             = g_inUse.fetch_add(size, std::memory_order_relaxed) + size;
+  size_t       peak            = g_peak.load(std::memory_order_relaxed);
   while(now > peak && !g_peak.compare_exchange_weak(peak, now, std::memory_order_relaxed))
   {
   }

@@ -17,6 +17,7 @@ packages=(
   libcli11-dev          # harness: command line
   libmeshoptimizer-dev  # harness: the meshopt baseline
   valgrind              # instruction-count benchmarks
+  clang-format          # the format check of CI (scripts/check-format.sh)
 )
 
 missing=()

@@ -59,8 +59,8 @@ bool fuzzOne(const uint8_t* data, size_t size)
   Reader in{data, size};
 
   nvcluster_Config config{};
-  config.minClusterSize     = in.below(16) == 0 ? 0 : 1 + in.below(9);
-  config.maxClusterSize     = in.below(8) == 0 ? ~0u : config.minClusterSize + in.below(20) - (in.below(16) == 0 ? 3 : 0);
+  config.minClusterSize = in.below(16) == 0 ? 0 : 1 + in.below(9);
+  config.maxClusterSize = in.below(8) == 0 ? ~0u : config.minClusterSize + in.below(20) - (in.below(16) == 0 ? 3 : 0);
   config.maxClusterVertices = in.below(4) == 0 ? in.below(40) : ~0u;
   config.costUnderfill      = float(in.below(5)) * 0.25f;
   config.costOverlap        = float(in.below(5)) * 0.25f;
@@ -75,12 +75,13 @@ bool fuzzOne(const uint8_t* data, size_t size)
   {
     for(int k = 0; k < 3; ++k)
     {
-      float a = hostile ? in.coordinate() : float(in.below(1000)) * 0.1f;
-      float b = hostile ? in.coordinate() : a + float(in.below(30)) * 0.1f;
+      float a             = hostile ? in.coordinate() : float(in.below(1000)) * 0.1f;
+      float b             = hostile ? in.coordinate() : a + float(in.below(30)) * 0.1f;
       boxes[i].bboxMin[k] = a;
       boxes[i].bboxMax[k] = b;
     }
-    centroids[i] = {(boxes[i].bboxMin[0] + boxes[i].bboxMax[0]) * 0.5f, (boxes[i].bboxMin[1] + boxes[i].bboxMax[1]) * 0.5f,
+    centroids[i] = {(boxes[i].bboxMin[0] + boxes[i].bboxMax[0]) * 0.5f,
+                    (boxes[i].bboxMin[1] + boxes[i].bboxMax[1]) * 0.5f,
                     (boxes[i].bboxMin[2] + boxes[i].bboxMax[2]) * 0.5f};
   }
 
@@ -154,16 +155,16 @@ bool fuzzOne(const uint8_t* data, size_t size)
   const nvcluster_Segments segments{segmentRanges.data(), segmentCount};
   const bool               segmented = in.below(2) != 0;
 
-  nvcluster_Counts required{};
+  nvcluster_Counts       required{};
   const nvcluster_Result requirement =
-      segmented ? nvclusterGetRequirementsSegmented(context, &config, itemCount, &segments, &required) :
-                  nvclusterGetRequirements(context, &config, itemCount, &required);
+      segmented ? nvclusterGetRequirementsSegmented(context, &config, itemCount, &segments, &required)
+                : nvclusterGetRequirements(context, &config, itemCount, &required);
   // Capacity: the bound, or less; a guard zone after it must stay untouched.
-  const bool     shortOutput = in.below(4) == 0;
-  const uint32_t capacity    = requirement != NVCLUSTER_SUCCESS ? in.below(64) :
-                               shortOutput                      ? required.clusterCount - in.below(required.clusterCount / 2 + 1) :
-                                                                  required.clusterCount;
-  constexpr uint32_t           kGuard = 8;
+  const bool                   shortOutput = in.below(4) == 0;
+  const uint32_t               capacity    = requirement != NVCLUSTER_SUCCESS ? in.below(64)
+                                             : shortOutput ? required.clusterCount - in.below(required.clusterCount / 2 + 1)
+                                                           : required.clusterCount;
+  constexpr uint32_t           kGuard      = 8;
   const nvcluster_Range        canary{0xdeadbeefu, 0xfeedfaceu};
   std::vector<nvcluster_Range> clusterRanges(capacity + kGuard, canary);
   std::vector<uint32_t>        items(itemCount + kGuard, 0xabababab);
@@ -171,8 +172,8 @@ bool fuzzOne(const uint8_t* data, size_t size)
   nvcluster_OutputClusters     output{clusterRanges.data(), items.data(), capacity, itemCount};
 
   const nvcluster_Result result =
-      segmented ? nvclusterBuildSegmented(context, &config, &input, &segments, &output, clusterSegments.data()) :
-                  nvclusterBuild(context, &config, &input, &output);
+      segmented ? nvclusterBuildSegmented(context, &config, &input, &segments, &output, clusterSegments.data())
+                : nvclusterBuild(context, &config, &input, &output);
   require(std::strlen(nvclusterResultString(result)) > 0, "result string");
   for(uint32_t g = 0; g < kGuard; ++g)
   {

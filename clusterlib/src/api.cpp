@@ -29,7 +29,8 @@ bool hasVertexLimit(const nvcluster_Config& config)
 
 bool hasConnections(const nvcluster_Input& input)
 {
-  return input.itemConnectionRanges || input.connectionTargetItems || input.connectionWeights || input.connectionVertexBits;
+  return input.itemConnectionRanges || input.connectionTargetItems || input.connectionWeights ||
+         input.connectionVertexBits;
 }
 
 bool validClusterSizes(const nvcluster_Config& config)
@@ -93,7 +94,8 @@ bool finite3(const float* v)
 // Non-finite coordinates first, then inverted boxes; checked in parallel
 // chunks, with the first failing chunk's code reported, so the answer does not
 // depend on the thread count.
-nvcluster_Result checkSpatialValues(bool parallel, const nvcluster_Input& input, std::span<const nvcluster_Range> segments)
+nvcluster_Result checkSpatialValues(bool parallel, const nvcluster_Input& input,
+                                    std::span<const nvcluster_Range> segments)
 {
   constexpr uint32_t kChunk = 65536;
   for(const nvcluster_Range& r : segments)
@@ -101,8 +103,8 @@ nvcluster_Result checkSpatialValues(bool parallel, const nvcluster_Input& input,
     const uint32_t                chunkCount = (r.count + kChunk - 1) / kChunk;
     std::vector<nvcluster_Result> results(chunkCount, NVCLUSTER_SUCCESS);
     nvcluster::forEachChunk(parallel && chunkCount > 1, chunkCount, [&](size_t c) {
-      const uint32_t begin = r.offset + uint32_t(c) * kChunk;
-      const uint32_t end   = std::min(r.offset + r.count, begin + kChunk);
+      const uint32_t begin     = r.offset + uint32_t(c) * kChunk;
+      const uint32_t end       = std::min(r.offset + r.count, begin + kChunk);
       bool           nonFinite = false, inverted = false;
       for(uint32_t i = begin; i < end; ++i)
       {
@@ -112,8 +114,8 @@ nvcluster_Result checkSpatialValues(bool parallel, const nvcluster_Input& input,
         nonFinite |= !finite3(b.bboxMin) || !finite3(b.bboxMax) || !finite3(centroid);
         inverted |= b.bboxMin[0] > b.bboxMax[0] || b.bboxMin[1] > b.bboxMax[1] || b.bboxMin[2] > b.bboxMax[2];
       }
-      results[c] = nonFinite ? NVCLUSTER_ERROR_NON_FINITE_INPUT :
-                               (inverted ? NVCLUSTER_ERROR_INVERTED_BOUNDING_BOX : NVCLUSTER_SUCCESS);
+      results[c] = nonFinite ? NVCLUSTER_ERROR_NON_FINITE_INPUT
+                             : (inverted ? NVCLUSTER_ERROR_INVERTED_BOUNDING_BOX : NVCLUSTER_SUCCESS);
     });
     const bool anyNonFinite =
         std::find(results.begin(), results.end(), NVCLUSTER_ERROR_NON_FINITE_INPUT) != results.end();
@@ -238,9 +240,8 @@ nvcluster_Result build(nvcluster_Context context, const nvcluster_Config& config
   bisection.maxClusterVertices    = vertexLimit ? config.maxClusterVertices : 0;
   bisection.costUnderfillVertices = config.costUnderfillVertices;
   bisection.itemVertexCount       = config.itemVertexCount;
-  nvcluster::BisectionInput bisectionInput{{input.itemBoundingBoxes, input.itemCount},
-                                           {input.itemCentroids, input.itemCount},
-                                           {}};
+  nvcluster::BisectionInput bisectionInput{
+      {input.itemBoundingBoxes, input.itemCount}, {input.itemCentroids, input.itemCount}, {}};
   nvcluster::Clustering      clustering;
   nvcluster::MeshConnections meshConnections;
   try
@@ -250,8 +251,9 @@ nvcluster_Result build(nvcluster_Context context, const nvcluster_Config& config
       // Connections from shared vertices, only where a limit can bind.
       if(vertexLimit)
       {
-        meshConnections = nvcluster::makeMeshConnections(parallel, {input.itemVertices, size_t(input.itemCount) * config.itemVertexCount},
-                                                         input.itemCount, config.itemVertexCount, input.vertexCount);
+        meshConnections = nvcluster::makeMeshConnections(
+            parallel, {input.itemVertices, size_t(input.itemCount) * config.itemVertexCount}, input.itemCount,
+            config.itemVertexCount, input.vertexCount);
         bisectionInput.connections = meshConnections.view();
       }
     }
@@ -300,38 +302,38 @@ const char* nvclusterResultString(nvcluster_Result result)
 #define NVCLUSTER_NAME(code)                                                                                           \
   case code:                                                                                                           \
     return #code;
-    case NVCLUSTER_SUCCESS:
-      return "SUCCESS";
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_CONTEXT_VERSION_MISMATCH)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_INVALID_CONFIG_CLUSTER_SIZES)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_MISSING_SPATIAL_BOUNDING_BOXES)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_MISSING_SPATIAL_CENTROIDS)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_INVALID_OUTPUT_ITEM_INDICES_SIZE)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_SPATIAL_AND_CONNECTIONS_ITEM_COUNT_MISMATCH)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_SEGMENT_AND_ITEM_COUNT_CONTRADICTION)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_SEGMENT_COUNT_MISMATCH)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_MAX_CLUSTER_VERTICES_WITHOUT_CONNECTION_BITS)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_MAX_VERTICES_LESS_THAN_ITEM_VERTICES)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_NO_CONNECTION_ATTRIBUTES)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_ITEM_VERTEX_COUNT_OVERFLOW)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_BOTH_CONNECTIONS_AND_VERTICES_PROVIDED)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_BOTH_CONNECTIONS_AND_VERTEX_COUNT_PROVIDED)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_ITEM_VERTICES_WITHOUT_PER_ITEM_VERTEX_COUNT)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_ITEM_VERTICES_WITHOUT_VERTEX_COUNT)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_NULL_INPUT)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_NULL_CONTEXT)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_NULL_OUTPUT)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_INTERNAL_MULTIPLE_UNDERFLOW)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_NON_FINITE_INPUT)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_INVERTED_BOUNDING_BOX)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_OUTPUT_CLUSTER_CAPACITY_TOO_SMALL)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_OVERLAPPING_SEGMENTS)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_CONNECTION_RANGE_OUT_OF_BOUNDS)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_CONNECTION_TARGET_OUT_OF_BOUNDS)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_ITEM_VERTEX_OUT_OF_BOUNDS)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_INPUT_TOO_LARGE)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_INVALID_CONNECTION_WEIGHT)
-      NVCLUSTER_NAME(NVCLUSTER_ERROR_OUT_OF_MEMORY)
+  case NVCLUSTER_SUCCESS:
+    return "SUCCESS";
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_CONTEXT_VERSION_MISMATCH)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_INVALID_CONFIG_CLUSTER_SIZES)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_MISSING_SPATIAL_BOUNDING_BOXES)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_MISSING_SPATIAL_CENTROIDS)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_INVALID_OUTPUT_ITEM_INDICES_SIZE)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_SPATIAL_AND_CONNECTIONS_ITEM_COUNT_MISMATCH)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_SEGMENT_AND_ITEM_COUNT_CONTRADICTION)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_SEGMENT_COUNT_MISMATCH)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_MAX_CLUSTER_VERTICES_WITHOUT_CONNECTION_BITS)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_MAX_VERTICES_LESS_THAN_ITEM_VERTICES)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_NO_CONNECTION_ATTRIBUTES)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_ITEM_VERTEX_COUNT_OVERFLOW)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_BOTH_CONNECTIONS_AND_VERTICES_PROVIDED)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_BOTH_CONNECTIONS_AND_VERTEX_COUNT_PROVIDED)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_ITEM_VERTICES_WITHOUT_PER_ITEM_VERTEX_COUNT)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_ITEM_VERTICES_WITHOUT_VERTEX_COUNT)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_NULL_INPUT)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_NULL_CONTEXT)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_NULL_OUTPUT)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_INTERNAL_MULTIPLE_UNDERFLOW)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_NON_FINITE_INPUT)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_INVERTED_BOUNDING_BOX)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_OUTPUT_CLUSTER_CAPACITY_TOO_SMALL)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_OVERLAPPING_SEGMENTS)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_CONNECTION_RANGE_OUT_OF_BOUNDS)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_CONNECTION_TARGET_OUT_OF_BOUNDS)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_ITEM_VERTEX_OUT_OF_BOUNDS)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_INPUT_TOO_LARGE)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_INVALID_CONNECTION_WEIGHT)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_OUT_OF_MEMORY)
 #undef NVCLUSTER_NAME
   }
   return "<invalid nvcluster_Result>";
@@ -360,10 +362,8 @@ nvcluster_Result nvclusterDestroyContext(nvcluster_Context context)
   return NVCLUSTER_SUCCESS;
 }
 
-nvcluster_Result nvclusterGetRequirements(nvcluster_Context       context,
-                                          const nvcluster_Config* config,
-                                          uint32_t                itemCount,
-                                          nvcluster_Counts*       outputRequiredCounts)
+nvcluster_Result nvclusterGetRequirements(nvcluster_Context context, const nvcluster_Config* config, uint32_t itemCount,
+                                          nvcluster_Counts* outputRequiredCounts)
 {
   if(nvcluster_Result r = checkRequirementArgs(context, config, outputRequiredCounts); r != NVCLUSTER_SUCCESS)
     return r;
@@ -371,11 +371,9 @@ nvcluster_Result nvclusterGetRequirements(nvcluster_Context       context,
   return NVCLUSTER_SUCCESS;
 }
 
-nvcluster_Result nvclusterGetRequirementsSegmented(nvcluster_Context         context,
-                                                   const nvcluster_Config*   config,
-                                                   uint32_t                  itemCount,
-                                                   const nvcluster_Segments* segments,
-                                                   nvcluster_Counts*         outputRequiredCounts)
+nvcluster_Result nvclusterGetRequirementsSegmented(nvcluster_Context context, const nvcluster_Config* config,
+                                                   uint32_t itemCount, const nvcluster_Segments* segments,
+                                                   nvcluster_Counts* outputRequiredCounts)
 {
   if(nvcluster_Result r = checkRequirementArgs(context, config, outputRequiredCounts); r != NVCLUSTER_SUCCESS)
     return r;
@@ -390,9 +388,7 @@ nvcluster_Result nvclusterGetRequirementsSegmented(nvcluster_Context         con
   return NVCLUSTER_SUCCESS;
 }
 
-nvcluster_Result nvclusterBuild(nvcluster_Context         context,
-                                const nvcluster_Config*   config,
-                                const nvcluster_Input*    input,
+nvcluster_Result nvclusterBuild(nvcluster_Context context, const nvcluster_Config* config, const nvcluster_Input* input,
                                 nvcluster_OutputClusters* outputClusters)
 {
   if(context == nullptr)
@@ -407,12 +403,9 @@ nvcluster_Result nvclusterBuild(nvcluster_Context         context,
   return build(context, *config, *input, {&whole, input->itemCount > 0 ? 1u : 0u}, *outputClusters, nullptr);
 }
 
-nvcluster_Result nvclusterBuildSegmented(nvcluster_Context         context,
-                                         const nvcluster_Config*   config,
-                                         const nvcluster_Input*    input,
-                                         const nvcluster_Segments* segments,
-                                         nvcluster_OutputClusters* outputClusters,
-                                         nvcluster_Range*          clusterSegments)
+nvcluster_Result nvclusterBuildSegmented(nvcluster_Context context, const nvcluster_Config* config,
+                                         const nvcluster_Input* input, const nvcluster_Segments* segments,
+                                         nvcluster_OutputClusters* outputClusters, nvcluster_Range* clusterSegments)
 {
   if(context == nullptr)
     return NVCLUSTER_ERROR_NULL_CONTEXT;

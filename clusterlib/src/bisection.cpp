@@ -82,12 +82,7 @@ struct DivMod
   uint32_t rem;
   uint32_t divisor;
 
-  DivMod(uint32_t m, uint32_t d)
-      : quot(m / d)
-      , rem(m % d)
-      , divisor(d)
-  {
-  }
+  DivMod(uint32_t m, uint32_t d) : quot(m / d), rem(m % d), divisor(d) {}
   void increment()
   {
     if(++rem == divisor)
@@ -107,7 +102,6 @@ struct DivMod
   }
 };
 
-
 struct SweepChunk
 {
   uint32_t axis;
@@ -121,21 +115,15 @@ class Bisection
 {
 public:
   Bisection(bool parallel, const BisectionConfig& config, const BisectionInput& input, std::span<uint32_t> items)
-      : m_parallel(parallel)
-      , m_config(config)
-      , m_boxes(input.boxes)
-      , m_centroids(input.centroids)
-      , m_connections(input.connections)
-      , m_listY(items.size())
-      , m_listZ(items.size())
-      , m_sides(items.size())
-      , m_temp(items.size())
-      , m_underfill(items.size())
+      : m_parallel(parallel), m_config(config), m_boxes(input.boxes), m_centroids(input.centroids),
+        m_connections(input.connections), m_listY(items.size()), m_listZ(items.size()), m_sides(items.size()),
+        m_temp(items.size()), m_underfill(items.size())
   {
     m_lists[0] = items.data();
     m_lists[1] = m_listY.data();
     m_lists[2] = m_listZ.data();
-    m_vertexUnderfill = config.hasVertexLimit() && config.costUnderfillVertices != 0.0f && !input.connections.vertexBits.empty();
+    m_vertexUnderfill =
+        config.hasVertexLimit() && config.costUnderfillVertices != 0.0f && !input.connections.vertexBits.empty();
     m_connectionCosts = m_vertexUnderfill || !input.connections.weights.empty();
     if(!input.connections.empty())
       m_positions.resize(4 * items.size());
@@ -149,17 +137,17 @@ public:
   nvcluster_Result build(std::span<const nvcluster_Range> segments, Clustering& clustering);
 
 private:
-  void presort(std::span<const nvcluster_Range> segments);
-  void collectRoots(Node node, std::vector<Node>& roots);
-  void processNode(Node node);
-  Split findBestSplit(const Node& node);
-  Split sweep(const Node& node, bool relaxed);
-  void  fillUnderfill(const Node& node, bool relaxed);
-  Aabb unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
-  void applySplit(const Node& node, uint32_t axis, uint32_t position);
-  void stablePartition(uint32_t* list, const Node& node);
-  void emit(const Node& node) { m_emitted.local().push_back(node); }
-  bool isComplete(const Node& node, uint32_t axis);
+  void     presort(std::span<const nvcluster_Range> segments);
+  void     collectRoots(Node node, std::vector<Node>& roots);
+  void     processNode(Node node);
+  Split    findBestSplit(const Node& node);
+  Split    sweep(const Node& node, bool relaxed);
+  void     fillUnderfill(const Node& node, bool relaxed);
+  Aabb     unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
+  void     applySplit(const Node& node, uint32_t axis, uint32_t position);
+  void     stablePartition(uint32_t* list, const Node& node);
+  void     emit(const Node& node) { m_emitted.local().push_back(node); }
+  bool     isComplete(const Node& node, uint32_t axis);
   uint32_t newStamp() { return m_nextStamp.fetch_add(1, std::memory_order_relaxed); }
   void     writePositions(const Node& node, uint32_t axis, uint32_t stamp);
   uint32_t positionInNode(const Node& node, uint32_t axis, uint32_t item, uint32_t stamp) const;
@@ -182,13 +170,13 @@ private:
   uint32_t*                        m_lists[3]{};
   // Per item {x, y, z, stamp}: its position in each list, written for a node
   // (stamped with the node's number) before the node's connections are read.
-  std::vector<uint32_t>            m_positions;
-  std::atomic<uint32_t>            m_nextStamp{1};
-  std::vector<float>               m_extra[3];
+  std::vector<uint32_t> m_positions;
+  std::atomic<uint32_t> m_nextStamp{1};
+  std::vector<float>    m_extra[3];
 
   tbb::enumerable_thread_specific<SweepScratch>       m_sweepScratch;
   tbb::enumerable_thread_specific<std::vector<float>> m_cutScratch;
-  tbb::enumerable_thread_specific<std::vector<Node>> m_emitted;
+  tbb::enumerable_thread_specific<std::vector<Node>>  m_emitted;
 };
 
 // Sorts each segment's range of the three lists. X is sorted fully; Z is X
@@ -241,8 +229,7 @@ void Bisection::presort(std::span<const nvcluster_Range> segments)
 // one undersized cluster and the GetRequirements bound holds.
 void Bisection::collectRoots(Node node, std::vector<Node>& roots)
 {
-  const uint64_t threshold =
-      std::max<uint64_t>(m_config.preSplitThreshold, 2ull * uint64_t(m_config.maxClusterSize));
+  const uint64_t threshold = std::max<uint64_t>(m_config.preSplitThreshold, 2ull * uint64_t(m_config.maxClusterSize));
   if(m_config.preSplitThreshold == 0 || node.count < threshold)
   {
     roots.push_back(node);
@@ -261,13 +248,14 @@ void Bisection::collectRoots(Node node, std::vector<Node>& roots)
   const uint32_t axis = (extent[0] > extent[1] && extent[0] > extent[2]) ? 0 : (extent[1] > extent[2] ? 1 : 2);
 
   const uint32_t minSize = m_config.minClusterSize, maxSize = m_config.maxClusterSize;
-  const bool     relaxed = !canCutIntoClusters(node.count, minSize, maxSize);
-  const uint32_t middle  = node.count / 2;
+  const bool     relaxed  = !canCutIntoClusters(node.count, minSize, maxSize);
+  const uint32_t middle   = node.count / 2;
   uint32_t       position = kInvalid;
   for(uint32_t d = 0; position == kInvalid && d <= middle; ++d)
   {
     for(const uint32_t candidate : {middle - d, middle + d})
-      if(candidate >= 1 && candidate < node.count && isAdmissibleSplit(candidate, node.count, minSize, maxSize, relaxed))
+      if(candidate >= 1 && candidate < node.count &&
+         isAdmissibleSplit(candidate, node.count, minSize, maxSize, relaxed))
       {
         position = candidate;
         break;
@@ -278,22 +266,25 @@ void Bisection::collectRoots(Node node, std::vector<Node>& roots)
   applySplit(node, axis, position);
   const uint32_t* list = m_lists[axis] + node.begin;
   collectRoots(Node{node.begin, position, node.segment, unionOfBoxes(list, 0, position)}, roots);
-  collectRoots(Node{node.begin + position, node.count - position, node.segment, unionOfBoxes(list, position, node.count)}, roots);
+  collectRoots(
+      Node{node.begin + position, node.count - position, node.segment, unionOfBoxes(list, position, node.count)},
+      roots);
 }
 
 nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clustering& clustering)
 {
   presort(segments);
 
-  std::vector<Node> roots;
+  std::vector<Node>     roots;
   std::vector<uint32_t> rootsPerSegment(segments.size(), 0);
   for(uint32_t s = 0; s < segments.size(); ++s)
   {
     const size_t before = roots.size();
     // The segment's box, in parallel chunks for large segments (min and max
     // are exact, so any chunking gives the same box).
-    const uint32_t    count      = segments[s].count;
-    const uint32_t    chunkCount = m_parallel && count >= kParallelMinItems ? (count + kPartitionChunk - 1) / kPartitionChunk : 1;
+    const uint32_t count = segments[s].count;
+    const uint32_t chunkCount =
+        m_parallel && count >= kParallelMinItems ? (count + kPartitionChunk - 1) / kPartitionChunk : 1;
     std::vector<Aabb> chunkBoxes(chunkCount);
     forEachChunk(m_parallel, chunkCount, [&](size_t c) {
       const uint32_t begin = uint32_t(c) * kPartitionChunk;
@@ -326,8 +317,8 @@ nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clu
   // At most one undersized cluster per root (segment or pre-split leaf).
   std::vector<uint32_t> undersized(segments.size(), 0);
   for(const Node& c : clusters)
-    if(!m_config.hasVertexLimit() && c.count < m_config.minClusterSize
-       && ++undersized[c.segment] > rootsPerSegment[c.segment])
+    if(!m_config.hasVertexLimit() && c.count < m_config.minClusterSize &&
+       ++undersized[c.segment] > rootsPerSegment[c.segment])
       return NVCLUSTER_ERROR_INTERNAL_MULTIPLE_UNDERFLOW;
 
   clustering.clusterItemRanges.resize(clusters.size());
@@ -363,8 +354,8 @@ void Bisection::processNode(Node node)
   {
     const Split split = findBestSplit(node);
     applySplit(node, split.axis, split.position);
-    Node left{node.begin, split.position, node.segment, split.left};
-    Node right{node.begin + split.position, node.count - split.position, node.segment, split.right};
+    Node       left{node.begin, split.position, node.segment, split.left};
+    Node       right{node.begin + split.position, node.count - split.position, node.segment, split.right};
     const bool leftIsSmaller = left.count < right.count;
     Node&      smaller       = leftIsSmaller ? left : right;
     node                     = leftIsSmaller ? right : left;
@@ -387,8 +378,8 @@ bool Bisection::isComplete(const Node& node, uint32_t axis)
 {
   if(node.count > m_config.maxClusterSize)
     return false;
-  if(!m_config.hasVertexLimit()
-     || uint64_t(node.count) * m_config.itemVertexCount <= uint64_t(m_config.maxClusterVertices))
+  if(!m_config.hasVertexLimit() ||
+     uint64_t(node.count) * m_config.itemVertexCount <= uint64_t(m_config.maxClusterVertices))
     return true;
   return uniqueVertices(node, axis, m_config.maxClusterVertices) <= m_config.maxClusterVertices;
 }
@@ -430,8 +421,8 @@ uint32_t Bisection::uniqueVertices(const Node& node, uint32_t axis, uint32_t sto
   uint32_t        total      = 0;
   for(uint32_t k = 0; k < node.count && total <= stopAbove; ++k)
   {
-    const uint32_t        item = list[k];
-    const nvcluster_Range r    = m_connections.ranges[item];
+    const uint32_t        item   = list[k];
+    const nvcluster_Range r      = m_connections.ranges[item];
     uint32_t              shared = 0;
     for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
     {
@@ -461,8 +452,8 @@ void Bisection::computeConnectionCosts(const Node& node, uint32_t axis, uint32_t
     const uint32_t        vertexMask = (1u << m_config.itemVertexCount) - 1u;
     for(uint32_t k = 0; k < n; ++k)
     {
-      const uint32_t        item = list[k];
-      const nvcluster_Range r    = m_connections.ranges[item];
+      const uint32_t        item   = list[k];
+      const nvcluster_Range r      = m_connections.ranges[item];
       uint32_t              before = 0, after = 0;
       for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
       {
@@ -480,15 +471,14 @@ void Bisection::computeConnectionCosts(const Node& node, uint32_t axis, uint32_t
     float cutSum = 0.0f;
     for(uint32_t i = 1; i < n; ++i)
       cutSum += float(leftUnique[i] + rightUnique[i] - rightUnique[0]);
-    const float averageCut = n > 1 ? cutSum / float(n - 1) : 0.0f;
+    const float                 averageCut = n > 1 ? cutSum / float(n - 1) : 0.0f;
     const VertexUnderfillConfig c{m_config.maxClusterSize, m_config.maxClusterVertices, m_config.costUnderfill,
                                   m_config.costUnderfillVertices};
-    const float nodeHalfArea = halfArea(node.box);
+    const float                 nodeHalfArea = halfArea(node.box);
     for(uint32_t i = 1; i < n; ++i)
-      extra[i] += nodeHalfArea * sideUnderfillCost(i, leftUnique[i], averageCut, c)
-                 + nodeHalfArea * sideUnderfillCost(n - i, rightUnique[i], averageCut, c);
+      extra[i] += nodeHalfArea * sideUnderfillCost(i, leftUnique[i], averageCut, c) +
+                  nodeHalfArea * sideUnderfillCost(n - i, rightUnique[i], averageCut, c);
   }
-
 }
 
 // The ratio cut of all three axes: one pass over the node's connections gives
@@ -498,22 +488,22 @@ void Bisection::computeConnectionCosts(const Node& node, uint32_t axis, uint32_t
 //   extra[i] += cut(i) * (1 / i + 1 / (n - i)) * n^2.
 void Bisection::addRatioCut(const Node& node, uint32_t stamp)
 {
-  const uint32_t         n         = node.count;
-  const nvcluster_Range* ranges    = m_connections.ranges.data();
-  const uint32_t*        targets   = m_connections.targets.data();
-  const float*           weights   = m_connections.weights.data();
-  const uint32_t*        listX     = m_lists[0] + node.begin;
-  const uint32_t*        records   = m_positions.data();
-  auto                   position  = [&](int axis, uint32_t item) {
-    return std::atomic_ref<const uint32_t>(records[4 * size_t(item) + size_t(axis)]).load(std::memory_order_relaxed)
-           - node.begin;
+  const uint32_t         n        = node.count;
+  const nvcluster_Range* ranges   = m_connections.ranges.data();
+  const uint32_t*        targets  = m_connections.targets.data();
+  const float*           weights  = m_connections.weights.data();
+  const uint32_t*        listX    = m_lists[0] + node.begin;
+  const uint32_t*        records  = m_positions.data();
+  auto                   position = [&](int axis, uint32_t item) {
+    return std::atomic_ref<const uint32_t>(records[4 * size_t(item) + size_t(axis)]).load(std::memory_order_relaxed) -
+           node.begin;
   };
   auto inNode = [&](uint32_t item) {
     return std::atomic_ref<const uint32_t>(records[4 * size_t(item) + 3]).load(std::memory_order_relaxed) == stamp;
   };
   // The deltas are written into each axis's extra costs, then turned into the
   // ratio cut in place.
-  float* deltas[3]{m_extra[0].data() + node.begin, m_extra[1].data() + node.begin, m_extra[2].data() + node.begin};
+  float*     deltas[3]{m_extra[0].data() + node.begin, m_extra[1].data() + node.begin, m_extra[2].data() + node.begin};
   const bool parallel = m_parallel && n >= kParallelMinItems;
   forEachChunk(parallel, (n + kPartitionChunk - 1) / kPartitionChunk, [&](size_t chunk) {
     const uint32_t end = std::min(n, uint32_t(chunk + 1) * kPartitionChunk);
@@ -531,7 +521,7 @@ void Bisection::addRatioCut(const Node& node, uint32_t stamp)
         if(target == item || !inNode(target))
           continue;  // a self-connection, or outside the node
         const uint32_t px = position(0, target);
-        const float    w = weights[c];
+        const float    w  = weights[c];
         const uint32_t p[3]{px, position(1, target), position(2, target)};
         for(int a = 0; a < 3; ++a)
           delta[a] += p[a] > k[a] ? w : -w;
@@ -563,9 +553,9 @@ Split Bisection::findBestSplit(const Node& node)
   // sides cuttable (their sum would be cuttable), so it goes straight to the
   // relaxed rule: one side cuttable. That is where the one undersized cluster
   // of a segment comes from.
-  const bool relaxed = !m_config.hasVertexLimit()
-                       && !canCutIntoClusters(node.count, m_config.minClusterSize, m_config.maxClusterSize);
-  Split      best    = sweep(node, relaxed);
+  const bool relaxed =
+      !m_config.hasVertexLimit() && !canCutIntoClusters(node.count, m_config.minClusterSize, m_config.maxClusterSize);
+  Split best = sweep(node, relaxed);
   if(!best.valid() && !relaxed)
     best = sweep(node, true);
   if(!best.valid())
@@ -573,10 +563,10 @@ Split Bisection::findBestSplit(const Node& node)
     // Only reachable when every cost is NaN or infinite (boxes near FLT_MAX):
     // cut at the first multiple of minClusterSize past the middle, which is
     // admissible under the relaxed rule.
-    const uint32_t minSize = m_config.minClusterSize;
-    const uint32_t  p    = std::min(std::max(minSize, (node.count / 2) / minSize * minSize), node.count - 1);
-    const uint32_t* list = m_lists[0] + node.begin;
-    best = Split{0.0f, 0, p, unionOfBoxes(list, 0, p), unionOfBoxes(list, p, node.count)};
+    const uint32_t  minSize = m_config.minClusterSize;
+    const uint32_t  p       = std::min(std::max(minSize, (node.count / 2) / minSize * minSize), node.count - 1);
+    const uint32_t* list    = m_lists[0] + node.begin;
+    best                    = Split{0.0f, 0, p, unionOfBoxes(list, 0, p), unionOfBoxes(list, p, node.count)};
   }
   return best;
 }
@@ -594,7 +584,7 @@ Aabb Bisection::unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end)
 // one.
 void Bisection::fillUnderfill(const Node& node, bool relaxed)
 {
-  const uint32_t n       = node.count;
+  const uint32_t n = node.count;
   // Under a vertex limit minClusterSize is ignored: every split is admissible.
   const uint32_t minSize = m_config.hasVertexLimit() ? 1 : m_config.minClusterSize;
   const uint32_t maxSize = m_config.maxClusterSize;
@@ -609,8 +599,9 @@ void Bisection::fillUnderfill(const Node& node, bool relaxed)
     {
       const bool leftCuttable  = uint64_t(leftMin.rem) <= uint64_t(leftMin.quot) * range;
       const bool rightCuttable = uint64_t(rightMin.rem) <= uint64_t(rightMin.quot) * range;
-      const bool admissible = i > 0 && (relaxed ? (leftCuttable || rightCuttable) : (leftCuttable && rightCuttable));
-      const uint32_t underfill = (leftMax.rem ? maxSize - leftMax.rem : 0) + (rightMax.rem ? maxSize - rightMax.rem : 0);
+      const bool admissible    = i > 0 && (relaxed ? (leftCuttable || rightCuttable) : (leftCuttable && rightCuttable));
+      const uint32_t underfill =
+          (leftMax.rem ? maxSize - leftMax.rem : 0) + (rightMax.rem ? maxSize - rightMax.rem : 0);
       out[i] = admissible ? int32_t(underfill) : kNotAdmissible;
       leftMin.increment();
       leftMax.increment();
@@ -690,12 +681,12 @@ Split Bisection::sweep(const Node& node, bool relaxed)
       chunks[axis] = SweepChunk{axis, 0, n, kEmptyAabb, kEmptyAabb};
   }
 
-  const float nodeHalfArea = halfArea(node.box);
+  const float nodeHalfArea     = halfArea(node.box);
   float       maxAbsCoordinate = 0.0f;
   for(int a = 0; a < 3; ++a)
     maxAbsCoordinate = std::max({maxAbsCoordinate, std::fabs(node.box.lo[a]), std::fabs(node.box.hi[a])});
-  auto        sweepOne     = [&](const SweepChunk& chunk, float bound) {
-    const SweepInput input{m_boxes.data(),
+  auto sweepOne = [&](const SweepChunk& chunk, float bound) {
+    const SweepInput  input{m_boxes.data(),
                            m_lists[chunk.axis] + node.begin + chunk.begin,
                            chunk.end - chunk.begin,
                            chunk.begin,
@@ -714,7 +705,8 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   };
   std::vector<Split> best(chunks.size());
   if(parallel)
-    forEachChunk(true, chunks.size(), [&](size_t c) { best[c] = sweepOne(chunks[c], std::numeric_limits<float>::max()); });
+    forEachChunk(true, chunks.size(),
+                 [&](size_t c) { best[c] = sweepOne(chunks[c], std::numeric_limits<float>::max()); });
   else
   {
     // In order, each chunk bounded by the best of those before it.
@@ -735,8 +727,8 @@ Split Bisection::sweep(const Node& node, bool relaxed)
 
 void Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
 {
-  const uint32_t* list = m_lists[axis] + node.begin;
-  const uint32_t  n    = node.count;
+  const uint32_t* list     = m_lists[axis] + node.begin;
+  const uint32_t  n        = node.count;
   const bool      parallel = m_parallel && n >= kParallelMinItems;
   forEachChunk(parallel, (n + kPartitionChunk - 1) / kPartitionChunk, [&](size_t c) {
     const uint32_t end = std::min(n, uint32_t(c + 1) * kPartitionChunk);
@@ -755,10 +747,10 @@ void Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
 // Left items first, each side keeping its order: the children stay sorted.
 void Bisection::stablePartition(uint32_t* list, const Node& node)
 {
-  uint32_t*       items = list + node.begin;
-  uint32_t*       temp  = m_temp.data() + node.begin;
-  const uint32_t  n     = node.count;
-  const uint8_t*  sides = m_sides.data();
+  uint32_t*      items = list + node.begin;
+  uint32_t*      temp  = m_temp.data() + node.begin;
+  const uint32_t n     = node.count;
+  const uint8_t* sides = m_sides.data();
   if(!m_parallel || n < kParallelMinItems)
   {
     // Branch-free: which side an item goes to is data, not a branch to predict.
@@ -798,8 +790,8 @@ void Bisection::stablePartition(uint32_t* list, const Node& node)
     {
       if(k + 64 < end)
         __builtin_prefetch(&sides[items[k + 64]]);
-      const uint32_t item = items[k];
-      const uint32_t side = sides[item];
+      const uint32_t item       = items[k];
+      const uint32_t side       = sides[item];
       temp[side ? left : right] = item;  // a select, not a branch
       left += side;
       right += 1 - side;
@@ -814,12 +806,9 @@ void Bisection::stablePartition(uint32_t* list, const Node& node)
 
 }  // namespace
 
-nvcluster_Result buildClusters(bool                             parallel,
-                               const BisectionConfig&           config,
-                               const BisectionInput&            input,
-                                      std::span<const nvcluster_Range> segments,
-                                      std::span<uint32_t>              items,
-                                      Clustering&                      clustering)
+nvcluster_Result buildClusters(bool parallel, const BisectionConfig& config, const BisectionInput& input,
+                               std::span<const nvcluster_Range> segments, std::span<uint32_t> items,
+                               Clustering& clustering)
 {
   if(items.empty())
   {

@@ -20,7 +20,7 @@ namespace nvcluster {
 
 struct BisectionConfig
 {
-  uint32_t minClusterSize        = 1;    // ignored under a vertex limit
+  uint32_t minClusterSize        = 1;  // ignored under a vertex limit
   uint32_t maxClusterSize        = ~0u;
   float    costUnderfill         = 0.1f;
   float    costOverlap           = 0.1f;
@@ -51,11 +51,8 @@ struct Clustering
 // Writes the item permutation to `items` (all input items; items outside every
 // segment keep their place) and returns the clusters. Segments must be valid:
 // inside [0, items.size()), not overlapping.
-[[nodiscard]] nvcluster_Result buildClusters(bool                             parallel,
-                                             const BisectionConfig&           config,
-                                             const BisectionInput&            input,
-                                                    std::span<const nvcluster_Range> segments,
-                                                    std::span<uint32_t>              items,
-                                                    Clustering&                      clustering);
+[[nodiscard]] nvcluster_Result buildClusters(bool parallel, const BisectionConfig& config, const BisectionInput& input,
+                                             std::span<const nvcluster_Range> segments, std::span<uint32_t> items,
+                                             Clustering& clustering);
 
 }  // namespace nvcluster

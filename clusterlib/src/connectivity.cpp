@@ -31,8 +31,9 @@ MeshConnections makeMeshConnections(bool parallel, std::span<const uint32_t> ite
   }
   auto vertexId = [&](size_t reference) {
     const uint32_t v = itemVertices[reference];
-    return compactIds.empty() ? v :
-                                uint32_t(std::lower_bound(compactIds.begin(), compactIds.end(), v) - compactIds.begin());
+    return compactIds.empty()
+               ? v
+               : uint32_t(std::lower_bound(compactIds.begin(), compactIds.end(), v) - compactIds.begin());
   };
 
   // Vertex -> items table (CSR), items ascending per vertex. Each item is
@@ -77,7 +78,7 @@ MeshConnections makeMeshConnections(bool parallel, std::span<const uint32_t> ite
   const size_t chunkCount = (itemCount + kItemsPerChunk - 1) / kItemsPerChunk;
   forEachChunk(parallel, chunkCount, [&](size_t c) {
     std::vector<std::pair<uint32_t, uint32_t>> scratch;
-    const uint32_t end = uint32_t(std::min<size_t>(itemCount, (c + 1) * kItemsPerChunk));
+    const uint32_t                             end = uint32_t(std::min<size_t>(itemCount, (c + 1) * kItemsPerChunk));
     for(uint32_t item = uint32_t(c * kItemsPerChunk); item < end; ++item)
     {
       neighbours(item, scratch);
@@ -94,7 +95,7 @@ MeshConnections makeMeshConnections(bool parallel, std::span<const uint32_t> ite
   result.vertexBits.resize(total);
   forEachChunk(parallel, chunkCount, [&](size_t c) {
     std::vector<std::pair<uint32_t, uint32_t>> scratch;
-    const uint32_t end = uint32_t(std::min<size_t>(itemCount, (c + 1) * kItemsPerChunk));
+    const uint32_t                             end = uint32_t(std::min<size_t>(itemCount, (c + 1) * kItemsPerChunk));
     for(uint32_t item = uint32_t(c * kItemsPerChunk); item < end; ++item)
     {
       neighbours(item, scratch);
@@ -117,9 +118,9 @@ float guessVertexClusters(float vertices, float cutVertices, float maxVertices)
   if(t1 < 0.0f)
     return 1.0f;
   const float d = maxVertices - 1.0f;
-  return (2.0f * (a - 1.0f) * std::sqrt(t1) + 2.0f * a * a - 2.0f * a * (maxVertices + 1.0f)
-          + vertices * (maxVertices - 1.0f) + maxVertices + 1.0f)
-         / (d * d);
+  return (2.0f * (a - 1.0f) * std::sqrt(t1) + 2.0f * a * a - 2.0f * a * (maxVertices + 1.0f) +
+          vertices * (maxVertices - 1.0f) + maxVertices + 1.0f) /
+         (d * d);
 }
 
 // (2 (a - 1) sqrt(k) - 2 a + V + k + 1) / k.
@@ -131,17 +132,18 @@ float verticesPerCluster(float vertices, float cutVertices, float clusters)
 
 float sideUnderfillCost(uint32_t m, uint32_t uniqueVertices, float averageCutVertices, const VertexUnderfillConfig& c)
 {
-  const float requiredByItems    = float(m) / float(c.maxClusterSize);
-  const float requiredByVertices = guessVertexClusters(float(uniqueVertices), averageCutVertices, float(c.maxClusterVertices));
+  const float requiredByItems = float(m) / float(c.maxClusterSize);
+  const float requiredByVertices =
+      guessVertexClusters(float(uniqueVertices), averageCutVertices, float(c.maxClusterVertices));
   if(requiredByItems > requiredByVertices)
   {
     const uint32_t rem = m % c.maxClusterSize;
     return float(rem == 0 ? 0 : c.maxClusterSize - rem) * c.costUnderfill;
   }
-  const float    k        = std::ceil(requiredByVertices - 1e-6f);
+  const float    k          = std::ceil(requiredByVertices - 1e-6f);
   const float    perCluster = verticesPerCluster(float(uniqueVertices), averageCutVertices, k);
-  const float    missing  = k * float(c.maxClusterVertices) - perCluster * k + 0.5f;
-  const uint32_t underfill = missing > 0.0f ? uint32_t(missing) : 0u;
+  const float    missing    = k * float(c.maxClusterVertices) - perCluster * k + 0.5f;
+  const uint32_t underfill  = missing > 0.0f ? uint32_t(missing) : 0u;
   return float(underfill) * c.costUnderfillVertices;
 }
 

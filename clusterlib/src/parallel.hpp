@@ -16,8 +16,7 @@
 namespace nvcluster {
 
 // Calls body(chunkIndex) for chunkIndex in [0, chunkCount).
-template <class Body>
-void forEachChunk(bool parallel, size_t chunkCount, const Body& body)
+template <class Body> void forEachChunk(bool parallel, size_t chunkCount, const Body& body)
 {
   if(!parallel || chunkCount <= 1)
   {
@@ -25,16 +24,16 @@ void forEachChunk(bool parallel, size_t chunkCount, const Body& body)
       body(c);
     return;
   }
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, chunkCount, 1),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      for(size_t c = r.begin(); c != r.end(); ++c)
-                        body(c);
-                    },
-                    tbb::simple_partitioner());
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, chunkCount, 1),
+      [&](const tbb::blocked_range<size_t>& r) {
+        for(size_t c = r.begin(); c != r.end(); ++c)
+          body(c);
+      },
+      tbb::simple_partitioner());
 }
 
-template <class A, class B>
-void invokeBoth(bool parallel, const A& a, const B& b)
+template <class A, class B> void invokeBoth(bool parallel, const A& a, const B& b)
 {
   if(parallel)
     tbb::parallel_invoke(a, b);
@@ -50,16 +49,12 @@ void invokeBoth(bool parallel, const A& a, const B& b)
 class TaskGroup
 {
 public:
-  explicit TaskGroup(bool parallel)
-      : m_parallel(parallel)
-  {
-  }
+  explicit TaskGroup(bool parallel) : m_parallel(parallel) {}
   TaskGroup(const TaskGroup&)            = delete;
   TaskGroup& operator=(const TaskGroup&) = delete;
   ~TaskGroup() { wait(); }
 
-  template <class F>
-  void run(F&& f)
+  template <class F> void run(F&& f)
   {
     if(m_parallel)
       m_group.run(std::forward<F>(f));

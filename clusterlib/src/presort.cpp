@@ -39,7 +39,7 @@ struct CentroidLess
 {
   std::span<const nvcluster_Vec3f> centroids;
   uint32_t                         axis;
-  bool operator()(uint32_t a, uint32_t b) const
+  bool                             operator()(uint32_t a, uint32_t b) const
   {
     for(uint32_t k = 0; k < 3; ++k)
     {
@@ -62,8 +62,8 @@ void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> key
   const size_t n          = items.size();
   const size_t chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
   const size_t chunkSize  = (n + chunkCount - 1) / chunkCount;
-  uint32_t*    keysIn = keys.data(), *itemsIn = items.data();
-  uint32_t*    keysOut = scratch.keysTemp.data(), *itemsOut = scratch.itemsTemp.data();
+  uint32_t *   keysIn = keys.data(), *itemsIn = items.data();
+  uint32_t *   keysOut = scratch.keysTemp.data(), *itemsOut = scratch.itemsTemp.data();
   std::vector<std::array<uint32_t, kBuckets>> histograms(chunkCount);
 
   for(uint32_t shift = 0; shift < 32; shift += kDigitBits)
@@ -179,8 +179,8 @@ bool radixSortByCoordinate(bool parallel, std::span<uint32_t> items, std::span<c
   return true;
 }
 
-void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
-                    uint32_t axis, SortScratch& scratch)
+void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids, uint32_t axis,
+                    SortScratch& scratch)
 {
   const size_t n = items.size();
   // The radix sort is stable: items come in ascending, so equal keys stay in

@@ -22,8 +22,8 @@ struct SortScratch
 // total and the same in every mode. `items` must come in ascending order (as
 // the identity of a segment does): X sorts by (x, y, z, index), Y by
 // (y, z, x, index), Z by (z, x, y, index). -0 and +0 compare equal.
-void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
-                    uint32_t axis, SortScratch& scratch);
+void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids, uint32_t axis,
+                    SortScratch& scratch);
 
 // Sorts `items` along `axis` by that coordinate alone, keeping the input order
 // among equal coordinates. Given the list sorted along axis + 1 (mod 3), that

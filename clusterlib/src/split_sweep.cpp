@@ -32,7 +32,8 @@ float* growScratch(SweepScratch& scratch, uint32_t size)
 
 // Positions [k, size) one at a time with the scalar model, the left box
 // starting as l: the whole of the scalar sweep, and the tail of the SSE one.
-void sweepScalarFrom(const SweepInput& in, const float* gathered, const float* right, uint32_t k, Aabb l, SweepResult& best)
+void sweepScalarFrom(const SweepInput& in, const float* gathered, const float* right, uint32_t k, Aabb l,
+                     SweepResult& best)
 {
   for(; k < in.size; ++k)
   {
@@ -63,7 +64,7 @@ SweepResult sweepChunkScalar(const SweepInput& in, SweepScratch& scratch)
   for(uint32_t k = in.size; k-- > 0;)
   {
     const nvcluster_AABB& b = in.boxes[in.items[k]];
-    const Aabb box{{b.bboxMin[0], b.bboxMin[1], b.bboxMin[2]}, {b.bboxMax[0], b.bboxMax[1], b.bboxMax[2]}};
+    const Aabb            box{{b.bboxMin[0], b.bboxMin[1], b.bboxMin[2]}, {b.bboxMax[0], b.bboxMax[1], b.bboxMax[2]}};
     r = unite(r, box);
     for(int a = 0; a < 3; ++a)
     {
@@ -124,8 +125,7 @@ inline __m128 halfArea4(__m128 sx, __m128 sy, __m128 sz)
   return _mm_add_ps(_mm_mul_ps(sx, _mm_add_ps(sy, sz)), _mm_mul_ps(sy, sz));
 }
 
-template <bool kOverlap>
-SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
+template <bool kOverlap> SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
 {
   float* gathered = growScratch(scratch, in.size);
   float* right    = gathered + size_t(in.size) * kFloatsPerBox;
@@ -157,10 +157,10 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
   const __m128i notAdmissible = _mm_set1_epi32(kNotAdmissible);
 
   SweepResult best;
-  best.cost       = in.bound;
-  __m128      lLo = _mm_setr_ps(in.leftBefore.lo[0], in.leftBefore.lo[1], in.leftBefore.lo[2], 0.0f);
-  __m128      lHi = _mm_setr_ps(in.leftBefore.hi[0], in.leftBefore.hi[1], in.leftBefore.hi[2], 0.0f);
-  uint32_t    k   = 0;
+  best.cost    = in.bound;
+  __m128   lLo = _mm_setr_ps(in.leftBefore.lo[0], in.leftBefore.lo[1], in.leftBefore.lo[2], 0.0f);
+  __m128   lHi = _mm_setr_ps(in.leftBefore.hi[0], in.leftBefore.hi[1], in.leftBefore.hi[2], 0.0f);
+  uint32_t k   = 0;
   // Blocks of kBlock positions whose cost certainly exceeds the best so far
   // are skipped; the result is unchanged. For i in [a, b) the left box
   // contains left(a) and the right box contains right(b - 1), and float
@@ -170,21 +170,21 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
   // underfill of the block, and the overlap of left(a) with right(b - 1). The
   // overlap's extents are computed as (lo + d) - lo, which can round below d by
   // a few ulps of the coordinates: its bound takes off 8 ulps of the largest.
-  constexpr uint32_t kBlock = 16;
-  const bool         prune  = in.costUnderfill >= 0.0f && in.costOverlap >= 0.0f;
+  constexpr uint32_t kBlock       = 16;
+  const bool         prune        = in.costUnderfill >= 0.0f && in.costOverlap >= 0.0f;
   const __m128       overlapSlack = _mm_set1_ps(8.0f * std::numeric_limits<float>::epsilon() * in.maxAbsCoordinate);
-  uint32_t           blockEnd = 0;
+  uint32_t           blockEnd     = 0;
   for(; k + 4 <= in.size; k += 4)
   {
     if(prune && k >= blockEnd && k + kBlock <= in.size)
     {
-      blockEnd               = k + kBlock;
-      const float* rLast     = right + (blockEnd - 1) * kFloatsPerBox;
-      const __m128 rLastLo   = _mm_loadu_ps(rLast), rLastHi = _mm_loadu_ps(rLast + 4);
+      blockEnd             = k + kBlock;
+      const float* rLast   = right + (blockEnd - 1) * kFloatsPerBox;
+      const __m128 rLastLo = _mm_loadu_ps(rLast), rLastHi = _mm_loadu_ps(rLast + 4);
       const float  a         = float(int32_t(in.chunkBegin + k));
       const float  rightSize = float(int32_t(in.nodeCount - (in.chunkBegin + blockEnd - 1)));
-      float bound = halfArea3(_mm_sub_ps(lHi, lLo)) * a + halfArea3(_mm_sub_ps(rLastHi, rLastLo)) * rightSize;
-      int32_t minUnderfill = in.underfill[k];
+      float        bound = halfArea3(_mm_sub_ps(lHi, lLo)) * a + halfArea3(_mm_sub_ps(rLastHi, rLastLo)) * rightSize;
+      int32_t      minUnderfill = in.underfill[k];
       for(uint32_t j = k + 1; j < blockEnd; ++j)
         minUnderfill = std::min(minUnderfill, in.underfill[j]);
       bound += in.nodeHalfArea * float(std::max(minUnderfill, 0)) * in.costUnderfill;
@@ -222,20 +222,20 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
       lHi       = _mm_max_ps(_mm_loadu_ps(gathered + (k + uint32_t(j)) * kFloatsPerBox + 4), lHi);
     }
     const float* r = right + k * kFloatsPerBox;
-    __m128 lx0, ly0, lz0, lx1, ly1, lz1, rx0, ry0, rz0, rx1, ry1, rz1;
+    __m128       lx0, ly0, lz0, lx1, ly1, lz1, rx0, ry0, rz0, rx1, ry1, rz1;
     transpose3(leftLo[0], leftLo[1], leftLo[2], leftLo[3], lx0, ly0, lz0);
     transpose3(leftHi[0], leftHi[1], leftHi[2], leftHi[3], lx1, ly1, lz1);
     transpose3(_mm_loadu_ps(r), _mm_loadu_ps(r + 8), _mm_loadu_ps(r + 16), _mm_loadu_ps(r + 24), rx0, ry0, rz0);
     transpose3(_mm_loadu_ps(r + 4), _mm_loadu_ps(r + 12), _mm_loadu_ps(r + 20), _mm_loadu_ps(r + 28), rx1, ry1, rz1);
 
-    const __m128i ii = _mm_add_epi32(_mm_set1_epi32(int32_t(in.chunkBegin + k)), lanes);
-    const __m128  i  = _mm_cvtepi32_ps(ii);
-    const __m128  ni = _mm_cvtepi32_ps(_mm_sub_epi32(n4, ii));
+    const __m128i ii  = _mm_add_epi32(_mm_set1_epi32(int32_t(in.chunkBegin + k)), lanes);
+    const __m128  i   = _mm_cvtepi32_ps(ii);
+    const __m128  ni  = _mm_cvtepi32_ps(_mm_sub_epi32(n4, ii));
     const __m128  haL = halfArea4(_mm_sub_ps(lx1, lx0), _mm_sub_ps(ly1, ly0), _mm_sub_ps(lz1, lz0));
     const __m128  haR = halfArea4(_mm_sub_ps(rx1, rx0), _mm_sub_ps(ry1, ry0), _mm_sub_ps(rz1, rz0));
     __m128        c   = _mm_add_ps(_mm_mul_ps(haL, i), _mm_mul_ps(haR, ni));
     const __m128i u   = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in.underfill + k));
-    c = _mm_add_ps(c, _mm_mul_ps(_mm_mul_ps(nodeHalfArea, _mm_cvtepi32_ps(u)), costUnderfill));
+    c                 = _mm_add_ps(c, _mm_mul_ps(_mm_mul_ps(nodeHalfArea, _mm_cvtepi32_ps(u)), costUnderfill));
     if constexpr(kOverlap)
     {
       auto overlapSize = [&](__m128 l0, __m128 l1, __m128 r0, __m128 r1) {
@@ -243,8 +243,8 @@ SweepResult sweepSse(const SweepInput& in, SweepScratch& scratch)
         const __m128 hiMin = _mm_min_ps(l1, r1);
         return _mm_sub_ps(_mm_add_ps(lo, _mm_max_ps(_mm_sub_ps(hiMin, lo), zero)), lo);
       };
-      const __m128 haI = halfArea4(overlapSize(lx0, lx1, rx0, rx1), overlapSize(ly0, ly1, ry0, ry1),
-                                   overlapSize(lz0, lz1, rz0, rz1));
+      const __m128 haI =
+          halfArea4(overlapSize(lx0, lx1, rx0, rx1), overlapSize(ly0, ly1, ry0, ry1), overlapSize(lz0, lz1, rz0, rz1));
       c = _mm_add_ps(c, _mm_mul_ps(_mm_mul_ps(haI, nf), costOverlap));
     }
     if(in.extra)

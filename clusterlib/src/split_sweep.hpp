@@ -30,15 +30,15 @@ struct SweepInput
   Aabb                  rightAfter;  // union of boxes [chunkBegin + size, nodeCount)
   float                 nodeHalfArea;
   float                 maxAbsCoordinate;  // of the node's box, for rounding bounds
-  const int32_t*        underfill;   // per position of the chunk; see kNotAdmissible
+  const int32_t*        underfill;         // per position of the chunk; see kNotAdmissible
   float                 costUnderfill;
   float                 costOverlap;
   // Optional per-position costs added last (connectivity: ratio cut, vertex
   // underfill), per position of the chunk; null for none.
-  const float*          extra = nullptr;
+  const float* extra = nullptr;
   // Only positions cheaper than this are looked for: the best cost of the axes
   // swept before, so that the sweep can skip positions that cannot win.
-  float                 bound = std::numeric_limits<float>::max();
+  float bound = std::numeric_limits<float>::max();
 };
 
 struct SweepResult

@@ -12,7 +12,7 @@ namespace {
 uint32_t requirement(uint32_t n, uint32_t minSize, uint32_t maxSize, uint32_t preSplit = 0, uint32_t maxVertices = ~0u)
 {
   ScopedContext    context;
-  nvcluster_Config config = makeConfig(minSize, maxSize, 0.1f, 0.1f, preSplit);
+  nvcluster_Config config   = makeConfig(minSize, maxSize, 0.1f, 0.1f, preSplit);
   config.maxClusterVertices = maxVertices;
   nvcluster_Counts counts{};
   EXPECT_EQ(nvclusterGetRequirements(context.context, &config, n, &counts), NVCLUSTER_SUCCESS);
@@ -22,10 +22,10 @@ uint32_t requirement(uint32_t n, uint32_t minSize, uint32_t maxSize, uint32_t pr
 // A small valid build whose input and config each test breaks in one way.
 struct BuildCase
 {
-  Items                        items = randomBoxes(40, 7, 2.0f);
-  nvcluster_Config             config = makeConfig(4, 8);
-  nvcluster_Input              input  = items.input();
-  std::vector<nvcluster_Range> ranges = std::vector<nvcluster_Range>(40);
+  Items                        items    = randomBoxes(40, 7, 2.0f);
+  nvcluster_Config             config   = makeConfig(4, 8);
+  nvcluster_Input              input    = items.input();
+  std::vector<nvcluster_Range> ranges   = std::vector<nvcluster_Range>(40);
   std::vector<uint32_t>        itemsOut = std::vector<uint32_t>(40);
   nvcluster_OutputClusters     output{ranges.data(), itemsOut.data(), 40, 40};
   ScopedContext                context;
@@ -75,7 +75,8 @@ TEST(ResultCodes, ValuesAndStrings)
   EXPECT_STREQ(nvclusterResultString(NVCLUSTER_SUCCESS), "SUCCESS");
   EXPECT_STREQ(nvclusterResultString(NVCLUSTER_ERROR_NULL_INPUT), "NVCLUSTER_ERROR_NULL_INPUT");
   EXPECT_STREQ(nvclusterResultString(NVCLUSTER_ERROR_OUT_OF_MEMORY), "NVCLUSTER_ERROR_OUT_OF_MEMORY");
-  EXPECT_STREQ(nvclusterResultString(nvcluster_Result(int(NVCLUSTER_ERROR_OUT_OF_MEMORY) + 1)), "<invalid nvcluster_Result>");
+  EXPECT_STREQ(nvclusterResultString(nvcluster_Result(int(NVCLUSTER_ERROR_OUT_OF_MEMORY) + 1)),
+               "<invalid nvcluster_Result>");
   EXPECT_EQ(nvclusterVersion(), 2u);
 }
 
@@ -88,7 +89,7 @@ TEST(ResultCodes, Success)
 TEST(ResultCodes, ContextVersionMismatch)
 {
   nvcluster_ContextCreateInfo info{};
-  info.version = 1;
+  info.version              = 1;
   nvcluster_Context context = nullptr;
   EXPECT_EQ(nvclusterCreateContext(&info, &context), NVCLUSTER_ERROR_CONTEXT_VERSION_MISMATCH);
   EXPECT_EQ(context, nullptr);
@@ -102,7 +103,8 @@ TEST(ResultCodes, InvalidConfigClusterSizes)
     c.config = makeConfig(minSize, maxSize);
     EXPECT_EQ(c.build(), NVCLUSTER_ERROR_INVALID_CONFIG_CLUSTER_SIZES);
     nvcluster_Counts counts{};
-    EXPECT_EQ(nvclusterGetRequirements(c.context.context, &c.config, 10, &counts), NVCLUSTER_ERROR_INVALID_CONFIG_CLUSTER_SIZES);
+    EXPECT_EQ(nvclusterGetRequirements(c.context.context, &c.config, 10, &counts),
+              NVCLUSTER_ERROR_INVALID_CONFIG_CLUSTER_SIZES);
   }
 }
 
@@ -140,10 +142,10 @@ TEST(ResultCodes, SpatialAndConnectionsItemCountMismatch)
 
 TEST(ResultCodes, SegmentAndItemCountContradiction)
 {
-  BuildCase             c;
-  nvcluster_Range       range{30, 11};
-  nvcluster_Segments    segments{&range, 1};
-  nvcluster_Range       clusterSegment{};
+  BuildCase          c;
+  nvcluster_Range    range{30, 11};
+  nvcluster_Segments segments{&range, 1};
+  nvcluster_Range    clusterSegment{};
   EXPECT_EQ(nvclusterBuildSegmented(c.context.context, &c.config, &c.input, &segments, &c.output, &clusterSegment),
             NVCLUSTER_ERROR_SEGMENT_AND_ITEM_COUNT_CONTRADICTION);
   // offset + count overflowing 32 bits is a contradiction too, not a wrap.
@@ -173,7 +175,8 @@ TEST(ResultCodes, MaxVerticesLessThanItemVertices)
   BuildCase c;
   c.config.maxClusterVertices = 2;
   nvcluster_Counts counts{};
-  EXPECT_EQ(nvclusterGetRequirements(c.context.context, &c.config, 40, &counts), NVCLUSTER_ERROR_MAX_VERTICES_LESS_THAN_ITEM_VERTICES);
+  EXPECT_EQ(nvclusterGetRequirements(c.context.context, &c.config, 40, &counts),
+            NVCLUSTER_ERROR_MAX_VERTICES_LESS_THAN_ITEM_VERTICES);
   std::vector<uint32_t> vertices(120);
   for(uint32_t k = 0; k < 120; ++k)
     vertices[k] = k;
@@ -197,8 +200,8 @@ TEST(ResultCodes, ItemVertexCountOverflow)
 {
   BuildCase             c;
   std::vector<uint32_t> vertices(40 * 9, 0);
-  c.input.itemVertices   = vertices.data();
-  c.input.vertexCount    = 1;
+  c.input.itemVertices     = vertices.data();
+  c.input.vertexCount      = 1;
   c.config.itemVertexCount = 9;
   EXPECT_EQ(c.build(), NVCLUSTER_ERROR_ITEM_VERTEX_COUNT_OVERFLOW);
 }
@@ -278,19 +281,20 @@ TEST(ResultCodes, InternalMultipleUnderflowIsNotReturnedWhereTheReferenceFails)
 {
   // The reference allows one undersized cluster per call and so fails here:
   // three odd-sized segments at [10, 10] each need one undersized cluster.
-  Items                        items = randomBoxes(95, 3, 1.0f);
-  nvcluster_Config             config = makeConfig(10, 10);
-  std::vector<nvcluster_Range> ranges{{0, 31}, {31, 32}, {63, 32}};
-  nvcluster_Segments           segments{ranges.data(), 3};
-  ScopedContext                context;
+  Items                              items  = randomBoxes(95, 3, 1.0f);
+  nvcluster_Config                   config = makeConfig(10, 10);
+  std::vector<nvcluster_Range>       ranges{{0, 31}, {31, 32}, {63, 32}};
+  nvcluster_Segments                 segments{ranges.data(), 3};
+  ScopedContext                      context;
   nvcluster::SegmentedClusterStorage storage;
-  EXPECT_EQ(nvcluster::generateSegmentedClusters(context.context, config, items.input(), segments, storage), NVCLUSTER_SUCCESS);
+  EXPECT_EQ(nvcluster::generateSegmentedClusters(context.context, config, items.input(), segments, storage),
+            NVCLUSTER_SUCCESS);
   expectValidClustering(items, config, storage.clusterItemRanges, storage.items, ranges, storage.segmentClusterRanges);
 
   // min == max with pre-splitting on a large input (the reference's median
   // leaves can each need an undersized cluster).
-  Items big = randomBoxes(100003, 4, 0.5f);
-  nvcluster_Config preSplit = makeConfig(64, 64, 0.1f, 0.1f, 10000);
+  Items                     big      = randomBoxes(100003, 4, 0.5f);
+  nvcluster_Config          preSplit = makeConfig(64, 64, 0.1f, 0.1f, 10000);
   nvcluster::ClusterStorage s;
   EXPECT_EQ(nvcluster::generateClusters(context.context, preSplit, big.input(), s), NVCLUSTER_SUCCESS);
   expectValidClustering(big, preSplit, s.clusterItemRanges, s.items);
@@ -325,7 +329,7 @@ TEST(ResultCodes, OutputClusterCapacityTooSmallWritesNothingPastTheBuffer)
 {
   BuildCase c;
   // 40 items at [4, 8] need at least 5 clusters. Offer 3, with canaries after.
-  const nvcluster_Range canary{0xdeadbeefu, 0xcafef00du};
+  const nvcluster_Range        canary{0xdeadbeefu, 0xcafef00du};
   std::vector<nvcluster_Range> ranges(8, canary);
   c.output.clusterItemRanges = ranges.data();
   c.output.clusterCount      = 3;

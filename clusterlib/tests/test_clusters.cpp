@@ -54,8 +54,8 @@ TEST(Clusters, EmptyInput)
 TEST(Clusters, SingleItemAndFewerThanMin)
 {
   // 5 items at [10, 10] cannot fill a cluster: one undersized cluster of 5.
-  Items items = randomBoxes(5, 1, 1.0f);
-  const nvcluster_Config config = makeConfig(10, 10);
+  Items                     items  = randomBoxes(5, 1, 1.0f);
+  const nvcluster_Config    config = makeConfig(10, 10);
   nvcluster::ClusterStorage result = cluster(items, config);
   ASSERT_EQ(result.clusterItemRanges.size(), 1u);
   EXPECT_EQ(result.clusterItemRanges[0].count, 5u);
@@ -71,12 +71,13 @@ TEST(Clusters, SegmentsOutOfOrderAndAnItemOutsideEverySegment)
   Items items;
   for(int i = 0; i < 13; ++i)
     items.add(box({float(i), 0, 0}, {float(i) + 0.5f, 1, 1}));
-  const nvcluster_Config       config = makeConfig(2, 3);
-  std::vector<nvcluster_Range> ranges{{8, 5}, {0, 4}, {4, 3}};
-  nvcluster_Segments           segments{ranges.data(), 3};
-  ScopedContext                context;
+  const nvcluster_Config             config = makeConfig(2, 3);
+  std::vector<nvcluster_Range>       ranges{{8, 5}, {0, 4}, {4, 3}};
+  nvcluster_Segments                 segments{ranges.data(), 3};
+  ScopedContext                      context;
   nvcluster::SegmentedClusterStorage storage;
-  ASSERT_EQ(nvcluster::generateSegmentedClusters(context.context, config, items.input(), segments, storage), NVCLUSTER_SUCCESS);
+  ASSERT_EQ(nvcluster::generateSegmentedClusters(context.context, config, items.input(), segments, storage),
+            NVCLUSTER_SUCCESS);
   ASSERT_EQ(storage.segmentClusterRanges.size(), 3u);
   EXPECT_EQ(storage.segmentClusterRanges[0].offset, 0u);
   EXPECT_EQ(storage.segmentClusterRanges[0].count, 2u);
@@ -96,13 +97,14 @@ TEST(Clusters, SegmentsOutOfOrderAndAnItemOutsideEverySegment)
 
 TEST(Clusters, EmptySegment)
 {
-  Items                        items = randomBoxes(20, 2, 1.0f);
-  const nvcluster_Config       config = makeConfig(2, 4);
-  std::vector<nvcluster_Range> ranges{{0, 10}, {10, 0}, {10, 10}};
-  nvcluster_Segments           segments{ranges.data(), 3};
-  ScopedContext                context;
+  Items                              items  = randomBoxes(20, 2, 1.0f);
+  const nvcluster_Config             config = makeConfig(2, 4);
+  std::vector<nvcluster_Range>       ranges{{0, 10}, {10, 0}, {10, 10}};
+  nvcluster_Segments                 segments{ranges.data(), 3};
+  ScopedContext                      context;
   nvcluster::SegmentedClusterStorage storage;
-  ASSERT_EQ(nvcluster::generateSegmentedClusters(context.context, config, items.input(), segments, storage), NVCLUSTER_SUCCESS);
+  ASSERT_EQ(nvcluster::generateSegmentedClusters(context.context, config, items.input(), segments, storage),
+            NVCLUSTER_SUCCESS);
   EXPECT_EQ(storage.segmentClusterRanges[1].count, 0u);
   expectValidClustering(items, config, storage.clusterItemRanges, storage.items, ranges, storage.segmentClusterRanges);
 }
@@ -144,9 +146,16 @@ std::vector<PropertyCase> generatedCases()
 
 std::vector<nvcluster_Config> propertyConfigs()
 {
-  return {makeConfig(1, 1),        makeConfig(1, 128),      makeConfig(32, 128),         makeConfig(128, 128, 0, 0),
-          makeConfig(10, 10),      makeConfig(5, 10, 0.5f, 0.5f), makeConfig(7, 9, 1.0f, 0.0f),
-          makeConfig(32, 128, 0.1f, 0.1f, 1000), makeConfig(64, 64, 0.1f, 0.1f, 300), makeConfig(1, 3, 0.0f, 1.0f)};
+  return {makeConfig(1, 1),
+          makeConfig(1, 128),
+          makeConfig(32, 128),
+          makeConfig(128, 128, 0, 0),
+          makeConfig(10, 10),
+          makeConfig(5, 10, 0.5f, 0.5f),
+          makeConfig(7, 9, 1.0f, 0.0f),
+          makeConfig(32, 128, 0.1f, 0.1f, 1000),
+          makeConfig(64, 64, 0.1f, 0.1f, 300),
+          makeConfig(1, 3, 0.0f, 1.0f)};
 }
 
 }  // namespace
@@ -156,8 +165,8 @@ TEST(Properties, GeneratedInputs)
   for(const PropertyCase& c : generatedCases())
     for(const nvcluster_Config& config : propertyConfigs())
     {
-      SCOPED_TRACE(c.name + " [" + std::to_string(config.minClusterSize) + "," + std::to_string(config.maxClusterSize)
-                   + "] presplit " + std::to_string(config.preSplitThreshold));
+      SCOPED_TRACE(c.name + " [" + std::to_string(config.minClusterSize) + "," + std::to_string(config.maxClusterSize) +
+                   "] presplit " + std::to_string(config.preSplitThreshold));
       nvcluster::ClusterStorage result = cluster(c.items, config);
       expectValidClustering(c.items, config, result.clusterItemRanges, result.items);
     }
@@ -173,10 +182,11 @@ TEST(Properties, SharedScenes)
       continue;  // the 1.4M-triangle terrain is covered by the benchmark
     ++loaded;
     const Items items = mesh.items();
-    for(const nvcluster_Config& config : {makeConfig(32, 128), makeConfig(128, 128, 0, 0), makeConfig(1, 64, 0.5f, 0.5f),
-                                          makeConfig(100, 100, 0.1f, 0.1f, 10000)})
+    for(const nvcluster_Config& config : {makeConfig(32, 128), makeConfig(128, 128, 0, 0),
+                                          makeConfig(1, 64, 0.5f, 0.5f), makeConfig(100, 100, 0.1f, 0.1f, 10000)})
     {
-      SCOPED_TRACE(name + " [" + std::to_string(config.minClusterSize) + "," + std::to_string(config.maxClusterSize) + "]");
+      SCOPED_TRACE(name + " [" + std::to_string(config.minClusterSize) + "," + std::to_string(config.maxClusterSize) +
+                   "]");
       nvcluster::ClusterStorage result = cluster(items, config);
       expectValidClustering(items, config, result.clusterItemRanges, result.items);
     }
@@ -189,9 +199,9 @@ namespace {
 
 bool sameClusters(const nvcluster::ClusterStorage& a, const nvcluster::ClusterStorage& b)
 {
-  return a.items == b.items && a.clusterItemRanges.size() == b.clusterItemRanges.size()
-         && std::memcmp(a.clusterItemRanges.data(), b.clusterItemRanges.data(),
-                        a.clusterItemRanges.size() * sizeof(nvcluster_Range)) == 0;
+  return a.items == b.items && a.clusterItemRanges.size() == b.clusterItemRanges.size() &&
+         std::memcmp(a.clusterItemRanges.data(), b.clusterItemRanges.data(),
+                     a.clusterItemRanges.size() * sizeof(nvcluster_Range)) == 0;
 }
 
 void expectDeterministic(const Items& items, const nvcluster_Config& config)

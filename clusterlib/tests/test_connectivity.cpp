@@ -87,10 +87,7 @@ struct MeshInput
   std::vector<uint32_t> vertices;
   nvcluster_Input       input;
 
-  explicit MeshInput(const Mesh& mesh)
-      : items(mesh.items())
-      , vertices(flatIndices(mesh))
-      , input(items.input())
+  explicit MeshInput(const Mesh& mesh) : items(mesh.items()), vertices(flatIndices(mesh)), input(items.input())
   {
     input.itemVertices = vertices.data();
     input.vertexCount  = uint32_t(mesh.positions.size());
@@ -101,7 +98,7 @@ struct MeshInput
 
 nvcluster_Config limitConfig(uint32_t maxSize, uint32_t maxVertices, float costUnderfillVertices = 0.0f)
 {
-  nvcluster_Config config    = makeConfig(1, maxSize);
+  nvcluster_Config config      = makeConfig(1, maxSize);
   config.maxClusterVertices    = maxVertices;
   config.costUnderfillVertices = costUnderfillVertices;
   return config;
@@ -120,8 +117,8 @@ TEST(Connectivity, HeavyWeightsOverrideTheSpatialSplit)
   items.add(box({10, 0, 0}, {11, 1, 1}));
   items.add(box({0, 1, 0}, {1, 2, 1}));
   items.add(box({10, 1, 0}, {11, 2, 1}));
-  const Graph graph({{{1, 10.0f, 0}}, {{0, 10.0f, 0}}, {{3, 10.0f, 0}}, {{2, 10.0f, 0}}});
-  nvcluster_Input input = items.input();
+  const Graph                     graph({{{1, 10.0f, 0}}, {{0, 10.0f, 0}}, {{3, 10.0f, 0}}, {{2, 10.0f, 0}}});
+  nvcluster_Input                 input   = items.input();
   const nvcluster::ClusterStorage spatial = build(input, makeConfig(2, 2));
   EXPECT_EQ(spatial.items, (std::vector<uint32_t>{0, 2, 1, 3}));
   graph.attach(input, true, false);
@@ -136,9 +133,9 @@ TEST(Connectivity, HeavyWeightsOverrideTheSpatialSplit)
 
 TEST(Connectivity, SelfConnectionsAreIgnored)
 {
-  Items items = randomBoxes(50, 3, 1.0f);
-  nvcluster_Input input = items.input();
-  const nvcluster::ClusterStorage plain = build(input, makeConfig(4, 8));
+  Items                                                          items = randomBoxes(50, 3, 1.0f);
+  nvcluster_Input                                                input = items.input();
+  const nvcluster::ClusterStorage                                plain = build(input, makeConfig(4, 8));
   std::vector<std::vector<std::tuple<uint32_t, float, uint8_t>>> edges(50);
   for(uint32_t i = 0; i < 50; ++i)
     edges[i].push_back({i, 100.0f, 0});
@@ -164,17 +161,17 @@ TEST(VertexLimit, RowOfQuadsMakesRunsOfFour)
     if(i < 15)
       edges[i].push_back({i + 1, 1.0f, 0b1100});
   }
-  const Graph      graph(edges);
-  nvcluster_Input  input = items.input();
+  const Graph     graph(edges);
+  nvcluster_Input input = items.input();
   graph.attach(input, false, true);
-  nvcluster_Config config = limitConfig(100, 10);
-  config.itemVertexCount  = 4;
+  nvcluster_Config config                = limitConfig(100, 10);
+  config.itemVertexCount                 = 4;
   const nvcluster::ClusterStorage result = build(input, config);
   ASSERT_EQ(result.clusterItemRanges.size(), 4u);
   for(const nvcluster_Range& r : result.clusterItemRanges)
     EXPECT_EQ(r.count, 4u);
   // A limit of 8 allows runs of 3: 16 = 3 + 3 + ... needs at least 6 clusters.
-  config.maxClusterVertices = 8;
+  config.maxClusterVertices               = 8;
   const nvcluster::ClusterStorage tighter = build(input, config);
   EXPECT_GE(tighter.clusterItemRanges.size(), 6u);
   for(const nvcluster_Range& r : tighter.clusterItemRanges)
@@ -194,7 +191,7 @@ TEST(VertexLimit, ItemVerticesOfAQuadGrid)
       const uint32_t v = y * 4 + x;
       vertices.insert(vertices.end(), {v, v + 1, v + 5, v + 4});
     }
-  const nvcluster::MeshConnections c = nvcluster::makeMeshConnections(false, vertices, 9, 4, 16);
+  const nvcluster::MeshConnections c      = nvcluster::makeMeshConnections(false, vertices, 9, 4, 16);
   const nvcluster_Range            centre = c.ranges[4];
   ASSERT_EQ(centre.count, 8u);
   std::vector<uint32_t> neighbours(c.targets.begin() + centre.offset, c.targets.begin() + centre.offset + centre.count);
@@ -219,11 +216,11 @@ TEST(VertexLimit, ItemVerticesOfAQuadGrid)
   for(uint32_t y = 0; y < 3; ++y)
     for(uint32_t x = 0; x < 3; ++x)
       items.add(box({float(x), float(y), 0}, {float(x + 1), float(y + 1), 0}));
-  nvcluster_Input input = items.input();
-  input.itemVertices    = vertices.data();
-  input.vertexCount     = 16;
-  nvcluster_Config config = limitConfig(9, 9);
-  config.itemVertexCount  = 4;
+  nvcluster_Input input                  = items.input();
+  input.itemVertices                     = vertices.data();
+  input.vertexCount                      = 16;
+  nvcluster_Config config                = limitConfig(9, 9);
+  config.itemVertexCount                 = 4;
   const nvcluster::ClusterStorage result = build(input, config);
   for(uint32_t count : clusterVertexCounts(result, vertices, 4))
     EXPECT_LE(count, 9u);
@@ -239,17 +236,17 @@ TEST(VertexLimit, DisconnectedQuadsOnePerCluster)
     items.add(box({float(i) * 2, 0, 0}, {float(i) * 2 + 1, 1, 0}));
     vertices.insert(vertices.end(), {4 * i, 4 * i + 1, 4 * i + 2, 4 * i + 3});
   }
-  nvcluster_Input input = items.input();
-  input.itemVertices    = vertices.data();
-  input.vertexCount     = 48;
-  nvcluster_Config config = limitConfig(8, 4);
-  config.itemVertexCount  = 4;
+  nvcluster_Input input                  = items.input();
+  input.itemVertices                     = vertices.data();
+  input.vertexCount                      = 48;
+  nvcluster_Config config                = limitConfig(8, 4);
+  config.itemVertexCount                 = 4;
   const nvcluster::ClusterStorage result = build(input, config);
   ASSERT_EQ(result.clusterItemRanges.size(), 12u);
   // A limit of 8 allows two disconnected quads per cluster, but bisection is
   // greedy: the SAH halves the row 12 -> 6 + 6 -> four runs of 3 (12 vertices,
   // over the limit), and each run of 3 splits into 1 + 2: 8 clusters.
-  config.maxClusterVertices = 8;
+  config.maxClusterVertices             = 8;
   const nvcluster::ClusterStorage pairs = build(input, config);
   for(uint32_t count : clusterVertexCounts(pairs, vertices, 4))
     EXPECT_LE(count, 8u);
@@ -258,13 +255,13 @@ TEST(VertexLimit, DisconnectedQuadsOnePerCluster)
 
 TEST(VertexLimit, ZeroMeansNoLimit)
 {
-  const Mesh            mesh     = gridMesh(20, 20);
-  const MeshInput       meshInput(mesh);
+  const Mesh                   mesh = gridMesh(20, 20);
+  const MeshInput              meshInput(mesh);
   const std::vector<uint32_t>& vertices = meshInput.vertices;
-  const nvcluster_Input input    = meshInput.input;
-  nvcluster_Config noLimit       = makeConfig(32, 128);
-  nvcluster_Config zero          = noLimit;
-  zero.maxClusterVertices        = 0;
+  const nvcluster_Input        input    = meshInput.input;
+  nvcluster_Config             noLimit  = makeConfig(32, 128);
+  nvcluster_Config             zero     = noLimit;
+  zero.maxClusterVertices               = 0;
   const nvcluster::ClusterStorage a = build(input, noLimit), b = build(input, zero);
   EXPECT_EQ(a.items, b.items);
   EXPECT_EQ(a.clusterItemRanges.size(), b.clusterItemRanges.size());
@@ -284,7 +281,7 @@ void expectLimitsHold(const Mesh& mesh, const std::string& name)
     for(uint32_t maxVertices : {64u, 128u, 255u, 256u})
     {
       SCOPED_TRACE(name + " size " + std::to_string(maxSize) + " vertices " + std::to_string(maxVertices));
-      const nvcluster_Input input = meshInput.input;
+      const nvcluster_Input           input  = meshInput.input;
       const nvcluster_Config          config = limitConfig(maxSize, maxVertices);
       const nvcluster::ClusterStorage result = build(input, config);
       // Every item once, contiguous tiling.
@@ -330,9 +327,9 @@ TEST(VertexLimit, PropertiesOnSharedScenes)
 
 TEST(VertexLimit, Deterministic)
 {
-  const Mesh            mesh     = gridMesh(220, 210);
+  const Mesh            mesh = gridMesh(220, 210);
   const MeshInput       meshInput(mesh);
-  const nvcluster_Input input    = meshInput.input;
+  const nvcluster_Input input = meshInput.input;
   for(const nvcluster_Config& config : {limitConfig(128, 128), limitConfig(64, 64, 0.5f)})
   {
     const nvcluster::ClusterStorage sequential = build(input, config, false);
@@ -353,11 +350,11 @@ TEST(VertexLimit, UnderfillVerticesFillsClustersBetter)
   // A triangle grid at [1, 128] with a 64-vertex limit: with
   // costUnderfillVertices = 1 the splits favour full vertex counts, so the
   // mean unique-vertex fill rises and the cluster count does not.
-  const Mesh            mesh     = gridMesh(64, 64);
-  const MeshInput       meshInput(mesh);
+  const Mesh                   mesh = gridMesh(64, 64);
+  const MeshInput              meshInput(mesh);
   const std::vector<uint32_t>& vertices = meshInput.vertices;
-  const nvcluster_Input input    = meshInput.input;
-  auto stats = [&](float costUnderfillVertices) {
+  const nvcluster_Input        input    = meshInput.input;
+  auto                         stats    = [&](float costUnderfillVertices) {
     const nvcluster::ClusterStorage result = build(input, limitConfig(128, 64, costUnderfillVertices));
     const std::vector<uint32_t>     counts = clusterVertexCounts(result, vertices, 3);
     double                          fill   = 0;
@@ -386,8 +383,9 @@ TEST(VertexUnderfillModel, WorkedValues)
 TEST(Connectivity, TriangleConnectionsHelper)
 {
   // Two triangles sharing an edge (1, 2), and a third touching vertex 2 only.
-  const std::vector<uint32_t> indices{0, 1, 2, 2, 1, 3, 2, 4, 5};
-  const nvcluster::ItemConnections edges = nvcluster::makeTriangleConnections(indices.data(), 3, nvcluster::TriangleAdjacency::SharedEdges);
+  const std::vector<uint32_t>      indices{0, 1, 2, 2, 1, 3, 2, 4, 5};
+  const nvcluster::ItemConnections edges =
+      nvcluster::makeTriangleConnections(indices.data(), 3, nvcluster::TriangleAdjacency::SharedEdges);
   ASSERT_EQ(edges.connectionTargetItems, (std::vector<uint32_t>{1, 0}));
   EXPECT_EQ(edges.connectionWeights, (std::vector<float>{2.0f, 2.0f}));
   EXPECT_EQ(edges.connectionVertexBits[0], 0b110);  // triangle 0's corners 1 and 2
@@ -404,10 +402,12 @@ TEST(Connectivity, TriangleConnectionsHelper)
   const Items           items = mesh.items();
   std::vector<uint32_t> flat  = flatIndices(mesh);
   nvcluster_Input       input = items.input();
-  nvcluster::makeTriangleConnections(flat.data(), uint32_t(mesh.triangles.size()), nvcluster::TriangleAdjacency::SharedEdges).attach(input);
+  nvcluster::makeTriangleConnections(flat.data(), uint32_t(mesh.triangles.size()),
+                                     nvcluster::TriangleAdjacency::SharedEdges)
+      .attach(input);
   // (attach() keeps pointers: hold the connections.)
-  const nvcluster::ItemConnections held =
-      nvcluster::makeTriangleConnections(flat.data(), uint32_t(mesh.triangles.size()), nvcluster::TriangleAdjacency::SharedEdges);
+  const nvcluster::ItemConnections held = nvcluster::makeTriangleConnections(
+      flat.data(), uint32_t(mesh.triangles.size()), nvcluster::TriangleAdjacency::SharedEdges);
   held.attach(input);
   const nvcluster_Config          config = makeConfig(32, 128);
   const nvcluster::ClusterStorage result = build(input, config);

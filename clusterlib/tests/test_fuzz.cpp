@@ -10,7 +10,7 @@
 TEST(Fuzz, RandomInputsNeverBreakTheApi)
 {
   std::mt19937 rng(20261213);
-  int          successes = 0;
+  int          successes  = 0;
   const int    iterations = 20000;
   for(int iteration = 0; iteration < iterations; ++iteration)
   {

@@ -18,10 +18,10 @@ namespace {
 
 struct NaiveClusterer
 {
-  const Items&                           items;
-  nvcluster_Config                       config;
-  std::array<std::vector<uint32_t>, 3>   lists;
-  std::vector<nvcluster_Range>           clusters;
+  const Items&                         items;
+  nvcluster_Config                     config;
+  std::array<std::vector<uint32_t>, 3> lists;
+  std::vector<nvcluster_Range>         clusters;
 
   nvcluster::Aabb box(uint32_t item) const
   {
@@ -49,7 +49,8 @@ struct NaiveClusterer
     }
     if(n > 0)
       split(0, n);
-    std::sort(clusters.begin(), clusters.end(), [](nvcluster_Range a, nvcluster_Range b) { return a.offset < b.offset; });
+    std::sort(clusters.begin(), clusters.end(),
+              [](nvcluster_Range a, nvcluster_Range b) { return a.offset < b.offset; });
   }
 
   void split(uint32_t begin, uint32_t n)
@@ -78,8 +79,8 @@ struct NaiveClusterer
           if(!nvcluster::isAdmissibleSplit(i, n, minSize, maxSize, relaxed))
             continue;
           const uint32_t underfill = nvcluster::underfillItems(i, maxSize) + nvcluster::underfillItems(n - i, maxSize);
-          const float    cost = nvcluster::splitCost(i, n, left, right[i], nodeHalfArea, underfill, config.costUnderfill,
-                                                     config.costOverlap);
+          const float cost = nvcluster::splitCost(i, n, left, right[i], nodeHalfArea, underfill, config.costUnderfill,
+                                                  config.costOverlap);
           if(cost < bestCost)
           {
             bestCost     = cost;
@@ -125,11 +126,12 @@ void expectSameAsNaive(const Items& items, const nvcluster_Config& config)
 TEST(ReferenceModel, SmallInputsManyConfigs)
 {
   for(uint32_t seed = 1; seed <= 6; ++seed)
-    for(const nvcluster_Config& config : {makeConfig(1, 4), makeConfig(4, 4, 0, 0), makeConfig(3, 7, 0.3f, 0.7f),
-                                          makeConfig(8, 8), makeConfig(1, 16, 1.0f, 1.0f), makeConfig(5, 6, 0.0f, 0.1f)})
+    for(const nvcluster_Config& config :
+        {makeConfig(1, 4), makeConfig(4, 4, 0, 0), makeConfig(3, 7, 0.3f, 0.7f), makeConfig(8, 8),
+         makeConfig(1, 16, 1.0f, 1.0f), makeConfig(5, 6, 0.0f, 0.1f)})
     {
-      SCOPED_TRACE("seed " + std::to_string(seed) + " [" + std::to_string(config.minClusterSize) + ","
-                   + std::to_string(config.maxClusterSize) + "]");
+      SCOPED_TRACE("seed " + std::to_string(seed) + " [" + std::to_string(config.minClusterSize) + "," +
+                   std::to_string(config.maxClusterSize) + "]");
       expectSameAsNaive(randomBoxes(97 + 31 * seed, seed, 4.0f), config);
       expectSameAsNaive(duplicateCentroids(61 * seed, 5, seed), config);
     }
@@ -158,8 +160,8 @@ TEST(ReferenceModel, SimdSweepEqualsScalarSweep)
   auto         rng = [&engine] { return uint32_t(engine()); };
   for(int trial = 0; trial < 200; ++trial)
   {
-    const uint32_t n = 2 + rng() % 300;
-    Items          items = randomBoxes(n, uint32_t(trial), 5.0f);
+    const uint32_t        n     = 2 + rng() % 300;
+    Items                 items = randomBoxes(n, uint32_t(trial), 5.0f);
     std::vector<uint32_t> order(n);
     for(uint32_t i = 0; i < n; ++i)
       order[i] = i;
@@ -167,22 +169,33 @@ TEST(ReferenceModel, SimdSweepEqualsScalarSweep)
     std::vector<int32_t> underfill(n);
     for(int32_t& u : underfill)
       u = (rng() % 5 == 0) ? nvcluster::kNotAdmissible : int32_t(rng() % 64);
-    const uint32_t begin = rng() % 3 == 0 ? 0 : rng() % n;
-    const uint32_t size  = n - begin;
+    const uint32_t  begin  = rng() % 3 == 0 ? 0 : rng() % n;
+    const uint32_t  size   = n - begin;
     nvcluster::Aabb before = nvcluster::kEmptyAabb;
     for(uint32_t k = 0; k < begin; ++k)
-      before = nvcluster::unite(before, nvcluster::Aabb{{items.boxes[order[k]].bboxMin[0], items.boxes[order[k]].bboxMin[1],
-                                                         items.boxes[order[k]].bboxMin[2]},
-                                                        {items.boxes[order[k]].bboxMax[0], items.boxes[order[k]].bboxMax[1],
-                                                         items.boxes[order[k]].bboxMax[2]}});
+      before = nvcluster::unite(
+          before,
+          nvcluster::Aabb{
+              {items.boxes[order[k]].bboxMin[0], items.boxes[order[k]].bboxMin[1], items.boxes[order[k]].bboxMin[2]},
+              {items.boxes[order[k]].bboxMax[0], items.boxes[order[k]].bboxMax[1], items.boxes[order[k]].bboxMax[2]}});
     std::vector<float> extra(n);
     for(float& e : extra)
       e = float(rng() % 200) - 20.0f;  // connectivity costs, possibly slightly negative
-    nvcluster::SweepInput in{items.boxes.data(), order.data() + begin, size, begin, n, before, nvcluster::kEmptyAabb,
-                             float(rng() % 1000), 105.0f, underfill.data() + begin, 0.1f * float(rng() % 4),
-                             0.1f * float(rng() % 4), trial % 3 == 0 ? extra.data() + begin : nullptr,
+    nvcluster::SweepInput        in{items.boxes.data(),
+                             order.data() + begin,
+                             size,
+                             begin,
+                             n,
+                             before,
+                             nvcluster::kEmptyAabb,
+                             float(rng() % 1000),
+                             105.0f,
+                             underfill.data() + begin,
+                             0.1f * float(rng() % 4),
+                             0.1f * float(rng() % 4),
+                             trial % 3 == 0 ? extra.data() + begin : nullptr,
                              trial % 2 ? std::numeric_limits<float>::max() : float(rng() % 5000)};
-    nvcluster::SweepScratch   s1, s2;
+    nvcluster::SweepScratch      s1, s2;
     const nvcluster::SweepResult a = nvcluster::sweepChunk(in, s1);
     const nvcluster::SweepResult b = nvcluster::sweepChunkScalar(in, s2);
     ASSERT_EQ(a.position, b.position) << "trial " << trial;

@@ -1,6 +1,5 @@
 #include "test_util.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -90,15 +89,15 @@ Mesh icosphere(uint32_t subdivisions)
 {
   const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
   Mesh        mesh;
-  mesh.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  mesh.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  mesh.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                    {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for(uint32_t s = 0; s < subdivisions; ++s)
   {
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoints;
-    auto midpoint = [&](uint32_t a, uint32_t b) {
+    auto                                              midpoint = [&](uint32_t a, uint32_t b) {
       const auto key = std::minmax(a, b);
       auto [it, inserted] = midpoints.try_emplace({key.first, key.second}, uint32_t(mesh.positions.size()));
       if(inserted)
@@ -154,7 +153,8 @@ bool loadSharedScene(const std::string& name, Mesh& mesh)
   return !mesh.triangles.empty();
 }
 
-nvcluster_Config makeConfig(uint32_t minSize, uint32_t maxSize, float costUnderfill, float costOverlap, uint32_t preSplit)
+nvcluster_Config makeConfig(uint32_t minSize, uint32_t maxSize, float costUnderfill, float costOverlap,
+                            uint32_t preSplit)
 {
   nvcluster_Config config{};
   config.minClusterSize    = minSize;
@@ -198,7 +198,7 @@ void expectValidClustering(const Items& items, const nvcluster_Config& config,
   for(uint32_t i = 0; i < n; ++i)
     ASSERT_EQ(seen[i], 1u) << "item " << i << " appears " << seen[i] << " times";
 
-  std::vector<nvcluster_Range> segments = segmentsIn;
+  std::vector<nvcluster_Range> segments   = segmentsIn;
   std::vector<nvcluster_Range> perSegment = segmentClusters;
   if(segments.empty())
   {
@@ -206,8 +206,8 @@ void expectValidClustering(const Items& items, const nvcluster_Config& config,
     perSegment.push_back({0, uint32_t(clusterRanges.size())});
   }
   ASSERT_EQ(perSegment.size(), segments.size());
-  ScopedContext    context(false);
-  uint64_t         totalClusters = 0;
+  ScopedContext     context(false);
+  uint64_t          totalClusters = 0;
   std::vector<bool> inSegment(n, false);
   for(size_t s = 0; s < segments.size(); ++s)
   {

@@ -42,7 +42,7 @@ struct Items
     centroids.push_back({(box.bboxMin[0] + box.bboxMax[0]) * 0.5f, (box.bboxMin[1] + box.bboxMax[1]) * 0.5f,
                          (box.bboxMin[2] + box.bboxMax[2]) * 0.5f});
   }
-  uint32_t size() const { return uint32_t(boxes.size()); }
+  uint32_t        size() const { return uint32_t(boxes.size()); }
   nvcluster_Input input() const
   {
     nvcluster_Input in{};
@@ -70,8 +70,8 @@ Mesh  gridMesh(uint32_t cellsX, uint32_t cellsY);
 Mesh  icosphere(uint32_t subdivisions);
 
 // ../shared/scenes/NAME.glb, or empty when absent (callers then skip).
-std::string sharedScenePath(const std::string& name);
-bool        loadSharedScene(const std::string& name, Mesh& mesh);
+std::string              sharedScenePath(const std::string& name);
+bool                     loadSharedScene(const std::string& name, Mesh& mesh);
 std::vector<std::string> sharedSceneNames();
 
 // Checks the guarantees of a successful build of `segments` (or of all items
@@ -81,7 +81,7 @@ std::vector<std::string> sharedSceneNames();
 // within each cluster.
 void expectValidClustering(const Items& items, const nvcluster_Config& config,
                            const std::vector<nvcluster_Range>& clusterRanges, const std::vector<uint32_t>& clusterItems,
-                           const std::vector<nvcluster_Range>& segments = {},
+                           const std::vector<nvcluster_Range>& segments        = {},
                            const std::vector<nvcluster_Range>& segmentClusters = {});
 
 nvcluster::ClusterStorage cluster(const Items& items, const nvcluster_Config& config, bool parallel = true);

@@ -21,9 +21,9 @@ template <class TriangleOf>
 RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh, uint32_t count, TriangleOf triangleOf)
 {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto*       vertices = static_cast<float*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), size_t(count) * 3));
-  auto* indices = static_cast<uint32_t*>(
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), size_t(count) * 3));
+  auto* indices  = static_cast<uint32_t*>(
       rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), count));
   if(vertices == nullptr || indices == nullptr)
   {
@@ -62,20 +62,20 @@ void clusterIntersect(const RTCIntersectFunctionNArguments* args)
 {
   if(args->N != 1 || args->valid[0] != -1)
     return;
-  auto*     data   = static_cast<const ClusteredStructures::ClusterUserData*>(args->geometryUserPtr);
-  auto*     ctx    = reinterpret_cast<CountingContext*>(args->context);
-  auto*     rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  auto*       data   = static_cast<const ClusteredStructures::ClusterUserData*>(args->geometryUserPtr);
+  auto*       ctx    = reinterpret_cast<CountingContext*>(args->context);
+  auto*       rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
   const float before = rayhit->ray.tfar;
   ++ctx->visits;
-  RTCRayHit inner = *rayhit;
+  RTCRayHit inner  = *rayhit;
   inner.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   RTCIntersectContext plain;
   rtcInitIntersectContext(&plain);
   rtcIntersect1(data->bottom, &plain, &inner);
   if(inner.hit.geomID != RTC_INVALID_GEOMETRY_ID && inner.ray.tfar < before)
   {
-    rayhit->ray.tfar  = inner.ray.tfar;
-    rayhit->hit       = inner.hit;
+    rayhit->ray.tfar   = inner.ray.tfar;
+    rayhit->hit        = inner.hit;
     rayhit->hit.geomID = args->geomID;  // the cluster; primID is the triangle within it
   }
 }
@@ -100,7 +100,8 @@ EmbreeDevice::EmbreeDevice(int threads)
   const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : std::string();
   m_device                 = rtcNewDevice(config.c_str());
   if(m_device == nullptr)
-    throw std::runtime_error("Embree could not create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+    throw std::runtime_error("Embree could not create a device (error " +
+                             std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceErrorFunction(m_device, &EmbreeDevice::errorCallback, this);
   rtcSetDeviceMemoryMonitorFunction(m_device, &EmbreeDevice::memoryCallback, this);
 }
@@ -121,7 +122,8 @@ void EmbreeDevice::errorCallback(void* user, RTCError code, const char* message)
 {
   auto* device = static_cast<EmbreeDevice*>(user);
   if(device->m_error.empty())
-    device->m_error = "Embree error " + std::to_string(int(code)) + (message ? std::string(": ") + message : std::string());
+    device->m_error =
+        "Embree error " + std::to_string(int(code)) + (message ? std::string(": ") + message : std::string());
 }
 
 bool EmbreeDevice::memoryCallback(void* user, ssize_t bytes, bool)
@@ -136,7 +138,8 @@ FlatStructure::FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh)
   const auto    start       = std::chrono::steady_clock::now();
   m_scene                   = EmbreeScene(rtcNewScene(device.handle()));
   rtcSetSceneBuildQuality(m_scene.handle(), RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geometry = makeTriangles(device.handle(), mesh, uint32_t(mesh.triangles.size()), [](uint32_t k) { return k; });
+  RTCGeometry geometry =
+      makeTriangles(device.handle(), mesh, uint32_t(mesh.triangles.size()), [](uint32_t k) { return k; });
   rtcAttachGeometry(m_scene.handle(), geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(m_scene.handle());
@@ -160,7 +163,8 @@ ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMes
     const nvcluster_Range r     = clustering.ranges[c];
     RTCScene              scene = rtcNewScene(device.handle());
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-    RTCGeometry geometry = makeTriangles(device.handle(), mesh, r.count, [&](uint32_t k) { return clustering.items[r.offset + k]; });
+    RTCGeometry geometry =
+        makeTriangles(device.handle(), mesh, r.count, [&](uint32_t k) { return clustering.items[r.offset + k]; });
     rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);
     rtcCommitScene(scene);

@@ -59,16 +59,9 @@ class EmbreeScene
 {
 public:
   EmbreeScene() = default;
-  explicit EmbreeScene(RTCScene scene)
-      : m_scene(scene)
-  {
-  }
+  explicit EmbreeScene(RTCScene scene) : m_scene(scene) {}
   ~EmbreeScene() { reset(); }
-  EmbreeScene(EmbreeScene&& o) noexcept
-      : m_scene(o.m_scene)
-  {
-    o.m_scene = nullptr;
-  }
+  EmbreeScene(EmbreeScene&& o) noexcept : m_scene(o.m_scene) { o.m_scene = nullptr; }
   EmbreeScene& operator=(EmbreeScene&& o) noexcept
   {
     reset();
@@ -135,17 +128,17 @@ public:
   // What the counting structure's callbacks need of cluster c.
   struct ClusterUserData
   {
-    RTCScene bottom;
+    RTCScene  bottom;
     RTCBounds bounds;
   };
 
 private:
-  const Clustering&                m_clustering;
-  std::vector<EmbreeScene>         m_bottomScenes;
-  std::vector<ClusterUserData>     m_userData;
-  EmbreeScene                      m_twoLevel;
-  EmbreeScene                      m_counting;
-  BuildStats                       m_bottom, m_top, m_countingTop;
+  const Clustering&            m_clustering;
+  std::vector<EmbreeScene>     m_bottomScenes;
+  std::vector<ClusterUserData> m_userData;
+  EmbreeScene                  m_twoLevel;
+  EmbreeScene                  m_counting;
+  BuildStats                   m_bottom, m_top, m_countingTop;
 };
 
 // A primary-ray result: distance and mesh triangle (kNoHit for a miss), and
@@ -172,12 +165,12 @@ inline void intersect(RTCScene scene, Structure kind, const ClusteredStructures*
   RTCRayHit rh;
   rh.ray.org_x = origin[0], rh.ray.org_y = origin[1], rh.ray.org_z = origin[2];
   rh.ray.dir_x = direction[0], rh.ray.dir_y = direction[1], rh.ray.dir_z = direction[2];
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar  = tfar;
-  rh.ray.time  = 0.0f;
-  rh.ray.mask  = 0xffffffffu;
-  rh.ray.id    = 0;
-  rh.ray.flags = 0;
+  rh.ray.tnear     = 0.0f;
+  rh.ray.tfar      = tfar;
+  rh.ray.time      = 0.0f;
+  rh.ray.mask      = 0xffffffffu;
+  rh.ray.id        = 0;
+  rh.ray.flags     = 0;
   rh.hit.geomID    = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   CountingContext ctx;
@@ -194,15 +187,15 @@ inline void intersect(RTCScene scene, Structure kind, const ClusteredStructures*
   hit.normal[0] = rh.hit.Ng_x, hit.normal[1] = rh.hit.Ng_y, hit.normal[2] = rh.hit.Ng_z;
   switch(kind)
   {
-    case Structure::flat:
-      hit.triangle = rh.hit.primID;  // one geometry, triangles in mesh order
-      break;
-    case Structure::twoLevel:
-      hit.triangle = clusters->triangle(rh.hit.instID[0], rh.hit.primID);
-      break;
-    case Structure::counting:
-      hit.triangle = clusters->triangle(rh.hit.geomID, rh.hit.primID);
-      break;
+  case Structure::flat:
+    hit.triangle = rh.hit.primID;  // one geometry, triangles in mesh order
+    break;
+  case Structure::twoLevel:
+    hit.triangle = clusters->triangle(rh.hit.instID[0], rh.hit.primID);
+    break;
+  case Structure::counting:
+    hit.triangle = clusters->triangle(rh.hit.geomID, rh.hit.primID);
+    break;
   }
 }
 
@@ -214,8 +207,8 @@ inline Hit intersect(RTCScene scene, Structure kind, const ClusteredStructures* 
   return hit;
 }
 
-inline bool occluded(RTCScene scene, Structure, const float origin[3], const float direction[3], float tnear, float tfar,
-              uint32_t* visits = nullptr)
+inline bool occluded(RTCScene scene, Structure, const float origin[3], const float direction[3], float tnear,
+                     float tfar, uint32_t* visits = nullptr)
 {
   RTCRay ray{};
   ray.org_x = origin[0], ray.org_y = origin[1], ray.org_z = origin[2];
@@ -236,16 +229,16 @@ inline bool occluded(RTCScene scene, Structure, const float origin[3], const flo
 inline void intersect4(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const bool active[4],
                        const float origin[4][3], const float direction[4][3], float tfar, Hit hits[4])
 {
-  alignas(16) int valid[4];
+  alignas(16) int        valid[4];
   alignas(16) RTCRayHit4 rh{};
   for(int i = 0; i < 4; ++i)
   {
     valid[i]        = active[i] ? -1 : 0;
     rh.ray.org_x[i] = origin[i][0], rh.ray.org_y[i] = origin[i][1], rh.ray.org_z[i] = origin[i][2];
     rh.ray.dir_x[i] = direction[i][0], rh.ray.dir_y[i] = direction[i][1], rh.ray.dir_z[i] = direction[i][2];
-    rh.ray.tnear[i] = 0.0f;
-    rh.ray.tfar[i]  = tfar;
-    rh.ray.mask[i]  = 0xffffffffu;
+    rh.ray.tnear[i]     = 0.0f;
+    rh.ray.tfar[i]      = tfar;
+    rh.ray.mask[i]      = 0xffffffffu;
     rh.hit.geomID[i]    = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
@@ -259,7 +252,8 @@ inline void intersect4(RTCScene scene, Structure kind, const ClusteredStructures
       continue;
     hits[i].t         = rh.ray.tfar[i];
     hits[i].normal[0] = rh.hit.Ng_x[i], hits[i].normal[1] = rh.hit.Ng_y[i], hits[i].normal[2] = rh.hit.Ng_z[i];
-    hits[i].triangle  = kind == Structure::twoLevel ? clusters->triangle(rh.hit.instID[0][i], rh.hit.primID[i]) : rh.hit.primID[i];
+    hits[i].triangle =
+        kind == Structure::twoLevel ? clusters->triangle(rh.hit.instID[0][i], rh.hit.primID[i]) : rh.hit.primID[i];
   }
 }
 
@@ -267,7 +261,7 @@ inline void intersect4(RTCScene scene, Structure kind, const ClusteredStructures
 inline uint32_t occluded4(RTCScene scene, const bool active[4], const float origin[3], const float direction[4][3],
                           float tnear, float tfar)
 {
-  alignas(16) int valid[4];
+  alignas(16) int     valid[4];
   alignas(16) RTCRay4 ray{};
   for(int i = 0; i < 4; ++i)
   {

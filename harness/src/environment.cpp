@@ -16,7 +16,7 @@ namespace clusterlab {
 
 Environment currentEnvironment()
 {
-  Environment e;
+  Environment   e;
   std::ifstream cpuinfo("/proc/cpuinfo");
   for(std::string line; std::getline(cpuinfo, line);)
     if(line.rfind("model name", 0) == 0)

@@ -42,10 +42,22 @@ Matrix nodeMatrix(const tinygltf::Node& node)
   if(node.rotation.size() == 4)
   {
     const double x = node.rotation[0], y = node.rotation[1], z = node.rotation[2], w = node.rotation[3];
-    r = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),     0,
-         2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),     0,
-         2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y), 0,
-         0,                       0,                       0,                       1};
+    r = {1 - 2 * (y * y + z * z),
+         2 * (x * y + z * w),
+         2 * (x * z - y * w),
+         0,
+         2 * (x * y - z * w),
+         1 - 2 * (x * x + z * z),
+         2 * (y * z + x * w),
+         0,
+         2 * (x * z + y * w),
+         2 * (y * z - x * w),
+         1 - 2 * (x * x + y * y),
+         0,
+         0,
+         0,
+         0,
+         1};
   }
   if(node.scale.size() == 3)
     for(int k = 0; k < 3; ++k)
@@ -61,8 +73,8 @@ bool readFileInsideFolder(std::vector<unsigned char>* out, std::string* err, con
 {
   namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path  file   = fs::weakly_canonical(fs::path(path), ec);
-  const fs::path  folder = fs::weakly_canonical(t_allowedFolder, ec);
+  const fs::path  file     = fs::weakly_canonical(fs::path(path), ec);
+  const fs::path  folder   = fs::weakly_canonical(t_allowedFolder, ec);
   const auto      mismatch = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
   if(ec || mismatch.first != folder.end())
   {
@@ -82,7 +94,8 @@ struct Loader
   std::vector<std::string>* warnings;
 
   // A typed view of an accessor's elements, checked against its buffer.
-  bool accessorBytes(int index, int expectedType, const unsigned char*& data, size_t& stride, size_t& count, int& componentType)
+  bool accessorBytes(int index, int expectedType, const unsigned char*& data, size_t& stride, size_t& count,
+                     int& componentType)
   {
     if(index < 0 || size_t(index) >= model.accessors.size())
       return fail("accessor index out of range");
@@ -105,7 +118,7 @@ struct Loader
     count                    = a.count;
     componentType            = a.componentType;
     const size_t bufferSize  = model.buffers[size_t(v.buffer)].data.size();
-    const size_t end = count == 0 ? 0 : a.byteOffset + (count - 1) * stride + elementSize;
+    const size_t end         = count == 0 ? 0 : a.byteOffset + (count - 1) * stride + elementSize;
     if(v.byteOffset > bufferSize || v.byteLength > bufferSize - v.byteOffset || end > v.byteLength)
       return fail("accessor " + std::to_string(index) + " reaches outside its buffer");
     data = model.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
@@ -127,13 +140,14 @@ struct Loader
     {
       // Points and lines have no surface to trace.
       if(warnings)
-        warnings->push_back("skipping a primitive of mesh '" + meshName + "': mode " + std::to_string(mode) + " is not triangles");
+        warnings->push_back("skipping a primitive of mesh '" + meshName + "': mode " + std::to_string(mode) +
+                            " is not triangles");
       return true;
     }
     const auto position = prim.attributes.find("POSITION");
     if(position == prim.attributes.end())
       return fail("mesh '" + meshName + "' has a primitive without POSITION");
-    const unsigned char* data = nullptr;
+    const unsigned char* data   = nullptr;
     size_t               stride = 0, vertexCount = 0;
     int                  componentType = 0;
     if(!accessorBytes(position->second, TINYGLTF_TYPE_VEC3, data, stride, vertexCount, componentType))
@@ -147,8 +161,8 @@ struct Loader
       std::memcpy(p, data + v * stride, sizeof(p));
       Vec3 w;
       for(int row = 0; row < 3; ++row)
-        w[size_t(row)] = float(world[size_t(row)] * p[0] + world[size_t(4 + row)] * p[1] + world[size_t(8 + row)] * p[2]
-                               + world[size_t(12 + row)]);
+        w[size_t(row)] = float(world[size_t(row)] * p[0] + world[size_t(4 + row)] * p[1] +
+                               world[size_t(8 + row)] * p[2] + world[size_t(12 + row)]);
       if(!std::isfinite(w[0]) || !std::isfinite(w[1]) || !std::isfinite(w[2]))
         return fail("mesh '" + meshName + "' has a non-finite vertex position");
       mesh.positions.push_back(w);
@@ -194,8 +208,8 @@ struct Loader
         mesh.triangles.push_back({base + indices[k], base + indices[k + 1], base + indices[k + 2]});
     else if(mode == TINYGLTF_MODE_TRIANGLE_STRIP)
       for(size_t k = 0; k + 2 < n; ++k)
-        mesh.triangles.push_back(k % 2 == 0 ? Tri{base + indices[k], base + indices[k + 1], base + indices[k + 2]} :
-                                              Tri{base + indices[k + 1], base + indices[k], base + indices[k + 2]});
+        mesh.triangles.push_back(k % 2 == 0 ? Tri{base + indices[k], base + indices[k + 1], base + indices[k + 2]}
+                                            : Tri{base + indices[k + 1], base + indices[k], base + indices[k + 2]});
     else
       for(size_t k = 1; k + 1 < n; ++k)
         mesh.triangles.push_back({base + indices[k], base + indices[k + 1], base + indices[0]});
@@ -210,8 +224,8 @@ struct Loader
       return fail("node hierarchy too deep or cyclic");
     const tinygltf::Node& node  = model.nodes[size_t(index)];
     const Matrix          world = multiply(parent, nodeMatrix(node));
-    if(node.camera >= 0 && cameras && size_t(node.camera) < model.cameras.size()
-       && model.cameras[size_t(node.camera)].type == "perspective")
+    if(node.camera >= 0 && cameras && size_t(node.camera) < model.cameras.size() &&
+       model.cameras[size_t(node.camera)].type == "perspective")
     {
       // glTF cameras look down -z with +y up, in the node's frame.
       Camera c;
@@ -252,34 +266,36 @@ bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error, s
     error = path + ": no such file";
     return false;
   }
-  tinygltf::Model    model;
-  tinygltf::TinyGLTF loader;
-  std::string        warning, loadError;
-  const bool binary = fs::path(path).extension() == ".glb";
+  tinygltf::Model       model;
+  tinygltf::TinyGLTF    loader;
+  std::string           warning, loadError;
+  const bool            binary = fs::path(path).extension() == ".glb";
   tinygltf::FsCallbacks callbacks{&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readFileInsideFolder,
                                   &tinygltf::WriteWholeFile, nullptr};
   t_allowedFolder = fs::absolute(fs::path(path)).parent_path();
   loader.SetFsCallbacks(callbacks);
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &loadError, &warning, path) :
-                           loader.LoadASCIIFromFile(&model, &loadError, &warning, path);
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &loadError, &warning, path)
+                         : loader.LoadASCIIFromFile(&model, &loadError, &warning, path);
   if(!ok)
   {
     const size_t newline = loadError.find('\n');
-    error = path + ": " + (loadError.empty() ? "not a valid glTF file" : loadError.substr(0, newline));
+    error                = path + ": " + (loadError.empty() ? "not a valid glTF file" : loadError.substr(0, newline));
     return false;
   }
   for(const std::string& extension : model.extensionsRequired)
-    if(extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression" || extension == "KHR_mesh_quantization")
+    if(extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression" ||
+       extension == "KHR_mesh_quantization")
     {
       error = path + ": requires the extension " + extension + ", which is not supported";
       return false;
     }
-  Loader l{model, mesh, error, cameras, warnings};
+  Loader       l{model, mesh, error, cameras, warnings};
   const Matrix identity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  bool ok2 = true;
+  bool         ok2 = true;
   if(!model.scenes.empty())
   {
-    const size_t scene = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
+    const size_t scene =
+        model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
     for(int node : model.scenes[scene].nodes)
       ok2 = ok2 && l.addNode(node, identity, 0);
   }

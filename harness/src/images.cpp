@@ -25,7 +25,8 @@ OIIO::ImageBuf toBuf(const Image& image)
 Image fromBuf(const OIIO::ImageBuf& buf)
 {
   Image image(uint32_t(buf.spec().width), uint32_t(buf.spec().height));
-  buf.get_pixels(OIIO::ROI(0, buf.spec().width, 0, buf.spec().height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, image.rgb.data());
+  buf.get_pixels(OIIO::ROI(0, buf.spec().width, 0, buf.spec().height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                 image.rgb.data());
   return image;
 }
 
@@ -60,7 +61,8 @@ Image aoImage(const std::vector<float>& ao, const std::vector<bool>& hit, uint32
   return image;
 }
 
-Image clusterImage(const std::vector<uint32_t>& clusterOfPixel, const std::vector<float>& ao, uint32_t width, uint32_t height)
+Image clusterImage(const std::vector<uint32_t>& clusterOfPixel, const std::vector<float>& ao, uint32_t width,
+                   uint32_t height)
 {
   Image image(width, height);
   for(size_t p = 0; p < size_t(width) * height; ++p)
@@ -75,7 +77,8 @@ Image clusterImage(const std::vector<uint32_t>& clusterOfPixel, const std::vecto
   return image;
 }
 
-Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t height, float maxValue, const std::string& title)
+Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t height, float maxValue,
+                   const std::string& title)
 {
   const uint32_t barHeight = std::max(28u, height / 12);
   Image          image(width, height + barHeight, 0.08f);
@@ -131,7 +134,7 @@ Image comparisonSheet(const std::vector<SheetRow>& rows, const std::vector<std::
     label(buf, int(labelW + uint32_t(c) * (cellW + gap)) + 8, 26, columnTitles[c], 22);
   for(size_t r = 0; r < rows.size(); ++r)
   {
-    const int y = int(titleH + uint32_t(r) * (cellH + gap)) + 30;
+    const int y     = int(titleH + uint32_t(r) * (cellH + gap)) + 30;
     size_t    start = 0;
     int       line  = 0;
     while(start <= rows[r].label.size())
@@ -169,10 +172,10 @@ bool readImageInfo(const std::string& path, uint32_t& width, uint32_t& height, b
   OIIO::ImageBuf buf(path);
   if(!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT))
     return false;
-  width  = uint32_t(buf.spec().width);
-  height = uint32_t(buf.spec().height);
+  width                                      = uint32_t(buf.spec().width);
+  height                                     = uint32_t(buf.spec().height);
   const OIIO::ImageBufAlgo::PixelStats stats = OIIO::ImageBufAlgo::computePixelStats(buf);
-  varies = false;
+  varies                                     = false;
   for(size_t c = 0; c < stats.min.size(); ++c)
     varies |= stats.min[c] != stats.max[c];
   return true;

@@ -16,12 +16,7 @@ struct Image
   std::vector<float> rgb;
 
   Image() = default;
-  Image(uint32_t w, uint32_t h, float fill = 0.0f)
-      : width(w)
-      , height(h)
-      , rgb(size_t(w) * h * 3, fill)
-  {
-  }
+  Image(uint32_t w, uint32_t h, float fill = 0.0f) : width(w), height(h), rgb(size_t(w) * h * 3, fill) {}
   float* at(uint32_t x, uint32_t y) { return &rgb[(size_t(y) * width + x) * 3]; }
 };
 

@@ -48,7 +48,7 @@ Clustering mortonChunks(const ClusterItems& items, uint32_t size)
   }
   // Cubic cells (the largest extent on every axis), so flat scenes keep
   // compact chunks.
-  const float cube = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  const float                                cube = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   std::vector<std::pair<uint32_t, uint32_t>> keyed(items.centroids.size());
   for(size_t i = 0; i < keyed.size(); ++i)
   {
@@ -86,16 +86,17 @@ Clustering randomChunks(uint32_t count, uint32_t size)
   return chunks("random", std::move(order), size);
 }
 
-Clustering clusterlibClusters(const TriangleMesh& mesh, const ClusterItems& items, const ClusterSettings& s, bool parallel)
+Clustering clusterlibClusters(const TriangleMesh& mesh, const ClusterItems& items, const ClusterSettings& s,
+                              bool parallel)
 {
   nvcluster_Config config{};
-  config.minClusterSize        = s.minSize;
-  config.maxClusterSize        = s.maxSize;
-  config.costUnderfill         = s.underfill;
-  config.costOverlap           = s.overlap;
-  config.preSplitThreshold     = s.presplit;
-  config.maxClusterVertices    = s.maxVertices == 0 ? ~0u : s.maxVertices;
-  config.costUnderfillVertices = s.underfillVertices;
+  config.minClusterSize            = s.minSize;
+  config.maxClusterSize            = s.maxSize;
+  config.costUnderfill             = s.underfill;
+  config.costOverlap               = s.overlap;
+  config.preSplitThreshold         = s.presplit;
+  config.maxClusterVertices        = s.maxVertices == 0 ? ~0u : s.maxVertices;
+  config.costUnderfillVertices     = s.underfillVertices;
   nvcluster_Input            input = items.input();
   nvcluster::ItemConnections connections;
   std::vector<uint32_t>      indices;
@@ -104,9 +105,10 @@ Clustering clusterlibClusters(const TriangleMesh& mesh, const ClusterItems& item
       indices.insert(indices.end(), t.begin(), t.end());
   if(s.adjacency == "edges" || s.adjacency == "vertices")
   {
-    connections = nvcluster::makeTriangleConnections(indices.data(), uint32_t(mesh.triangles.size()),
-                                                     s.adjacency == "edges" ? nvcluster::TriangleAdjacency::SharedEdges :
-                                                                              nvcluster::TriangleAdjacency::SharedVertices);
+    connections =
+        nvcluster::makeTriangleConnections(indices.data(), uint32_t(mesh.triangles.size()),
+                                           s.adjacency == "edges" ? nvcluster::TriangleAdjacency::SharedEdges
+                                                                  : nvcluster::TriangleAdjacency::SharedVertices);
     connections.attach(input);
   }
   else if(s.maxVertices != 0)
@@ -129,8 +131,8 @@ Clustering clusterlibClusters(const TriangleMesh& mesh, const ClusterItems& item
 
 Clustering meshoptClusters(const TriangleMesh& mesh, const ClusterSettings& s)
 {
-  const size_t maxTriangles = std::clamp<size_t>(s.maxSize / 4 * 4, 4, 512);
-  const size_t maxVertices  = std::clamp<size_t>(s.maxVertices == 0 ? 255 : s.maxVertices, 3, 255);
+  const size_t          maxTriangles = std::clamp<size_t>(s.maxSize / 4 * 4, 4, 512);
+  const size_t          maxVertices  = std::clamp<size_t>(s.maxVertices == 0 ? 255 : s.maxVertices, 3, 255);
   std::vector<uint32_t> indices;
   for(const Tri& t : mesh.triangles)
     indices.insert(indices.end(), t.begin(), t.end());
@@ -138,13 +140,13 @@ Clustering meshoptClusters(const TriangleMesh& mesh, const ClusterSettings& s)
   std::vector<meshopt_Meshlet> meshlets(bound);
   std::vector<unsigned int>    meshletVertices(bound * maxVertices);
   std::vector<unsigned char>   meshletTriangles(bound * maxTriangles * 3);
-  const size_t count = meshopt_buildMeshlets(meshlets.data(), meshletVertices.data(), meshletTriangles.data(), indices.data(),
-                                             indices.size(), &mesh.positions[0][0], mesh.positions.size(), sizeof(Vec3),
-                                             maxVertices, maxTriangles, 0.0f);
+  const size_t count = meshopt_buildMeshlets(meshlets.data(), meshletVertices.data(), meshletTriangles.data(),
+                                             indices.data(), indices.size(), &mesh.positions[0][0],
+                                             mesh.positions.size(), sizeof(Vec3), maxVertices, maxTriangles, 0.0f);
   // Meshlets list their triangles by vertex: find each one's id again (a
   // triangle's corners in order, any rotation; duplicates are taken in turn).
   std::map<std::array<uint32_t, 3>, std::vector<uint32_t>> byCorners;
-  auto key = [](uint32_t a, uint32_t b, uint32_t c) {
+  auto                                                     key = [](uint32_t a, uint32_t b, uint32_t c) {
     std::array<uint32_t, 3> k{a, b, c};
     std::rotate(k.begin(), std::min_element(k.begin(), k.end()), k.end());
     return k;
@@ -215,7 +217,8 @@ void validateClustering(const Clustering& c, uint32_t triangleCount, uint32_t ma
 {
   const std::string who = "clustering '" + c.method + "': ";
   if(c.items.size() != triangleCount)
-    throw std::runtime_error(who + std::to_string(c.items.size()) + " items for " + std::to_string(triangleCount) + " triangles");
+    throw std::runtime_error(who + std::to_string(c.items.size()) + " items for " + std::to_string(triangleCount) +
+                             " triangles");
   std::vector<uint8_t> seen(triangleCount, 0);
   uint64_t             covered = 0;
   for(const nvcluster_Range& r : c.ranges)
@@ -223,7 +226,8 @@ void validateClustering(const Clustering& c, uint32_t triangleCount, uint32_t ma
     if(r.count == 0 || uint64_t(r.offset) + r.count > c.items.size())
       throw std::runtime_error(who + "a cluster range is empty or outside the items");
     if(maxSize != 0 && r.count > maxSize)
-      throw std::runtime_error(who + "a cluster of " + std::to_string(r.count) + " triangles exceeds " + std::to_string(maxSize));
+      throw std::runtime_error(who + "a cluster of " + std::to_string(r.count) + " triangles exceeds " +
+                               std::to_string(maxSize));
     for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
     {
       const uint32_t t = c.items[k];
@@ -260,21 +264,23 @@ Clustering readClu(const std::string& path, uint32_t triangleCount)
   if(!in)
     throw std::runtime_error(path + ": cannot open");
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  size_t at  = 0;
-  auto   u32 = [&] {
-    const uint32_t v = uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8 | uint32_t(bytes[at + 2]) << 16 | uint32_t(bytes[at + 3]) << 24;
+  size_t                     at  = 0;
+  auto                       u32 = [&] {
+    const uint32_t v = uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8 | uint32_t(bytes[at + 2]) << 16 |
+                       uint32_t(bytes[at + 3]) << 24;
     at += 4;
     return v;
   };
   if(bytes.size() < 12 || std::memcmp(bytes.data(), "CLU1", 4) != 0)
     throw std::runtime_error(path + ": not a .clu file (no CLU1 header)");
-  at                    = 4;
+  at                      = 4;
   const uint32_t clusters = u32(), items = u32();
   if(bytes.size() != 12 + 8 * uint64_t(clusters) + 4 * uint64_t(items))
-    throw std::runtime_error(path + ": the file's size does not match its " + std::to_string(clusters) + " clusters and "
-                             + std::to_string(items) + " items");
+    throw std::runtime_error(path + ": the file's size does not match its " + std::to_string(clusters) +
+                             " clusters and " + std::to_string(items) + " items");
   if(items != triangleCount)
-    throw std::runtime_error(path + ": " + std::to_string(items) + " items, but the scene has " + std::to_string(triangleCount) + " triangles");
+    throw std::runtime_error(path + ": " + std::to_string(items) + " items, but the scene has " +
+                             std::to_string(triangleCount) + " triangles");
   Clustering c;
   c.method = "file";
   c.ranges.resize(clusters);

@@ -34,7 +34,9 @@ struct SahBuilder
       return;
     }
     cost += boxHalfArea(box);  // traversal of this inner node
-    const int   axis   = (hi[0] - lo[0] >= hi[1] - lo[1] && hi[0] - lo[0] >= hi[2] - lo[2]) ? 0 : (hi[1] - lo[1] >= hi[2] - lo[2] ? 1 : 2);
+    const int   axis   = (hi[0] - lo[0] >= hi[1] - lo[1] && hi[0] - lo[0] >= hi[2] - lo[2])
+                             ? 0
+                             : (hi[1] - lo[1] >= hi[2] - lo[2] ? 1 : 2);
     const float extent = hi[axis] - lo[axis];
     uint32_t    middle = begin + n / 2;
     if(extent > 0)
@@ -42,16 +44,14 @@ struct SahBuilder
       constexpr int  kBins = 16;
       nvcluster_AABB binBox[kBins];
       uint32_t       binCount[kBins]{};
-      auto           binOf = [&](uint32_t i) {
-        return std::min(kBins - 1, int((centre(i, axis) - lo[axis]) / extent * kBins));
-      };
+      auto binOf = [&](uint32_t i) { return std::min(kBins - 1, int((centre(i, axis) - lo[axis]) / extent * kBins)); };
       for(uint32_t k = begin; k < end; ++k)
       {
         const int b = binOf(order[k]);
         growBox(binBox[b], boxes[order[k]]);
         ++binCount[b];
       }
-      double         best = 1e300;
+      double         best      = 1e300;
       int            bestSplit = kBins / 2;
       nvcluster_AABB left{};
       uint32_t       leftCount = 0;
@@ -69,9 +69,9 @@ struct SahBuilder
         if(c < best)
           best = c, bestSplit = s;
       }
-      const auto split = std::partition(order.begin() + begin, order.begin() + end,
-                                        [&](uint32_t i) { return binOf(i) < bestSplit; });
-      middle           = uint32_t(split - order.begin());
+      const auto split =
+          std::partition(order.begin() + begin, order.begin() + end, [&](uint32_t i) { return binOf(i) < bestSplit; });
+      middle = uint32_t(split - order.begin());
     }
     if(middle == begin || middle == end)
     {
@@ -147,7 +147,8 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
   std::vector<uint32_t> order(clusterBoxes.size());
   for(uint32_t i = 0; i < order.size(); ++i)
     order[i] = i;
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return clusterBoxes[a].bboxMin[0] < clusterBoxes[b].bboxMin[0]; });
+  std::sort(order.begin(), order.end(),
+            [&](uint32_t a, uint32_t b) { return clusterBoxes[a].bboxMin[0] < clusterBoxes[b].bboxMin[0]; });
   double overlap = 0.0;
   for(size_t i = 0; i < order.size(); ++i)
   {
@@ -170,7 +171,7 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
   m.overlapRatio = rootHalfArea > 0 ? overlap / rootHalfArea : 0.0;
   // Two-level cost: the top tree over cluster boxes (a cluster per leaf,
   // its leaf cost replaced by the cluster's own tree), plus those trees.
-  const double topCost = sahCost(clusterBoxes, 1, rootHalfArea);
+  const double topCost   = sahCost(clusterBoxes, 1, rootHalfArea);
   double       topLeaves = 0.0;
   for(const nvcluster_AABB& b : clusterBoxes)
     topLeaves += boxHalfArea(b) / rootHalfArea;

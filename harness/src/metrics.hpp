@@ -14,7 +14,7 @@ namespace clusterlab {
 
 struct ClusterMetrics
 {
-  ClusterStats          basic;  // count, fill, surface-area ratio
+  ClusterStats          basic;          // count, fill, surface-area ratio
   std::vector<uint32_t> sizeHistogram;  // sizeHistogram[s] = clusters of s triangles
   double                meanUniqueVertices = 0.0;
   uint32_t              maxUniqueVertices  = 0;

@@ -34,7 +34,7 @@ void addBox(TriangleMesh& mesh, const Vec3& lo, const Vec3& hi)
 // A UV sphere of about `triangles` triangles.
 void addSphere(TriangleMesh& mesh, const Vec3& centre, float radius, uint32_t triangles)
 {
-  const uint32_t rings = std::max(3u, uint32_t(std::sqrt(float(triangles) / 4.0f)));
+  const uint32_t rings    = std::max(3u, uint32_t(std::sqrt(float(triangles) / 4.0f)));
   const uint32_t segments = 2 * rings;
   const uint32_t base     = uint32_t(mesh.positions.size());
   for(uint32_t r = 0; r <= rings; ++r)
@@ -43,7 +43,8 @@ void addSphere(TriangleMesh& mesh, const Vec3& centre, float radius, uint32_t tr
     for(uint32_t s = 0; s < segments; ++s)
     {
       const float phi = 2.0f * kPi * float(s) / float(segments);
-      mesh.positions.push_back({centre[0] + radius * std::sin(theta) * std::cos(phi), centre[1] + radius * std::cos(theta),
+      mesh.positions.push_back({centre[0] + radius * std::sin(theta) * std::cos(phi),
+                                centre[1] + radius * std::cos(theta),
                                 centre[2] + radius * std::sin(theta) * std::sin(phi)});
     }
   }
@@ -66,8 +67,8 @@ TriangleMesh makeTerrain(uint32_t triangles)
   const uint32_t side = std::max(1u, uint32_t(std::sqrt(double(triangles) / 2.0)));
   // A few octaves of sines: smooth hills with rougher detail, like real terrain.
   auto height = [](float x, float z) {
-    return 6.0f * std::sin(x * 0.021f) * std::cos(z * 0.017f) + 2.0f * std::sin(x * 0.083f + z * 0.061f)
-           + 0.5f * std::sin(x * 0.37f - z * 0.29f);
+    return 6.0f * std::sin(x * 0.021f) * std::cos(z * 0.017f) + 2.0f * std::sin(x * 0.083f + z * 0.061f) +
+           0.5f * std::sin(x * 0.37f - z * 0.29f);
   };
   TriangleMesh mesh;
   mesh.positions.reserve(size_t(side + 1) * (side + 1));
@@ -96,7 +97,8 @@ TriangleMesh makeCity(uint32_t triangles)
   const uint32_t                        boxes = std::max(1u, triangles / 12);
   const uint32_t                        side  = std::max(1u, uint32_t(std::sqrt(float(boxes) * 0.8f)));
   const float                           block = 10.0f;
-  addQuad(mesh, {0, 0, 0}, {0, 0, block * float(side)}, {block * float(side), 0, block * float(side)}, {block * float(side), 0, 0});
+  addQuad(mesh, {0, 0, 0}, {0, 0, block * float(side)}, {block * float(side), 0, block * float(side)},
+          {block * float(side), 0, 0});
   for(uint32_t made = 0; mesh.triangles.size() + 12 <= std::max<size_t>(triangles, 14); ++made)
   {
     const uint32_t cell = made % (side * side);
@@ -117,28 +119,31 @@ TriangleMesh makeFoliage(uint32_t triangles)
   std::mt19937                          rng(11);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   const uint32_t                        leavesPerTree = 400;
-  const uint32_t                        trees = std::max(1u, triangles / (leavesPerTree + 12));
-  const uint32_t                        side  = std::max(1u, uint32_t(std::ceil(std::sqrt(float(trees)))));
-  addQuad(mesh, {0, 0, 0}, {0, 0, 8.0f * float(side)}, {8.0f * float(side), 0, 8.0f * float(side)}, {8.0f * float(side), 0, 0});
+  const uint32_t                        trees         = std::max(1u, triangles / (leavesPerTree + 12));
+  const uint32_t                        side          = std::max(1u, uint32_t(std::ceil(std::sqrt(float(trees)))));
+  addQuad(mesh, {0, 0, 0}, {0, 0, 8.0f * float(side)}, {8.0f * float(side), 0, 8.0f * float(side)},
+          {8.0f * float(side), 0, 0});
   for(uint32_t t = 0; t < trees; ++t)
   {
-    const float x = 8.0f * (float(t % side) + 0.5f + 0.4f * (unit(rng) - 0.5f));
-    const float z = 8.0f * (float(t / side) + 0.5f + 0.4f * (unit(rng) - 0.5f));
+    const float x      = 8.0f * (float(t % side) + 0.5f + 0.4f * (unit(rng) - 0.5f));
+    const float z      = 8.0f * (float(t / side) + 0.5f + 0.4f * (unit(rng) - 0.5f));
     const float height = 4.0f + 4.0f * unit(rng);
     addBox(mesh, {x - 0.15f, 0.0f, z - 0.15f}, {x + 0.15f, height, z + 0.15f});
     const float crown = 1.5f + 1.5f * unit(rng);
     for(uint32_t l = 0; l < leavesPerTree; ++l)
     {
       // A point in the crown, and a leaf: long (0.6), very thin (0.02).
-      const float u = unit(rng) * 2 * kPi, v = std::acos(2 * unit(rng) - 1), r = crown * std::cbrt(unit(rng));
-      const Vec3  p{x + r * std::sin(v) * std::cos(u), height + r * std::cos(v), z + r * std::sin(v) * std::sin(u)};
-      const float a = unit(rng) * 2 * kPi, b = unit(rng) * kPi;
-      const Vec3  dir{std::sin(b) * std::cos(a), std::cos(b), std::sin(b) * std::sin(a)};
-      const Vec3  side2{-dir[2], 0.0f, dir[0]};
+      const float    u = unit(rng) * 2 * kPi, v = std::acos(2 * unit(rng) - 1), r = crown * std::cbrt(unit(rng));
+      const Vec3     p{x + r * std::sin(v) * std::cos(u), height + r * std::cos(v), z + r * std::sin(v) * std::sin(u)};
+      const float    a = unit(rng) * 2 * kPi, b = unit(rng) * kPi;
+      const Vec3     dir{std::sin(b) * std::cos(a), std::cos(b), std::sin(b) * std::sin(a)};
+      const Vec3     side2{-dir[2], 0.0f, dir[0]};
       const uint32_t base = uint32_t(mesh.positions.size());
       mesh.positions.push_back(p);
-      mesh.positions.push_back({p[0] + 0.6f * dir[0] + 0.02f * side2[0], p[1] + 0.6f * dir[1], p[2] + 0.6f * dir[2] + 0.02f * side2[2]});
-      mesh.positions.push_back({p[0] + 0.6f * dir[0] - 0.02f * side2[0], p[1] + 0.6f * dir[1] + 0.03f, p[2] + 0.6f * dir[2] - 0.02f * side2[2]});
+      mesh.positions.push_back(
+          {p[0] + 0.6f * dir[0] + 0.02f * side2[0], p[1] + 0.6f * dir[1], p[2] + 0.6f * dir[2] + 0.02f * side2[2]});
+      mesh.positions.push_back({p[0] + 0.6f * dir[0] - 0.02f * side2[0], p[1] + 0.6f * dir[1] + 0.03f,
+                                p[2] + 0.6f * dir[2] - 0.02f * side2[2]});
       mesh.triangles.push_back({base, base + 1, base + 2});
     }
   }

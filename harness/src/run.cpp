@@ -48,7 +48,7 @@ struct ViewTotals
 {
   double   primarySeconds = 0, aoSeconds = 0;
   uint64_t primaryRays = 0, aoRays = 0;
-  double   aoSum = 0;
+  double   aoSum    = 0;
   uint64_t aoPixels = 0;
 
   void add(const TracedView& v)
@@ -90,13 +90,13 @@ json configJson(const std::string& method, const ClusterSettings& s)
   json c{{"max_size", s.maxSize}};
   if(method == "clusterlib")
   {
-    c["min_size"]           = s.minSize;
-    c["cost_underfill"]     = s.underfill;
-    c["cost_overlap"]       = s.overlap;
-    c["presplit_threshold"] = s.presplit;
-    c["max_vertices"]       = s.maxVertices;
+    c["min_size"]                = s.minSize;
+    c["cost_underfill"]          = s.underfill;
+    c["cost_overlap"]            = s.overlap;
+    c["presplit_threshold"]      = s.presplit;
+    c["max_vertices"]            = s.maxVertices;
     c["cost_underfill_vertices"] = s.underfillVertices;
-    c["adjacency"]          = s.adjacency;
+    c["adjacency"]               = s.adjacency;
   }
   if(method == "meshopt")
     c["max_vertices"] = s.maxVertices == 0 ? 255 : s.maxVertices;
@@ -135,20 +135,24 @@ LoadedScene loadScene(const std::string& scene, uint32_t triangles)
 
 std::string runClusterlab(const RunOptions& options)
 {
-  const auto  runStart = std::chrono::steady_clock::now();
-  LoadedScene scene    = loadScene(options.scene, options.triangles);
-  const TriangleMesh& mesh  = scene.mesh;
-  const ClusterItems  items = triangleItems(mesh);
-  const Bounds        bounds = meshBounds(mesh);
+  const auto          runStart      = std::chrono::steady_clock::now();
+  LoadedScene         scene         = loadScene(options.scene, options.triangles);
+  const TriangleMesh& mesh          = scene.mesh;
+  const ClusterItems  items         = triangleItems(mesh);
+  const Bounds        bounds        = meshBounds(mesh);
   const uint32_t      triangleCount = uint32_t(mesh.triangles.size());
-  std::vector<Camera> views = scene.cameras.empty() ? automaticViews(bounds, options.views, float(options.trace.width) / float(std::max(1u, options.trace.height))) : scene.cameras;
+  std::vector<Camera> views =
+      scene.cameras.empty() ? automaticViews(bounds, options.views,
+                                             float(options.trace.width) / float(std::max(1u, options.trace.height)))
+                            : scene.cameras;
   if(views.size() > options.views)
     views.resize(std::max(1u, options.views));
   const TraceSettings& trace = options.trace;
   if(trace.width == 0 || trace.height == 0)
     throw std::runtime_error("--width and --height must be at least 1");
 
-  const fs::path out = options.out.empty() ? fs::path("results/runs") / (scene.name + "-" + timestamp()) : fs::path(options.out);
+  const fs::path out =
+      options.out.empty() ? fs::path("results/runs") / (scene.name + "-" + timestamp()) : fs::path(options.out);
   std::error_code ec;
   fs::create_directories(out, ec);
   if(ec)
@@ -189,9 +193,9 @@ std::string runClusterlab(const RunOptions& options)
     }
   }
 
-  json methods = json::array();
+  json                        methods = json::array();
   std::vector<MethodPictures> pictures;
-  std::vector<std::string> runMethods = options.methods;
+  std::vector<std::string>    runMethods = options.methods;
   if(!options.clustersFile.empty())
     runMethods = {"file"};
   for(const std::string& method : runMethods)
@@ -204,8 +208,8 @@ std::string runClusterlab(const RunOptions& options)
     if(method == "flat")
     {
       // The reference itself: no clusters, and so no visits.
-      for(const char* k : {"cluster_count", "fill", "sa_ratio", "overlap_ratio", "sah_cost_ratio", "visits_per_primary_ray",
-                           "visits_per_ao_ray", "clustering_seconds"})
+      for(const char* k : {"cluster_count", "fill", "sa_ratio", "overlap_ratio", "sah_cost_ratio",
+                           "visits_per_primary_ray", "visits_per_ao_ray", "clustering_seconds"})
         m[k] = nullptr;
       m["sah_cost_ratio"]          = 1.0;
       m["primary_mrays_two_level"] = flatTotals.primaryMrays();
@@ -222,13 +226,14 @@ std::string runClusterlab(const RunOptions& options)
     Clustering clustering;
     if(method == "file")
     {
-      clustering         = readClu(options.clustersFile, triangleCount);
-      clustering.method  = "file";
-      m["source"]        = options.clustersFile;
+      clustering        = readClu(options.clustersFile, triangleCount);
+      clustering.method = "file";
+      m["source"]       = options.clustersFile;
     }
     else
       clustering = makeClustering(method, mesh, items, options.cluster, true, clusteringSeconds);
-    validateClustering(clustering, triangleCount, method == "file" ? 0 : (method == "meshopt" ? 512 : options.cluster.maxSize));
+    validateClustering(clustering, triangleCount,
+                       method == "file" ? 0 : (method == "meshopt" ? 512 : options.cluster.maxSize));
     if(!options.exportClusters.empty())
       writeClu((fs::path(options.exportClusters) / (method + ".clu")).string(), clustering);
 
@@ -238,19 +243,20 @@ std::string runClusterlab(const RunOptions& options)
     ClusteredStructures structures(device, mesh, clustering, true);
 
     traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[0], 0, bounds, warmUp);
-    ViewTotals twoLevelTotals;
-    Agreement  twoLevelAgreement, countingAgreement;
-    uint64_t   primaryVisits = 0, aoVisits = 0, primaryRays = 0, aoRays = 0;
+    ViewTotals     twoLevelTotals;
+    Agreement      twoLevelAgreement, countingAgreement;
+    uint64_t       primaryVisits = 0, aoVisits = 0, primaryRays = 0, aoRays = 0;
     MethodPictures picture;
     for(uint32_t v = 0; v < views.size(); ++v)
     {
       progress(method + ": tracing view " + std::to_string(v + 1) + "/" + std::to_string(views.size()));
-      TracedView traced = traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[v], v, bounds, trace);
+      TracedView traced =
+          traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[v], v, bounds, trace);
       twoLevelTotals.add(traced);
       progress(method + ": counting cluster visits, view " + std::to_string(v + 1));
-      VisitView visits = countVisits(structures, views[v], v, bounds, trace);
-      const Agreement a = compareHits(flatViews[v].primary, traced.primary);
-      const Agreement b = compareHits(flatViews[v].primary, visits.primary);
+      VisitView       visits = countVisits(structures, views[v], v, bounds, trace);
+      const Agreement a      = compareHits(flatViews[v].primary, traced.primary);
+      const Agreement b      = compareHits(flatViews[v].primary, visits.primary);
       twoLevelAgreement.rays += a.rays, twoLevelAgreement.agreeing += a.agreeing, twoLevelAgreement.ties += a.ties;
       countingAgreement.rays += b.rays, countingAgreement.agreeing += b.agreeing, countingAgreement.ties += b.ties;
       for(uint32_t x : visits.primaryVisits)
@@ -263,7 +269,8 @@ std::string runClusterlab(const RunOptions& options)
       {
         TraceSettings timedTrace = trace;
         timedTrace.pixelTimes    = true;
-        traced.cycles = traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[0], 0, bounds, timedTrace).cycles;
+        traced.cycles =
+            traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[0], 0, bounds, timedTrace).cycles;
         std::vector<uint32_t> clusterOfTriangle(triangleCount);
         for(uint32_t c = 0; c < clustering.ranges.size(); ++c)
           for(uint32_t k = 0; k < clustering.ranges[c].count; ++k)
@@ -277,37 +284,40 @@ std::string runClusterlab(const RunOptions& options)
       }
     }
     if(twoLevelAgreement.agreeing != twoLevelAgreement.rays || countingAgreement.agreeing != countingAgreement.rays)
-      throw std::runtime_error("hit check failed for '" + method + "': two-level agrees with flat on "
-                               + std::to_string(twoLevelAgreement.agreeing) + " of " + std::to_string(twoLevelAgreement.rays)
-                               + " primary rays, counting on " + std::to_string(countingAgreement.agreeing));
+      throw std::runtime_error("hit check failed for '" + method + "': two-level agrees with flat on " +
+                               std::to_string(twoLevelAgreement.agreeing) + " of " +
+                               std::to_string(twoLevelAgreement.rays) + " primary rays, counting on " +
+                               std::to_string(countingAgreement.agreeing));
 
-    m["cluster_count"]          = metrics.basic.clusterCount;
-    m["clustering_seconds"]     = clusteringSeconds;
-    m["size_histogram"]         = metrics.sizeHistogram;
-    m["fill"]                   = metrics.basic.fill;
-    m["mean_unique_vertices"]   = metrics.meanUniqueVertices;
-    m["max_unique_vertices"]    = metrics.maxUniqueVertices;
-    m["sa_ratio"]               = metrics.basic.saRatio;
-    m["overlap_ratio"]          = metrics.overlapRatio;
-    m["sah_cost_ratio"]         = metrics.sahCostRatio;
-    m["visits_per_primary_ray"] = primaryRays ? double(primaryVisits) / double(primaryRays) : 0.0;
-    m["visits_per_ao_ray"]      = aoRays ? double(aoVisits) / double(aoRays) : 0.0;
+    m["cluster_count"]           = metrics.basic.clusterCount;
+    m["clustering_seconds"]      = clusteringSeconds;
+    m["size_histogram"]          = metrics.sizeHistogram;
+    m["fill"]                    = metrics.basic.fill;
+    m["mean_unique_vertices"]    = metrics.meanUniqueVertices;
+    m["max_unique_vertices"]     = metrics.maxUniqueVertices;
+    m["sa_ratio"]                = metrics.basic.saRatio;
+    m["overlap_ratio"]           = metrics.overlapRatio;
+    m["sah_cost_ratio"]          = metrics.sahCostRatio;
+    m["visits_per_primary_ray"]  = primaryRays ? double(primaryVisits) / double(primaryRays) : 0.0;
+    m["visits_per_ao_ray"]       = aoRays ? double(aoVisits) / double(aoRays) : 0.0;
     m["primary_mrays_two_level"] = twoLevelTotals.primaryMrays();
-    m["ao_mrays_two_level"]     = twoLevelTotals.aoMrays();
-    m["primary_ratio"]          = flatTotals.primaryMrays() > 0 ? twoLevelTotals.primaryMrays() / flatTotals.primaryMrays() : 0.0;
-    m["ao_ratio"]               = flatTotals.aoMrays() > 0 ? twoLevelTotals.aoMrays() / flatTotals.aoMrays() : 0.0;
-    m["hit_agreement"]          = twoLevelAgreement.fraction();
-    m["hit_ties"]               = twoLevelAgreement.ties;
-    m["mean_ao_two_level"]      = twoLevelTotals.meanAo();
-    m["build"]["bottom_seconds"] = structures.bottomStats().seconds;
-    m["build"]["top_seconds"]    = structures.topStats().seconds;
+    m["ao_mrays_two_level"]      = twoLevelTotals.aoMrays();
+    m["primary_ratio"] =
+        flatTotals.primaryMrays() > 0 ? twoLevelTotals.primaryMrays() / flatTotals.primaryMrays() : 0.0;
+    m["ao_ratio"]                   = flatTotals.aoMrays() > 0 ? twoLevelTotals.aoMrays() / flatTotals.aoMrays() : 0.0;
+    m["hit_agreement"]              = twoLevelAgreement.fraction();
+    m["hit_ties"]                   = twoLevelAgreement.ties;
+    m["mean_ao_two_level"]          = twoLevelTotals.meanAo();
+    m["build"]["bottom_seconds"]    = structures.bottomStats().seconds;
+    m["build"]["top_seconds"]       = structures.topStats().seconds;
     m["build"]["two_level_seconds"] = structures.bottomStats().seconds + structures.topStats().seconds;
-    m["build"]["bottom_bytes"]   = structures.bottomStats().bytes;
-    m["build"]["top_bytes"]      = structures.topStats().bytes;
+    m["build"]["bottom_bytes"]      = structures.bottomStats().bytes;
+    m["build"]["top_bytes"]         = structures.topStats().bytes;
     m["build"]["counting_top_seconds"] = structures.countingStats().seconds;
     char caption[256];
-    std::snprintf(caption, sizeof(caption), "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nvisits/primary %.2f\ntwo-level/flat %.2f",
-                  method.c_str(), metrics.basic.clusterCount, metrics.basic.fill, metrics.basic.saRatio,
+    std::snprintf(caption, sizeof(caption),
+                  "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nvisits/primary %.2f\ntwo-level/flat %.2f", method.c_str(),
+                  metrics.basic.clusterCount, metrics.basic.fill, metrics.basic.saRatio,
                   double(m["visits_per_primary_ray"]), double(m["primary_ratio"]));
     picture.caption = caption;
     pictures.push_back(std::move(picture));
@@ -347,8 +357,9 @@ std::string runClusterlab(const RunOptions& options)
     }
     const float maxVisits = percentile99(std::move(allVisits)), maxCycles = percentile99(std::move(allCycles));
     std::vector<SheetRow> rows;
-    rows.push_back({"flat\n(no clusters)", {aoImage(flatViews[0].ao, hit, w, h), Image(w, h + std::max(28u, h / 12), 0.08f),
-                                            heatmapImage(flatViews[0].cycles, w, h, maxCycles, "trace time (cycles)")}});
+    rows.push_back({"flat\n(no clusters)",
+                    {aoImage(flatViews[0].ao, hit, w, h), Image(w, h + std::max(28u, h / 12), 0.08f),
+                     heatmapImage(flatViews[0].cycles, w, h, maxCycles, "trace time (cycles)")}});
     writePng((out / "flat_time.png").string(), rows.back().images[2]);
     writeExr((out / "flat_time.exr").string(), flatViews[0].cycles, w, h);
     for(const MethodPictures& p : pictures)
@@ -361,8 +372,10 @@ std::string runClusterlab(const RunOptions& options)
       writePng((out / (p.name + "_time.png")).string(), cycles);
       writeExr((out / (p.name + "_visits.exr")).string(), p.visits, w, h);
       writeExr((out / (p.name + "_time.exr")).string(), p.cycles, w, h);
-      imagesJson[p.name] = {{"clusters", p.name + "_clusters.png"}, {"visits", p.name + "_visits.png"},
-                            {"time", p.name + "_time.png"}, {"visits_exr", p.name + "_visits.exr"},
+      imagesJson[p.name] = {{"clusters", p.name + "_clusters.png"},
+                            {"visits", p.name + "_visits.png"},
+                            {"time", p.name + "_time.png"},
+                            {"visits_exr", p.name + "_visits.exr"},
                             {"time_exr", p.name + "_time.exr"}};
       rows.push_back({p.caption, {clusters, visits, cycles}});
     }
@@ -372,24 +385,38 @@ std::string runClusterlab(const RunOptions& options)
   progressDone();
 
   const Environment env = currentEnvironment();
-  json run{{"schema_version", 1},
+  json              run{{"schema_version", 1},
            {"tool", "clusterlab"},
            {"version", env.version},
            {"command_line", options.commandLine},
            {"environment",
-            {{"cpu", env.cpu}, {"hardware_threads", env.hardwareThreads}, {"threads", trace.threads},
-             {"embree_version", env.embree}, {"compiler", env.compiler}, {"git_commit", env.gitCommit}}},
+                         {{"cpu", env.cpu},
+                          {"hardware_threads", env.hardwareThreads},
+                          {"threads", trace.threads},
+                          {"embree_version", env.embree},
+                          {"compiler", env.compiler},
+                          {"git_commit", env.gitCommit}}},
            {"scene",
-            {{"name", scene.name}, {"source", scene.source}, {"triangles", triangleCount},
-             {"vertices", mesh.positions.size()}, {"bounds", boundsJson(bounds)}}},
+                         {{"name", scene.name},
+                          {"source", scene.source},
+                          {"triangles", triangleCount},
+                          {"vertices", mesh.positions.size()},
+                          {"bounds", boundsJson(bounds)}}},
            {"settings",
-            {{"width", trace.width}, {"height", trace.height}, {"views", views.size()},
-             {"camera_source", scene.cameras.empty() ? "automatic" : "gltf"}, {"ao_samples", trace.aoSamples},
-             {"ao_distance", trace.aoDistance}, {"packets", trace.packets}}},
+                         {{"width", trace.width},
+                          {"height", trace.height},
+                          {"views", views.size()},
+                          {"camera_source", scene.cameras.empty() ? "automatic" : "gltf"},
+                          {"ao_samples", trace.aoSamples},
+                          {"ao_distance", trace.aoDistance},
+                          {"packets", trace.packets}}},
            {"flat",
-            {{"build_seconds", flat.stats().seconds}, {"memory_bytes", flat.stats().bytes},
-             {"primary_mrays", flatTotals.primaryMrays()}, {"ao_mrays", flatTotals.aoMrays()}, {"sah_cost", flatCost},
-             {"mean_ao", flatTotals.meanAo()}}},
+                         {{"build_seconds", flat.stats().seconds},
+                          {"memory_bytes", flat.stats().bytes},
+                          {"primary_mrays", flatTotals.primaryMrays()},
+                          {"ao_mrays", flatTotals.aoMrays()},
+                          {"sah_cost", flatCost},
+                          {"mean_ao", flatTotals.meanAo()}}},
            {"methods", methods},
            {"images", imagesJson},
            {"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count()}};
@@ -419,14 +446,14 @@ std::string runClusterlab(const RunOptions& options)
       return std::string(s);
     };
     std::snprintf(line, sizeof(line), "%-11s %9s %6s %8s %8s %9s %9s %9s %9s\n", m["method"].get<std::string>().c_str(),
-                  value("cluster_count", "%.0f").c_str(), value("fill", "%.3f").c_str(), value("sa_ratio", "%.3f").c_str(),
-                  value("sah_cost_ratio", "%.3f").c_str(), value("visits_per_primary_ray", "%.3f").c_str(),
-                  value("visits_per_ao_ray", "%.3f").c_str(), value("primary_ratio", "%.3f").c_str(),
-                  value("ao_ratio", "%.3f").c_str());
+                  value("cluster_count", "%.0f").c_str(), value("fill", "%.3f").c_str(),
+                  value("sa_ratio", "%.3f").c_str(), value("sah_cost_ratio", "%.3f").c_str(),
+                  value("visits_per_primary_ray", "%.3f").c_str(), value("visits_per_ao_ray", "%.3f").c_str(),
+                  value("primary_ratio", "%.3f").c_str(), value("ao_ratio", "%.3f").c_str());
     table += line;
   }
-  std::snprintf(line, sizeof(line), "flat: %.2f M primary rays/s, %.2f M AO rays/s; total %.1f s\n", flatTotals.primaryMrays(),
-                flatTotals.aoMrays(), double(run["total_seconds"]));
+  std::snprintf(line, sizeof(line), "flat: %.2f M primary rays/s, %.2f M AO rays/s; total %.1f s\n",
+                flatTotals.primaryMrays(), flatTotals.aoMrays(), double(run["total_seconds"]));
   table += line;
   std::fputs(table.c_str(), stdout);
   std::ofstream(out / "summary.txt") << table << "command: " << options.commandLine << "\n";

@@ -18,9 +18,9 @@ struct RunOptions
   std::string              clustersFile;    // evaluate this .clu instead of making one
   std::string              exportClusters;  // folder for METHOD.clu
   TraceSettings            trace;
-  uint32_t                 views     = 1;
-  std::string              out;        // results folder; default results/runs/SCENE-TIME
-  bool                     images    = true;
+  uint32_t                 views = 1;
+  std::string              out;  // results folder; default results/runs/SCENE-TIME
+  bool                     images = true;
   std::string              commandLine;
 };
 

@@ -50,11 +50,10 @@ uint32_t hash(uint32_t x)
 
 // Runs body(tile) over the image's tiles in parallel, in an arena of the
 // requested thread count.
-template <class Body>
-void forEachTile(uint32_t width, uint32_t height, int threads, const Body& body)
+template <class Body> void forEachTile(uint32_t width, uint32_t height, int threads, const Body& body)
 {
   const uint32_t tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
-  auto           tiles  = [&] {
+  auto           tiles = [&] {
     tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
       const uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       for(uint32_t y = y0; y < std::min(height, y0 + kTile); ++y)
@@ -108,10 +107,11 @@ Bounds meshBounds(const TriangleMesh& mesh)
 
 std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count, float aspect)
 {
-  const Vec3  centre{(bounds.lo[0] + bounds.hi[0]) / 2, (bounds.lo[1] + bounds.hi[1]) / 2, (bounds.lo[2] + bounds.hi[2]) / 2};
+  const Vec3  centre{(bounds.lo[0] + bounds.hi[0]) / 2, (bounds.lo[1] + bounds.hi[1]) / 2,
+                    (bounds.lo[2] + bounds.hi[2]) / 2};
   const float yfov = 0.7f, tanV = std::tan(yfov / 2), tanH = tanV * aspect;
   // Directions from the centre to the eye: oblique, front, top.
-  const Vec3 eyes[3]{normalize({0.8f, 0.65f, 1.0f}), {0, 0, 1}, normalize({0.0f, 1.0f, 0.001f})};
+  const Vec3          eyes[3]{normalize({0.8f, 0.65f, 1.0f}), {0, 0, 1}, normalize({0.0f, 1.0f, 0.001f})};
   std::vector<Camera> views;
   for(uint32_t v = 0; v < std::min(count, 3u); ++v)
   {
@@ -130,7 +130,8 @@ std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count, float a
                    (corner & 4) ? bounds.hi[2] : bounds.lo[2]};
       const Vec3 o{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
       auto       dot = [&](const Vec3& a) { return a[0] * o[0] + a[1] * o[1] + a[2] * o[2]; };
-      distance = std::max({distance, std::fabs(dot(right)) / tanH - dot(forward), std::fabs(dot(up)) / tanV - dot(forward)});
+      distance =
+          std::max({distance, std::fabs(dot(right)) / tanH - dot(forward), std::fabs(dot(up)) / tanV - dot(forward)});
     }
     distance *= 1.05f;
     for(size_t a = 0; a < 3; ++a)
@@ -180,15 +181,15 @@ TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* 
 void traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
                uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s, TracedView& out)
 {
-  out.primary.width  = s.width;
-  out.primary.height = s.height;
+  out.primary.width   = s.width;
+  out.primary.height  = s.height;
   const size_t pixels = size_t(s.width) * s.height;
   out.primary.hits.resize(pixels);
   out.ao.resize(s.aoSamples > 0 ? pixels : 0);
   out.cycles.resize(s.pixelTimes ? pixels : 0);
   const float far = 3e38f;
 
-  auto start = std::chrono::steady_clock::now();
+  auto       start = std::chrono::steady_clock::now();
   const bool timed = s.pixelTimes;
   if(s.packets && kind != Structure::counting)
   {
@@ -232,8 +233,8 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
 
   const float aoDistance = s.aoDistance * bounds.diagonal();
   const float epsilon    = 1e-5f * bounds.diagonal();
-  out.times.aoRays    = 0;
-  out.times.aoSeconds = 0.0;
+  out.times.aoRays       = 0;
+  out.times.aoSeconds    = 0.0;
   if(s.aoSamples == 0)
     return;
   std::atomic<uint64_t> aoRays{0};
@@ -279,12 +280,12 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
   out.times.aoRays    = aoRays.load();
 }
 
-VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
-                      const TraceSettings& s)
+VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex,
+                      const Bounds& bounds, const TraceSettings& s)
 {
   VisitView out;
-  out.primary.width  = s.width;
-  out.primary.height = s.height;
+  out.primary.width   = s.width;
+  out.primary.height  = s.height;
   const size_t pixels = size_t(s.width) * s.height;
   out.primary.hits.resize(pixels);
   out.primaryVisits.assign(pixels, 0);
@@ -296,7 +297,8 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
     float          d[3];
     primaryRay(camera, s.width, s.height, x, y, d);
     const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
-    const Hit   hit = intersect(clusters.counting(), Structure::counting, &clusters, o, d, 3e38f, &out.primaryVisits[pixel]);
+    const Hit   hit =
+        intersect(clusters.counting(), Structure::counting, &clusters, o, d, 3e38f, &out.primaryVisits[pixel]);
     out.primary.hits[pixel] = hit;
     if(hit.triangle == kNoHit)
       return;

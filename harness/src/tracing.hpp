@@ -12,8 +12,8 @@ namespace clusterlab {
 
 struct Bounds
 {
-  Vec3 lo{3e38f, 3e38f, 3e38f};
-  Vec3 hi{-3e38f, -3e38f, -3e38f};
+  Vec3  lo{3e38f, 3e38f, 3e38f};
+  Vec3  hi{-3e38f, -3e38f, -3e38f};
   float diagonal() const;
 };
 Bounds meshBounds(const TriangleMesh& mesh);
@@ -32,11 +32,11 @@ struct TraceSettings
   int      threads    = 0;     // 0: all
   // Trace in packets of 4 rays (rtcIntersect4 / rtcOccluded4) instead of
   // single rays. Visit counts always use single rays.
-  bool     packets    = false;
+  bool packets = false;
   // Read the cycle counter around every pixel (for the trace-time heatmap).
   // Off for the passes that measure rays per second: in a virtual machine the
   // counter can cost as much as a ray.
-  bool     pixelTimes = false;
+  bool pixelTimes = false;
 };
 
 // One view's primary hits (reference: the flat structure).
@@ -56,10 +56,10 @@ void aoDirection(const float normal[3], uint32_t view, uint32_t pixel, uint32_t 
 
 struct TraceTimes
 {
-  double primarySeconds = 0.0;
-  double aoSeconds      = 0.0;
-  uint64_t primaryRays  = 0;
-  uint64_t aoRays       = 0;
+  double   primarySeconds = 0.0;
+  double   aoSeconds      = 0.0;
+  uint64_t primaryRays    = 0;
+  uint64_t aoRays         = 0;
 };
 
 // Traces a view with a structure: primary hits, AO (fraction unoccluded) per
@@ -67,10 +67,10 @@ struct TraceTimes
 // empty without pixelTimes), and the wall times.
 struct TracedView
 {
-  PrimaryFrame          primary;
-  std::vector<float>    ao;
-  std::vector<float>    cycles;
-  TraceTimes            times;
+  PrimaryFrame       primary;
+  std::vector<float> ao;
+  std::vector<float> cycles;
+  TraceTimes         times;
 };
 TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
                      uint32_t viewIndex, const Bounds& bounds, const TraceSettings& settings);
@@ -88,8 +88,8 @@ struct VisitView
   std::vector<uint32_t> aoVisits;
   uint64_t              aoRays = 0;
 };
-VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
-                      const TraceSettings& settings);
+VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex,
+                      const Bounds& bounds, const TraceSettings& settings);
 
 // Hits agree when both miss, or both hit at distances within a relative
 // 1e-4; a different triangle at the same distance is a tie (shared edge or

@@ -93,7 +93,7 @@ TEST(Structures, HitsAgreeWithPackets)
   o.images        = false;
   o.out           = scratch("agree_packets").string();
   ASSERT_NO_THROW(runClusterlab(o));
-  RunOptions single = o;
+  RunOptions single    = o;
   single.trace.packets = false;
   single.out           = scratch("agree_single").string();
   ASSERT_NO_THROW(runClusterlab(single));
@@ -131,20 +131,20 @@ TEST(Structures, HitsAgreeOnSharedScenes)
 
 TEST(Structures, VisitsAreDeterministicAcrossThreadsAndRuns)
 {
-  const TriangleMesh mesh  = makeFoliage(20000);
-  const ClusterItems items = triangleItems(mesh);
-  const Bounds       bounds = meshBounds(mesh);
-  double             seconds = 0;
-  const Clustering   clustering = makeClustering("clusterlib", mesh, items, ClusterSettings{}, true, seconds);
-  const Camera       camera = automaticViews(bounds, 1)[0];
+  const TriangleMesh    mesh       = makeFoliage(20000);
+  const ClusterItems    items      = triangleItems(mesh);
+  const Bounds          bounds     = meshBounds(mesh);
+  double                seconds    = 0;
+  const Clustering      clustering = makeClustering("clusterlib", mesh, items, ClusterSettings{}, true, seconds);
+  const Camera          camera     = automaticViews(bounds, 1)[0];
   std::vector<uint32_t> reference;
   for(int threads : {1, 2, 1, 2})
   {
     EmbreeDevice        device(threads);
     ClusteredStructures structures(device, mesh, clustering, threads > 1);
-    TraceSettings       s = smallTrace(80);
-    s.threads             = threads;
-    const VisitView v     = countVisits(structures, camera, 0, bounds, s);
+    TraceSettings       s   = smallTrace(80);
+    s.threads               = threads;
+    const VisitView       v = countVisits(structures, camera, 0, bounds, s);
     std::vector<uint32_t> all(v.primaryVisits);
     all.insert(all.end(), v.aoVisits.begin(), v.aoVisits.end());
     if(reference.empty())
@@ -163,16 +163,16 @@ TEST(Structures, KnownVisitCounts)
   // Two clusters (one per quad). A camera at (0.5, 0.5, 2) looking down -z
   // with a narrow field of view sees only quad A: every primary ray hits it
   // after entering exactly one cluster box, B's box is never entered.
-  const TriangleMesh mesh = twoQuads();
-  Clustering         clustering{"test", {{0, 2}, {2, 2}}, {0, 1, 2, 3}};
+  const TriangleMesh  mesh = twoQuads();
+  Clustering          clustering{"test", {{0, 2}, {2, 2}}, {0, 1, 2, 3}};
   EmbreeDevice        device(1);
   ClusteredStructures structures(device, mesh, clustering, false);
   Camera              camera;
-  camera.position = {0.5f, 0.5f, 2.0f};
-  camera.forward  = {0, 0, -1};
-  camera.yfov     = 0.2f;
-  TraceSettings s = smallTrace(32);
-  s.aoSamples     = 0;
+  camera.position   = {0.5f, 0.5f, 2.0f};
+  camera.forward    = {0, 0, -1};
+  camera.yfov       = 0.2f;
+  TraceSettings s   = smallTrace(32);
+  s.aoSamples       = 0;
   const VisitView v = countVisits(structures, camera, 0, meshBounds(mesh), s);
   for(size_t p = 0; p < v.primaryVisits.size(); ++p)
   {
@@ -188,7 +188,8 @@ TEST(Structures, KnownVisitCounts)
   EXPECT_EQ(visits, 0u);
   // And between the quads, straight down: no box contains x = 50.
   const float down[3]{0, 0, -1};
-  EXPECT_EQ(intersect(structures.counting(), Structure::counting, &structures, origin, down, 1e30f, &visits).triangle, kNoHit);
+  EXPECT_EQ(intersect(structures.counting(), Structure::counting, &structures, origin, down, 1e30f, &visits).triangle,
+            kNoHit);
   EXPECT_EQ(visits, 0u);
 }
 
@@ -216,12 +217,15 @@ struct GltfWriter
     j["nodes"]       = {nlohmann::json::parse("{\"mesh\": 0" + nodeExtra + "}")};
     j["buffers"]     = {{{"byteLength", binLength}}};
     j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", positions.size() * 4}}};
-    j["accessors"]   = {{{"bufferView", 0}, {"componentType", 5126}, {"count", positions.size() / 3}, {"type", "VEC3"}}};
-    nlohmann::json primitive = nlohmann::json::parse("{\"attributes\": {\"POSITION\": 0}, \"mode\": " + std::to_string(mode) + primitiveExtra + "}");
+    j["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", positions.size() / 3}, {"type", "VEC3"}}};
+    nlohmann::json primitive = nlohmann::json::parse(
+        "{\"attributes\": {\"POSITION\": 0}, \"mode\": " + std::to_string(mode) + primitiveExtra + "}");
     if(indexComponent)
     {
-      j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", positions.size() * 4}, {"byteLength", indexBytes.size()}});
-      j["accessors"].push_back({{"bufferView", 1}, {"componentType", indexComponent}, {"count", indexCount}, {"type", "SCALAR"}});
+      j["bufferViews"].push_back(
+          {{"buffer", 0}, {"byteOffset", positions.size() * 4}, {"byteLength", indexBytes.size()}});
+      j["accessors"].push_back(
+          {{"bufferView", 1}, {"componentType", indexComponent}, {"count", indexCount}, {"type", "SCALAR"}});
       primitive["indices"] = 1;
     }
     j["meshes"] = {{{"primitives", {primitive}}}};
@@ -237,12 +241,13 @@ struct GltfWriter
   }
   std::string writeGltf(const std::string& name) const
   {
-    const fs::path path = scratch(name + ".gltf");
-    const auto     data = bin();
-    nlohmann::json j    = json(data.size());
+    const fs::path path    = scratch(name + ".gltf");
+    const auto     data    = bin();
+    nlohmann::json j       = json(data.size());
     j["buffers"][0]["uri"] = uri.empty() ? name + ".bin" : uri;
     std::ofstream(path) << j.dump();
-    std::ofstream(path.parent_path() / (name + ".bin"), std::ios::binary).write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size()));
+    std::ofstream(path.parent_path() / (name + ".bin"), std::ios::binary)
+        .write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size()));
     return path.string();
   }
   std::string writeGlb(const std::string& name) const
@@ -261,8 +266,7 @@ struct GltfWriter
     out.write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size()));
     return path.string();
   }
-  template <class T>
-  void setIndices(const std::vector<uint32_t>& indices, int component)
+  template <class T> void setIndices(const std::vector<uint32_t>& indices, int component)
   {
     indexComponent = component;
     indexCount     = indices.size();
@@ -296,8 +300,8 @@ TEST(Gltf, EveryLayoutLoads)
 {
   // A 3x3 vertex grid: 8 triangles as a list, in u8, u16 and u32 indices.
   const std::vector<uint32_t> list{0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4, 3, 4, 7, 3, 7, 6, 4, 5, 8, 4, 8, 7};
-  std::string error;
-  GltfWriter  w = gridWriter();
+  std::string                 error;
+  GltfWriter                  w = gridWriter();
   w.setIndices<uint8_t>(list, 5121);
   EXPECT_EQ(loadTriangles(w.writeGltf("list_u8"), error), 8u) << error;
   w.setIndices<uint16_t>(list, 5123);
@@ -312,7 +316,7 @@ TEST(Gltf, EveryLayoutLoads)
   w.setIndices<uint16_t>({4, 0, 1, 2, 5}, 5123);
   EXPECT_EQ(loadTriangles(w.writeGlb("fan"), error), 3u) << error;
   // No indices: 9 vertices as a list make 3 triangles.
-  w.mode = 4;
+  w.mode           = 4;
   w.indexComponent = 0;
   EXPECT_EQ(loadTriangles(w.writeGltf("unindexed"), error), 3u) << error;
   // Points are skipped (with a warning), not an error.
@@ -374,7 +378,7 @@ TEST(Gltf, BrokenFilesGiveOneClearError)
   w.indexCount = 3;
   // NaN positions.
   {
-    GltfWriter n = w;
+    GltfWriter n   = w;
     n.positions[4] = std::nanf("");
     EXPECT_EQ(loadTriangles(n.writeGlb("nan"), error), size_t(-1));
     EXPECT_NE(error.find("non-finite"), std::string::npos) << error;
@@ -385,8 +389,8 @@ TEST(Gltf, BrokenFilesGiveOneClearError)
     // folder rule refuses it.
     GltfWriter        o    = w;
     const std::string path = o.writeGltf("outside");
-    fs::copy_file(fs::path(path).parent_path() / "outside.bin", fs::path(path).parent_path().parent_path() / "outside.bin",
-                  fs::copy_options::overwrite_existing);
+    fs::copy_file(fs::path(path).parent_path() / "outside.bin",
+                  fs::path(path).parent_path().parent_path() / "outside.bin", fs::copy_options::overwrite_existing);
     nlohmann::json j;
     std::ifstream(path) >> j;
     j["buffers"][0]["uri"] = "../outside.bin";
@@ -396,8 +400,9 @@ TEST(Gltf, BrokenFilesGiveOneClearError)
   }
   // A Draco-compressed primitive.
   {
-    GltfWriter d     = w;
-    d.primitiveExtra = ", \"extensions\": {\"KHR_draco_mesh_compression\": {\"bufferView\": 0, \"attributes\": {\"POSITION\": 0}}}";
+    GltfWriter d = w;
+    d.primitiveExtra =
+        ", \"extensions\": {\"KHR_draco_mesh_compression\": {\"bufferView\": 0, \"attributes\": {\"POSITION\": 0}}}";
     EXPECT_EQ(loadTriangles(d.writeGlb("draco"), error), size_t(-1));
     EXPECT_NE(error.find("compression"), std::string::npos) << error;
   }
@@ -429,11 +434,11 @@ TEST(CluFiles, RoundTripAndBadFiles)
 TEST(EndToEnd, RunWritesEveryDocumentedField)
 {
   RunOptions o;
-  o.scene     = "spheres";
-  o.triangles = 20000;
-  o.methods   = {"clusterlib", "morton", "flat"};
-  o.trace     = smallTrace(120);
-  o.out       = scratch("end_to_end").string();
+  o.scene          = "spheres";
+  o.triangles      = 20000;
+  o.methods        = {"clusterlib", "morton", "flat"};
+  o.trace          = smallTrace(120);
+  o.out            = scratch("end_to_end").string();
   o.exportClusters = scratch("end_to_end_clu").string();
   ASSERT_NO_THROW(runClusterlab(o));
   std::ifstream in(fs::path(o.out) / "run.json");
@@ -447,12 +452,13 @@ TEST(EndToEnd, RunWritesEveryDocumentedField)
   ASSERT_EQ(run["methods"].size(), 3u);
   for(const auto& m : run["methods"])
     for(const char* key : {"method", "config", "cluster_count", "fill", "sa_ratio", "overlap_ratio", "sah_cost_ratio",
-                           "visits_per_primary_ray", "visits_per_ao_ray", "primary_mrays_flat", "primary_mrays_two_level",
-                           "ao_mrays_flat", "ao_mrays_two_level", "hit_agreement", "build"})
+                           "visits_per_primary_ray", "visits_per_ao_ray", "primary_mrays_flat",
+                           "primary_mrays_two_level", "ao_mrays_flat", "ao_mrays_two_level", "hit_agreement", "build"})
       EXPECT_TRUE(m.contains(key)) << m["method"] << " " << key;
   EXPECT_GT(run["methods"][0]["cluster_count"].get<int>(), 0);
   EXPECT_GT(run["methods"][0]["visits_per_primary_ray"].get<double>(), 0.0);
-  for(const char* image : {"ao.png", "clusterlib_clusters.png", "clusterlib_visits.png", "clusterlib_time.png", "comparison.png"})
+  for(const char* image :
+      {"ao.png", "clusterlib_clusters.png", "clusterlib_visits.png", "clusterlib_time.png", "comparison.png"})
   {
     uint32_t w = 0, h = 0;
     bool     varies = false;
@@ -467,7 +473,7 @@ TEST(EndToEnd, RunWritesEveryDocumentedField)
   EXPECT_TRUE(fs::exists(fs::path(o.exportClusters) / "clusterlib.clu"));
   // The exported clustering evaluates again through --clusters, with the same
   // cluster count.
-  RunOptions again = o;
+  RunOptions again     = o;
   again.clustersFile   = (fs::path(o.exportClusters) / "clusterlib.clu").string();
   again.exportClusters = "";
   again.images         = false;

@@ -17,6 +17,9 @@
  *   4. Shrink the allocation to what was written.
  * nvcluster_storage.hpp does these steps with std::vector storage.
  */
+/* The contract keeps its hand layout (field, then its default) so that it
+   reads line by line beside the original; clang-format leaves it alone. */
+/* clang-format off */
 #ifndef NVCLUSTER_NVCLUSTER_H
 #define NVCLUSTER_NVCLUSTER_H
 
@@ -309,3 +312,4 @@ NVCLUSTER_API const char* nvclusterResultString(nvcluster_Result result);
 #endif
 
 #endif /* NVCLUSTER_NVCLUSTER_H */
+/* clang-format on */

@@ -49,7 +49,8 @@ struct ItemConnections
 
 // indices: 3 per triangle. Triangles with repeated indices share those
 // vertices with their neighbours like any other.
-inline ItemConnections makeTriangleConnections(const uint32_t* indices, uint32_t triangleCount, TriangleAdjacency adjacency)
+inline ItemConnections makeTriangleConnections(const uint32_t* indices, uint32_t triangleCount,
+                                               TriangleAdjacency adjacency)
 {
   // (vertex, triangle, local corner), sorted by vertex: the triangles around each vertex.
   struct Corner
@@ -57,7 +58,8 @@ inline ItemConnections makeTriangleConnections(const uint32_t* indices, uint32_t
     uint32_t vertex, triangle, local;
     bool     operator<(const Corner& o) const
     {
-      return vertex != o.vertex ? vertex < o.vertex : (triangle != o.triangle ? triangle < o.triangle : local < o.local);
+      return vertex != o.vertex ? vertex < o.vertex
+                                : (triangle != o.triangle ? triangle < o.triangle : local < o.local);
     }
   };
   std::vector<Corner> corners(size_t(triangleCount) * 3);

@@ -38,10 +38,8 @@ struct SegmentedClusterStorage
   }
 };
 
-inline nvcluster_Result generateClusters(nvcluster_Context       context,
-                                         const nvcluster_Config& config,
-                                         const nvcluster_Input&  input,
-                                         ClusterStorage&         storage)
+inline nvcluster_Result generateClusters(nvcluster_Context context, const nvcluster_Config& config,
+                                         const nvcluster_Input& input, ClusterStorage& storage)
 {
   nvcluster_Counts required{};
   nvcluster_Result result = nvclusterGetRequirements(context, &config, input.itemCount, &required);
@@ -60,11 +58,9 @@ inline nvcluster_Result generateClusters(nvcluster_Context       context,
   return NVCLUSTER_SUCCESS;
 }
 
-inline nvcluster_Result generateSegmentedClusters(nvcluster_Context         context,
-                                                  const nvcluster_Config&   config,
-                                                  const nvcluster_Input&    input,
-                                                  const nvcluster_Segments& segments,
-                                                  SegmentedClusterStorage&  storage)
+inline nvcluster_Result generateSegmentedClusters(nvcluster_Context context, const nvcluster_Config& config,
+                                                  const nvcluster_Input& input, const nvcluster_Segments& segments,
+                                                  SegmentedClusterStorage& storage)
 {
   nvcluster_Counts required{};
   nvcluster_Result result = nvclusterGetRequirementsSegmented(context, &config, input.itemCount, &segments, &required);
