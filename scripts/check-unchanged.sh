@@ -23,6 +23,8 @@ cases=(
   "spheres    --scene spheres --triangles 60000 --method clusterlib,meshopt --max-vertices 64 --adjacency edges"
   "spheres-v  --scene spheres --triangles 60000 --method clusterlib --max-vertices 96 --underfill-vertices 0.5 --adjacency vertices"
   "terrain-p  --scene terrain --triangles 60000 --method clusterlib,morton --packets"
+  # A clustering read from a .clu file: the one the first case exported.
+  "terrain-file --scene terrain --triangles 60000 --clusters $work/before/terrain/clu/morton.clu"
 )
 for glb in ../shared/scenes/*.glb; do
   [ -e "$glb" ] || { echo "check-unchanged: no shared scenes in ../shared/scenes, built-in scenes only"; break; }
@@ -50,19 +52,21 @@ for c in "${cases[@]}"; do
     bin=$before; [ $side = after ] && bin=$after
     out="$work/$side/$name"
     rm -rf "$out"
+    mkdir -p "$work/$side"
     # shellcheck disable=SC2086
     "$bin" run $args "${small[@]}" --out "$out" --export-clusters "$out/clu" > "$out.log" 2>&1 \
       || { echo "check-unchanged: $side failed on $name:"; tail -5 "$out.log"; status=1; continue 2; }
     /usr/bin/python3 -c "$filter" "$out/run.json" > "$out/deterministic.json"
   done
+  same=1
   if ! diff -u "$work/before/$name/deterministic.json" "$work/after/$name/deterministic.json" > "$work/$name.diff"; then
-    echo "check-unchanged: $name: run.json differs:"; head -40 "$work/$name.diff"; status=1
+    echo "check-unchanged: $name: run.json differs:"; head -40 "$work/$name.diff"; same=0
   fi
   for clu in "$work/before/$name/clu/"*.clu; do
     cmp -s "$clu" "$work/after/$name/clu/$(basename "$clu")" \
-      || { echo "check-unchanged: $name: $(basename "$clu") differs"; status=1; }
+      || { echo "check-unchanged: $name: $(basename "$clu") differs"; same=0; }
   done
-  [ $status -eq 0 ] && echo "check-unchanged: $name identical"
+  if [ $same -eq 1 ]; then echo "check-unchanged: $name identical"; else status=1; fi
 done
-[ $status -eq 0 ] && echo "check-unchanged: every case identical ($work)"
+if [ $status -eq 0 ]; then echo "check-unchanged: every case identical ($work)"; else echo "check-unchanged: differences found ($work)"; fi
 exit $status
