@@ -100,11 +100,10 @@ nvcluster_Result checkSpatialValues(bool parallel, const nvcluster_Input& input,
   constexpr uint32_t kChunk = 65536;
   for(const nvcluster_Range& r : segments)
   {
-    const uint32_t                chunkCount = (r.count + kChunk - 1) / kChunk;
-    std::vector<nvcluster_Result> results(chunkCount, NVCLUSTER_SUCCESS);
-    nvcluster::forEachChunk(parallel && chunkCount > 1, chunkCount, [&](size_t c) {
-      const uint32_t begin     = r.offset + uint32_t(c) * kChunk;
-      const uint32_t end       = std::min(r.offset + r.count, begin + kChunk);
+    std::vector<nvcluster_Result> results(nvcluster::chunkCountOf(r.count, kChunk), NVCLUSTER_SUCCESS);
+    nvcluster::forEachRange(parallel, r.count, kChunk, [&](nvcluster::ChunkRange chunk) {
+      const uint32_t begin     = r.offset + uint32_t(chunk.begin);
+      const uint32_t end       = r.offset + uint32_t(chunk.end);
       bool           nonFinite = false, inverted = false;
       for(uint32_t i = begin; i < end; ++i)
       {
@@ -114,8 +113,8 @@ nvcluster_Result checkSpatialValues(bool parallel, const nvcluster_Input& input,
         nonFinite |= !finite3(b.bboxMin) || !finite3(b.bboxMax) || !finite3(centroid);
         inverted |= b.bboxMin[0] > b.bboxMax[0] || b.bboxMin[1] > b.bboxMax[1] || b.bboxMin[2] > b.bboxMax[2];
       }
-      results[c] = nonFinite ? NVCLUSTER_ERROR_NON_FINITE_INPUT
-                             : (inverted ? NVCLUSTER_ERROR_INVERTED_BOUNDING_BOX : NVCLUSTER_SUCCESS);
+      results[chunk.index] = nonFinite ? NVCLUSTER_ERROR_NON_FINITE_INPUT
+                                       : (inverted ? NVCLUSTER_ERROR_INVERTED_BOUNDING_BOX : NVCLUSTER_SUCCESS);
     });
     const bool anyNonFinite =
         std::find(results.begin(), results.end(), NVCLUSTER_ERROR_NON_FINITE_INPUT) != results.end();

@@ -75,11 +75,9 @@ MeshConnections makeMeshConnections(bool parallel, std::span<const uint32_t> ite
   // Two passes, counting then filling, so that chunks write disjoint ranges.
   MeshConnections result;
   result.ranges.resize(itemCount);
-  const size_t chunkCount = (itemCount + kItemsPerChunk - 1) / kItemsPerChunk;
-  forEachChunk(parallel, chunkCount, [&](size_t c) {
+  forEachRange(parallel, itemCount, kItemsPerChunk, [&](ChunkRange chunk) {
     std::vector<std::pair<uint32_t, uint32_t>> scratch;
-    const uint32_t                             end = uint32_t(std::min<size_t>(itemCount, (c + 1) * kItemsPerChunk));
-    for(uint32_t item = uint32_t(c * kItemsPerChunk); item < end; ++item)
+    for(uint32_t item = uint32_t(chunk.begin); item < chunk.end; ++item)
     {
       neighbours(item, scratch);
       result.ranges[item].count = uint32_t(scratch.size());
@@ -93,10 +91,9 @@ MeshConnections makeMeshConnections(bool parallel, std::span<const uint32_t> ite
   }
   result.targets.resize(total);
   result.vertexBits.resize(total);
-  forEachChunk(parallel, chunkCount, [&](size_t c) {
+  forEachRange(parallel, itemCount, kItemsPerChunk, [&](ChunkRange chunk) {
     std::vector<std::pair<uint32_t, uint32_t>> scratch;
-    const uint32_t                             end = uint32_t(std::min<size_t>(itemCount, (c + 1) * kItemsPerChunk));
-    for(uint32_t item = uint32_t(c * kItemsPerChunk); item < end; ++item)
+    for(uint32_t item = uint32_t(chunk.begin); item < chunk.end; ++item)
     {
       neighbours(item, scratch);
       for(size_t k = 0; k < scratch.size(); ++k)

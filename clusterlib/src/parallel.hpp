@@ -10,6 +10,7 @@
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_group.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 
@@ -31,6 +32,29 @@ template <class Body> void forEachChunk(bool parallel, size_t chunkCount, const 
           body(c);
       },
       tbb::simple_partitioner());
+}
+
+// One chunk of [0, count) in forEachRange(): [begin, end), the index-th.
+struct ChunkRange
+{
+  size_t index;
+  size_t begin;
+  size_t end;
+};
+
+inline size_t chunkCountOf(size_t count, size_t chunkSize)
+{
+  return (count + chunkSize - 1) / chunkSize;
+}
+
+// Cuts [0, count) into chunks of chunkSize (the last one shorter) and calls
+// body(ChunkRange) for each, chunkCountOf(count, chunkSize) calls in all.
+template <class Body> void forEachRange(bool parallel, size_t count, size_t chunkSize, const Body& body)
+{
+  forEachChunk(parallel, chunkCountOf(count, chunkSize), [&](size_t c) {
+    const size_t begin = c * chunkSize;
+    body(ChunkRange{c, begin, std::min(count, begin + chunkSize)});
+  });
 }
 
 template <class A, class B> void invokeBoth(bool parallel, const A& a, const B& b)

@@ -21,6 +21,14 @@ constexpr size_t   kRadixMinItems = 1024;   // below this, a comparison sort is 
 constexpr size_t   kChunkItems    = 65536;  // items per parallel chunk
 constexpr size_t   kMaxChunks     = 16;
 
+// Items per chunk of the parallel passes over n items: at most kMaxChunks
+// chunks of at least kChunkItems each, or one chunk.
+size_t sortChunkSize(bool parallel, size_t n)
+{
+  const size_t chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
+  return (n + chunkCount - 1) / chunkCount;
+}
+
 // Centroid coordinate `axis` of item i, through one pointer offset.
 float coordinate(std::span<const nvcluster_Vec3f> centroids, uint32_t item, uint32_t axis)
 {
@@ -59,20 +67,19 @@ struct CentroidLess
 // caller's arrays and the scratch arrays; the result ends in the caller's.
 void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> keys, SortScratch& scratch)
 {
-  const size_t n          = items.size();
-  const size_t chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
-  const size_t chunkSize  = (n + chunkCount - 1) / chunkCount;
-  uint32_t *   keysIn = keys.data(), *itemsIn = items.data();
-  uint32_t *   keysOut = scratch.keysTemp.data(), *itemsOut = scratch.itemsTemp.data();
+  const size_t                                n          = items.size();
+  const size_t                                chunkSize  = sortChunkSize(parallel, n);
+  const size_t                                chunkCount = chunkCountOf(n, chunkSize);
+  uint32_t *                                  keysIn = keys.data(), *itemsIn = items.data();
+  uint32_t *                                  keysOut = scratch.keysTemp.data(), *itemsOut = scratch.itemsTemp.data();
   std::vector<std::array<uint32_t, kBuckets>> histograms(chunkCount);
 
   for(uint32_t shift = 0; shift < 32; shift += kDigitBits)
   {
-    forEachChunk(parallel, chunkCount, [&](size_t c) {
-      auto& h = histograms[c];
+    forEachRange(parallel, n, chunkSize, [&](ChunkRange chunk) {
+      auto& h = histograms[chunk.index];
       h.fill(0);
-      const size_t end = std::min(n, (c + 1) * chunkSize);
-      for(size_t k = c * chunkSize; k < end; ++k)
+      for(size_t k = chunk.begin; k < chunk.end; ++k)
         ++h[(keysIn[k] >> shift) & (kBuckets - 1)];
     });
     // Exclusive offsets, bucket-major then chunk order: a stable scatter.
@@ -93,10 +100,9 @@ void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> key
     }
     if(onlyOneBucket)
       continue;  // every key has this digit: the pass would not move anything
-    forEachChunk(parallel, chunkCount, [&](size_t c) {
-      auto&        offsets = histograms[c];
-      const size_t end     = std::min(n, (c + 1) * chunkSize);
-      for(size_t k = c * chunkSize; k < end; ++k)
+    forEachRange(parallel, n, chunkSize, [&](ChunkRange chunk) {
+      auto& offsets = histograms[chunk.index];
+      for(size_t k = chunk.begin; k < chunk.end; ++k)
       {
         const uint32_t slot = offsets[(keysIn[k] >> shift) & (kBuckets - 1)]++;
         keysOut[slot]       = keysIn[k];
@@ -108,10 +114,10 @@ void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> key
   }
   if(keysIn != keys.data())
   {
-    forEachChunk(parallel, chunkCount, [&](size_t c) {
-      const size_t begin = c * chunkSize, end = std::min(n, begin + chunkSize);
-      std::memcpy(keys.data() + begin, keysIn + begin, (end - begin) * sizeof(uint32_t));
-      std::memcpy(items.data() + begin, itemsIn + begin, (end - begin) * sizeof(uint32_t));
+    forEachRange(parallel, n, chunkSize, [&](ChunkRange chunk) {
+      const size_t size = chunk.end - chunk.begin;
+      std::memcpy(keys.data() + chunk.begin, keysIn + chunk.begin, size * sizeof(uint32_t));
+      std::memcpy(items.data() + chunk.begin, itemsIn + chunk.begin, size * sizeof(uint32_t));
     });
   }
 }
@@ -164,11 +170,9 @@ bool radixSortByCoordinate(bool parallel, std::span<uint32_t> items, std::span<c
     scratch.itemsTemp.resize(n);
   }
   std::span<uint32_t> keys(scratch.keys.data(), n);
-  const size_t        chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
-  const size_t        chunkSize  = (n + chunkCount - 1) / chunkCount;
-  forEachChunk(parallel, chunkCount, [&](size_t c) {
-    const size_t end = std::min(n, (c + 1) * chunkSize);
-    for(size_t k = c * chunkSize; k < end; ++k)
+  forEachRange(parallel, n, sortChunkSize(parallel, n), [&](ChunkRange chunk) {
+    const size_t end = chunk.end;
+    for(size_t k = chunk.begin; k < end; ++k)
     {
       if(k + 32 < end)
         __builtin_prefetch(&centroids[items[k + 32]]);
@@ -191,8 +195,6 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
     return;
   }
   std::span<const uint32_t> keys(scratch.keys.data(), n);
-  const size_t              chunkCount = parallel ? std::clamp<size_t>(n / kChunkItems, 1, kMaxChunks) : 1;
-  const size_t              chunkSize  = (n + chunkCount - 1) / chunkCount;
 
   // Runs of equal keys, in parallel: each chunk moves its start forward to a
   // run boundary, so every run belongs to exactly one chunk.
@@ -201,10 +203,8 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
       ++k;
     return std::min(k, n);
   };
-  forEachChunk(parallel, chunkCount, [&](size_t c) {
-    const size_t begin = runBoundaryAtOrAfter(c * chunkSize);
-    const size_t end   = runBoundaryAtOrAfter(std::min(n, (c + 1) * chunkSize));
-    sortRuns(items, keys, centroids, axis, begin, end);
+  forEachRange(parallel, n, sortChunkSize(parallel, n), [&](ChunkRange chunk) {
+    sortRuns(items, keys, centroids, axis, runBoundaryAtOrAfter(chunk.begin), runBoundaryAtOrAfter(chunk.end));
   });
 }
 
