@@ -9,6 +9,7 @@ set(CLUSTERLIB_SOURCES
   src/presort.cpp
   src/split_sweep.cpp
   src/connectivity.cpp
+  src/cost_model.cpp
 )
 if(NVCLUSTER_BUILDER_SHARED)
   add_library(clusterlib SHARED ${CLUSTERLIB_SOURCES})
@@ -28,6 +29,11 @@ target_include_directories(clusterlib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(clusterlib PRIVATE NVCLUSTER_BUILDER_COMPILING)
+# The invariant checks of src/debug_assert.hpp: on in the sanitizer build even
+# though it defines NDEBUG (RelWithDebInfo), off in release.
+if(CLUSTERLAB_SANITIZE)
+  target_compile_definitions(clusterlib PRIVATE NVCLUSTER_ENABLE_ASSERTS)
+endif()
 # Costs must round the same in every build of the sweep: no contraction into FMA.
 target_compile_options(clusterlib PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 target_link_libraries(clusterlib PRIVATE TBB::tbb)

@@ -75,33 +75,6 @@ bool isBetter(const Split& a, const Split& b)
   return a.position < b.position;
 }
 
-// m / divisor and m % divisor, stepped by one without dividing.
-struct DivMod
-{
-  uint32_t quot;
-  uint32_t rem;
-  uint32_t divisor;
-
-  DivMod(uint32_t m, uint32_t d) : quot(m / d), rem(m % d), divisor(d) {}
-  void increment()
-  {
-    if(++rem == divisor)
-    {
-      rem = 0;
-      ++quot;
-    }
-  }
-  void decrement()
-  {
-    if(rem == 0)
-    {
-      rem = divisor;
-      --quot;
-    }
-    --rem;
-  }
-};
-
 struct SweepChunk
 {
   uint32_t axis;
@@ -142,7 +115,6 @@ private:
   void     processNode(Node node);
   Split    findBestSplit(const Node& node);
   Split    sweep(const Node& node, bool relaxed);
-  void     fillUnderfill(const Node& node, bool relaxed);
   Aabb     unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
   void     applySplit(const Node& node, uint32_t axis, uint32_t position);
   void     stablePartition(uint32_t* list, const Node& node);
@@ -485,7 +457,7 @@ void Bisection::computeConnectionCosts(const Node& node, uint32_t axis, uint32_t
 // each item's delta (+w to neighbours after it, -w to those before, in each
 // axis's order), stored at its position in each list; then per axis the
 // prefix sum in position order gives cut(i), and
-//   extra[i] += cut(i) * (1 / i + 1 / (n - i)) * n^2.
+// the ratioCutCost() of cut(i).
 void Bisection::addRatioCut(const Node& node, uint32_t stamp)
 {
   const uint32_t         n        = node.count;
@@ -530,7 +502,6 @@ void Bisection::addRatioCut(const Node& node, uint32_t stamp)
         deltas[a][k[a]] = delta[a];
     }
   });
-  const float scale = float(n) * float(n);
   forEachChunk(parallel, 3, [&](size_t a) {
     float* values = deltas[a];
     // cut(k): the exclusive prefix sum, in position order.
@@ -542,7 +513,7 @@ void Bisection::addRatioCut(const Node& node, uint32_t stamp)
       cut += delta;
     }
     for(uint32_t k = 1; k < n; ++k)
-      values[k] = (values[k] / float(k) + values[k] / float(n - k)) * scale;
+      values[k] = ratioCutCost(values[k], k, n);
     values[0] = 0.0f;
   });
 }
@@ -576,67 +547,15 @@ Aabb Bisection::unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end)
   return unionOfItemBoxes(m_boxes.data(), list + begin, end - begin);
 }
 
-// Fills m_underfill for the node's positions. With R = max - min > 0, every
-// m >= T = min * ceil((min - 1) / R) is cuttable, so on the middle positions
-// [T, n - T] every split is admissible and u(i) + u(n - i) repeats with period
-// maxClusterSize: one period is computed and copied. With R = 0 cuttable means
-// "a multiple of min", which repeats everywhere. The edges are computed one by
-// one.
-void Bisection::fillUnderfill(const Node& node, bool relaxed)
-{
-  const uint32_t n = node.count;
-  // Under a vertex limit minClusterSize is ignored: every split is admissible.
-  const uint32_t minSize = m_config.hasVertexLimit() ? 1 : m_config.minClusterSize;
-  const uint32_t maxSize = m_config.maxClusterSize;
-  const uint64_t range   = uint64_t(maxSize - minSize);
-  int32_t*       out     = m_underfill.data() + node.begin;
-
-  auto fillExactly = [&](uint32_t begin, uint32_t end) {
-    // Counters for the left side (i items) and the right side (n - i items).
-    DivMod leftMin(begin, minSize), rightMin(n - begin, minSize);
-    DivMod leftMax(begin, maxSize), rightMax(n - begin, maxSize);
-    for(uint32_t i = begin; i < end; ++i)
-    {
-      const bool leftCuttable  = uint64_t(leftMin.rem) <= uint64_t(leftMin.quot) * range;
-      const bool rightCuttable = uint64_t(rightMin.rem) <= uint64_t(rightMin.quot) * range;
-      const bool admissible    = i > 0 && (relaxed ? (leftCuttable || rightCuttable) : (leftCuttable && rightCuttable));
-      const uint32_t underfill =
-          (leftMax.rem ? maxSize - leftMax.rem : 0) + (rightMax.rem ? maxSize - rightMax.rem : 0);
-      out[i] = admissible ? int32_t(underfill) : kNotAdmissible;
-      leftMin.increment();
-      leftMax.increment();
-      rightMin.decrement();
-      rightMax.decrement();
-    }
-  };
-
-  const uint64_t allCuttableFrom = range == 0 ? 0 : uint64_t(minSize) * ((uint64_t(minSize) - 1 + range - 1) / range);
-  const uint64_t middleBegin     = std::max<uint64_t>(allCuttableFrom, 1);
-  // Exclusive end: positions i <= n - T, and i <= n - 1.
-  const uint64_t middleEnd = n >= allCuttableFrom ? std::min<uint64_t>(n, n - allCuttableFrom + 1) : 0;
-  if(middleEnd <= middleBegin + uint64_t(maxSize))
-  {
-    fillExactly(0, n);
-    return;
-  }
-  const uint32_t begin = uint32_t(middleBegin), end = uint32_t(middleEnd);
-  fillExactly(0, begin + maxSize);  // the left edge and one period
-  for(uint32_t filled = maxSize; begin + filled < end;)
-  {
-    const uint32_t count = std::min(filled, end - begin - filled);
-    std::memcpy(out + begin + filled, out + begin, count * sizeof(int32_t));
-    filled += count;
-  }
-  fillExactly(end, n);
-}
-
 Split Bisection::sweep(const Node& node, bool relaxed)
 {
   const uint32_t n          = node.count;
   const uint32_t chunkCount = (n + kSweepChunk - 1) / kSweepChunk;
   const bool     parallel   = m_parallel && n >= kParallelMinItems;
 
-  fillUnderfill(node, relaxed);
+  // Under a vertex limit minClusterSize is ignored: every split is admissible.
+  const uint32_t minSize = m_config.hasVertexLimit() ? 1 : m_config.minClusterSize;
+  fillUnderfillTable({m_underfill.data() + node.begin, n}, minSize, m_config.maxClusterSize, relaxed);
   if(m_connectionCosts)
   {
     const uint32_t stamp = newStamp();

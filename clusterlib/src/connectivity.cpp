@@ -3,8 +3,6 @@
 #include "parallel.hpp"
 
 #include <algorithm>
-#include <bit>
-#include <cmath>
 
 namespace nvcluster {
 namespace {
@@ -104,44 +102,6 @@ MeshConnections makeMeshConnections(bool parallel, std::span<const uint32_t> ite
     }
   });
   return result;
-}
-
-// t1 = a^2 - 2 a Vmax + V (Vmax - 1) + Vmax; 1 when negative, else
-// (2 (a - 1) sqrt(t1) + 2 a^2 - 2 a (Vmax + 1) + V (Vmax - 1) + Vmax + 1) / (Vmax - 1)^2.
-float guessVertexClusters(float vertices, float cutVertices, float maxVertices)
-{
-  const float a  = cutVertices;
-  const float t1 = a * a - 2.0f * a * maxVertices + vertices * (maxVertices - 1.0f) + maxVertices;
-  if(t1 < 0.0f)
-    return 1.0f;
-  const float d = maxVertices - 1.0f;
-  return (2.0f * (a - 1.0f) * std::sqrt(t1) + 2.0f * a * a - 2.0f * a * (maxVertices + 1.0f) +
-          vertices * (maxVertices - 1.0f) + maxVertices + 1.0f) /
-         (d * d);
-}
-
-// (2 (a - 1) sqrt(k) - 2 a + V + k + 1) / k.
-float verticesPerCluster(float vertices, float cutVertices, float clusters)
-{
-  const float a = cutVertices, k = clusters;
-  return (2.0f * (a - 1.0f) * std::sqrt(k) - 2.0f * a + vertices + k + 1.0f) / k;
-}
-
-float sideUnderfillCost(uint32_t m, uint32_t uniqueVertices, float averageCutVertices, const VertexUnderfillConfig& c)
-{
-  const float requiredByItems = float(m) / float(c.maxClusterSize);
-  const float requiredByVertices =
-      guessVertexClusters(float(uniqueVertices), averageCutVertices, float(c.maxClusterVertices));
-  if(requiredByItems > requiredByVertices)
-  {
-    const uint32_t rem = m % c.maxClusterSize;
-    return float(rem == 0 ? 0 : c.maxClusterSize - rem) * c.costUnderfill;
-  }
-  const float    k          = std::ceil(requiredByVertices - 1e-6f);
-  const float    perCluster = verticesPerCluster(float(uniqueVertices), averageCutVertices, k);
-  const float    missing    = k * float(c.maxClusterVertices) - perCluster * k + 0.5f;
-  const uint32_t underfill  = missing > 0.0f ? uint32_t(missing) : 0u;
-  return float(underfill) * c.costUnderfillVertices;
 }
 
 }  // namespace nvcluster

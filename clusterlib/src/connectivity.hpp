@@ -1,7 +1,6 @@
-// Item connectivity: the connections the bisection reads (user-given, or made
-// from itemVertices), and the per-position costs they add to a split sweep:
-// the ratio cut of weighted connections and the vertex underfill under a
-// vertex limit (clusterlib-algorithm.md 2.2, 2.3, 2.7).
+// Item connectivity: the connections the bisection reads, user-given or made
+// from itemVertices. The costs they add to a split are in cost_model.hpp
+// (the terms) and bisection.cpp (their sums over a node).
 #pragma once
 
 #include <nvcluster/nvcluster.h>
@@ -40,26 +39,5 @@ struct MeshConnections
 
 MeshConnections makeMeshConnections(bool parallel, std::span<const uint32_t> itemVertices, uint32_t itemCount,
                                     uint32_t itemVertexCount, uint32_t vertexCount);
-
-// The vertex-underfill model of the reference (algorithm 2.3): how many
-// clusters of at most maxVertices vertices a regular triangle grid of
-// `vertices` unique vertices needs, given `cutVertices` duplicated on a cut.
-float guessVertexClusters(float vertices, float cutVertices, float maxVertices);
-// The vertices per cluster of `clusters` clusters of such a grid.
-float verticesPerCluster(float vertices, float cutVertices, float clusters);
-
-struct VertexUnderfillConfig
-{
-  uint32_t maxClusterSize;
-  uint32_t maxClusterVertices;
-  float    costUnderfill;
-  float    costUnderfillVertices;
-};
-
-// The underfill cost of one side of m items and `uniqueVertices` vertices, in
-// units of the node's half area: item-limited sides cost their missing items
-// at costUnderfill, vertex-limited ones their missing vertices at
-// costUnderfillVertices.
-float sideUnderfillCost(uint32_t m, uint32_t uniqueVertices, float averageCutVertices, const VertexUnderfillConfig& c);
 
 }  // namespace nvcluster

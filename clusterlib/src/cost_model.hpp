@@ -7,15 +7,21 @@
 //   cost = halfArea(L) * i + halfArea(R) * (n - i)                 SAH, unnormalised
 //        + halfArea(node) * (u(i) + u(n - i)) * costUnderfill      missing items
 //        + halfArea(L intersect R) * n * costOverlap              overlap
+//        + ratioCutCost(cut(i), i, n)                              with connection weights
 //
 // with u(m) = ceil(m / Cb) * Cb - m, the items missing to fill the last cluster.
+// Under a vertex limit with costUnderfillVertices != 0 the missing-items term
+// is replaced by halfArea(node) times sideUnderfillCost() of each side.
 // The SAH term is MacDonald and Booth, "Heuristics for ray tracing using space
-// subdivision", The Visual Computer 1990; the other terms are nv_cluster_builder's.
+// subdivision", The Visual Computer 1990; the ratio cut is Wei and Cheng,
+// "Towards efficient hierarchical designs by ratio cut partitioning", ICCAD
+// 1989; the other terms are nv_cluster_builder's.
 // Kept separate from the bisection so that tests can call it with numbers worked
 // out by hand.
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 namespace nvcluster {
 
@@ -101,5 +107,45 @@ inline float splitCost(uint32_t i, uint32_t n, const Aabb& left, const Aabb& rig
   cost += halfArea(overlapBox(left, right)) * float(n) * costOverlap;
   return cost;
 }
+
+// Per position i of a node: kNotAdmissible when the split is not admissible,
+// else the underfill u(i) + u(n - i) in items.
+inline constexpr int32_t kNotAdmissible = -1;
+
+// Fills table[i] for every position i in [0, n) of a node of n items:
+// kNotAdmissible at i = 0 (no split) and where isAdmissibleSplit() is false,
+// else underfillItems(i, maxSize) + underfillItems(n - i, maxSize). Computed
+// without a division per position, and the periodic middle copied.
+void fillUnderfillTable(std::span<int32_t> table, uint32_t minSize, uint32_t maxSize, bool relaxed);
+
+// The ratio-cut term of a split at i of n items when connections of total
+// weight `cut` cross it: cut * (1 / i + 1 / (n - i)) * n^2, which is
+// cut * n^3 / (i * (n - i)): cheapest for a light cut near the middle.
+inline float ratioCutCost(float cut, uint32_t i, uint32_t n)
+{
+  const float scale = float(n) * float(n);
+  return (cut / float(i) + cut / float(n - i)) * scale;
+}
+
+// The vertex-underfill model of nv_cluster_builder: a side is assumed to be a
+// regular triangle grid of V unique vertices with a vertices on the cut.
+// guessVertexClusters() is how many clusters of at most maxVertices vertices
+// it needs; verticesPerCluster() the vertices of each of `clusters` clusters.
+float guessVertexClusters(float vertices, float cutVertices, float maxVertices);
+float verticesPerCluster(float vertices, float cutVertices, float clusters);
+
+struct VertexUnderfillConfig
+{
+  uint32_t maxClusterSize;
+  uint32_t maxClusterVertices;
+  float    costUnderfill;
+  float    costUnderfillVertices;
+};
+
+// The underfill cost of one side of m items and `uniqueVertices` vertices, in
+// units of the node's half area: item-limited sides cost their missing items
+// at costUnderfill, vertex-limited ones their missing vertices at
+// costUnderfillVertices.
+float sideUnderfillCost(uint32_t m, uint32_t uniqueVertices, float averageCutVertices, const VertexUnderfillConfig& c);
 
 }  // namespace nvcluster

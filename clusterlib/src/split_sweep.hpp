@@ -13,10 +13,6 @@
 
 namespace nvcluster {
 
-// Per position i of a node: -1 when the split is not admissible, else the
-// underfill u(i) + u(n - i) in items.
-inline constexpr int32_t kNotAdmissible = -1;
-
 // Positions i in [chunkBegin, chunkBegin + size) of a node of nodeCount items;
 // candidate i puts items [0, i) left and [i, nodeCount) right.
 struct SweepInput

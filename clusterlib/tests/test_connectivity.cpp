@@ -368,18 +368,6 @@ TEST(VertexLimit, UnderfillVerticesFillsClustersBetter)
   EXPECT_LE(clustersOn, clustersOff);
 }
 
-TEST(VertexUnderfillModel, WorkedValues)
-{
-  // The spec's sanity values (algorithm 2.3): 289 vertices of a 17x17 grid
-  // with 17 vertices on a cut need 256 clusters of 4 vertices, 4 of 81, and
-  // 64 clusters hold 9 vertices each.
-  EXPECT_NEAR(nvcluster::guessVertexClusters(289.0f, std::sqrt(289.0f), 4.0f), 256.0f, 1e-3f);
-  EXPECT_NEAR(nvcluster::guessVertexClusters(289.0f, 17.0f, 81.0f), 4.0f, 1e-4f);
-  EXPECT_NEAR(nvcluster::verticesPerCluster(289.0f, 17.0f, 64.0f), 9.0f, 1e-4f);
-  // Fewer vertices than one cluster holds: one cluster.
-  EXPECT_EQ(nvcluster::guessVertexClusters(10.0f, 40.0f, 128.0f), 1.0f);
-}
-
 TEST(Connectivity, TriangleConnectionsHelper)
 {
   // Two triangles sharing an edge (1, 2), and a third touching vertex 2 only.

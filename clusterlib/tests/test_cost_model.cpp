@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 using namespace nvcluster;
 
 TEST(CostModel, HalfArea)
@@ -89,4 +92,110 @@ TEST(CostModel, SplitCost)
   const Aabb l{{0, 0, 0}, {2, 1, 1}}, r{{2, 0, 0}, {4, 1, 1}};
   EXPECT_FLOAT_EQ(splitCost(2, 4, l, r, 9.0f, 3, 0.5f, 0.25f), 34.5f);
   EXPECT_FLOAT_EQ(splitCost(2, 4, l, r, 9.0f, 3, 0.0f, 0.0f), 20.0f);
+}
+
+TEST(CostModel, UnderfillTableWorkedByHand)
+{
+  // n = 10 at [2, 4]. A side of m items can be cut into [2, 4] pieces for every
+  // m >= 2, so i = 2..8 keeps both sides cuttable (i = 1 and i = 9 leave one
+  // item). u(m) = ceil(m / 4) * 4 - m: u(2..8) = 2, 1, 0, 3, 2, 1, 0, so
+  //   i:         2  3  4  5  6  7  8
+  //   u(i):      2  1  0  3  2  1  0
+  //   u(10 - i): 0  1  2  3  0  1  2
+  //   sum:       2  2  2  6  2  2  2
+  // and position 0 (no split) is never admissible.
+  std::vector<int32_t> table(10);
+  fillUnderfillTable(table, 2, 4, false);
+  EXPECT_EQ(table, (std::vector<int32_t>{-1, -1, 2, 2, 2, 6, 2, 2, 2, -1}));
+  // Relaxed, one cuttable side is enough: i = 1 (right 9) and i = 9 (left 9).
+  // u(1) + u(9) = 3 + 3 = 6.
+  fillUnderfillTable(table, 2, 4, true);
+  EXPECT_EQ(table, (std::vector<int32_t>{-1, 6, 2, 2, 2, 6, 2, 2, 2, 6}));
+  // n = 25 at [10, 10]: only multiples of 10 are cuttable, and 25 is not, so
+  // no split keeps both; relaxed admits i = 5, 10, 15, 20, each with
+  // u(5) + u(20) = 5 + 0 or u(10) + u(15) = 0 + 5.
+  table.resize(25);
+  fillUnderfillTable(table, 10, 10, false);
+  for(uint32_t i = 0; i < 25; ++i)
+    EXPECT_EQ(table[i], kNotAdmissible) << i;
+  fillUnderfillTable(table, 10, 10, true);
+  for(uint32_t i = 0; i < 25; ++i)
+    EXPECT_EQ(table[i], i > 0 && i % 5 == 0 ? 5 : kNotAdmissible) << i;
+}
+
+TEST(CostModel, UnderfillTableIsItsClosedForm)
+{
+  // The table is computed with steppers and a copied period; every entry must
+  // equal the closed form, isAdmissibleSplit() ? u(i) + u(n - i) : not
+  // admissible, on the edges and in the periodic middle alike.
+  const std::vector<std::pair<uint32_t, uint32_t>> sizes{{1, 1},   {1, 3},    {1, 128}, {3, 4},     {5, 10},   {7, 9},
+                                                         {10, 10}, {32, 128}, {64, 64}, {128, 128}, {100, 101}};
+  std::vector<int32_t>                             table;
+  for(const auto& [minSize, maxSize] : sizes)
+    for(const uint32_t n : {2u, 3u, 17u, 100u, 255u, 256u, 257u, 1000u, 4097u, 10007u})
+      for(const bool relaxed : {false, true})
+      {
+        table.assign(n, 12345);
+        fillUnderfillTable(table, minSize, maxSize, relaxed);
+        EXPECT_EQ(table[0], kNotAdmissible);
+        for(uint32_t i = 1; i < n; ++i)
+        {
+          const int32_t expected = isAdmissibleSplit(i, n, minSize, maxSize, relaxed)
+                                       ? int32_t(underfillItems(i, maxSize) + underfillItems(n - i, maxSize))
+                                       : kNotAdmissible;
+          ASSERT_EQ(table[i], expected) << "[" << minSize << ", " << maxSize << "] n " << n << " i " << i
+                                        << (relaxed ? " relaxed" : "");
+        }
+      }
+}
+
+TEST(CostModel, RatioCut)
+{
+  // cut * (1 / i + 1 / (n - i)) * n^2 = cut * n^3 / (i * (n - i)).
+  // cut 1 at the middle of 4: (1/2 + 1/2) * 16 = 16 = 64 / 4.
+  EXPECT_FLOAT_EQ(ratioCutCost(1.0f, 2, 4), 16.0f);
+  // cut 2 at i = 1 of 4: 2 * 64 / 3 = 128 / 3.
+  EXPECT_FLOAT_EQ(ratioCutCost(2.0f, 1, 4), 128.0f / 3.0f);
+  // cut 3 at i = 2 of 10: 3 * 1000 / 16 = 187.5.
+  EXPECT_FLOAT_EQ(ratioCutCost(3.0f, 2, 10), 187.5f);
+  // No weight across, no cost.
+  EXPECT_EQ(ratioCutCost(0.0f, 3, 10), 0.0f);
+  // The same cut costs least in the middle.
+  for(uint32_t i = 1; i < 10; ++i)
+    EXPECT_GE(ratioCutCost(1.0f, i, 10), ratioCutCost(1.0f, 5, 10)) << i;
+}
+
+TEST(CostModel, VertexClusterGuess)
+{
+  // t1 = a^2 - 2 a Vmax + V (Vmax - 1) + Vmax, and the guess is
+  // (2 (a - 1) sqrt(t1) + 2 a^2 - 2 a (Vmax + 1) + V (Vmax - 1) + Vmax + 1) / (Vmax - 1)^2.
+  // A 17 x 17 vertex grid (V = 289) cut along a row of a = 17 vertices:
+  //   Vmax = 4:  t1 = 289 - 136 + 867 + 4 = 1024, sqrt 32;
+  //              (2*16*32 + 578 - 170 + 867 + 5) / 9 = 2304 / 9 = 256 clusters.
+  //   Vmax = 81: t1 = 289 - 2754 + 23120 + 81 = 20736, sqrt 144;
+  //              (4608 + 578 - 2788 + 23120 + 82) / 6400 = 25600 / 6400 = 4.
+  EXPECT_NEAR(guessVertexClusters(289.0f, 17.0f, 4.0f), 256.0f, 1e-3f);
+  EXPECT_NEAR(guessVertexClusters(289.0f, 17.0f, 81.0f), 4.0f, 1e-4f);
+  // Fewer vertices than one cluster holds: t1 = 1600 - 10240 + 1270 + 128 < 0,
+  // one cluster.
+  EXPECT_EQ(guessVertexClusters(10.0f, 40.0f, 128.0f), 1.0f);
+  // The inverse, (2 (a - 1) sqrt(k) - 2 a + V + k + 1) / k: 64 clusters of the
+  // same grid hold (2*16*8 - 34 + 289 + 65) / 64 = 576 / 64 = 9 vertices each.
+  EXPECT_NEAR(verticesPerCluster(289.0f, 17.0f, 64.0f), 9.0f, 1e-4f);
+}
+
+TEST(CostModel, SideUnderfill)
+{
+  const VertexUnderfillConfig c{128, 64, 0.5f, 2.0f};
+  // Item-limited: 200 items need 200 / 128 = 1.56 clusters, 10 vertices with
+  // a = 40 need 1 (t1 < 0). So u(200) = 56 missing items at 0.5: 28.
+  EXPECT_FLOAT_EQ(sideUnderfillCost(200, 10, 40.0f, c), 28.0f);
+  // Vertex-limited: 100 items need 0.78 clusters by items; V = 289 and a = 17
+  // at Vmax = 64 give t1 = 289 - 2176 + 18207 + 64 = 16384 (sqrt 128) and
+  // (4096 + 578 - 2210 + 18207 + 65) / 3969 = 5.22 clusters, so k = 6. They
+  // hold k * verticesPerCluster = 2*16*sqrt(6) - 34 + 289 + 7 = 340.38
+  // vertices of 6 * 64 = 384: uint(384 - 340.38 + 0.5) = 44 missing, at 2: 88.
+  EXPECT_FLOAT_EQ(sideUnderfillCost(100, 289, 17.0f, c), 88.0f);
+  // The same side with costUnderfillVertices 0 costs nothing.
+  EXPECT_EQ(sideUnderfillCost(100, 289, 17.0f, VertexUnderfillConfig{128, 64, 0.5f, 0.0f}), 0.0f);
 }
