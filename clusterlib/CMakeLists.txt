@@ -9,7 +9,9 @@ set(CLUSTERLIB_SOURCES
   src/presort.cpp
   src/split_sweep.cpp
   src/connectivity.cpp
+  src/connection_costs.cpp
   src/cost_model.cpp
+  src/stable_partition.cpp
 )
 if(NVCLUSTER_BUILDER_SHARED)
   add_library(clusterlib SHARED ${CLUSTERLIB_SOURCES})

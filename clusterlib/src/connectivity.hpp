@@ -1,6 +1,6 @@
 // Item connectivity: the connections the bisection reads, user-given or made
 // from itemVertices. The costs they add to a split are in cost_model.hpp
-// (the terms) and bisection.cpp (their sums over a node).
+// (the terms) and connection_costs.hpp (their sums over a node).
 #pragma once
 
 #include <nvcluster/nvcluster.h>

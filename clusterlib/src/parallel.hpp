@@ -1,4 +1,4 @@
-// The one place in clusterlib that knows about threads (TBB).
+// Threads for clusterlib: the only file in clusterlib/src that includes TBB.
 //
 // Every helper takes `parallel`: false runs the work on the calling thread, in
 // order. Callers combine per-chunk results in chunk order, so the output never
@@ -6,6 +6,7 @@
 #pragma once
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_group.h>
@@ -67,6 +68,24 @@ template <class A, class B> void invokeBoth(bool parallel, const A& a, const B& 
     b();
   }
 }
+
+// One T per thread that asks for it, made on first use by that thread.
+// local() must not be held across a task boundary; forEach() visits every T
+// made, and is only called once the parallel work is over.
+template <class T> class ThreadLocal
+{
+public:
+  T& local() { return m_values.local(); }
+
+  template <class F> void forEach(F&& f)
+  {
+    for(T& value : m_values)
+      f(value);
+  }
+
+private:
+  tbb::enumerable_thread_specific<T> m_values;
+};
 
 // Runs tasks spawned with run() on worker threads, or at once on the calling
 // thread when not parallel. wait() returns when all have finished.

@@ -221,4 +221,41 @@ void resortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const 
   }
 }
 
+void presortSegments(bool parallel, const SortedLists& lists, std::span<const nvcluster_Vec3f> centroids,
+                     std::span<const nvcluster_Range> segments)
+{
+  // Items outside every segment keep their place.
+  const size_t n = centroids.size();
+  forEachRange(parallel, n, kPartitionChunk, [&](ChunkRange chunk) {
+    for(size_t k = chunk.begin; k < chunk.end; ++k)
+      lists[0][k] = uint32_t(k);
+  });
+  auto sortSegment = [&](bool parallelSort, const nvcluster_Range& range, SortScratch& scratch) {
+    std::span<uint32_t> x(lists[0] + range.offset, range.count), y(lists[1] + range.offset, range.count),
+        z(lists[2] + range.offset, range.count);
+    sortByCentroid(parallelSort, x, centroids, 0, scratch);
+    std::copy(x.begin(), x.end(), z.begin());
+    resortByCentroid(parallelSort, z, centroids, 2, scratch);
+    std::copy(z.begin(), z.end(), y.begin());
+    resortByCentroid(parallelSort, y, centroids, 1, scratch);
+  };
+  // Items outside every segment: the same in every list.
+  std::memcpy(lists[1], lists[0], n * sizeof(uint32_t));
+  std::memcpy(lists[2], lists[0], n * sizeof(uint32_t));
+  // Large segments one at a time with a parallel sort inside; small ones in
+  // parallel with each other.
+  std::vector<uint32_t> small, large;
+  for(uint32_t s = 0; s < segments.size(); ++s)
+    (segments[s].count >= kParallelMinItems ? large : small).push_back(s);
+  SortScratch sortScratch;  // reused by the large segments, stays at one segment's size
+  for(uint32_t s : large)
+    sortSegment(parallel, segments[s], sortScratch);
+  constexpr size_t kSegmentsPerTask = 64;
+  forEachRange(parallel, small.size(), kSegmentsPerTask, [&](ChunkRange chunk) {
+    SortScratch localScratch;
+    for(size_t k = chunk.begin; k < chunk.end; ++k)
+      sortSegment(false, segments[small[k]], localScratch);
+  });
+}
+
 }  // namespace nvcluster

@@ -1,6 +1,8 @@
 // The per-axis presort of item centroids.
 #pragma once
 
+#include "node.hpp"
+
 #include <nvcluster/nvcluster.h>
 
 #include <cstdint>
@@ -32,5 +34,12 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
 // without its tie fixing: X sorted fully gives Z, and Z gives Y.
 void resortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
                       uint32_t axis, SortScratch& scratch);
+
+// Fills the three lists for a build: every item outside the segments at its
+// own index in all three, each segment's range sorted along x, y and z. X is
+// sorted fully; Z is X re-sorted stably by z, and Y is Z re-sorted stably by
+// y (see resortByCentroid()), which spares two of the three tie fixings.
+void presortSegments(bool parallel, const SortedLists& lists, std::span<const nvcluster_Vec3f> centroids,
+                     std::span<const nvcluster_Range> segments);
 
 }  // namespace nvcluster

@@ -1,0 +1,173 @@
+#include "connection_costs.hpp"
+
+#include "debug_assert.hpp"
+#include "parallel.hpp"
+
+#include <algorithm>
+#include <bit>
+
+namespace nvcluster {
+
+ConnectionCosts::ConnectionCosts(const Connections& connections, size_t itemCount, uint32_t itemVertexCount,
+                                 std::optional<VertexUnderfillConfig> vertexUnderfill)
+    : m_connections(connections), m_itemVertexCount(itemVertexCount), m_vertexUnderfill(vertexUnderfill),
+      m_addsCosts(vertexUnderfill.has_value() || !connections.weights.empty())
+{
+  if(!connections.empty())
+    m_records.resize(itemCount);
+  if(m_addsCosts)
+    for(std::vector<float>& costs : m_costs)
+      costs.resize(itemCount);
+}
+
+void ConnectionCosts::writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp)
+{
+  PositionRecord* records = m_records.data();
+  for(uint32_t p = node.begin; p < node.begin + node.count; ++p)
+  {
+    PositionRecord& record = records[list[p]];
+    std::atomic_ref<uint32_t>(record.position[axis]).store(p, std::memory_order_relaxed);
+    std::atomic_ref<uint32_t>(record.stamp).store(stamp, std::memory_order_relaxed);
+  }
+}
+
+void ConnectionCosts::compute(bool parallel, const Node& node, const SortedLists& lists)
+{
+  NVCLUSTER_ASSERT(m_addsCosts);
+  const uint32_t stamp = newStamp();
+  forEachChunk(parallel, 3, [&](size_t axis) { writePositions(node, lists[axis], uint32_t(axis), stamp); });
+  if(!m_connections.weights.empty())
+    computeRatioCut(parallel, node, lists[0] + node.begin, stamp);
+  else
+    forEachChunk(parallel, 3, [&](size_t axis) {
+      std::fill(m_costs[axis].data() + node.begin, m_costs[axis].data() + node.begin + node.count, 0.0f);
+    });
+  if(m_vertexUnderfill)
+    forEachChunk(parallel, 3,
+                 [&](size_t axis) { addVertexUnderfill(node, uint32_t(axis), lists[axis] + node.begin, stamp); });
+}
+
+uint32_t ConnectionCosts::countUniqueVertices(const Node& node, const SortedLists& lists, uint32_t axis,
+                                              uint32_t stopAbove)
+{
+  NVCLUSTER_ASSERT(!m_records.empty() && !m_connections.vertexBits.empty());
+  const uint32_t stamp = newStamp();
+  writePositions(node, lists[axis], axis, stamp);
+  const PositionRecord* records    = m_records.data();
+  const uint32_t*       list       = lists[axis] + node.begin;
+  const uint32_t        vertexMask = (1u << m_itemVertexCount) - 1u;
+  uint32_t              total      = 0;
+  for(uint32_t k = 0; k < node.count && total <= stopAbove; ++k)
+  {
+    const uint32_t        item   = list[k];
+    const nvcluster_Range r      = m_connections.ranges[item];
+    uint32_t              shared = 0;
+    for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+    {
+      const uint32_t position = positionInNode(records, node, axis, m_connections.targets[c], stamp);
+      if(position < k)  // kInvalid, outside the node, is never below k
+        shared |= m_connections.vertexBits[c];
+    }
+    total += m_itemVertexCount - uint32_t(std::popcount(shared & vertexMask));
+  }
+  return total;
+}
+
+// Adds halfArea(node) times each side's sideUnderfillCost(), from the exact
+// unique-vertex counts of [0, i) and [i, n), to the costs along `axis`. Sums
+// run in position order, so the result does not depend on threads.
+void ConnectionCosts::addVertexUnderfill(const Node& node, uint32_t axis, const uint32_t* list, uint32_t stamp)
+{
+  const uint32_t n     = node.count;
+  float*         costs = m_costs[axis].data() + node.begin;
+
+  // leftUnique[i]: unique vertices of [0, i); rightUnique[i]: of [i, n).
+  std::vector<uint32_t> leftUnique(n + 1, 0), rightUnique(n + 1, 0);
+  const uint32_t        vertexMask = (1u << m_itemVertexCount) - 1u;
+  const PositionRecord* records    = m_records.data();
+  for(uint32_t k = 0; k < n; ++k)
+  {
+    const uint32_t        item   = list[k];
+    const nvcluster_Range r      = m_connections.ranges[item];
+    uint32_t              before = 0, after = 0;
+    for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+    {
+      const uint32_t position = positionInNode(records, node, axis, m_connections.targets[c], stamp);
+      if(position == kInvalid || position == k)
+        continue;
+      (position < k ? before : after) |= m_connections.vertexBits[c];
+    }
+    leftUnique[k + 1] = leftUnique[k] + m_itemVertexCount - uint32_t(std::popcount(before & vertexMask));
+    rightUnique[k]    = m_itemVertexCount - uint32_t(std::popcount(after & vertexMask));
+  }
+  for(uint32_t k = n; k-- > 0;)
+    rightUnique[k] += rightUnique[k + 1];
+  // The vertices a cut duplicates, on average over the positions.
+  float cutSum = 0.0f;
+  for(uint32_t i = 1; i < n; ++i)
+    cutSum += float(leftUnique[i] + rightUnique[i] - rightUnique[0]);
+  const float                  averageCut   = n > 1 ? cutSum / float(n - 1) : 0.0f;
+  const VertexUnderfillConfig& c            = *m_vertexUnderfill;
+  const float                  nodeHalfArea = halfArea(node.box);
+  for(uint32_t i = 1; i < n; ++i)
+    costs[i] += nodeHalfArea * sideUnderfillCost(i, leftUnique[i], averageCut, c) +
+                nodeHalfArea * sideUnderfillCost(n - i, rightUnique[i], averageCut, c);
+}
+
+// The ratio cut of all three axes: one pass over the node's connections gives
+// each item's delta (+w to neighbours after it, -w to those before, in each
+// axis's order), stored at its position in each list; then per axis the
+// prefix sum in position order gives cut(i), the weight crossing position i
+// (connections are listed in both directions), and its ratioCutCost().
+void ConnectionCosts::computeRatioCut(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp)
+{
+  const uint32_t         n       = node.count;
+  const nvcluster_Range* ranges  = m_connections.ranges.data();
+  const uint32_t*        targets = m_connections.targets.data();
+  const float*           weights = m_connections.weights.data();
+  const PositionRecord*  records = m_records.data();
+  // The deltas are written into each axis's costs, then turned into the
+  // ratio cut in place.
+  float* deltas[3]{m_costs[0].data() + node.begin, m_costs[1].data() + node.begin, m_costs[2].data() + node.begin};
+  forEachRange(parallel, n, kPartitionChunk, [&](ChunkRange chunk) {
+    const uint32_t end = uint32_t(chunk.end);
+    for(uint32_t kx = uint32_t(chunk.begin); kx < end; ++kx)
+    {
+      if(kx + 8 < end)
+        __builtin_prefetch(&ranges[listX[kx + 8]]);
+      const uint32_t        item = listX[kx];
+      const uint32_t        k[3]{kx, positionOf(records, item, 1, node), positionOf(records, item, 2, node)};
+      float                 delta[3]{0.0f, 0.0f, 0.0f};
+      const nvcluster_Range r = ranges[item];
+      for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+      {
+        const uint32_t target = targets[c];
+        if(target == item || !isInNode(records, target, stamp))
+          continue;  // a self-connection, or outside the node
+        const uint32_t px = positionOf(records, target, 0, node);
+        const float    w  = weights[c];
+        const uint32_t p[3]{px, positionOf(records, target, 1, node), positionOf(records, target, 2, node)};
+        for(int a = 0; a < 3; ++a)
+          delta[a] += p[a] > k[a] ? w : -w;
+      }
+      for(int a = 0; a < 3; ++a)
+        deltas[a][k[a]] = delta[a];
+    }
+  });
+  forEachChunk(parallel, 3, [&](size_t a) {
+    float* values = deltas[a];
+    // cut(k): the exclusive prefix sum, in position order.
+    float cut = 0.0f;
+    for(uint32_t k = 0; k < n; ++k)
+    {
+      const float delta = values[k];
+      values[k]         = cut;
+      cut += delta;
+    }
+    for(uint32_t k = 1; k < n; ++k)
+      values[k] = ratioCutCost(values[k], k, n);
+    values[0] = 0.0f;
+  });
+}
+
+}  // namespace nvcluster

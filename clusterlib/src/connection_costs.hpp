@@ -1,0 +1,90 @@
+// The costs that connections add to a node's split positions (the ratio cut
+// of weighted connections, the vertex underfill under a vertex limit) and the
+// unique-vertex count of a node, both of which need to know, for a neighbour,
+// whether it is in the node and where.
+//
+// Each item has a position record: its position in each sorted list and the
+// stamp of the node that wrote them. A node takes a new stamp and writes its
+// items' records before reading its connections; a neighbour whose record
+// carries another stamp is outside the node. Nodes being split at the same
+// time on other threads write the records of their own items, which this node
+// may read and rejects by their stamp, so records are read and written through
+// relaxed atomics. Per-position costs are kept per axis, indexed like the
+// lists, so nodes never share any of them.
+#pragma once
+
+#include "connectivity.hpp"
+#include "cost_model.hpp"
+#include "node.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace nvcluster {
+
+class ConnectionCosts
+{
+public:
+  // vertexUnderfill: the vertex-underfill model's parameters when it replaces
+  // the item underfill (a vertex limit with costUnderfillVertices != 0 and
+  // vertex bits), else none.
+  ConnectionCosts(const Connections& connections, size_t itemCount, uint32_t itemVertexCount,
+                  std::optional<VertexUnderfillConfig> vertexUnderfill);
+
+  // Whether compute() has anything to add: weights or the vertex underfill.
+  bool addsCosts() const { return m_addsCosts; }
+  bool replacesItemUnderfill() const { return m_vertexUnderfill.has_value(); }
+
+  // The per-position costs of every axis of `node`: the ratio cut when there
+  // are weights, plus the vertex underfill when it is on. Needs addsCosts().
+  void compute(bool parallel, const Node& node, const SortedLists& lists);
+  // After compute(): the node's costs along `axis`, per position.
+  const float* costs(uint32_t axis, const Node& node) const { return m_costs[axis].data() + node.begin; }
+
+  // Unique vertices of the node in the order of `list` (the list of one axis):
+  // each item adds the vertices it shares with no item before it. Stops
+  // counting once past stopAbove.
+  uint32_t countUniqueVertices(const Node& node, const SortedLists& lists, uint32_t axis, uint32_t stopAbove);
+
+private:
+  struct PositionRecord
+  {
+    uint32_t position[3];
+    uint32_t stamp;
+  };
+
+  uint32_t newStamp() { return m_nextStamp.fetch_add(1, std::memory_order_relaxed); }
+  void     writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp);
+  // The hot loops read records through a local pointer, so these take it;
+  // defined here so that they inline into those loops.
+  static bool isInNode(const PositionRecord* records, uint32_t item, uint32_t stamp)
+  {
+    return std::atomic_ref<const uint32_t>(records[item].stamp).load(std::memory_order_relaxed) == stamp;
+  }
+  // The position of `item` relative to the node along `axis`; only for items
+  // in the node.
+  static uint32_t positionOf(const PositionRecord* records, uint32_t item, uint32_t axis, const Node& node)
+  {
+    return std::atomic_ref<const uint32_t>(records[item].position[axis]).load(std::memory_order_relaxed) - node.begin;
+  }
+  // The position relative to the node, or kInvalid when the item is not in it.
+  static uint32_t positionInNode(const PositionRecord* records, const Node& node, uint32_t axis, uint32_t item,
+                                 uint32_t stamp)
+  {
+    return isInNode(records, item, stamp) ? positionOf(records, item, axis, node) : kInvalid;
+  }
+  void computeRatioCut(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp);
+  void addVertexUnderfill(const Node& node, uint32_t axis, const uint32_t* list, uint32_t stamp);
+
+  Connections                          m_connections;
+  uint32_t                             m_itemVertexCount;
+  std::optional<VertexUnderfillConfig> m_vertexUnderfill;
+  bool                                 m_addsCosts;
+  std::vector<PositionRecord>          m_records;  // per item, when there are connections
+  std::atomic<uint32_t>                m_nextStamp{1};
+  std::vector<float>                   m_costs[3];  // per position of each axis's list
+};
+
+}  // namespace nvcluster

@@ -1,0 +1,72 @@
+#include "stable_partition.hpp"
+
+#include "debug_assert.hpp"
+#include "node.hpp"
+#include "parallel.hpp"
+
+#include <cstring>
+#include <vector>
+
+namespace nvcluster {
+
+uint32_t stablePartition(bool parallel, std::span<uint32_t> itemSpan, const uint8_t* sides,
+                         std::span<uint32_t> tempSpan)
+{
+  uint32_t*      items = itemSpan.data();
+  uint32_t*      temp  = tempSpan.data();
+  const uint32_t n     = uint32_t(itemSpan.size());
+  NVCLUSTER_ASSERT(tempSpan.size() >= itemSpan.size());
+  if(!parallel)
+  {
+    // Branch-free: which side an item goes to is data, not a branch to predict.
+    uint32_t left = 0, right = 0;
+    for(uint32_t k = 0; k < n; ++k)
+    {
+      if(k + 64 < n)
+        __builtin_prefetch(&sides[items[k + 64]]);
+      const uint32_t item = items[k];
+      const uint32_t side = sides[item];
+      items[left]         = item;
+      temp[right]         = item;
+      left += side;
+      right += 1 - side;
+    }
+    NVCLUSTER_ASSERT(left + right == n);
+    std::memcpy(items + left, temp, right * sizeof(uint32_t));
+    return left;
+  }
+  const size_t          chunkCount = chunkCountOf(n, kPartitionChunk);
+  std::vector<uint32_t> leftCounts(chunkCount + 1, 0);
+  forEachRange(true, n, kPartitionChunk, [&](ChunkRange chunk) {
+    uint32_t count = 0;
+    for(size_t k = chunk.begin; k < chunk.end; ++k)
+      count += sides[items[k]];
+    leftCounts[chunk.index + 1] = count;
+  });
+  for(size_t c = 0; c < chunkCount; ++c)
+    leftCounts[c + 1] += leftCounts[c];
+  const uint32_t totalLeft = leftCounts[chunkCount];
+  forEachRange(true, n, kPartitionChunk, [&](ChunkRange chunk) {
+    const uint32_t begin = uint32_t(chunk.begin), end = uint32_t(chunk.end);
+    uint32_t       left  = leftCounts[chunk.index];
+    uint32_t       right = totalLeft + (begin - leftCounts[chunk.index]);
+    for(uint32_t k = begin; k < end; ++k)
+    {
+      if(k + 64 < end)
+        __builtin_prefetch(&sides[items[k + 64]]);
+      const uint32_t item       = items[k];
+      const uint32_t side       = sides[item];
+      temp[side ? left : right] = item;  // a select, not a branch
+      left += side;
+      right += 1 - side;
+    }
+    // Each chunk fills exactly its share of both sides.
+    NVCLUSTER_ASSERT(left == leftCounts[chunk.index + 1] && right == totalLeft + (end - leftCounts[chunk.index + 1]));
+  });
+  forEachRange(true, n, kPartitionChunk, [&](ChunkRange chunk) {
+    std::memcpy(items + chunk.begin, temp + chunk.begin, (chunk.end - chunk.begin) * sizeof(uint32_t));
+  });
+  return totalLeft;
+}
+
+}  // namespace nvcluster
