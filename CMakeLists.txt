@@ -7,6 +7,10 @@ include(CMakeDependentOption)
 option(CLUSTERLAB_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(CLUSTERLAB_BUILD_BENCH "Build the Google Benchmark suites in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(CLUSTERLAB_BUILD_HARNESS "Build the clusterlab command in harness/" ${PROJECT_IS_TOP_LEVEL})
+# Off, clusterlib's tests need only clusterlib, GoogleTest and TBB.
+option(CLUSTERLAB_BUILD_SCENE_TESTS
+       "With the tests, also build clusterlib_scene_tests: the library tests on the glTF scenes of ../shared/scenes, which link the scene loader of harness/ (tinygltf). Defaults to CLUSTERLAB_BUILD_HARNESS; the sanitizer build (scripts/build.sh sanitize) turns it on"
+       ${CLUSTERLAB_BUILD_HARNESS})
 option(NVCLUSTER_BUILDER_SHARED "Build clusterlib as a shared library" OFF)
 option(CLUSTERLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CLUSTERLAB_WERROR "Treat compiler warnings as errors" OFF)
@@ -24,8 +28,9 @@ if(CLUSTERLAB_BUILD_TESTS)
 endif()
 
 add_subdirectory(clusterlib)
-# harness/ also holds the scene modules that the tests and benchmarks link.
-if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_BUILD_TESTS OR CLUSTERLAB_BUILD_BENCH)
+# harness/ also holds the scene modules (clusterlab_scene) that the benchmarks
+# and clusterlib's scene tests link.
+if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_BUILD_BENCH OR (CLUSTERLAB_BUILD_TESTS AND CLUSTERLAB_BUILD_SCENE_TESTS))
   add_subdirectory(harness)
 endif()
 if(CLUSTERLAB_BUILD_BENCH)

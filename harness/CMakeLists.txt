@@ -2,7 +2,8 @@
 find_package(TBB REQUIRED)
 
 # clusterlab_scene: meshes (procedural and glTF) and cluster statistics;
-# linked by the command, the benchmarks and the library tests.
+# linked by the command, the benchmarks and clusterlib's scene tests. The root
+# CMakeLists.txt adds this folder for any of them; the rest needs the harness.
 add_library(clusterlab_scene STATIC src/mesh.cpp src/procedural.cpp src/gltf_loader.cpp src/cluster_stats.cpp)
 target_include_directories(clusterlab_scene PUBLIC src)
 target_link_libraries(clusterlab_scene PUBLIC clusterlib)

@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 find_package(TBB REQUIRED)
 
+# Helpers shared by the two test programs: generated inputs and the checks.
+add_library(clusterlib_test_util STATIC test_util.cpp)
+target_link_libraries(clusterlib_test_util PUBLIC clusterlib GTest::gtest TBB::tbb)
+clusterlab_set_warnings(clusterlib_test_util)
+
+# The library tests: clusterlib, GoogleTest and TBB only.
 add_executable(clusterlib_tests
   test_api.cpp
   test_clusters.cpp
@@ -9,13 +15,21 @@ add_executable(clusterlib_tests
   test_fuzz.cpp
   ../fuzz/fuzz_api.cpp
   test_reference_model.cpp
-  test_util.cpp
 )
-target_link_libraries(clusterlib_tests PRIVATE clusterlib clusterlab_scene GTest::gtest_main TBB::tbb)
-target_compile_definitions(clusterlib_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(clusterlib_tests PRIVATE clusterlib_test_util GTest::gtest_main)
 clusterlab_set_warnings(clusterlib_tests)
 include(GoogleTest)
 gtest_discover_tests(clusterlib_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The same checks on the shared glTF scenes, through the harness's scene
+# loader (clusterlab_scene, harness/CMakeLists.txt).
+if(CLUSTERLAB_BUILD_SCENE_TESTS)
+  add_executable(clusterlib_scene_tests test_scenes.cpp shared_scenes.cpp)
+  target_link_libraries(clusterlib_scene_tests PRIVATE clusterlib_test_util clusterlab_scene GTest::gtest_main)
+  target_compile_definitions(clusterlib_scene_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  clusterlab_set_warnings(clusterlib_scene_tests)
+  gtest_discover_tests(clusterlib_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
 
 # The header is C: this file is compiled as C99 and builds clusters.
 add_executable(clusterlib_c_test test_c_api.c)

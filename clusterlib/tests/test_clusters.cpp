@@ -1,12 +1,9 @@
 // Clustering results: hand-built cases with their answers worked out, then
-// properties over generated inputs and the shared real meshes, then
-// determinism.
+// properties over generated inputs, then determinism (the same on the shared
+// real meshes is in test_scenes.cpp).
 #include "test_util.hpp"
 
-#include <tbb/global_control.h>
-
 #include <algorithm>
-#include <cstring>
 
 using namespace test;
 
@@ -172,72 +169,10 @@ TEST(Properties, GeneratedInputs)
     }
 }
 
-TEST(Properties, SharedScenes)
-{
-  int loaded = 0;
-  for(const std::string& name : sharedSceneNames())
-  {
-    Mesh mesh;
-    if(name == "fg_terrain_reykjavik" || !loadSharedScene(name, mesh))
-      continue;  // the 1.4M-triangle terrain is covered by the benchmark
-    ++loaded;
-    const Items items = mesh.items();
-    for(const nvcluster_Config& config : {makeConfig(32, 128), makeConfig(128, 128, 0, 0),
-                                          makeConfig(1, 64, 0.5f, 0.5f), makeConfig(100, 100, 0.1f, 0.1f, 10000)})
-    {
-      SCOPED_TRACE(name + " [" + std::to_string(config.minClusterSize) + "," + std::to_string(config.maxClusterSize) +
-                   "]");
-      nvcluster::ClusterStorage result = cluster(items, config);
-      expectValidClustering(items, config, result.clusterItemRanges, result.items);
-    }
-  }
-  if(loaded == 0)
-    GTEST_SKIP() << "no scenes in ../shared/scenes: real-mesh properties not checked";
-}
-
-namespace {
-
-bool sameClusters(const nvcluster::ClusterStorage& a, const nvcluster::ClusterStorage& b)
-{
-  return a.items == b.items && a.clusterItemRanges.size() == b.clusterItemRanges.size() &&
-         std::memcmp(a.clusterItemRanges.data(), b.clusterItemRanges.data(),
-                     a.clusterItemRanges.size() * sizeof(nvcluster_Range)) == 0;
-}
-
-void expectDeterministic(const Items& items, const nvcluster_Config& config)
-{
-  const nvcluster::ClusterStorage sequential = cluster(items, config, false);
-  for(int threads : {1, 2, 3, 8})
-  {
-    tbb::global_control             limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-    const nvcluster::ClusterStorage parallel = cluster(items, config, true);
-    EXPECT_TRUE(sameClusters(sequential, parallel)) << threads << " threads";
-  }
-  EXPECT_TRUE(sameClusters(sequential, cluster(items, config, false))) << "repeated sequential run";
-}
-
-}  // namespace
-
 TEST(Determinism, GeneratedInputs)
 {
   // Large enough for the parallel paths (nodes of 32K+ items) to run.
   expectDeterministic(duplicateCentroids(200000, 5000, 21), makeConfig(32, 128));
   expectDeterministic(randomBoxes(150000, 22, 1.0f), makeConfig(1, 64, 0.5f, 0.5f));
   expectDeterministic(gridMesh(300, 300).items(), makeConfig(128, 128, 0.0f, 0.0f, 20000));
-}
-
-TEST(Determinism, SharedScenes)
-{
-  int loaded = 0;
-  for(const std::string& name : sharedSceneNames())
-  {
-    Mesh mesh;
-    if(name == "fg_terrain_reykjavik" || !loadSharedScene(name, mesh))
-      continue;
-    ++loaded;
-    SCOPED_TRACE(name);
-    expectDeterministic(mesh.items(), makeConfig(32, 128));
-  }
-  if(loaded == 0)
-    GTEST_SKIP() << "no scenes in ../shared/scenes: real-mesh determinism not checked";
 }

@@ -47,63 +47,6 @@ struct Graph
   }
 };
 
-nvcluster::ClusterStorage build(const nvcluster_Input& input, const nvcluster_Config& config, bool parallel = true)
-{
-  ScopedContext             context(parallel);
-  nvcluster::ClusterStorage storage;
-  EXPECT_EQ(nvcluster::generateClusters(context.context, config, input, storage), NVCLUSTER_SUCCESS);
-  return storage;
-}
-
-// Unique vertices of each cluster, counted from the index buffer.
-std::vector<uint32_t> clusterVertexCounts(const nvcluster::ClusterStorage& s, const std::vector<uint32_t>& indices,
-                                          uint32_t verticesPerItem)
-{
-  std::vector<uint32_t> counts;
-  for(const nvcluster_Range& r : s.clusterItemRanges)
-  {
-    std::vector<uint32_t> vertices;
-    for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
-      for(uint32_t j = 0; j < verticesPerItem; ++j)
-        vertices.push_back(indices[size_t(s.items[k]) * verticesPerItem + j]);
-    std::sort(vertices.begin(), vertices.end());
-    counts.push_back(uint32_t(std::unique(vertices.begin(), vertices.end()) - vertices.begin()));
-  }
-  return counts;
-}
-
-std::vector<uint32_t> flatIndices(const Mesh& mesh)
-{
-  std::vector<uint32_t> indices;
-  for(const Tri& t : mesh.triangles)
-    indices.insert(indices.end(), t.begin(), t.end());
-  return indices;
-}
-
-// A mesh's triangle items with its index buffer as itemVertices.
-struct MeshInput
-{
-  Items                 items;
-  std::vector<uint32_t> vertices;
-  nvcluster_Input       input;
-
-  explicit MeshInput(const Mesh& mesh) : items(mesh.items()), vertices(flatIndices(mesh)), input(items.input())
-  {
-    input.itemVertices = vertices.data();
-    input.vertexCount  = uint32_t(mesh.positions.size());
-  }
-  MeshInput(const MeshInput&)            = delete;  // input points into the members
-  MeshInput& operator=(const MeshInput&) = delete;
-};
-
-nvcluster_Config limitConfig(uint32_t maxSize, uint32_t maxVertices, float costUnderfillVertices = 0.0f)
-{
-  nvcluster_Config config      = makeConfig(1, maxSize);
-  config.maxClusterVertices    = maxVertices;
-  config.costUnderfillVertices = costUnderfillVertices;
-  return config;
-}
-
 }  // namespace
 
 TEST(Connectivity, HeavyWeightsOverrideTheSpatialSplit)
@@ -119,29 +62,29 @@ TEST(Connectivity, HeavyWeightsOverrideTheSpatialSplit)
   items.add(box({10, 1, 0}, {11, 2, 1}));
   const Graph                     graph({{{1, 10.0f, 0}}, {{0, 10.0f, 0}}, {{3, 10.0f, 0}}, {{2, 10.0f, 0}}});
   nvcluster_Input                 input   = items.input();
-  const nvcluster::ClusterStorage spatial = build(input, makeConfig(2, 2));
+  const nvcluster::ClusterStorage spatial = cluster(input, makeConfig(2, 2));
   EXPECT_EQ(spatial.items, (std::vector<uint32_t>{0, 2, 1, 3}));
   graph.attach(input, true, false);
-  const nvcluster::ClusterStorage connected = build(input, makeConfig(2, 2));
+  const nvcluster::ClusterStorage connected = cluster(input, makeConfig(2, 2));
   ASSERT_EQ(connected.clusterItemRanges.size(), 2u);
   EXPECT_EQ(connected.items, (std::vector<uint32_t>{0, 1, 2, 3}));
   // Light weights do not: 0.01 * 2 * 16 = 0.32 is far below 92 - 20.
   const Graph light({{{1, 0.01f, 0}}, {{0, 0.01f, 0}}, {{3, 0.01f, 0}}, {{2, 0.01f, 0}}});
   light.attach(input, true, false);
-  EXPECT_EQ(build(input, makeConfig(2, 2)).items, (std::vector<uint32_t>{0, 2, 1, 3}));
+  EXPECT_EQ(cluster(input, makeConfig(2, 2)).items, (std::vector<uint32_t>{0, 2, 1, 3}));
 }
 
 TEST(Connectivity, SelfConnectionsAreIgnored)
 {
   Items                                                          items = randomBoxes(50, 3, 1.0f);
   nvcluster_Input                                                input = items.input();
-  const nvcluster::ClusterStorage                                plain = build(input, makeConfig(4, 8));
+  const nvcluster::ClusterStorage                                plain = cluster(input, makeConfig(4, 8));
   std::vector<std::vector<std::tuple<uint32_t, float, uint8_t>>> edges(50);
   for(uint32_t i = 0; i < 50; ++i)
     edges[i].push_back({i, 100.0f, 0});
   const Graph self(edges);
   self.attach(input, true, false);
-  const nvcluster::ClusterStorage withSelf = build(input, makeConfig(4, 8));
+  const nvcluster::ClusterStorage withSelf = cluster(input, makeConfig(4, 8));
   EXPECT_EQ(plain.items, withSelf.items);
 }
 
@@ -166,13 +109,13 @@ TEST(VertexLimit, RowOfQuadsMakesRunsOfFour)
   graph.attach(input, false, true);
   nvcluster_Config config                = limitConfig(100, 10);
   config.itemVertexCount                 = 4;
-  const nvcluster::ClusterStorage result = build(input, config);
+  const nvcluster::ClusterStorage result = cluster(input, config);
   ASSERT_EQ(result.clusterItemRanges.size(), 4u);
   for(const nvcluster_Range& r : result.clusterItemRanges)
     EXPECT_EQ(r.count, 4u);
   // A limit of 8 allows runs of 3: 16 = 3 + 3 + ... needs at least 6 clusters.
   config.maxClusterVertices               = 8;
-  const nvcluster::ClusterStorage tighter = build(input, config);
+  const nvcluster::ClusterStorage tighter = cluster(input, config);
   EXPECT_GE(tighter.clusterItemRanges.size(), 6u);
   for(const nvcluster_Range& r : tighter.clusterItemRanges)
     EXPECT_LE(r.count, 3u);
@@ -221,7 +164,7 @@ TEST(VertexLimit, ItemVerticesOfAQuadGrid)
   input.vertexCount                      = 16;
   nvcluster_Config config                = limitConfig(9, 9);
   config.itemVertexCount                 = 4;
-  const nvcluster::ClusterStorage result = build(input, config);
+  const nvcluster::ClusterStorage result = cluster(input, config);
   for(uint32_t count : clusterVertexCounts(result, vertices, 4))
     EXPECT_LE(count, 9u);
 }
@@ -241,13 +184,13 @@ TEST(VertexLimit, DisconnectedQuadsOnePerCluster)
   input.vertexCount                      = 48;
   nvcluster_Config config                = limitConfig(8, 4);
   config.itemVertexCount                 = 4;
-  const nvcluster::ClusterStorage result = build(input, config);
+  const nvcluster::ClusterStorage result = cluster(input, config);
   ASSERT_EQ(result.clusterItemRanges.size(), 12u);
   // A limit of 8 allows two disconnected quads per cluster, but bisection is
   // greedy: the SAH halves the row 12 -> 6 + 6 -> four runs of 3 (12 vertices,
   // over the limit), and each run of 3 splits into 1 + 2: 8 clusters.
   config.maxClusterVertices             = 8;
-  const nvcluster::ClusterStorage pairs = build(input, config);
+  const nvcluster::ClusterStorage pairs = cluster(input, config);
   for(uint32_t count : clusterVertexCounts(pairs, vertices, 4))
     EXPECT_LE(count, 8u);
   EXPECT_EQ(pairs.clusterItemRanges.size(), 8u);
@@ -262,7 +205,7 @@ TEST(VertexLimit, ZeroMeansNoLimit)
   nvcluster_Config             noLimit  = makeConfig(32, 128);
   nvcluster_Config             zero     = noLimit;
   zero.maxClusterVertices               = 0;
-  const nvcluster::ClusterStorage a = build(input, noLimit), b = build(input, zero);
+  const nvcluster::ClusterStorage a = cluster(input, noLimit), b = cluster(input, zero);
   EXPECT_EQ(a.items, b.items);
   EXPECT_EQ(a.clusterItemRanges.size(), b.clusterItemRanges.size());
   // And with both, clusters can hold more than 64 vertices: the limit is off.
@@ -270,59 +213,10 @@ TEST(VertexLimit, ZeroMeansNoLimit)
   EXPECT_GT(*std::max_element(counts.begin(), counts.end()), 64u);
 }
 
-namespace {
-
-void expectLimitsHold(const Mesh& mesh, const std::string& name)
-{
-  const MeshInput              meshInput(mesh);
-  const Items&                 items    = meshInput.items;
-  const std::vector<uint32_t>& vertices = meshInput.vertices;
-  for(uint32_t maxSize : {64u, 128u, 256u})
-    for(uint32_t maxVertices : {64u, 128u, 255u, 256u})
-    {
-      SCOPED_TRACE(name + " size " + std::to_string(maxSize) + " vertices " + std::to_string(maxVertices));
-      const nvcluster_Input           input  = meshInput.input;
-      const nvcluster_Config          config = limitConfig(maxSize, maxVertices);
-      const nvcluster::ClusterStorage result = build(input, config);
-      // Every item once, contiguous tiling.
-      std::vector<uint32_t> sorted = result.items;
-      std::sort(sorted.begin(), sorted.end());
-      for(uint32_t i = 0; i < sorted.size(); ++i)
-        ASSERT_EQ(sorted[i], i);
-      uint32_t next = 0;
-      for(const nvcluster_Range& r : result.clusterItemRanges)
-      {
-        ASSERT_EQ(r.offset, next);
-        ASSERT_LE(r.count, maxSize);
-        next += r.count;
-      }
-      ASSERT_EQ(next, items.size());
-      for(uint32_t count : clusterVertexCounts(result, vertices, 3))
-        ASSERT_LE(count, maxVertices);
-    }
-}
-
-}  // namespace
-
 TEST(VertexLimit, PropertiesOnGeneratedMeshes)
 {
-  expectLimitsHold(gridMesh(60, 55), "grid");
-  expectLimitsHold(icosphere(4), "icosphere");
-}
-
-TEST(VertexLimit, PropertiesOnSharedScenes)
-{
-  int loaded = 0;
-  for(const std::string& name : {std::string("bunny"), std::string("kicad_samtec_fmc"), std::string("torcs_forza")})
-  {
-    Mesh mesh;
-    if(!loadSharedScene(name, mesh))
-      continue;
-    ++loaded;
-    expectLimitsHold(mesh, name);
-  }
-  if(loaded == 0)
-    GTEST_SKIP() << "no scenes in ../shared/scenes: real-mesh vertex limits not checked";
+  expectVertexLimitsHold(gridMesh(60, 55), "grid");
+  expectVertexLimitsHold(icosphere(4), "icosphere");
 }
 
 TEST(VertexLimit, Deterministic)
@@ -332,11 +226,11 @@ TEST(VertexLimit, Deterministic)
   const nvcluster_Input input = meshInput.input;
   for(const nvcluster_Config& config : {limitConfig(128, 128), limitConfig(64, 64, 0.5f)})
   {
-    const nvcluster::ClusterStorage sequential = build(input, config, false);
+    const nvcluster::ClusterStorage sequential = cluster(input, config, false);
     for(int threads : {1, 2, 4})
     {
       tbb::global_control             limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-      const nvcluster::ClusterStorage parallel = build(input, config, true);
+      const nvcluster::ClusterStorage parallel = cluster(input, config, true);
       EXPECT_EQ(sequential.items, parallel.items) << threads << " threads";
       ASSERT_EQ(sequential.clusterItemRanges.size(), parallel.clusterItemRanges.size());
       EXPECT_EQ(0, std::memcmp(sequential.clusterItemRanges.data(), parallel.clusterItemRanges.data(),
@@ -355,7 +249,7 @@ TEST(VertexLimit, UnderfillVerticesFillsClustersBetter)
   const std::vector<uint32_t>& vertices = meshInput.vertices;
   const nvcluster_Input        input    = meshInput.input;
   auto                         stats    = [&](float costUnderfillVertices) {
-    const nvcluster::ClusterStorage result = build(input, limitConfig(128, 64, costUnderfillVertices));
+    const nvcluster::ClusterStorage result = cluster(input, limitConfig(128, 64, costUnderfillVertices));
     const std::vector<uint32_t>     counts = clusterVertexCounts(result, vertices, 3);
     double                          fill   = 0;
     for(uint32_t c : counts)
@@ -398,10 +292,10 @@ TEST(Connectivity, TriangleConnectionsHelper)
       flat.data(), uint32_t(mesh.triangles.size()), nvcluster::TriangleAdjacency::SharedEdges);
   held.attach(input);
   const nvcluster_Config          config = makeConfig(32, 128);
-  const nvcluster::ClusterStorage result = build(input, config);
+  const nvcluster::ClusterStorage result = cluster(input, config);
   expectValidClustering(items, config, result.clusterItemRanges, result.items);
   // User bits with a vertex limit work through the C API (deliberate difference 2).
-  const nvcluster::ClusterStorage limited = build(input, limitConfig(128, 64));
+  const nvcluster::ClusterStorage limited = cluster(input, limitConfig(128, 64));
   for(uint32_t count : clusterVertexCounts(limited, flat, 3))
     EXPECT_LE(count, 64u);
 }

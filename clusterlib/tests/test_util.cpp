@@ -1,8 +1,10 @@
 #include "test_util.hpp"
 
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
+#include <cstring>
 #include <map>
 #include <random>
 
@@ -21,11 +23,32 @@ nvcluster_AABB box(Vec3 lo, Vec3 hi)
 
 Items Mesh::items() const
 {
-  clusterlab::ClusterItems triangles = clusterlab::triangleItems(*this);
-  Items                    items;
-  items.boxes     = std::move(triangles.boxes);
-  items.centroids = std::move(triangles.centroids);
+  Items items;
+  for(const Tri& t : triangles)
+  {
+    Vec3 lo, hi;
+    for(size_t k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min({positions[t[0]][k], positions[t[1]][k], positions[t[2]][k]});
+      hi[k] = std::max({positions[t[0]][k], positions[t[1]][k], positions[t[2]][k]});
+    }
+    items.add(box(lo, hi));
+  }
   return items;
+}
+
+std::vector<uint32_t> flatIndices(const Mesh& mesh)
+{
+  std::vector<uint32_t> indices;
+  for(const Tri& t : mesh.triangles)
+    indices.insert(indices.end(), t.begin(), t.end());
+  return indices;
+}
+
+MeshInput::MeshInput(const Mesh& mesh) : items(mesh.items()), vertices(flatIndices(mesh)), input(items.input())
+{
+  input.itemVertices = vertices.data();
+  input.vertexCount  = uint32_t(mesh.positions.size());
 }
 
 Items randomBoxes(uint32_t count, uint32_t seed, float maxSize)
@@ -126,33 +149,6 @@ Mesh icosphere(uint32_t subdivisions)
   return mesh;
 }
 
-std::string sharedScenePath(const std::string& name)
-{
-  // Tests run from the build tree; the shared folder sits beside the checkout.
-  for(const char* root : {CLUSTERLAB_SOURCE_DIR "/../shared/scenes/", "../shared/scenes/"})
-  {
-    const std::string path = std::string(root) + name + ".glb";
-    if(std::filesystem::exists(path))
-      return path;
-  }
-  return {};
-}
-
-std::vector<std::string> sharedSceneNames()
-{
-  return {"bunny", "kicad_samtec_fmc", "q3_oa_minia", "q3_oacmpctf3", "torcs_forza", "fg_terrain_reykjavik"};
-}
-
-bool loadSharedScene(const std::string& name, Mesh& mesh)
-{
-  const std::string path = sharedScenePath(name);
-  std::string       error;
-  if(path.empty())
-    return false;
-  EXPECT_TRUE(clusterlab::loadGltf(path, mesh, error)) << error;
-  return !mesh.triangles.empty();
-}
-
 nvcluster_Config makeConfig(uint32_t minSize, uint32_t maxSize, float costUnderfill, float costOverlap,
                             uint32_t preSplit)
 {
@@ -165,12 +161,88 @@ nvcluster_Config makeConfig(uint32_t minSize, uint32_t maxSize, float costUnderf
   return config;
 }
 
-nvcluster::ClusterStorage cluster(const Items& items, const nvcluster_Config& config, bool parallel)
+nvcluster_Config limitConfig(uint32_t maxSize, uint32_t maxVertices, float costUnderfillVertices)
+{
+  nvcluster_Config config      = makeConfig(1, maxSize);
+  config.maxClusterVertices    = maxVertices;
+  config.costUnderfillVertices = costUnderfillVertices;
+  return config;
+}
+
+nvcluster::ClusterStorage cluster(const nvcluster_Input& input, const nvcluster_Config& config, bool parallel)
 {
   ScopedContext             context(parallel);
   nvcluster::ClusterStorage storage;
-  EXPECT_EQ(nvcluster::generateClusters(context.context, config, items.input(), storage), NVCLUSTER_SUCCESS);
+  EXPECT_EQ(nvcluster::generateClusters(context.context, config, input, storage), NVCLUSTER_SUCCESS);
   return storage;
+}
+
+nvcluster::ClusterStorage cluster(const Items& items, const nvcluster_Config& config, bool parallel)
+{
+  return cluster(items.input(), config, parallel);
+}
+
+std::vector<uint32_t> clusterVertexCounts(const nvcluster::ClusterStorage& s, const std::vector<uint32_t>& indices,
+                                          uint32_t verticesPerItem)
+{
+  std::vector<uint32_t> counts;
+  for(const nvcluster_Range& r : s.clusterItemRanges)
+  {
+    std::vector<uint32_t> vertices;
+    for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
+      for(uint32_t j = 0; j < verticesPerItem; ++j)
+        vertices.push_back(indices[size_t(s.items[k]) * verticesPerItem + j]);
+    std::sort(vertices.begin(), vertices.end());
+    counts.push_back(uint32_t(std::unique(vertices.begin(), vertices.end()) - vertices.begin()));
+  }
+  return counts;
+}
+
+bool sameClusters(const nvcluster::ClusterStorage& a, const nvcluster::ClusterStorage& b)
+{
+  return a.items == b.items && a.clusterItemRanges.size() == b.clusterItemRanges.size() &&
+         std::memcmp(a.clusterItemRanges.data(), b.clusterItemRanges.data(),
+                     a.clusterItemRanges.size() * sizeof(nvcluster_Range)) == 0;
+}
+
+void expectDeterministic(const Items& items, const nvcluster_Config& config)
+{
+  const nvcluster::ClusterStorage sequential = cluster(items, config, false);
+  for(int threads : {1, 2, 3, 8})
+  {
+    tbb::global_control             limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    const nvcluster::ClusterStorage parallel = cluster(items, config, true);
+    EXPECT_TRUE(sameClusters(sequential, parallel)) << threads << " threads";
+  }
+  EXPECT_TRUE(sameClusters(sequential, cluster(items, config, false))) << "repeated sequential run";
+}
+
+void expectVertexLimitsHold(const Mesh& mesh, const std::string& name)
+{
+  const MeshInput              meshInput(mesh);
+  const Items&                 items    = meshInput.items;
+  const std::vector<uint32_t>& vertices = meshInput.vertices;
+  for(uint32_t maxSize : {64u, 128u, 256u})
+    for(uint32_t maxVertices : {64u, 128u, 255u, 256u})
+    {
+      SCOPED_TRACE(name + " size " + std::to_string(maxSize) + " vertices " + std::to_string(maxVertices));
+      const nvcluster::ClusterStorage result = cluster(meshInput.input, limitConfig(maxSize, maxVertices));
+      // Every item once, contiguous tiling.
+      std::vector<uint32_t> sorted = result.items;
+      std::sort(sorted.begin(), sorted.end());
+      for(uint32_t i = 0; i < sorted.size(); ++i)
+        ASSERT_EQ(sorted[i], i);
+      uint32_t next = 0;
+      for(const nvcluster_Range& r : result.clusterItemRanges)
+      {
+        ASSERT_EQ(r.offset, next);
+        ASSERT_LE(r.count, maxSize);
+        next += r.count;
+      }
+      ASSERT_EQ(next, items.size());
+      for(uint32_t count : clusterVertexCounts(result, vertices, 3))
+        ASSERT_LE(count, maxVertices);
+    }
 }
 
 static bool centroidLessX(const nvcluster_Vec3f& a, const nvcluster_Vec3f& b)
