@@ -127,8 +127,9 @@ nvcluster_Result checkSpatialValues(bool parallel, const nvcluster_Input& input,
   return NVCLUSTER_SUCCESS;
 }
 
-// The reference's validation order (clusterlib-api.md, "Validation order in a
-// build"), then clusterlib's own checks of the values.
+// nv_cluster_builder's validation order, so the same bad call gets the same
+// code, then clusterlib's own checks of the values (doc/algorithm.md, "The C
+// boundary").
 nvcluster_Result checkBuildInput(const nvcluster_Config& config, const nvcluster_Input& input,
                                  const nvcluster_OutputClusters& output)
 {
@@ -151,8 +152,8 @@ nvcluster_Result checkBuildInput(const nvcluster_Config& config, const nvcluster
       return NVCLUSTER_ERROR_BOTH_CONNECTIONS_AND_VERTEX_COUNT_PROVIDED;
     if(input.connectionCount > 0 && input.connectionWeights == nullptr && input.connectionVertexBits == nullptr)
       return NVCLUSTER_ERROR_NO_CONNECTION_ATTRIBUTES;
-    // Deliberate difference 2: user vertex bits work with a limit; only a limit
-    // with no way to count vertices is refused.
+    // User vertex bits work with a limit (difference 2 in doc/algorithm.md, "The
+    // C boundary"): only a limit with no way to count vertices is refused.
     if(hasVertexLimit(config) && input.connectionVertexBits == nullptr)
       return NVCLUSTER_ERROR_MAX_CLUSTER_VERTICES_WITHOUT_CONNECTION_BITS;
   }

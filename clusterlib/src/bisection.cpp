@@ -1,5 +1,6 @@
 // Recursive bisection: the tree walk, the choice of a split and its
-// application. See bisection.hpp for the contract.
+// application. See bisection.hpp for the contract and doc/algorithm.md for the
+// algorithm.
 //
 // Data, for n items:
 //   lists[3]   item indices sorted along x, y, z; lists[0] is the caller's output

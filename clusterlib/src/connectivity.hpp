@@ -1,6 +1,6 @@
 // Item connectivity: the connections the bisection reads, user-given or made
-// from itemVertices. The costs they add to a split are in cost_model.hpp
-// (the terms) and connection_costs.hpp (their sums over a node).
+// from itemVertices. The costs they add to a split are in cost_model.hpp and
+// connection_costs.hpp; doc/algorithm.md describes both.
 #pragma once
 
 #include <nvcluster/nvcluster.h>

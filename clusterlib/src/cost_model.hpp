@@ -1,4 +1,5 @@
-// The split cost model of nv_cluster_builder, as pure functions.
+// The split cost model of nv_cluster_builder, as pure functions (see
+// doc/algorithm.md for where each term comes from and why it is there).
 //
 // A node of n items, sorted along one axis, is cut at position i: items [0, i)
 // go left, [i, n) go right, 1 <= i <= n - 1. Ca = minClusterSize,

@@ -294,7 +294,8 @@ TEST(Connectivity, TriangleConnectionsHelper)
   const nvcluster_Config          config = makeConfig(32, 128);
   const nvcluster::ClusterStorage result = cluster(input, config);
   expectValidClustering(items, config, result.clusterItemRanges, result.items);
-  // User bits with a vertex limit work through the C API (deliberate difference 2).
+  // User bits with a vertex limit work through the C API (difference 2 in
+  // doc/algorithm.md, "The C boundary").
   const nvcluster::ClusterStorage limited = cluster(input, limitConfig(128, 64));
   for(uint32_t count : clusterVertexCounts(limited, flat, 3))
     EXPECT_LE(count, 64u);

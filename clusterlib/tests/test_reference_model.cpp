@@ -1,5 +1,5 @@
 // The library against a naive implementation of the reference algorithm
-// (clusterlib-algorithm.md 2.1 to 2.4), written for clarity from the pure cost
+// (doc/algorithm.md, "Splitting a node"), written for clarity from the pure cost
 // model: full sorts, every position of every axis evaluated with splitCost(),
 // std::stable_partition. The library's SIMD sweep, its pruning of positions
 // that cannot win, its chunking and its parallel scheduling must all give
