@@ -50,7 +50,9 @@ void ConnectionCosts::compute(bool parallel, const Node& node, const SortedLists
 uint32_t ConnectionCosts::countUniqueVertices(const Node& node, const SortedLists& lists, uint32_t axis,
                                               uint32_t stopAbove)
 {
-  NVCLUSTER_ASSERT(!m_records.empty() && !m_connections.vertexBits.empty());
+  // Counting needs the records; vertex bits may be empty when no item has a
+  // neighbour.
+  NVCLUSTER_ASSERT(!m_records.empty());
   const uint32_t stamp = newStamp();
   writePositions(node, lists[axis], axis, stamp);
   const PositionRecord* records    = m_records.data();
