@@ -8,7 +8,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -56,17 +55,6 @@ template <class Body> void forEachRange(bool parallel, size_t count, size_t chun
     const size_t begin = c * chunkSize;
     body(ChunkRange{c, begin, std::min(count, begin + chunkSize)});
   });
-}
-
-template <class A, class B> void invokeBoth(bool parallel, const A& a, const B& b)
-{
-  if(parallel)
-    tbb::parallel_invoke(a, b);
-  else
-  {
-    a();
-    b();
-  }
 }
 
 // One T per thread that asks for it, made on first use by that thread.

@@ -152,8 +152,6 @@ void sortRuns(std::span<uint32_t> items, std::span<const uint32_t> keys, std::sp
   }
 }
 
-}  // namespace
-
 // Radix-sorts `items` by their coordinate along `axis`, stably; returns the
 // keys (in scratch.keys) for the caller's tie handling. Small inputs are left
 // to the caller (false).
@@ -182,6 +180,8 @@ bool radixSortByCoordinate(bool parallel, std::span<uint32_t> items, std::span<c
   radixSort(parallel, items, keys, scratch);
   return true;
 }
+
+}  // namespace
 
 void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids, uint32_t axis,
                     SortScratch& scratch)
