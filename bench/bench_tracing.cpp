@@ -65,7 +65,7 @@ void HarnessPrimary(benchmark::State& state)
   TracedView          v;
   for(auto _ : state)
   {
-    traceView(f.flat->scene(), Structure::flat, nullptr, f.camera, 0, f.bounds, s, v);
+    traceView(f.flat->target(), f.camera, 0, f.bounds, s, v);
     benchmark::DoNotOptimize(v.primary.hits.data());
   }
   state.counters["Mrays_per_s"] =
@@ -76,7 +76,8 @@ void HarnessPrimary(benchmark::State& state)
 void directTrace(Fixture& f, const TraceSettings& s, std::vector<float>& t)
 {
   {
-    const uint32_t tilesX = (s.width + 15) / 16, tilesY = (s.height + 15) / 16;
+    const uint32_t   tilesX = (s.width + 15) / 16, tilesY = (s.height + 15) / 16;
+    const CameraRays rays(f.camera, s.width, s.height);
     tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
       const uint32_t      x0 = (tile % tilesX) * 16, y0 = (tile / tilesX) * 16;
       RTCIntersectContext context;
@@ -85,11 +86,11 @@ void directTrace(Fixture& f, const TraceSettings& s, std::vector<float>& t)
         for(uint32_t x = x0; x < std::min(s.width, x0 + 16); ++x)
         {
           float d[3];
-          primaryRay(f.camera, s.width, s.height, x, y, d);
+          rays.direction(x, y, d);
           RTCRayHit rh{};
           rh.ray.org_x = f.camera.position[0], rh.ray.org_y = f.camera.position[1], rh.ray.org_z = f.camera.position[2];
           rh.ray.dir_x = d[0], rh.ray.dir_y = d[1], rh.ray.dir_z = d[2];
-          rh.ray.tfar   = 3e38f;
+          rh.ray.tfar   = kHuge;
           rh.ray.mask   = 0xffffffffu;
           rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
           rtcIntersect1(f.flat->scene(), &context, &rh);
@@ -129,7 +130,7 @@ void HarnessOverhead(benchmark::State& state)
       const bool harness = (pass == 0) == harnessFirst;
       const auto start   = std::chrono::steady_clock::now();
       if(harness)
-        traceView(f.flat->scene(), Structure::flat, nullptr, f.camera, 0, f.bounds, s, v);
+        traceView(f.flat->target(), f.camera, 0, f.bounds, s, v);
       else
         directTrace(f, s, t);
       (harness ? harnessSeconds : directSeconds) +=

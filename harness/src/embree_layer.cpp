@@ -1,5 +1,7 @@
 #include "embree_layer.hpp"
 
+#include "timing.hpp"
+
 #include <tbb/parallel_for.h>
 
 #include <chrono>
@@ -8,11 +10,6 @@
 
 namespace clusterlab {
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // A triangle geometry of `count` triangles: triangle k is mesh triangle
 // triangleOf(k). Vertices are copied per triangle (3 per triangle), so a
@@ -50,6 +47,28 @@ void checkError(EmbreeDevice& device, const char* what)
   const std::string error = device.takeError();
   if(!error.empty())
     throw std::runtime_error(std::string(what) + ": " + error);
+}
+
+// Runs build() and returns its wall time and the Embree memory it added;
+// throws with `what` when Embree reported an error meanwhile.
+template <class Build> BuildStats timedBuild(EmbreeDevice& device, const char* what, const Build& build)
+{
+  const int64_t bytesBefore = device.bytesInUse();
+  const auto    start       = std::chrono::steady_clock::now();
+  build();
+  BuildStats stats;
+  stats.seconds = secondsSince(start);
+  stats.bytes   = device.bytesInUse() - bytesBefore;
+  checkError(device, what);
+  return stats;
+}
+
+// A scene of high build quality, the one the harness gives every structure.
+EmbreeScene newScene(EmbreeDevice& device)
+{
+  EmbreeScene scene(rtcNewScene(device.handle()));
+  rtcSetSceneBuildQuality(scene.handle(), RTC_BUILD_QUALITY_HIGH);
+  return scene;
 }
 
 // Counting structure callbacks (N = 1: single rays only).
@@ -134,95 +153,79 @@ bool EmbreeDevice::memoryCallback(void* user, ssize_t bytes, bool)
 
 FlatStructure::FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh)
 {
-  const int64_t bytesBefore = device.bytesInUse();
-  const auto    start       = std::chrono::steady_clock::now();
-  m_scene                   = EmbreeScene(rtcNewScene(device.handle()));
-  rtcSetSceneBuildQuality(m_scene.handle(), RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geometry =
-      makeTriangles(device.handle(), mesh, uint32_t(mesh.triangles.size()), [](uint32_t k) { return k; });
-  rtcAttachGeometry(m_scene.handle(), geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(m_scene.handle());
-  m_stats.seconds = secondsSince(start);
-  m_stats.bytes   = device.bytesInUse() - bytesBefore;
-  checkError(device, "building the flat structure");
+  m_stats = timedBuild(device, "building the flat structure", [&] {
+    m_scene = newScene(device);
+    RTCGeometry geometry =
+        makeTriangles(device.handle(), mesh, uint32_t(mesh.triangles.size()), [](uint32_t k) { return k; });
+    rtcAttachGeometry(m_scene.handle(), geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(m_scene.handle());
+  });
 }
 
-ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, const Clustering& clustering,
+ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, Clustering clustering,
                                          bool parallel)
-    : m_clustering(clustering)
+    : m_clustering(std::move(clustering))
 {
-  const size_t clusterCount = clustering.ranges.size();
+  const size_t clusterCount = m_clustering.ranges.size();
   m_bottomScenes.resize(clusterCount);
   m_userData.resize(clusterCount);
 
   // Bottom level: one scene per cluster, committed in parallel.
-  int64_t bytesBefore = device.bytesInUse();
-  auto    start       = std::chrono::steady_clock::now();
-  auto    buildOne    = [&](size_t c) {
-    const nvcluster_Range r     = clustering.ranges[c];
-    RTCScene              scene = rtcNewScene(device.handle());
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-    RTCGeometry geometry =
-        makeTriangles(device.handle(), mesh, r.count, [&](uint32_t k) { return clustering.items[r.offset + k]; });
-    rtcAttachGeometry(scene, geometry);
-    rtcReleaseGeometry(geometry);
-    rtcCommitScene(scene);
-    m_bottomScenes[c] = EmbreeScene(scene);
-    RTCBounds bounds;
-    rtcGetSceneBounds(scene, &bounds);
-    m_userData[c] = ClusterUserData{scene, bounds};
-  };
-  if(parallel)
-    tbb::parallel_for(size_t(0), clusterCount, buildOne);
-  else
-    for(size_t c = 0; c < clusterCount; ++c)
-      buildOne(c);
-  m_bottom.seconds = secondsSince(start);
-  m_bottom.bytes   = device.bytesInUse() - bytesBefore;
-  checkError(device, "building the bottom-level scenes");
+  m_bottom = timedBuild(device, "building the bottom-level scenes", [&] {
+    auto buildOne = [&](size_t c) {
+      const nvcluster_Range r = m_clustering.ranges[c];
+      m_bottomScenes[c]       = newScene(device);
+      RTCScene    scene       = m_bottomScenes[c].handle();
+      RTCGeometry geometry =
+          makeTriangles(device.handle(), mesh, r.count, [&](uint32_t k) { return m_clustering.items[r.offset + k]; });
+      rtcAttachGeometry(scene, geometry);
+      rtcReleaseGeometry(geometry);
+      rtcCommitScene(scene);
+      RTCBounds bounds;
+      rtcGetSceneBounds(scene, &bounds);
+      m_userData[c] = ClusterUserData{scene, bounds};
+    };
+    if(parallel)
+      tbb::parallel_for(size_t(0), clusterCount, buildOne);
+    else
+      for(size_t c = 0; c < clusterCount; ++c)
+        buildOne(c);
+  });
 
   // Top level of instances; instance c is cluster c (attach order = geomID).
-  const float identity[12]{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
-  bytesBefore = device.bytesInUse();
-  start       = std::chrono::steady_clock::now();
-  m_twoLevel  = EmbreeScene(rtcNewScene(device.handle()));
-  rtcSetSceneBuildQuality(m_twoLevel.handle(), RTC_BUILD_QUALITY_HIGH);
-  for(size_t c = 0; c < clusterCount; ++c)
-  {
-    RTCGeometry instance = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
-    rtcSetGeometryInstancedScene(instance, m_bottomScenes[c].handle());
-    rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
-    rtcCommitGeometry(instance);
-    rtcAttachGeometryByID(m_twoLevel.handle(), instance, unsigned(c));
-    rtcReleaseGeometry(instance);
-  }
-  rtcCommitScene(m_twoLevel.handle());
-  m_top.seconds = secondsSince(start);
-  m_top.bytes   = device.bytesInUse() - bytesBefore;
-  checkError(device, "building the top-level scene");
+  m_top = timedBuild(device, "building the top-level scene", [&] {
+    const float identity[12]{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+    m_twoLevel = newScene(device);
+    for(size_t c = 0; c < clusterCount; ++c)
+    {
+      RTCGeometry instance = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
+      rtcSetGeometryInstancedScene(instance, m_bottomScenes[c].handle());
+      rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
+      rtcCommitGeometry(instance);
+      rtcAttachGeometryByID(m_twoLevel.handle(), instance, unsigned(c));
+      rtcReleaseGeometry(instance);
+    }
+    rtcCommitScene(m_twoLevel.handle());
+  });
 
   // Counting top level: user geometries over the same bottom scenes.
-  bytesBefore = device.bytesInUse();
-  start       = std::chrono::steady_clock::now();
-  m_counting  = EmbreeScene(rtcNewScene(device.handle()));
-  rtcSetSceneBuildQuality(m_counting.handle(), RTC_BUILD_QUALITY_HIGH);
-  for(size_t c = 0; c < clusterCount; ++c)
-  {
-    RTCGeometry user = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(user, 1);
-    rtcSetGeometryUserData(user, &m_userData[c]);
-    rtcSetGeometryBoundsFunction(user, &clusterBounds, nullptr);
-    rtcSetGeometryIntersectFunction(user, &clusterIntersect);
-    rtcSetGeometryOccludedFunction(user, &clusterOccluded);
-    rtcCommitGeometry(user);
-    rtcAttachGeometryByID(m_counting.handle(), user, unsigned(c));
-    rtcReleaseGeometry(user);
-  }
-  rtcCommitScene(m_counting.handle());
-  m_countingTop.seconds = secondsSince(start);
-  m_countingTop.bytes   = device.bytesInUse() - bytesBefore;
-  checkError(device, "building the counting structure");
+  m_countingTop = timedBuild(device, "building the counting structure", [&] {
+    m_counting = newScene(device);
+    for(size_t c = 0; c < clusterCount; ++c)
+    {
+      RTCGeometry user = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_USER);
+      rtcSetGeometryUserPrimitiveCount(user, 1);
+      rtcSetGeometryUserData(user, &m_userData[c]);
+      rtcSetGeometryBoundsFunction(user, &clusterBounds, nullptr);
+      rtcSetGeometryIntersectFunction(user, &clusterIntersect);
+      rtcSetGeometryOccludedFunction(user, &clusterOccluded);
+      rtcCommitGeometry(user);
+      rtcAttachGeometryByID(m_counting.handle(), user, unsigned(c));
+      rtcReleaseGeometry(user);
+    }
+    rtcCommitScene(m_counting.handle());
+  });
 }
 
 std::string embreeVersion()

@@ -9,11 +9,14 @@
 //               its callbacks count the visit and trace into the cluster's
 //               scene, so a ray's visit count is the number of cluster boxes
 //               it entered.
-// Every Embree call of the project is in embree_layer.cpp. Lifetimes follow
-// Embree's rules: geometries are committed, attached, then released (the
-// scene keeps them); scenes are committed before they are traced.
+// Embree is called here and in embree_layer.cpp only, with one exception:
+// bench/bench_tracing.cpp traces the flat scene straight through
+// rtcIntersect1 to measure what this layer costs. Lifetimes follow Embree's
+// rules: geometries are committed, attached, then released (the scene keeps
+// them); scenes are committed before they are traced.
 #pragma once
 
+#include "clustering.hpp"
 #include "mesh.hpp"
 
 #include <embree3/rtcore.h>
@@ -25,14 +28,6 @@
 #include <vector>
 
 namespace clusterlab {
-
-// A clustering: cluster c is triangles items[ranges[c].offset ...][count].
-struct Clustering
-{
-  std::string                  method;
-  std::vector<nvcluster_Range> ranges;
-  std::vector<uint32_t>        items;
-};
 
 class EmbreeDevice
 {
@@ -90,11 +85,31 @@ struct BuildStats
 // A triangle hit: the triangle's index in the mesh, or kNoHit.
 inline constexpr uint32_t kNoHit = 0xffffffffu;
 
+enum class Structure
+{
+  flat,
+  twoLevel,
+  counting,
+};
+
+class ClusteredStructures;
+
+// What a ray is traced against: a scene, which of the three structures it is,
+// and for the clustered ones the structures that map a hit back to its mesh
+// triangle (null for flat).
+struct TraceTarget
+{
+  RTCScene                   scene    = nullptr;
+  Structure                  kind     = Structure::flat;
+  const ClusteredStructures* clusters = nullptr;
+};
+
 class FlatStructure
 {
 public:
   FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh);
   RTCScene          scene() const { return m_scene.handle(); }
+  TraceTarget       target() const { return {scene(), Structure::flat, nullptr}; }
   const BuildStats& stats() const { return m_stats; }
 
 private:
@@ -109,13 +124,19 @@ struct CountingContext
   uint32_t            visits = 0;
 };
 
+// The two-level and counting structures of one clustering. They own their
+// copy of the clustering (taken by value: move one in that is no longer
+// needed), so hits map back to mesh triangles however long they live.
 class ClusteredStructures
 {
 public:
-  ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, const Clustering& clustering, bool parallel);
+  ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, Clustering clustering, bool parallel);
 
   RTCScene          twoLevel() const { return m_twoLevel.handle(); }
   RTCScene          counting() const { return m_counting.handle(); }
+  TraceTarget       twoLevelTarget() const { return {twoLevel(), Structure::twoLevel, this}; }
+  TraceTarget       countingTarget() const { return {counting(), Structure::counting, this}; }
+  const Clustering& clustering() const { return m_clustering; }
   const BuildStats& bottomStats() const { return m_bottom; }
   const BuildStats& topStats() const { return m_top; }
   const BuildStats& countingStats() const { return m_countingTop; }
@@ -133,7 +154,7 @@ public:
   };
 
 private:
-  const Clustering&            m_clustering;
+  Clustering                   m_clustering;
   std::vector<EmbreeScene>     m_bottomScenes;
   std::vector<ClusterUserData> m_userData;
   EmbreeScene                  m_twoLevel;
@@ -150,17 +171,10 @@ struct Hit
   float    normal[3]{0, 0, 0};
 };
 
-enum class Structure
-{
-  flat,
-  twoLevel,
-  counting,
-};
-
 // Closest hit of one ray; for the counting structure `visits` receives the
 // cluster boxes entered. Inline: it is the inner loop of every trace.
-inline void intersect(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const float origin[3],
-                      const float direction[3], float tfar, Hit& hit, uint32_t* visits = nullptr)
+inline void intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar, Hit& hit,
+                      uint32_t* visits = nullptr)
 {
   RTCRayHit rh;
   rh.ray.org_x = origin[0], rh.ray.org_y = origin[1], rh.ray.org_z = origin[2];
@@ -175,7 +189,7 @@ inline void intersect(RTCScene scene, Structure kind, const ClusteredStructures*
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   CountingContext ctx;
   rtcInitIntersectContext(&ctx.context);
-  rtcIntersect1(scene, &ctx.context, &rh);
+  rtcIntersect1(target.scene, &ctx.context, &rh);
   if(visits)
     *visits = ctx.visits;
   if(rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
@@ -185,29 +199,31 @@ inline void intersect(RTCScene scene, Structure kind, const ClusteredStructures*
   }
   hit.t         = rh.ray.tfar;
   hit.normal[0] = rh.hit.Ng_x, hit.normal[1] = rh.hit.Ng_y, hit.normal[2] = rh.hit.Ng_z;
-  switch(kind)
+  switch(target.kind)
   {
   case Structure::flat:
     hit.triangle = rh.hit.primID;  // one geometry, triangles in mesh order
     break;
   case Structure::twoLevel:
-    hit.triangle = clusters->triangle(rh.hit.instID[0], rh.hit.primID);
+    hit.triangle = target.clusters->triangle(rh.hit.instID[0], rh.hit.primID);
     break;
   case Structure::counting:
-    hit.triangle = clusters->triangle(rh.hit.geomID, rh.hit.primID);
+    hit.triangle = target.clusters->triangle(rh.hit.geomID, rh.hit.primID);
     break;
   }
 }
 
-inline Hit intersect(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const float origin[3],
-                     const float direction[3], float tfar, uint32_t* visits = nullptr)
+inline Hit intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar,
+                     uint32_t* visits = nullptr)
 {
   Hit hit;
-  intersect(scene, kind, clusters, origin, direction, tfar, hit, visits);
+  intersect(target, origin, direction, tfar, hit, visits);
   return hit;
 }
 
-inline bool occluded(RTCScene scene, Structure, const float origin[3], const float direction[3], float tnear,
+// Whether anything blocks the ray between tnear and tfar; for the counting
+// structure `visits` receives the cluster boxes entered.
+inline bool occluded(const TraceTarget& target, const float origin[3], const float direction[3], float tnear,
                      float tfar, uint32_t* visits = nullptr)
 {
   RTCRay ray{};
@@ -218,7 +234,7 @@ inline bool occluded(RTCScene scene, Structure, const float origin[3], const flo
   ray.mask  = 0xffffffffu;
   CountingContext ctx;
   rtcInitIntersectContext(&ctx.context);
-  rtcOccluded1(scene, &ctx.context, &ray);
+  rtcOccluded1(target.scene, &ctx.context, &ray);
   if(visits)
     *visits = ctx.visits;
   return ray.tfar < 0.0f;  // set to -inf when blocked
@@ -226,8 +242,8 @@ inline bool occluded(RTCScene scene, Structure, const float origin[3], const flo
 
 // Packets of up to 4 rays (active[i] false for unused lanes), for flat and
 // two-level structures: closest hits into hits[i], and occlusion.
-inline void intersect4(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const bool active[4],
-                       const float origin[4][3], const float direction[4][3], float tfar, Hit hits[4])
+inline void intersect4(const TraceTarget& target, const bool active[4], const float origin[4][3],
+                       const float direction[4][3], float tfar, Hit hits[4])
 {
   alignas(16) int        valid[4];
   alignas(16) RTCRayHit4 rh{};
@@ -244,7 +260,7 @@ inline void intersect4(RTCScene scene, Structure kind, const ClusteredStructures
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  rtcIntersect4(valid, scene, &context, &rh);
+  rtcIntersect4(valid, target.scene, &context, &rh);
   for(int i = 0; i < 4; ++i)
   {
     hits[i] = Hit{};
@@ -252,14 +268,15 @@ inline void intersect4(RTCScene scene, Structure kind, const ClusteredStructures
       continue;
     hits[i].t         = rh.ray.tfar[i];
     hits[i].normal[0] = rh.hit.Ng_x[i], hits[i].normal[1] = rh.hit.Ng_y[i], hits[i].normal[2] = rh.hit.Ng_z[i];
-    hits[i].triangle =
-        kind == Structure::twoLevel ? clusters->triangle(rh.hit.instID[0][i], rh.hit.primID[i]) : rh.hit.primID[i];
+    hits[i].triangle = target.kind == Structure::twoLevel
+                           ? target.clusters->triangle(rh.hit.instID[0][i], rh.hit.primID[i])
+                           : rh.hit.primID[i];
   }
 }
 
 // Returns a mask of the blocked lanes.
-inline uint32_t occluded4(RTCScene scene, const bool active[4], const float origin[3], const float direction[4][3],
-                          float tnear, float tfar)
+inline uint32_t occluded4(const TraceTarget& target, const bool active[4], const float origin[3],
+                          const float direction[4][3], float tnear, float tfar)
 {
   alignas(16) int     valid[4];
   alignas(16) RTCRay4 ray{};
@@ -274,7 +291,7 @@ inline uint32_t occluded4(RTCScene scene, const bool active[4], const float orig
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  rtcOccluded4(valid, scene, &context, &ray);
+  rtcOccluded4(valid, target.scene, &context, &ray);
   uint32_t blocked = 0;
   for(int i = 0; i < 4; ++i)
     blocked |= (active[i] && ray.tfar[i] < 0.0f) ? (1u << i) : 0u;

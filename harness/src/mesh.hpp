@@ -14,6 +14,11 @@ namespace clusterlab {
 using Vec3 = std::array<float, 3>;
 using Tri  = std::array<uint32_t, 3>;
 
+// Beyond every coordinate and distance of a scene: the start of a running
+// minimum (its negation of a maximum) and the end of a ray without end. It is
+// finite so that arithmetic on it stays finite.
+inline constexpr float kHuge = 3e38f;
+
 struct TriangleMesh
 {
   std::vector<Vec3> positions;

@@ -39,7 +39,7 @@ uint32_t spreadBits(uint32_t v)
 
 Clustering mortonChunks(const ClusterItems& items, uint32_t size)
 {
-  float lo[3]{3e38f, 3e38f, 3e38f}, hi[3]{-3e38f, -3e38f, -3e38f};
+  float lo[3]{kHuge, kHuge, kHuge}, hi[3]{-kHuge, -kHuge, -kHuge};
   for(const nvcluster_Vec3f& c : items.centroids)
   {
     const float v[3]{c.x, c.y, c.z};

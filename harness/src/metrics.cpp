@@ -20,7 +20,7 @@ struct SahBuilder
   void build(uint32_t begin, uint32_t end, int depth)
   {
     nvcluster_AABB box{};
-    float          lo[3]{3e38f, 3e38f, 3e38f}, hi[3]{-3e38f, -3e38f, -3e38f};
+    float          lo[3]{kHuge, kHuge, kHuge}, hi[3]{-kHuge, -kHuge, -kHuge};
     for(uint32_t k = begin; k < end; ++k)
     {
       growBox(box, boxes[order[k]]);

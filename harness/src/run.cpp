@@ -174,14 +174,14 @@ std::string runClusterlab(const RunOptions& options)
   // must not land in the first measured view.
   TraceSettings warmUp = trace;
   warmUp.width = std::min(trace.width, 64u), warmUp.height = std::min(trace.height, 48u), warmUp.pixelTimes = false;
-  traceView(flat.scene(), Structure::flat, nullptr, views[0], 0, bounds, warmUp);
+  traceView(flat.target(), views[0], 0, bounds, warmUp);
 
   std::vector<TracedView> flatViews;
   ViewTotals              flatTotals;
   for(uint32_t v = 0; v < views.size(); ++v)
   {
     progress("tracing view " + std::to_string(v + 1) + "/" + std::to_string(views.size()) + " (flat)");
-    flatViews.push_back(traceView(flat.scene(), Structure::flat, nullptr, views[v], v, bounds, trace));
+    flatViews.push_back(traceView(flat.target(), views[v], v, bounds, trace));
     flatTotals.add(flatViews.back());
     if(v == 0 && options.images)
     {
@@ -189,7 +189,7 @@ std::string runClusterlab(const RunOptions& options)
       // the measured rays.
       TraceSettings timedTrace = trace;
       timedTrace.pixelTimes    = true;
-      flatViews[0].cycles = traceView(flat.scene(), Structure::flat, nullptr, views[0], 0, bounds, timedTrace).cycles;
+      flatViews[0].cycles      = traceView(flat.target(), views[0], 0, bounds, timedTrace).cycles;
     }
   }
 
@@ -242,7 +242,7 @@ std::string runClusterlab(const RunOptions& options)
     progress(method + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
     ClusteredStructures structures(device, mesh, clustering, true);
 
-    traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[0], 0, bounds, warmUp);
+    traceView(structures.twoLevelTarget(), views[0], 0, bounds, warmUp);
     ViewTotals     twoLevelTotals;
     Agreement      twoLevelAgreement, countingAgreement;
     uint64_t       primaryVisits = 0, aoVisits = 0, primaryRays = 0, aoRays = 0;
@@ -250,8 +250,7 @@ std::string runClusterlab(const RunOptions& options)
     for(uint32_t v = 0; v < views.size(); ++v)
     {
       progress(method + ": tracing view " + std::to_string(v + 1) + "/" + std::to_string(views.size()));
-      TracedView traced =
-          traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[v], v, bounds, trace);
+      TracedView traced = traceView(structures.twoLevelTarget(), views[v], v, bounds, trace);
       twoLevelTotals.add(traced);
       progress(method + ": counting cluster visits, view " + std::to_string(v + 1));
       VisitView       visits = countVisits(structures, views[v], v, bounds, trace);
@@ -269,8 +268,7 @@ std::string runClusterlab(const RunOptions& options)
       {
         TraceSettings timedTrace = trace;
         timedTrace.pixelTimes    = true;
-        traced.cycles =
-            traceView(structures.twoLevel(), Structure::twoLevel, &structures, views[0], 0, bounds, timedTrace).cycles;
+        traced.cycles            = traceView(structures.twoLevelTarget(), views[0], 0, bounds, timedTrace).cycles;
         std::vector<uint32_t> clusterOfTriangle(triangleCount);
         for(uint32_t c = 0; c < clustering.ranges.size(); ++c)
           for(uint32_t k = 0; k < clustering.ranges[c].count; ++k)

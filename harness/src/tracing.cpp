@@ -1,5 +1,7 @@
 #include "tracing.hpp"
 
+#include "timing.hpp"
+
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -71,21 +73,16 @@ template <class Body> void forEachTile(uint32_t width, uint32_t height, int thre
 }
 
 // The hit point and the normal facing the viewer.
-void hitFrame(const Camera& camera, const float direction[3], const Hit& hit, float point[3], float normal[3])
+void hitFrame(const float origin[3], const float direction[3], const Hit& hit, float point[3], float normal[3])
 {
   Vec3 n = normalize({hit.normal[0], hit.normal[1], hit.normal[2]});
   if(n[0] * direction[0] + n[1] * direction[1] + n[2] * direction[2] > 0)
     n = {-n[0], -n[1], -n[2]};
   for(int a = 0; a < 3; ++a)
   {
-    point[a]  = camera.position[size_t(a)] + hit.t * direction[a];
+    point[a]  = origin[a] + hit.t * direction[a];
     normal[a] = n[size_t(a)];
   }
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
@@ -141,17 +138,21 @@ std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count, float a
   return views;
 }
 
-void primaryRay(const Camera& camera, uint32_t width, uint32_t height, uint32_t x, uint32_t y, float direction[3])
+CameraRays::CameraRays(const Camera& camera, uint32_t width, uint32_t height)
+    : m_origin{camera.position[0], camera.position[1], camera.position[2]}, m_forward(normalize(camera.forward)),
+      m_right(normalize(cross(m_forward, camera.up))), m_up(cross(m_right, m_forward)),
+      m_scale(std::tan(camera.yfov / 2)), m_aspect(float(width) / float(height)), m_width(width), m_height(height)
 {
-  const Vec3  forward = normalize(camera.forward);
-  const Vec3  right   = normalize(cross(forward, camera.up));
-  const Vec3  up      = cross(right, forward);
-  const float scale   = std::tan(camera.yfov / 2);
-  const float aspect  = float(width) / float(height);
-  const float u       = (2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * scale * aspect;
-  const float v       = (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * scale;
-  const Vec3  d       = normalize({forward[0] + u * right[0] + v * up[0], forward[1] + u * right[1] + v * up[1],
-                                   forward[2] + u * right[2] + v * up[2]});
+}
+
+void CameraRays::direction(uint32_t x, uint32_t y, float direction[3]) const
+{
+  // The same expressions, in the same order, as when they were worked out per
+  // ray: the directions (and so every hit) are bit for bit what they were.
+  const float u = (2.0f * (float(x) + 0.5f) / float(m_width) - 1.0f) * m_scale * m_aspect;
+  const float v = (1.0f - 2.0f * (float(y) + 0.5f) / float(m_height)) * m_scale;
+  const Vec3  d = normalize({m_forward[0] + u * m_right[0] + v * m_up[0], m_forward[1] + u * m_right[1] + v * m_up[1],
+                             m_forward[2] + u * m_right[2] + v * m_up[2]});
   direction[0] = d[0], direction[1] = d[1], direction[2] = d[2];
 }
 
@@ -170,16 +171,16 @@ void aoDirection(const float normal[3], uint32_t view, uint32_t pixel, uint32_t 
     direction[a] = lx * t[a] + ly * b[a] + lz * n[a];
 }
 
-TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
-                     uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s)
+TracedView traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+                     const TraceSettings& s)
 {
   TracedView out;
-  traceView(scene, kind, clusters, camera, viewIndex, bounds, s, out);
+  traceView(target, camera, viewIndex, bounds, s, out);
   return out;
 }
 
-void traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
-               uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s, TracedView& out)
+void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+               const TraceSettings& s, TracedView& out)
 {
   out.primary.width   = s.width;
   out.primary.height  = s.height;
@@ -187,11 +188,12 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
   out.primary.hits.resize(pixels);
   out.ao.resize(s.aoSamples > 0 ? pixels : 0);
   out.cycles.resize(s.pixelTimes ? pixels : 0);
-  const float far = 3e38f;
+  const CameraRays rays(camera, s.width, s.height);
+  const bool       packets = s.packets && target.kind != Structure::counting;
 
   auto       start = std::chrono::steady_clock::now();
   const bool timed = s.pixelTimes;
-  if(s.packets && kind != Structure::counting)
+  if(packets)
   {
     // Four horizontally adjacent pixels per packet: each tile row of 16.
     forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
@@ -203,12 +205,12 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
       {
         active[i] = x + i < s.width;
         for(int a = 0; a < 3; ++a)
-          origins[i][a] = camera.position[size_t(a)];
-        primaryRay(camera, s.width, s.height, std::min(x + i, s.width - 1), y, directions[i]);
+          origins[i][a] = rays.origin()[a];
+        rays.direction(std::min(x + i, s.width - 1), y, directions[i]);
       }
       const uint64_t c0 = timed ? cycleCounter() : 0;
       Hit            hits[4];
-      intersect4(scene, kind, clusters, active, origins, directions, far, hits);
+      intersect4(target, active, origins, directions, kHuge, hits);
       const float share = timed ? float(cycleCounter() - c0) / 4.0f : 0.0f;
       for(uint32_t i = 0; i < 4 && x + i < s.width; ++i)
       {
@@ -222,9 +224,8 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
     forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
       float          d[3];
       const uint64_t c0 = timed ? cycleCounter() : 0;
-      primaryRay(camera, s.width, s.height, x, y, d);
-      const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
-      intersect(scene, kind, clusters, o, d, far, out.primary.hits[size_t(y) * s.width + x]);
+      rays.direction(x, y, d);
+      intersect(target, rays.origin(), d, kHuge, out.primary.hits[size_t(y) * s.width + x]);
       if(timed)
         out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
     });
@@ -248,10 +249,10 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
     aoRays.fetch_add(s.aoSamples, std::memory_order_relaxed);
     const uint64_t c0 = timed ? cycleCounter() : 0;
     float          d[3], p[3], n[3];
-    primaryRay(camera, s.width, s.height, x, y, d);
-    hitFrame(camera, d, hit, p, n);
+    rays.direction(x, y, d);
+    hitFrame(rays.origin(), d, hit, p, n);
     uint32_t open = 0;
-    if(s.packets && kind != Structure::counting)
+    if(packets)
       for(uint32_t k = 0; k < s.aoSamples; k += 4)
       {
         bool  active[4];
@@ -261,7 +262,7 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
           active[i] = k + i < s.aoSamples;
           aoDirection(n, viewIndex, pixel, std::min(k + i, s.aoSamples - 1), a[i]);
         }
-        const uint32_t blocked = occluded4(scene, active, p, a, epsilon, aoDistance);
+        const uint32_t blocked = occluded4(target, active, p, a, epsilon, aoDistance);
         for(uint32_t i = 0; i < 4; ++i)
           open += (active[i] && !(blocked & (1u << i))) ? 1 : 0;
       }
@@ -270,7 +271,7 @@ void traceView(RTCScene scene, Structure kind, const ClusteredStructures* cluste
       {
         float a[3];
         aoDirection(n, viewIndex, pixel, k, a);
-        open += occluded(scene, kind, p, a, epsilon, aoDistance) ? 0 : 1;
+        open += occluded(target, p, a, epsilon, aoDistance) ? 0 : 1;
       }
     out.ao[pixel] = float(open) / float(s.aoSamples);
     if(timed)
@@ -290,26 +291,26 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
   out.primary.hits.resize(pixels);
   out.primaryVisits.assign(pixels, 0);
   out.aoVisits.assign(pixels, 0);
-  const float aoDistance = s.aoDistance * bounds.diagonal();
-  const float epsilon    = 1e-5f * bounds.diagonal();
+  const float       aoDistance = s.aoDistance * bounds.diagonal();
+  const float       epsilon    = 1e-5f * bounds.diagonal();
+  const CameraRays  rays(camera, s.width, s.height);
+  const TraceTarget counting = clusters.countingTarget();
   forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
     const uint32_t pixel = y * s.width + x;
     float          d[3];
-    primaryRay(camera, s.width, s.height, x, y, d);
-    const float o[3]{camera.position[0], camera.position[1], camera.position[2]};
-    const Hit   hit =
-        intersect(clusters.counting(), Structure::counting, &clusters, o, d, 3e38f, &out.primaryVisits[pixel]);
+    rays.direction(x, y, d);
+    const Hit hit           = intersect(counting, rays.origin(), d, kHuge, &out.primaryVisits[pixel]);
     out.primary.hits[pixel] = hit;
     if(hit.triangle == kNoHit)
       return;
     float p[3], n[3];
-    hitFrame(camera, d, hit, p, n);
+    hitFrame(rays.origin(), d, hit, p, n);
     for(uint32_t k = 0; k < s.aoSamples; ++k)
     {
       float    a[3];
       uint32_t visits = 0;
       aoDirection(n, viewIndex, pixel, k, a);
-      occluded(clusters.counting(), Structure::counting, p, a, epsilon, aoDistance, &visits);
+      occluded(counting, p, a, epsilon, aoDistance, &visits);
       out.aoVisits[pixel] += visits;
     }
   });

@@ -12,8 +12,8 @@ namespace clusterlab {
 
 struct Bounds
 {
-  Vec3  lo{3e38f, 3e38f, 3e38f};
-  Vec3  hi{-3e38f, -3e38f, -3e38f};
+  Vec3  lo{kHuge, kHuge, kHuge};
+  Vec3  hi{-kHuge, -kHuge, -kHuge};
   float diagonal() const;
 };
 Bounds meshBounds(const TriangleMesh& mesh);
@@ -46,8 +46,23 @@ struct PrimaryFrame
   std::vector<Hit> hits;
 };
 
-// Ray direction of pixel (x, y) through its centre.
-void primaryRay(const Camera& camera, uint32_t width, uint32_t height, uint32_t x, uint32_t y, float direction[3]);
+// A camera's primary rays at one image size: the basis, the field of view's
+// scale and the aspect ratio are worked out once per view, so a ray costs
+// only its pixel's offset and one normalisation.
+class CameraRays
+{
+public:
+  CameraRays(const Camera& camera, uint32_t width, uint32_t height);
+  const float* origin() const { return m_origin; }
+  // Ray direction of pixel (x, y) through its centre, of unit length.
+  void direction(uint32_t x, uint32_t y, float direction[3]) const;
+
+private:
+  float    m_origin[3];
+  Vec3     m_forward, m_right, m_up;
+  float    m_scale, m_aspect;
+  uint32_t m_width, m_height;
+};
 
 // The AO sample directions are cosine-weighted around the normal facing the
 // viewer; their random numbers hash (view, pixel, sample), so every run and
@@ -72,11 +87,11 @@ struct TracedView
   std::vector<float> cycles;
   TraceTimes         times;
 };
-TracedView traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
-                     uint32_t viewIndex, const Bounds& bounds, const TraceSettings& settings);
+TracedView traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+                     const TraceSettings& settings);
 // The same into `out`, reusing its storage (no allocation when traced again).
-void traceView(RTCScene scene, Structure kind, const ClusteredStructures* clusters, const Camera& camera,
-               uint32_t viewIndex, const Bounds& bounds, const TraceSettings& settings, TracedView& out);
+void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+               const TraceSettings& settings, TracedView& out);
 
 // Cluster visits of every primary ray and the sum over each pixel's AO rays,
 // through the counting structure; also its primary hits, for the agreement

@@ -183,13 +183,12 @@ TEST(Structures, KnownVisitCounts)
   // A ray that misses everything visits no cluster.
   const float origin[3]{50, 50, 2}, away[3]{0, 0, 1};
   uint32_t    visits = 7;
-  const Hit   miss   = intersect(structures.counting(), Structure::counting, &structures, origin, away, 1e30f, &visits);
+  const Hit   miss   = intersect(structures.countingTarget(), origin, away, 1e30f, &visits);
   EXPECT_EQ(miss.triangle, kNoHit);
   EXPECT_EQ(visits, 0u);
   // And between the quads, straight down: no box contains x = 50.
   const float down[3]{0, 0, -1};
-  EXPECT_EQ(intersect(structures.counting(), Structure::counting, &structures, origin, down, 1e30f, &visits).triangle,
-            kNoHit);
+  EXPECT_EQ(intersect(structures.countingTarget(), origin, down, 1e30f, &visits).triangle, kNoHit);
   EXPECT_EQ(visits, 0u);
 }
 
