@@ -1,12 +1,15 @@
 # The clusterlab command and the modules it is made of.
 find_package(TBB REQUIRED)
 
-# clusterlab_scene: meshes (procedural and glTF) and cluster statistics;
-# linked by the command, the benchmarks and clusterlib's scene tests. The root
-# CMakeLists.txt adds this folder for any of them; the rest needs the harness.
-add_library(clusterlab_scene STATIC src/mesh.cpp src/procedural.cpp src/gltf_loader.cpp src/cluster_stats.cpp)
+# clusterlab_scene: meshes (procedural, glTF, the shared scenes), clusterlib's
+# input for them and cluster statistics; no Embree. Linked by the command,
+# the benchmarks and clusterlib's scene tests. The root CMakeLists.txt adds
+# this folder for any of them; the rest needs the harness.
+add_library(clusterlab_scene STATIC src/mesh.cpp src/procedural.cpp src/gltf_loader.cpp src/cluster_stats.cpp
+                                    src/clusterlib_input.cpp src/shared_scenes.cpp)
 target_include_directories(clusterlab_scene PUBLIC src)
 target_link_libraries(clusterlab_scene PUBLIC clusterlib)
+target_compile_definitions(clusterlab_scene PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(clusterlab_scene)
 # tinygltf's header is not clean under our warnings; only its one file is relaxed.
 set_source_files_properties(src/gltf_loader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-pedantic;-Wno-unused-parameter")
@@ -30,7 +33,8 @@ if(CLUSTERLAB_BUILD_HARNESS)
   # Everything of the command but main(), so tests and benchmarks link the
   # same code.
   add_library(clusterlab_harness STATIC
-    src/embree_layer.cpp src/environment.cpp src/images.cpp src/methods.cpp src/metrics.cpp src/run.cpp src/tracing.cpp)
+    src/embree_layer.cpp src/environment.cpp src/images.cpp src/methods.cpp src/metrics.cpp src/pictures.cpp
+    src/report.cpp src/run.cpp src/tracing.cpp)
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
                                                   ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
   target_compile_definitions(clusterlab_harness PRIVATE CLUSTERLAB_GIT_COMMIT="${CLUSTERLAB_GIT_COMMIT}"

@@ -20,6 +20,17 @@ void growBox(nvcluster_AABB& into, const nvcluster_AABB& b)
   }
 }
 
+uint32_t uniqueVertexCount(std::span<const uint32_t> indices, const nvcluster_Range& cluster,
+                           std::span<const uint32_t> items, std::vector<uint32_t>& scratch)
+{
+  scratch.clear();
+  for(uint32_t k = cluster.offset; k < cluster.offset + cluster.count; ++k)
+    for(uint32_t j = 0; j < 3; ++j)
+      scratch.push_back(indices[size_t(items[k]) * 3 + j]);
+  std::sort(scratch.begin(), scratch.end());
+  return uint32_t(std::unique(scratch.begin(), scratch.end()) - scratch.begin());
+}
+
 ClusterStats clusterStats(std::span<const nvcluster_AABB> boxes, std::span<const nvcluster_Range> clusters,
                           std::span<const uint32_t> items, uint32_t maxClusterSize)
 {

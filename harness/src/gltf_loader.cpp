@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 
 namespace clusterlab {
 namespace {
@@ -85,34 +86,35 @@ bool readFileInsideFolder(std::vector<unsigned char>* out, std::string* err, con
   return tinygltf::ReadWholeFile(out, err, path, user);
 }
 
+// Walks the model's nodes into the scene; every failure throws
+// std::runtime_error with a one-line reason (without the file's path).
 struct Loader
 {
-  const tinygltf::Model&    model;
-  TriangleMesh&             mesh;
-  std::string&              error;
-  std::vector<Camera>*      cameras;
-  std::vector<std::string>* warnings;
+  const tinygltf::Model& model;
+  GltfScene&             scene;
+
+  [[noreturn]] static void fail(const std::string& message) { throw std::runtime_error(message); }
 
   // A typed view of an accessor's elements, checked against its buffer.
-  bool accessorBytes(int index, int expectedType, const unsigned char*& data, size_t& stride, size_t& count,
+  void accessorBytes(int index, int expectedType, const unsigned char*& data, size_t& stride, size_t& count,
                      int& componentType)
   {
     if(index < 0 || size_t(index) >= model.accessors.size())
-      return fail("accessor index out of range");
+      fail("accessor index out of range");
     const tinygltf::Accessor& a = model.accessors[size_t(index)];
     if(a.type != expectedType)
-      return fail("accessor " + std::to_string(index) + " has an unexpected type");
+      fail("accessor " + std::to_string(index) + " has an unexpected type");
     if(a.sparse.isSparse)
-      return fail("sparse accessors are not supported");
+      fail("sparse accessors are not supported");
     if(a.bufferView < 0 || size_t(a.bufferView) >= model.bufferViews.size())
-      return fail("accessor " + std::to_string(index) + " has no valid buffer view");
+      fail("accessor " + std::to_string(index) + " has no valid buffer view");
     const tinygltf::BufferView& v = model.bufferViews[size_t(a.bufferView)];
     if(v.buffer < 0 || size_t(v.buffer) >= model.buffers.size())
-      return fail("buffer view " + std::to_string(a.bufferView) + " has no valid buffer");
+      fail("buffer view " + std::to_string(a.bufferView) + " has no valid buffer");
     const size_t componentSize = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType)));
     const size_t components    = size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
     if(componentSize == 0 || components == 0 || componentSize > 8)
-      return fail("accessor " + std::to_string(index) + " has an invalid component type");
+      fail("accessor " + std::to_string(index) + " has an invalid component type");
     const size_t elementSize = componentSize * components;
     stride                   = v.byteStride ? v.byteStride : elementSize;
     count                    = a.count;
@@ -120,40 +122,32 @@ struct Loader
     const size_t bufferSize  = model.buffers[size_t(v.buffer)].data.size();
     const size_t end         = count == 0 ? 0 : a.byteOffset + (count - 1) * stride + elementSize;
     if(v.byteOffset > bufferSize || v.byteLength > bufferSize - v.byteOffset || end > v.byteLength)
-      return fail("accessor " + std::to_string(index) + " reaches outside its buffer");
+      fail("accessor " + std::to_string(index) + " reaches outside its buffer");
     data = model.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
-    return true;
   }
 
-  bool fail(const std::string& message)
-  {
-    error = message;
-    return false;
-  }
-
-  bool addPrimitive(const tinygltf::Primitive& prim, const Matrix& world, const std::string& meshName)
+  void addPrimitive(const tinygltf::Primitive& prim, const Matrix& world, const std::string& meshName)
   {
     if(prim.extensions.count("KHR_draco_mesh_compression") || prim.extensions.count("EXT_meshopt_compression"))
-      return fail("mesh '" + meshName + "' uses a compression extension, which is not supported");
+      fail("mesh '" + meshName + "' uses a compression extension, which is not supported");
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if(mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
     {
       // Points and lines have no surface to trace.
-      if(warnings)
-        warnings->push_back("skipping a primitive of mesh '" + meshName + "': mode " + std::to_string(mode) +
-                            " is not triangles");
-      return true;
+      scene.warnings.push_back("skipping a primitive of mesh '" + meshName + "': mode " + std::to_string(mode) +
+                               " is not triangles");
+      return;
     }
     const auto position = prim.attributes.find("POSITION");
     if(position == prim.attributes.end())
-      return fail("mesh '" + meshName + "' has a primitive without POSITION");
+      fail("mesh '" + meshName + "' has a primitive without POSITION");
     const unsigned char* data   = nullptr;
     size_t               stride = 0, vertexCount = 0;
     int                  componentType = 0;
-    if(!accessorBytes(position->second, TINYGLTF_TYPE_VEC3, data, stride, vertexCount, componentType))
-      return false;
+    accessorBytes(position->second, TINYGLTF_TYPE_VEC3, data, stride, vertexCount, componentType);
     if(componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-      return fail("mesh '" + meshName + "' has non-float positions");
+      fail("mesh '" + meshName + "' has non-float positions");
+    TriangleMesh&  mesh = scene.mesh;
     const uint32_t base = uint32_t(mesh.positions.size());
     for(size_t v = 0; v < vertexCount; ++v)
     {
@@ -164,7 +158,7 @@ struct Loader
         w[size_t(row)] = float(world[size_t(row)] * p[0] + world[size_t(4 + row)] * p[1] +
                                world[size_t(8 + row)] * p[2] + world[size_t(12 + row)]);
       if(!std::isfinite(w[0]) || !std::isfinite(w[1]) || !std::isfinite(w[2]))
-        return fail("mesh '" + meshName + "' has a non-finite vertex position");
+        fail("mesh '" + meshName + "' has a non-finite vertex position");
       mesh.positions.push_back(w);
     }
 
@@ -172,8 +166,7 @@ struct Loader
     if(prim.indices >= 0)
     {
       size_t indexCount = 0;
-      if(!accessorBytes(prim.indices, TINYGLTF_TYPE_SCALAR, data, stride, indexCount, componentType))
-        return false;
+      accessorBytes(prim.indices, TINYGLTF_TYPE_SCALAR, data, stride, indexCount, componentType);
       indices.resize(indexCount);
       for(size_t k = 0; k < indexCount; ++k)
       {
@@ -189,9 +182,9 @@ struct Loader
         else if(componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
           std::memcpy(&indices[k], e, 4);
         else
-          return fail("mesh '" + meshName + "' has indices of an invalid component type");
+          fail("mesh '" + meshName + "' has indices of an invalid component type");
         if(indices[k] >= vertexCount)
-          return fail("mesh '" + meshName + "' has an index out of range");
+          fail("mesh '" + meshName + "' has an index out of range");
       }
     }
     else
@@ -213,18 +206,17 @@ struct Loader
     else
       for(size_t k = 1; k + 1 < n; ++k)
         mesh.triangles.push_back({base + indices[k], base + indices[k + 1], base + indices[0]});
-    return true;
   }
 
-  bool addNode(int index, const Matrix& parent, int depth)
+  void addNode(int index, const Matrix& parent, int depth)
   {
     if(index < 0 || size_t(index) >= model.nodes.size())
-      return fail("node index out of range");
+      fail("node index out of range");
     if(depth > 256)
-      return fail("node hierarchy too deep or cyclic");
+      fail("node hierarchy too deep or cyclic");
     const tinygltf::Node& node  = model.nodes[size_t(index)];
     const Matrix          world = multiply(parent, nodeMatrix(node));
-    if(node.camera >= 0 && cameras && size_t(node.camera) < model.cameras.size() &&
+    if(node.camera >= 0 && size_t(node.camera) < model.cameras.size() &&
        model.cameras[size_t(node.camera)].type == "perspective")
     {
       // glTF cameras look down -z with +y up, in the node's frame.
@@ -236,36 +228,29 @@ struct Loader
         c.up[size_t(row)]       = float(world[size_t(4 + row)]);
       }
       c.yfov = float(model.cameras[size_t(node.camera)].perspective.yfov);
-      cameras->push_back(c);
+      scene.cameras.push_back(c);
     }
     if(node.mesh >= 0)
     {
       if(size_t(node.mesh) >= model.meshes.size())
-        return fail("mesh index out of range");
+        fail("mesh index out of range");
       const tinygltf::Mesh& m = model.meshes[size_t(node.mesh)];
       for(const tinygltf::Primitive& prim : m.primitives)
-        if(!addPrimitive(prim, world, m.name))
-          return false;
+        addPrimitive(prim, world, m.name);
     }
     for(int child : node.children)
-      if(!addNode(child, world, depth + 1))
-        return false;
-    return true;
+      addNode(child, world, depth + 1);
   }
 };
 
 }  // namespace
 
-bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error, std::vector<Camera>* cameras,
-              std::vector<std::string>* warnings)
+GltfScene loadGltf(const std::string& path)
 {
   namespace fs = std::filesystem;
   std::error_code ec;
   if(!fs::is_regular_file(path, ec))
-  {
-    error = path + ": no such file";
-    return false;
-  }
+    throw std::runtime_error(path + ": no such file");
   tinygltf::Model       model;
   tinygltf::TinyGLTF    loader;
   std::string           warning, loadError;
@@ -279,36 +264,49 @@ bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error, s
   if(!ok)
   {
     const size_t newline = loadError.find('\n');
-    error                = path + ": " + (loadError.empty() ? "not a valid glTF file" : loadError.substr(0, newline));
-    return false;
+    throw std::runtime_error(path + ": " +
+                             (loadError.empty() ? "not a valid glTF file" : loadError.substr(0, newline)));
   }
   for(const std::string& extension : model.extensionsRequired)
     if(extension == "KHR_draco_mesh_compression" || extension == "EXT_meshopt_compression" ||
        extension == "KHR_mesh_quantization")
-    {
-      error = path + ": requires the extension " + extension + ", which is not supported";
-      return false;
-    }
-  Loader       l{model, mesh, error, cameras, warnings};
+      throw std::runtime_error(path + ": requires the extension " + extension + ", which is not supported");
+  GltfScene    scene;
+  Loader       l{model, scene};
   const Matrix identity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  bool         ok2 = true;
-  if(!model.scenes.empty())
+  try
   {
-    const size_t scene =
-        model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
-    for(int node : model.scenes[scene].nodes)
-      ok2 = ok2 && l.addNode(node, identity, 0);
+    if(!model.scenes.empty())
+    {
+      const size_t root =
+          model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
+      for(int node : model.scenes[root].nodes)
+        l.addNode(node, identity, 0);
+    }
+    else
+      for(const tinygltf::Mesh& mesh : model.meshes)
+        for(const tinygltf::Primitive& prim : mesh.primitives)
+          l.addPrimitive(prim, identity, mesh.name);
   }
-  else
-    for(size_t m = 0; m < model.meshes.size() && ok2; ++m)
-      for(const tinygltf::Primitive& prim : model.meshes[m].primitives)
-        ok2 = ok2 && l.addPrimitive(prim, identity, model.meshes[m].name);
-  if(!ok2)
+  catch(const std::runtime_error& e)
   {
-    error = path + ": " + error;
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  return scene;
+}
+
+bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error)
+{
+  try
+  {
+    mesh = loadGltf(path).mesh;
+    return true;
+  }
+  catch(const std::runtime_error& e)
+  {
+    error = e.what();
     return false;
   }
-  return true;
 }
 
 }  // namespace clusterlab

@@ -1,15 +1,12 @@
 // clusterlab: measure what clusterings cost a ray tracer. The command line
-// only; the pipeline is in run.cpp.
+// only: it fills RunOptions; run.cpp checks them (validateOptions) and runs.
 #include "methods.hpp"
 #include "run.hpp"
 
 #include <CLI/CLI.hpp>
-#include <tbb/global_control.h>
 
 #include <cstdio>
-#include <memory>
 #include <sstream>
-#include <stdexcept>
 
 int main(int argc, char** argv)
 {
@@ -22,6 +19,7 @@ int main(int argc, char** argv)
 
   RunOptions  options;
   std::string methodList = "clusterlib,morton,index";
+  std::string adjacency  = adjacencyName(options.cluster.adjacency);
   CLI::App*   run =
       app.add_subcommand("run", "Cluster a scene, trace it, write a results folder (run.json, images, summary)");
   run->add_option("--scene", options.scene, "A built-in scene (clusterlab scenes) or a .gltf/.glb file")
@@ -29,8 +27,7 @@ int main(int argc, char** argv)
   run->add_option("--triangles", options.triangles, "Triangle budget of a built-in scene")
       ->capture_default_str()
       ->check(CLI::Range(2u, 100000000u));
-  run->add_option("--method", methodList, "Comma-separated methods: clusterlib, index, morton, random, meshopt, flat")
-      ->capture_default_str();
+  run->add_option("--method", methodList, "Comma-separated methods: " + listedMethodNames())->capture_default_str();
   run->add_option("--min-size", options.cluster.minSize, "clusterlib minClusterSize")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -50,9 +47,9 @@ int main(int argc, char** argv)
       ->capture_default_str();
   run->add_option("--underfill-vertices", options.cluster.underfillVertices, "clusterlib costUnderfillVertices")
       ->capture_default_str();
-  run->add_option("--adjacency", options.cluster.adjacency, "clusterlib connection weights: none, edges, vertices")
+  run->add_option("--adjacency", adjacency, "clusterlib connection weights: none, edges, vertices")
       ->capture_default_str()
-      ->check(CLI::IsMember({"none", "edges", "vertices"}));
+      ->check(CLI::IsMember(adjacencyNames()));
   run->add_option("--clusters", options.clustersFile, "Evaluate this .clu clustering instead of making one")
       ->check(CLI::ExistingFile);
   run->add_option("--export-clusters", options.exportClusters, "Write METHOD.clu for each method run into this folder");
@@ -101,24 +98,10 @@ int main(int argc, char** argv)
     options.methods.clear();
     std::stringstream list(methodList);
     for(std::string m; std::getline(list, m, ',');)
-    {
-      if(!isClusteringMethod(m))
-        throw std::runtime_error("unknown method '" + m + "' (clusterlib, index, morton, random, meshopt, flat)");
       options.methods.push_back(m);
-    }
-    if(options.methods.empty())
-      throw std::runtime_error("--method lists no method");
-    if(options.cluster.minSize > options.cluster.maxSize)
-      throw std::runtime_error("--min-size must not exceed --max-size");
-    if(options.cluster.maxVertices != 0 && options.cluster.maxVertices < 3)
-      throw std::runtime_error("--max-vertices must be 0 (no limit) or at least 3, a triangle's vertices");
+    options.cluster.adjacency = *parseAdjacency(adjacency);  // IsMember checked the name
     for(int i = 0; i < argc; ++i)
       options.commandLine += (i ? " " : "") + std::string(argv[i]);
-    // --threads limits every parallel step: clustering, builds and tracing.
-    std::unique_ptr<tbb::global_control> threadLimit;
-    if(options.trace.threads > 0)
-      threadLimit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                          size_t(options.trace.threads));
     const std::string folder = runClusterlab(options);
     std::printf("results: %s\n", folder.c_str());
     return 0;

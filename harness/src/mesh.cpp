@@ -36,4 +36,13 @@ ClusterItems triangleItems(const TriangleMesh& mesh)
   return items;
 }
 
+std::vector<uint32_t> flattenIndices(const TriangleMesh& mesh)
+{
+  std::vector<uint32_t> indices;
+  indices.reserve(mesh.triangles.size() * 3);
+  for(const Tri& t : mesh.triangles)
+    indices.insert(indices.end(), t.begin(), t.end());
+  return indices;
+}
+
 }  // namespace clusterlab

@@ -62,11 +62,23 @@ struct Camera
   float yfov = 0.8f;
 };
 
-// Loads every triangle primitive of a glTF 2.0 file (.glb or .gltf), in scene
-// order with node transforms applied, and the file's perspective cameras.
-// Primitives that are not triangles are skipped with a warning. On failure
-// returns false and sets error to one line.
-bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error, std::vector<Camera>* cameras = nullptr,
-              std::vector<std::string>* warnings = nullptr);
+// Every triangle primitive of a glTF 2.0 file (.glb or .gltf), in scene order
+// with node transforms applied, and the file's perspective cameras.
+// Primitives that are not triangles are skipped with a warning each.
+struct GltfScene
+{
+  TriangleMesh             mesh;
+  std::vector<Camera>      cameras;
+  std::vector<std::string> warnings;
+};
+// Throws std::runtime_error with a one-line reason that starts with the path.
+GltfScene loadGltf(const std::string& path);
+// The same for callers that want a flag and the reason: only
+// clusterlib/tests/test_util.cpp, until it takes the throwing form.
+bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error);
+
+// The triangles' vertex indices in one array, 3 per triangle (the layout
+// clusterlib and meshoptimizer take).
+std::vector<uint32_t> flattenIndices(const TriangleMesh& mesh);
 
 }  // namespace clusterlab

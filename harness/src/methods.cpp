@@ -1,7 +1,8 @@
 #include "methods.hpp"
 
+#include "timing.hpp"
+
 #include <nvcluster/nvcluster.h>
-#include <nvcluster/nvcluster_connections.hpp>
 #include <nvcluster/nvcluster_storage.hpp>
 
 #include <meshoptimizer.h>
@@ -69,13 +70,19 @@ Clustering mortonChunks(const ClusterItems& items, uint32_t size)
   return chunks("morton", std::move(order), size);
 }
 
-// Fisher-Yates with splitmix64: the same order on every platform.
-Clustering randomChunks(uint32_t count, uint32_t size)
+std::vector<uint32_t> inFileOrder(uint32_t count)
 {
   std::vector<uint32_t> order(count);
   std::iota(order.begin(), order.end(), 0u);
-  uint64_t state = 0x9e3779b97f4a7c15ull;
-  auto     next  = [&state] {
+  return order;
+}
+
+// Fisher-Yates with splitmix64: the same order on every platform.
+Clustering randomChunks(uint32_t count, uint32_t size)
+{
+  std::vector<uint32_t> order = inFileOrder(count);
+  uint64_t              state = 0x9e3779b97f4a7c15ull;
+  auto                  next  = [&state] {
     uint64_t z = (state += 0x9e3779b97f4a7c15ull);
     z          = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
     z          = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
@@ -86,57 +93,50 @@ Clustering randomChunks(uint32_t count, uint32_t size)
   return chunks("random", std::move(order), size);
 }
 
-Clustering clusterlibClusters(const TriangleMesh& mesh, const ClusterItems& items, const ClusterSettings& s,
-                              bool parallel)
+Clustering clusterlibClusters(const MethodInput& in)
 {
-  nvcluster_Config config{};
-  config.minClusterSize            = s.minSize;
-  config.maxClusterSize            = s.maxSize;
-  config.costUnderfill             = s.underfill;
-  config.costOverlap               = s.overlap;
-  config.preSplitThreshold         = s.presplit;
-  config.maxClusterVertices        = s.maxVertices == 0 ? ~0u : s.maxVertices;
-  config.costUnderfillVertices     = s.underfillVertices;
-  nvcluster_Input            input = items.input();
-  nvcluster::ItemConnections connections;
-  std::vector<uint32_t>      indices;
-  if(s.adjacency != "none" || s.maxVertices != 0)
-    for(const Tri& t : mesh.triangles)
-      indices.insert(indices.end(), t.begin(), t.end());
-  if(s.adjacency == "edges" || s.adjacency == "vertices")
-  {
-    connections =
-        nvcluster::makeTriangleConnections(indices.data(), uint32_t(mesh.triangles.size()),
-                                           s.adjacency == "edges" ? nvcluster::TriangleAdjacency::SharedEdges
-                                                                  : nvcluster::TriangleAdjacency::SharedVertices);
-    connections.attach(input);
-  }
-  else if(s.maxVertices != 0)
-  {
-    input.itemVertices = indices.data();
-    input.vertexCount  = uint32_t(mesh.positions.size());
-  }
+  const ClusterSettings& s = in.settings;
+  nvcluster_Config       config{};
+  config.minClusterSize                   = s.minSize;
+  config.maxClusterSize                   = s.maxSize;
+  config.costUnderfill                    = s.underfill;
+  config.costOverlap                      = s.overlap;
+  config.preSplitThreshold                = s.presplit;
+  config.maxClusterVertices               = s.maxVertices == 0 ? ~0u : s.maxVertices;
+  config.costUnderfillVertices            = s.underfillVertices;
+  const bool                  vertexLimit = s.maxVertices != 0;
+  const std::vector<uint32_t> indices =
+      s.adjacency != Adjacency::none || vertexLimit ? flattenIndices(in.mesh) : std::vector<uint32_t>();
+  const ClusterlibInput input =
+      makeClusterlibInput(in.items, indices, uint32_t(in.mesh.positions.size()), s.adjacency, vertexLimit);
   nvcluster_ContextCreateInfo info{};
-  info.parallelize          = parallel ? NVCLUSTER_TRUE : NVCLUSTER_FALSE;
+  info.parallelize          = in.parallel ? NVCLUSTER_TRUE : NVCLUSTER_FALSE;
   nvcluster_Context context = nullptr;
   if(nvcluster_Result r = nvclusterCreateContext(&info, &context); r != NVCLUSTER_SUCCESS)
     throw std::runtime_error(std::string("clusterlib: ") + nvclusterResultString(r));
   nvcluster::ClusterStorage storage;
-  const nvcluster_Result    result = nvcluster::generateClusters(context, config, input, storage);
+  const nvcluster_Result    result = nvcluster::generateClusters(context, config, input.input, storage);
   nvclusterDestroyContext(context);
   if(result != NVCLUSTER_SUCCESS)
     throw std::runtime_error(std::string("clusterlib: ") + nvclusterResultString(result));
   return Clustering{"clusterlib", std::move(storage.clusterItemRanges), std::move(storage.items)};
 }
 
-Clustering meshoptClusters(const TriangleMesh& mesh, const ClusterSettings& s)
+// meshoptimizer's bounds: triangles in multiples of 4 up to 512, at most 255
+// vertices (its default when there is no limit).
+ClusterLimits meshoptLimits(const ClusterSettings& s)
 {
-  const size_t          maxTriangles = std::clamp<size_t>(s.maxSize / 4 * 4, 4, 512);
-  const size_t          maxVertices  = std::clamp<size_t>(s.maxVertices == 0 ? 255 : s.maxVertices, 3, 255);
-  std::vector<uint32_t> indices;
-  for(const Tri& t : mesh.triangles)
-    indices.insert(indices.end(), t.begin(), t.end());
-  const size_t                 bound = meshopt_buildMeshletsBound(indices.size(), maxVertices, maxTriangles);
+  return {std::clamp<uint32_t>(s.maxSize / 4 * 4, 4, 512),
+          std::clamp<uint32_t>(s.maxVertices == 0 ? 255 : s.maxVertices, 3, 255)};
+}
+
+Clustering meshoptClusters(const MethodInput& in)
+{
+  const TriangleMesh&          mesh         = in.mesh;
+  const ClusterLimits          limits       = meshoptLimits(in.settings);
+  const size_t                 maxTriangles = limits.triangles, maxVertices = limits.vertices;
+  const std::vector<uint32_t>  indices = flattenIndices(mesh);
+  const size_t                 bound   = meshopt_buildMeshletsBound(indices.size(), maxVertices, maxTriangles);
   std::vector<meshopt_Meshlet> meshlets(bound);
   std::vector<unsigned int>    meshletVertices(bound * maxVertices);
   std::vector<unsigned char>   meshletTriangles(bound * maxTriangles * 3);
@@ -173,44 +173,110 @@ Clustering meshoptClusters(const TriangleMesh& mesh, const ClusterSettings& s)
   return c;
 }
 
-}  // namespace
-
-const std::vector<std::string>& clusteringMethods()
+ClusterLimits sizeLimit(const ClusterSettings& s)
 {
-  static const std::vector<std::string> methods{"clusterlib", "index", "morton", "random", "meshopt", "flat"};
-  return methods;
+  return {s.maxSize, 0};
 }
 
-bool isClusteringMethod(const std::string& name)
+ClusterLimits noLimit(const ClusterSettings&)
 {
-  const auto& m = clusteringMethods();
-  return std::find(m.begin(), m.end(), name) != m.end();
+  return {};
+}
+
+std::vector<ConfigValue> noConfig(const ClusterSettings&)
+{
+  return {};
+}
+
+std::vector<ConfigValue> sizeConfig(const ClusterSettings& s)
+{
+  return {{"max_size", s.maxSize}};
+}
+
+std::vector<ConfigValue> clusterlibConfig(const ClusterSettings& s)
+{
+  return {{"max_size", s.maxSize},
+          {"min_size", s.minSize},
+          {"cost_underfill", s.underfill},
+          {"cost_overlap", s.overlap},
+          {"presplit_threshold", s.presplit},
+          {"max_vertices", s.maxVertices},
+          {"cost_underfill_vertices", s.underfillVertices},
+          {"adjacency", adjacencyName(s.adjacency)}};
+}
+
+// The vertex default without meshoptimizer's clamp, as run.json has always
+// recorded it.
+std::vector<ConfigValue> meshoptConfig(const ClusterSettings& s)
+{
+  return {{"max_size", s.maxSize}, {"max_vertices", s.maxVertices == 0 ? 255u : s.maxVertices}};
+}
+
+const std::vector<ClusteringMethod> kMethods{
+    {"clusterlib", "nvcluster with every knob", false, clusterlibClusters,
+     [](const ClusterSettings& s) {
+       return ClusterLimits{s.maxSize, s.maxVertices};
+     },
+     clusterlibConfig},
+    {"index", "chunks of max-size triangles in file order", false,
+     [](const MethodInput& in) {
+       return chunks("index", inFileOrder(uint32_t(in.mesh.triangles.size())), in.settings.maxSize);
+     },
+     sizeLimit, sizeConfig},
+    {"morton", "chunks after a Morton sort of the centroids", false,
+     [](const MethodInput& in) { return mortonChunks(in.items, in.settings.maxSize); }, sizeLimit, sizeConfig},
+    {"random", "chunks of a shuffled order", false,
+     [](const MethodInput& in) { return randomChunks(uint32_t(in.mesh.triangles.size()), in.settings.maxSize); },
+     sizeLimit, sizeConfig},
+    {"meshopt", "meshoptimizer's meshlets", false, meshoptClusters, meshoptLimits, meshoptConfig},
+    {"flat", "no clusters: the reference", false, nullptr, noLimit, noConfig},
+    {"file", "the clustering of a .clu file (--clusters)", true,
+     [](const MethodInput& in) { return readClu(in.clustersFile, uint32_t(in.mesh.triangles.size())); }, noLimit,
+     noConfig},
+};
+
+}  // namespace
+
+const std::vector<ClusteringMethod>& clusteringMethods()
+{
+  return kMethods;
+}
+
+const ClusteringMethod* findMethod(const std::string& name)
+{
+  for(const ClusteringMethod& m : kMethods)
+    if(m.name == name)
+      return &m;
+  return nullptr;
+}
+
+std::string listedMethodNames()
+{
+  std::string names;
+  for(const ClusteringMethod& m : kMethods)
+    if(!m.readsClusters)
+      names += (names.empty() ? "" : ", ") + m.name;
+  return names;
+}
+
+Clustering makeClustering(const ClusteringMethod& method, const MethodInput& input, double& seconds)
+{
+  if(method.make == nullptr)
+    throw std::runtime_error("method '" + method.name + "' makes no clusters");
+  const auto start = std::chrono::steady_clock::now();
+  Clustering c     = method.make(input);
+  seconds          = method.readsClusters ? 0.0 : secondsSince(start);
+  return c;
 }
 
 Clustering makeClustering(const std::string& method, const TriangleMesh& mesh, const ClusterItems& items,
                           const ClusterSettings& settings, bool parallel, double& seconds)
 {
-  const auto     start = std::chrono::steady_clock::now();
-  const uint32_t n     = uint32_t(mesh.triangles.size());
-  Clustering     c;
-  if(method == "clusterlib")
-    c = clusterlibClusters(mesh, items, settings, parallel);
-  else if(method == "index")
-  {
-    std::vector<uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    c = chunks("index", std::move(order), settings.maxSize);
-  }
-  else if(method == "morton")
-    c = mortonChunks(items, settings.maxSize);
-  else if(method == "random")
-    c = randomChunks(n, settings.maxSize);
-  else if(method == "meshopt")
-    c = meshoptClusters(mesh, settings);
-  else
-    throw std::runtime_error("unknown clustering method '" + method + "'");
-  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return c;
+  const ClusteringMethod* m = findMethod(method);
+  if(m == nullptr)
+    throw std::runtime_error("unknown clustering method '" + method + "' (" + listedMethodNames() + ")");
+  const std::string noFile;
+  return makeClustering(*m, MethodInput{mesh, items, settings, noFile, parallel}, seconds);
 }
 
 void validateClustering(const Clustering& c, uint32_t triangleCount, uint32_t maxSize)

@@ -117,22 +117,20 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
   const double rootHalfArea = boxHalfArea(root);
 
   std::vector<nvcluster_AABB> clusterBoxes(clustering.ranges.size());
+  const std::vector<uint32_t> indices = flattenIndices(mesh);
   std::vector<uint32_t>       vertices;
   double                      bottomCost = 0.0;
   for(size_t c = 0; c < clustering.ranges.size(); ++c)
   {
     const nvcluster_Range       r = clustering.ranges[c];
     std::vector<nvcluster_AABB> own;
-    vertices.clear();
     for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
     {
       const uint32_t t = clustering.items[k];
       growBox(clusterBoxes[c], items.boxes[t]);
       own.push_back(items.boxes[t]);
-      vertices.insert(vertices.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
     }
-    std::sort(vertices.begin(), vertices.end());
-    const uint32_t unique = uint32_t(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
+    const uint32_t unique = uniqueVertexCount(indices, r, clustering.items, vertices);
     m.meanUniqueVertices += unique;
     m.maxUniqueVertices = std::max(m.maxUniqueVertices, unique);
     if(m.sizeHistogram.size() <= r.count)

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cluster_stats.hpp"
-#include "embree_layer.hpp"
+#include "clustering.hpp"
 #include "mesh.hpp"
 
 #include <cstdint>

@@ -1,9 +1,25 @@
-// `clusterlab run`: the whole pipeline, from a scene to a results folder.
+// `clusterlab run`, as a sequence of stages that return plain structs:
+//
+//   validateOptions   the one place options are checked
+//   prepareScene      the mesh, its clustering items, bounds and views
+//   measureFlat       the flat reference: build, warm-up, timed traces, hits
+//   measureMethod     one clustering method against that reference
+//   assembleRecord    everything run.json and summary.txt report
+//   writePictures     the images (pictures.hpp)
+//   writeReport       run.json and summary.txt (report.hpp)
+//
+// runClusterlab runs them in that order. A sweep prepares the scene and
+// measures flat once, then calls measureMethod for each method and config.
 #pragma once
 
+#include "embree_layer.hpp"
+#include "environment.hpp"
 #include "methods.hpp"
+#include "metrics.hpp"
 #include "tracing.hpp"
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,18 +33,35 @@ struct RunOptions
   ClusterSettings          cluster;
   std::string              clustersFile;    // evaluate this .clu instead of making one
   std::string              exportClusters;  // folder for METHOD.clu
-  TraceSettings            trace;
-  uint32_t                 views = 1;
-  std::string              out;  // results folder; default results/runs/SCENE-TIME
-  bool                     images = true;
-  std::string              commandLine;
+  // trace.threads is the run's thread limit: clustering, builds and tracing.
+  TraceSettings trace;
+  uint32_t      views = 1;
+  std::string   out;  // results folder; default results/runs/SCENE-TIME
+  bool          images = true;
+  std::string   commandLine;
 };
 
-// Runs and writes the results folder; returns its path. Throws
+// Runs every stage and writes the results folder; returns its path. Throws
 // std::runtime_error with a one-line reason.
 std::string runClusterlab(const RunOptions& options);
 
-// Loads a scene by built-in name or file path (with cameras when the file has
+// Limits every parallel step (clustering, builds, tracing) to `threads`
+// while it lives; 0: no limit. runClusterlab holds one; a caller of the
+// stages holds its own.
+class ThreadLimit
+{
+public:
+  explicit ThreadLimit(int threads);
+
+private:
+  std::shared_ptr<void> m_control;
+};
+
+// Checks the options; throws std::runtime_error with a one-line reason.
+// Returns the methods the run measures, in order: --clusters means "file".
+std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options);
+
+// A scene by built-in name or file path (with cameras when the file has
 // them). Throws std::runtime_error.
 struct LoadedScene
 {
@@ -38,5 +71,116 @@ struct LoadedScene
   std::vector<Camera> cameras;
 };
 LoadedScene loadScene(const std::string& scene, uint32_t triangles);
+
+// The scene as every later stage uses it.
+struct PreparedScene
+{
+  LoadedScene         loaded;
+  ClusterItems        items;
+  Bounds              bounds;
+  std::vector<Camera> views;  // the glTF cameras, or automatic views
+
+  uint32_t triangleCount() const { return uint32_t(loaded.mesh.triangles.size()); }
+};
+PreparedScene prepareScene(const RunOptions& options);
+
+// Rays, their wall time and the mean AO of the hits, summed over views.
+struct RayTotals
+{
+  double   primarySeconds = 0, aoSeconds = 0;
+  uint64_t primaryRays = 0, aoRays = 0;
+  double   aoSum    = 0;
+  uint64_t aoPixels = 0;
+
+  void   add(const TracedView& view);
+  double primaryMrays() const;
+  double aoMrays() const;
+  double meanAo() const;
+};
+// Two-level over flat throughput; 0 when flat measured none.
+double throughputRatio(double twoLevelMrays, double flatMrays);
+
+// The flat reference's figures, as the report gives them.
+struct FlatFigures
+{
+  BuildStats build;
+  double     sahCost = 0.0;
+  RayTotals  totals;
+};
+
+// The flat reference: its figures and every view's hits (the agreement check
+// of each method compares against them). View 0 has per-pixel times when the
+// run makes pictures.
+struct FlatReference
+{
+  FlatFigures             figures;
+  std::vector<TracedView> views;
+};
+FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, const TraceSettings& trace, bool pictures);
+
+// What view 0 of a method looks like, kept until every method ran so that
+// the heatmaps share one scale.
+struct MethodPictures
+{
+  std::vector<uint32_t> clusterOfPixel;  // ~0u for a miss
+  std::vector<float>    ao;
+  std::vector<float>    visits;  // primary visits per pixel
+  std::vector<float>    cycles;
+};
+
+// The figures only a clustering has.
+struct ClusterFigures
+{
+  ClusterMetrics metrics;
+  double         clusteringSeconds   = 0.0;
+  double         visitsPerPrimaryRay = 0.0;
+  double         visitsPerAoRay      = 0.0;
+  Agreement      agreement;  // two-level against flat, primary rays
+  BuildStats     bottom, top, countingTop;
+};
+
+struct MethodResult
+{
+  std::string                   method;
+  std::vector<ConfigValue>      config;
+  std::string                   source;    // the .clu a clustering was read from
+  RayTotals                     twoLevel;  // for flat: the flat reference's
+  std::optional<ClusterFigures> clusters;  // none for flat
+  std::optional<MethodPictures> pictures;  // when the run makes pictures
+};
+// Clusters the scene with `method` and options.cluster, checks, exports
+// (options.exportClusters), measures and traces the clustering against the
+// flat reference. Throws std::runtime_error, also when a hit disagrees.
+MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, const FlatReference& flat,
+                           const ClusteringMethod& method, const RunOptions& options);
+
+// The image files a run wrote, relative to its folder; empty without images.
+struct MethodPictureFiles
+{
+  std::string method, clusters, visits, time, visitsExr, timeExr;
+};
+struct PictureFiles
+{
+  std::string                     ao, comparison;
+  std::vector<MethodPictureFiles> methods;
+};
+
+// Everything the report writes.
+struct RunRecord
+{
+  std::string               commandLine;
+  Environment               environment;
+  TraceSettings             trace;
+  std::string               sceneName, sceneSource, cameraSource;  // cameras: "automatic" or "gltf"
+  uint32_t                  triangles = 0;
+  size_t                    vertices = 0, views = 0;
+  Bounds                    bounds;
+  FlatFigures               flat;
+  std::vector<MethodResult> methods;
+  PictureFiles              images;
+  double                    totalSeconds = 0.0;
+};
+RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, const FlatReference& flat,
+                         std::vector<MethodResult> methods);
 
 }  // namespace clusterlab

@@ -1,0 +1,20 @@
+// The run's images of view 0: flat's ambient occlusion and trace time, and
+// for each clustering its clusters, cluster visits and trace time (PNG, and
+// EXR of the raw values), then one comparison sheet. Heatmaps of one kind
+// share a scale across methods.
+#pragma once
+
+#include "run.hpp"
+
+#include <string>
+#include <vector>
+
+namespace clusterlab {
+
+// Writes the images into `folder` and returns their names. Methods without
+// pictures (flat) get none. Throws std::runtime_error when a file cannot be
+// written.
+PictureFiles writePictures(const std::string& folder, const FlatReference& flat,
+                           const std::vector<MethodResult>& methods, const TraceSettings& trace);
+
+}  // namespace clusterlab

@@ -1,0 +1,22 @@
+// The run's report: run.json and summary.txt. report.cpp is the only code
+// that knows run.json's schema; it formats a RunRecord and never reads
+// JSON back.
+#pragma once
+
+#include "run.hpp"
+
+#include <string>
+
+namespace clusterlab {
+
+// run.json's text (schema_version 1).
+std::string runJson(const RunRecord& record);
+
+// The table of methods, as the terminal and summary.txt show it.
+std::string summaryTable(const RunRecord& record);
+
+// Writes run.json and summary.txt into `folder` and prints the table on
+// stdout. Throws std::runtime_error when run.json cannot be written.
+void writeReport(const std::string& folder, const RunRecord& record);
+
+}  // namespace clusterlab
