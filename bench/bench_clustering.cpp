@@ -16,12 +16,14 @@
 // bytes_per_item (peak heap growth during one build, output arrays included,
 // over the item count); with a vertex limit, vertex_fill (mean unique vertices
 // per cluster / maxClusterVertices, counted from the index buffer).
+#include "bench_flags.hpp"
 #include "cluster_stats.hpp"
+#include "clusterlib_input.hpp"
 #include "heap_counter.hpp"
 #include "mesh.hpp"
+#include "shared_scenes.hpp"
 
 #include <nvcluster/nvcluster.h>
-#include <nvcluster/nvcluster_connections.hpp>
 #include <nvcluster/nvcluster_storage.hpp>
 
 #include <benchmark/benchmark.h>
@@ -33,7 +35,9 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,15 +53,6 @@ std::vector<std::string> splitList(const std::string& s, char separator)
   return parts;
 }
 
-std::string sharedScenePath(const std::string& name)
-{
-  for(const std::string& root :
-      {std::string(CLUSTERLAB_SOURCE_DIR) + "/../shared/scenes/", std::string("../shared/scenes/")})
-    if(std::filesystem::exists(root + name + ".glb"))
-      return root + name + ".glb";
-  return {};
-}
-
 struct NamedItems
 {
   std::string              name;
@@ -68,19 +63,10 @@ struct NamedItems
 
 void setMesh(NamedItems& named, const clusterlab::TriangleMesh& mesh)
 {
-  named.items = clusterlab::triangleItems(mesh);
-  named.indices.clear();
-  for(const clusterlab::Tri& t : mesh.triangles)
-    named.indices.insert(named.indices.end(), t.begin(), t.end());
+  named.items       = clusterlab::triangleItems(mesh);
+  named.indices     = clusterlab::flattenIndices(mesh);
   named.vertexCount = uint32_t(mesh.positions.size());
 }
-
-enum class Adjacency
-{
-  none,
-  edges,
-  vertices,
-};
 
 // Loads or generates one mesh; exits with a message on a bad argument.
 std::shared_ptr<NamedItems> loadMesh(const std::string& spec)
@@ -98,17 +84,18 @@ std::shared_ptr<NamedItems> loadMesh(const std::string& spec)
     result->name = "terrain" + std::to_string(result->items.boxes.size());
     return result;
   }
-  std::string path = std::filesystem::exists(spec) ? spec : sharedScenePath(spec);
+  std::string path = std::filesystem::exists(spec) ? spec : clusterlab::sharedScenePath(spec);
   if(path.empty())
     return nullptr;
-  clusterlab::TriangleMesh mesh;
-  std::string              error;
-  if(!clusterlab::loadGltf(path, mesh, error))
+  try
   {
-    std::fprintf(stderr, "bench_clustering: %s\n", error.c_str());
+    setMesh(*result, clusterlab::loadGltf(path).mesh);
+  }
+  catch(const std::runtime_error& e)
+  {
+    std::fprintf(stderr, "bench_clustering: %s\n", e.what());
     std::exit(2);
   }
-  setMesh(*result, mesh);
   result->name = std::filesystem::path(path).stem().string();
   return result;
 }
@@ -133,19 +120,12 @@ double meanVertexFill(const NamedItems& mesh, const nvcluster::ClusterStorage& s
   double                fill = 0.0;
   std::vector<uint32_t> vertices;
   for(const nvcluster_Range& r : s.clusterItemRanges)
-  {
-    vertices.clear();
-    for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
-      for(uint32_t j = 0; j < 3; ++j)
-        vertices.push_back(mesh.indices[size_t(s.items[k]) * 3 + j]);
-    std::sort(vertices.begin(), vertices.end());
-    fill += double(std::unique(vertices.begin(), vertices.end()) - vertices.begin()) / double(maxVertices);
-  }
+    fill += double(clusterlab::uniqueVertexCount(mesh.indices, r, s.items, vertices)) / double(maxVertices);
   return s.clusterItemRanges.empty() ? 0.0 : fill / double(s.clusterItemRanges.size());
 }
 
 void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> mesh, nvcluster_Config config,
-                         int threads, Adjacency adjacency)
+                         int threads, clusterlab::Adjacency adjacency)
 {
   std::unique_ptr<tbb::global_control> limit;
   if(threads > 1)
@@ -154,22 +134,10 @@ void benchmarkClustering(benchmark::State& state, std::shared_ptr<NamedItems> me
   info.parallelize          = threads > 1 ? NVCLUSTER_TRUE : NVCLUSTER_FALSE;
   nvcluster_Context context = nullptr;
   nvclusterCreateContext(&info, &context);
-  nvcluster_Input            input = mesh->items.input();
-  nvcluster::ItemConnections connections;
-  if(adjacency != Adjacency::none)
-  {
-    connections = nvcluster::makeTriangleConnections(mesh->indices.data(), uint32_t(mesh->items.boxes.size()),
-                                                     adjacency == Adjacency::edges
-                                                         ? nvcluster::TriangleAdjacency::SharedEdges
-                                                         : nvcluster::TriangleAdjacency::SharedVertices);
-    connections.attach(input);
-  }
-  const bool vertexLimit = config.maxClusterVertices != 0 && config.maxClusterVertices != ~0u;
-  if(vertexLimit && adjacency == Adjacency::none)
-  {
-    input.itemVertices = mesh->indices.data();
-    input.vertexCount  = mesh->vertexCount;
-  }
+  const bool                        vertexLimit = config.maxClusterVertices != 0 && config.maxClusterVertices != ~0u;
+  const clusterlab::ClusterlibInput clusterlibInput =
+      clusterlab::makeClusterlibInput(mesh->items, mesh->indices, mesh->vertexCount, adjacency, vertexLimit);
+  const nvcluster_Input& input = clusterlibInput.input;
 
   nvcluster::ClusterStorage storage;
   size_t                    peakBytes = 0;
@@ -212,26 +180,12 @@ int main(int argc, char** argv)
   std::string threadList    = "1,2";
   std::string adjacencyList = "none";
   std::string vertexList    = "0";
-  std::vector<char*> rest{argv[0]};
-  for(int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    if(arg.rfind("--mesh=", 0) == 0)
-      meshList = arg.substr(7);
-    else if(arg.rfind("--config=", 0) == 0)
-      configList = arg.substr(9);
-    else if(arg.rfind("--threads=", 0) == 0)
-      threadList = arg.substr(10);
-    else if(arg.rfind("--adjacency=", 0) == 0)
-      adjacencyList = arg.substr(12);
-    else if(arg.rfind("--max-vertices=", 0) == 0)
-      vertexList = arg.substr(15);
-    else
-      rest.push_back(argv[i]);
-  }
-  int restCount = int(rest.size());
-  benchmark::Initialize(&restCount, rest.data());
-  if(benchmark::ReportUnrecognizedArguments(restCount, rest.data()))
+  if(!clusterlab::bench::parseFlags(argc, argv,
+                                    {{"--mesh=", &meshList},
+                                     {"--config=", &configList},
+                                     {"--threads=", &threadList},
+                                     {"--adjacency=", &adjacencyList},
+                                     {"--max-vertices=", &vertexList}}))
     return 2;
 
   std::vector<nvcluster_Config> configs;
@@ -259,10 +213,8 @@ int main(int argc, char** argv)
         for(const std::string& vertices : splitList(vertexList, ','))
           for(const std::string& t : splitList(threadList, ','))
           {
-            const Adjacency adjacency = adjacencyName == "edges"      ? Adjacency::edges
-                                        : adjacencyName == "vertices" ? Adjacency::vertices
-                                                                      : Adjacency::none;
-            if(adjacency == Adjacency::none && adjacencyName != "none")
+            const std::optional<clusterlab::Adjacency> adjacency = clusterlab::parseAdjacency(adjacencyName);
+            if(!adjacency)
             {
               std::fprintf(stderr, "bench_clustering: bad --adjacency '%s' (none, edges or vertices)\n",
                            adjacencyName.c_str());
@@ -275,7 +227,7 @@ int main(int argc, char** argv)
                           mesh->name.c_str(), config.minClusterSize, config.maxClusterSize,
                           double(config.costUnderfill), double(config.costOverlap), config.preSplitThreshold,
                           adjacencyName.c_str(), config.maxClusterVertices, threads);
-            benchmark::RegisterBenchmark(name, benchmarkClustering, mesh, config, threads, adjacency)
+            benchmark::RegisterBenchmark(name, benchmarkClustering, mesh, config, threads, *adjacency)
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
           }

@@ -7,8 +7,10 @@
 //   StructureBuild: the flat build of a mesh and the two-level build of the
 //     same triangles in about 10,000 clusters (bottom levels in parallel).
 // Arguments: --triangles=N (default 1000000), --size=W (image width, 4:3).
+#include "bench_flags.hpp"
 #include "embree_layer.hpp"
 #include "methods.hpp"
+#include "timing.hpp"
 #include "tracing.hpp"
 
 #include <benchmark/benchmark.h>
@@ -133,8 +135,7 @@ void HarnessOverhead(benchmark::State& state)
         traceView(f.flat->target(), f.camera, 0, f.bounds, s, v);
       else
         directTrace(f, s, t);
-      (harness ? harnessSeconds : directSeconds) +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      (harness ? harnessSeconds : directSeconds) += secondsSince(start);
     }
     harnessFirst = !harnessFirst;
   }
@@ -180,21 +181,11 @@ BENCHMARK(TwoLevelBuild)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(
 
 int main(int argc, char** argv)
 {
-  std::vector<char*> rest{argv[0]};
-  for(int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    if(arg.rfind("--triangles=", 0) == 0)
-      g_triangles = uint32_t(std::strtoul(arg.c_str() + 12, nullptr, 10));
-    else if(arg.rfind("--size=", 0) == 0)
-      g_width = uint32_t(std::strtoul(arg.c_str() + 7, nullptr, 10));
-    else
-      rest.push_back(argv[i]);
-  }
-  int count = int(rest.size());
-  benchmark::Initialize(&count, rest.data());
-  if(benchmark::ReportUnrecognizedArguments(count, rest.data()))
+  std::string triangles = std::to_string(g_triangles), width = std::to_string(g_width);
+  if(!bench::parseFlags(argc, argv, {{"--triangles=", &triangles}, {"--size=", &width}}))
     return 2;
+  g_triangles = uint32_t(std::strtoul(triangles.c_str(), nullptr, 10));
+  g_width     = uint32_t(std::strtoul(width.c_str(), nullptr, 10));
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
