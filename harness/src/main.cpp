@@ -8,26 +8,27 @@
 #include <cstdio>
 #include <sstream>
 
-int main(int argc, char** argv)
+namespace {
+
+// What `clusterlab run` takes as text before it becomes RunOptions.
+struct RunText
+{
+  std::string methods = "clusterlib,morton,index";
+  std::string adjacency;
+};
+
+void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text)
 {
   using namespace clusterlab;
-  CLI::App app{
-      "clusterlab: groups triangles into clusters for ray tracing and measures, with Embree, what the clusters "
-      "cost a ray tracer against no clustering (flat) and naive clusterings."};
-  app.require_subcommand(1);
-  app.set_help_all_flag("--help-all", "Help for every subcommand");
-
-  RunOptions  options;
-  std::string methodList = "clusterlib,morton,index";
-  std::string adjacency  = adjacencyName(options.cluster.adjacency);
-  CLI::App*   run =
+  text.adjacency = adjacencyName(options.cluster.adjacency);
+  CLI::App* run =
       app.add_subcommand("run", "Cluster a scene, trace it, write a results folder (run.json, images, summary)");
   run->add_option("--scene", options.scene, "A built-in scene (clusterlab scenes) or a .gltf/.glb file")
       ->capture_default_str();
   run->add_option("--triangles", options.triangles, "Triangle budget of a built-in scene")
       ->capture_default_str()
       ->check(CLI::Range(2u, 100000000u));
-  run->add_option("--method", methodList, "Comma-separated methods: " + listedMethodNames())->capture_default_str();
+  run->add_option("--method", text.methods, "Comma-separated methods: " + listedMethodNames())->capture_default_str();
   run->add_option("--min-size", options.cluster.minSize, "clusterlib minClusterSize")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -47,7 +48,7 @@ int main(int argc, char** argv)
       ->capture_default_str();
   run->add_option("--underfill-vertices", options.cluster.underfillVertices, "clusterlib costUnderfillVertices")
       ->capture_default_str();
-  run->add_option("--adjacency", adjacency, "clusterlib connection weights: none, edges, vertices")
+  run->add_option("--adjacency", text.adjacency, "clusterlib connection weights: none, edges, vertices")
       ->capture_default_str()
       ->check(CLI::IsMember(adjacencyNames()));
   run->add_option("--clusters", options.clustersFile, "Evaluate this .clu clustering instead of making one")
@@ -74,7 +75,22 @@ int main(int argc, char** argv)
       ->check(CLI::Range(0, 1024));
   run->add_option("--out", options.out, "Results folder (default: results/runs/SCENE-TIME)");
   run->add_flag("!--no-images", options.images, "Skip the images");
+}
 
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  using namespace clusterlab;
+  CLI::App app{
+      "clusterlab: groups triangles into clusters for ray tracing and measures, with Embree, what the clusters "
+      "cost a ray tracer against no clustering (flat) and naive clusterings."};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help for every subcommand");
+
+  RunOptions options;
+  RunText    text;
+  addRunCommand(app, options, text);
   app.add_subcommand("scenes", "List the built-in scenes");
 
   try
@@ -96,10 +112,10 @@ int main(int argc, char** argv)
   try
   {
     options.methods.clear();
-    std::stringstream list(methodList);
+    std::stringstream list(text.methods);
     for(std::string m; std::getline(list, m, ',');)
       options.methods.push_back(m);
-    options.cluster.adjacency = *parseAdjacency(adjacency);  // IsMember checked the name
+    options.cluster.adjacency = *parseAdjacency(text.adjacency);  // IsMember checked the name
     for(int i = 0; i < argc; ++i)
       options.commandLine += (i ? " " : "") + std::string(argv[i]);
     const std::string folder = runClusterlab(options);

@@ -171,29 +171,17 @@ void aoDirection(const float normal[3], uint32_t view, uint32_t pixel, uint32_t 
     direction[a] = lx * t[a] + ly * b[a] + lz * n[a];
 }
 
-TracedView traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
-                     const TraceSettings& s)
+// Whether the packet paths apply: the counting structure traces single rays.
+bool usePackets(const TraceTarget& target, const TraceSettings& s)
 {
-  TracedView out;
-  traceView(target, camera, viewIndex, bounds, s, out);
-  return out;
+  return s.packets && target.kind != Structure::counting;
 }
 
-void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
-               const TraceSettings& s, TracedView& out)
+// The primary hits of every pixel, and their cycles with pixelTimes.
+void tracePrimary(const TraceTarget& target, const CameraRays& rays, const TraceSettings& s, TracedView& out)
 {
-  out.primary.width   = s.width;
-  out.primary.height  = s.height;
-  const size_t pixels = size_t(s.width) * s.height;
-  out.primary.hits.resize(pixels);
-  out.ao.resize(s.aoSamples > 0 ? pixels : 0);
-  out.cycles.resize(s.pixelTimes ? pixels : 0);
-  const CameraRays rays(camera, s.width, s.height);
-  const bool       packets = s.packets && target.kind != Structure::counting;
-
-  auto       start = std::chrono::steady_clock::now();
   const bool timed = s.pixelTimes;
-  if(packets)
+  if(usePackets(target, s))
   {
     // Four horizontally adjacent pixels per packet: each tile row of 16.
     forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
@@ -229,17 +217,18 @@ void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewInd
       if(timed)
         out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
     });
-  out.times.primarySeconds = secondsSince(start);
-  out.times.primaryRays    = pixels;
+}
 
-  const float aoDistance = s.aoDistance * bounds.diagonal();
-  const float epsilon    = 1e-5f * bounds.diagonal();
-  out.times.aoRays       = 0;
-  out.times.aoSeconds    = 0.0;
-  if(s.aoSamples == 0)
-    return;
+// The AO fraction of every hit pixel (cycles added with pixelTimes); returns
+// the AO rays traced.
+uint64_t traceAo(const TraceTarget& target, const CameraRays& rays, uint32_t viewIndex, const Bounds& bounds,
+                 const TraceSettings& s, TracedView& out)
+{
+  const bool            timed      = s.pixelTimes;
+  const bool            packets    = usePackets(target, s);
+  const float           aoDistance = s.aoDistance * bounds.diagonal();
+  const float           epsilon    = 1e-5f * bounds.diagonal();
   std::atomic<uint64_t> aoRays{0};
-  start = std::chrono::steady_clock::now();
   forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
     const uint32_t pixel = y * s.width + x;
     const Hit&     hit   = out.primary.hits[pixel];
@@ -277,8 +266,40 @@ void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewInd
     if(timed)
       out.cycles[pixel] += float(cycleCounter() - c0);
   });
+  return aoRays.load();
+}
+
+TracedView traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+                     const TraceSettings& s)
+{
+  TracedView out;
+  traceView(target, camera, viewIndex, bounds, s, out);
+  return out;
+}
+
+void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+               const TraceSettings& s, TracedView& out)
+{
+  out.primary.width   = s.width;
+  out.primary.height  = s.height;
+  const size_t pixels = size_t(s.width) * s.height;
+  out.primary.hits.resize(pixels);
+  out.ao.resize(s.aoSamples > 0 ? pixels : 0);
+  out.cycles.resize(s.pixelTimes ? pixels : 0);
+  const CameraRays rays(camera, s.width, s.height);
+
+  auto start = std::chrono::steady_clock::now();
+  tracePrimary(target, rays, s, out);
+  out.times.primarySeconds = secondsSince(start);
+  out.times.primaryRays    = pixels;
+
+  out.times.aoRays    = 0;
+  out.times.aoSeconds = 0.0;
+  if(s.aoSamples == 0)
+    return;
+  start               = std::chrono::steady_clock::now();
+  out.times.aoRays    = traceAo(target, rays, viewIndex, bounds, s, out);
   out.times.aoSeconds = secondsSince(start);
-  out.times.aoRays    = aoRays.load();
 }
 
 VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex,
