@@ -1,0 +1,190 @@
+// A run end to end through runClusterlab, and its clear errors.
+#include "embree_layer.hpp"
+#include "images.hpp"
+#include "methods.hpp"
+#include "run.hpp"
+#include "test_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+using namespace clusterlab;
+using namespace clusterlab::test;
+namespace fs = std::filesystem;
+
+TEST(EndToEnd, RunWritesEveryDocumentedField)
+{
+  RunOptions o;
+  o.scene          = "spheres";
+  o.triangles      = 20000;
+  o.methods        = {"clusterlib", "morton", "flat"};
+  o.trace          = smallTrace(120);
+  o.out            = scratch("end_to_end").string();
+  o.exportClusters = scratch("end_to_end_clu").string();
+  ASSERT_NO_THROW(runClusterlab(o));
+  std::ifstream in(fs::path(o.out) / "run.json");
+  const auto    run = nlohmann::json::parse(in);
+  for(const char* key : {"schema_version", "scene", "environment", "command_line", "methods", "settings", "flat"})
+    EXPECT_TRUE(run.contains(key)) << key;
+  for(const char* key : {"name", "triangles", "bounds"})
+    EXPECT_TRUE(run["scene"].contains(key)) << key;
+  for(const char* key : {"cpu", "threads", "embree_version", "compiler", "git_commit"})
+    EXPECT_TRUE(run["environment"].contains(key)) << key;
+  ASSERT_EQ(run["methods"].size(), 3u);
+  for(const auto& m : run["methods"])
+    for(const char* key : {"method", "config", "cluster_count", "fill", "sa_ratio", "overlap_ratio", "sah_cost_ratio",
+                           "visits_per_primary_ray", "visits_per_ao_ray", "primary_mrays_flat",
+                           "primary_mrays_two_level", "ao_mrays_flat", "ao_mrays_two_level", "hit_agreement", "build"})
+      EXPECT_TRUE(m.contains(key)) << m["method"] << " " << key;
+  EXPECT_GT(run["methods"][0]["cluster_count"].get<int>(), 0);
+  EXPECT_GT(run["methods"][0]["visits_per_primary_ray"].get<double>(), 0.0);
+  for(const char* image :
+      {"ao.png", "clusterlib_clusters.png", "clusterlib_visits.png", "clusterlib_time.png", "comparison.png"})
+  {
+    uint32_t w = 0, h = 0;
+    bool     varies = false;
+    ASSERT_TRUE(readImageInfo((fs::path(o.out) / image).string(), w, h, varies)) << image;
+    EXPECT_TRUE(varies) << image << " is constant";
+    if(std::string(image) == "ao.png" || std::string(image) == "clusterlib_clusters.png")
+    {
+      EXPECT_EQ(w, 120u);
+      EXPECT_EQ(h, 90u);
+    }
+  }
+  EXPECT_TRUE(fs::exists(fs::path(o.exportClusters) / "clusterlib.clu"));
+  // The exported clustering evaluates again through --clusters, with the same
+  // cluster count.
+  RunOptions again     = o;
+  again.clustersFile   = (fs::path(o.exportClusters) / "clusterlib.clu").string();
+  again.exportClusters = "";
+  again.images         = false;
+  again.out            = scratch("end_to_end_again").string();
+  ASSERT_NO_THROW(runClusterlab(again));
+  std::ifstream in2(fs::path(again.out) / "run.json");
+  const auto    run2 = nlohmann::json::parse(in2);
+  EXPECT_EQ(run2["methods"][0]["cluster_count"], run["methods"][0]["cluster_count"]);
+  EXPECT_EQ(run2["methods"][0]["visits_per_primary_ray"], run["methods"][0]["visits_per_primary_ray"]);
+}
+
+TEST(EndToEnd, BadSceneIsAClearError)
+{
+  RunOptions o;
+  o.scene = "no-such-scene";
+  o.out   = scratch("bad").string();
+  try
+  {
+    runClusterlab(o);
+    FAIL() << "expected an error";
+  }
+  catch(const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("no-such-scene"), std::string::npos);
+  }
+}
+
+namespace {
+
+// The one-line error runClusterlab gives for these options, or "" if none.
+std::string runError(const RunOptions& o)
+{
+  try
+  {
+    runClusterlab(o);
+  }
+  catch(const std::runtime_error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(EndToEnd, BadOptionsAreClearErrorsInALibraryCall)
+{
+  // Library callers get the checks the command line gets, before any work.
+  RunOptions good;
+  good.scene     = "city";
+  good.triangles = 2000;
+  good.trace     = smallTrace(32);
+  good.images    = false;
+  good.out       = scratch("bad_options").string();
+  struct Case
+  {
+    const char* expected;
+    void (*change)(RunOptions&);
+  };
+  const Case cases[] = {
+      {"--width and --height must be at least 1", [](RunOptions& o) { o.trace.width = 0; }},
+      {"--width and --height must be at least 1", [](RunOptions& o) { o.trace.height = 0; }},
+      {"unknown method 'fast' (clusterlib, index, morton, random, meshopt, flat)",
+       [](RunOptions& o) {
+         o.methods = {"morton", "fast"};
+       }},
+      {"unknown method 'file'", [](RunOptions& o) { o.methods = {"file"}; }},
+      {"--method lists no method", [](RunOptions& o) { o.methods.clear(); }},
+      {"--min-size and --max-size must be at least 1", [](RunOptions& o) { o.cluster.maxSize = 0; }},
+      {"--min-size must not exceed --max-size", [](RunOptions& o) { o.cluster.minSize = 200; }},
+      {"--max-vertices must be 0", [](RunOptions& o) { o.cluster.maxVertices = 2; }},
+      {"--views must be at least 1", [](RunOptions& o) { o.views = 0; }},
+  };
+  for(const Case& c : cases)
+  {
+    RunOptions o = good;
+    c.change(o);
+    const std::string error = runError(o);
+    EXPECT_EQ(error.rfind(c.expected, 0), 0u) << c.expected << " / got: " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+  EXPECT_EQ(runError(good), "");
+}
+
+TEST(Stages, OneFlatReferenceServesManyMethods)
+{
+  // What a sweep does: the scene and flat once, then several methods and
+  // configs against them; each gives the figures a whole run gives.
+  RunOptions o;
+  o.scene     = "foliage";
+  o.triangles = 20000;
+  o.trace     = smallTrace(64);
+  o.views     = 2;
+  o.images    = false;
+  o.methods   = {"clusterlib", "morton"};
+  o.out       = scratch("stages_run").string();
+  runClusterlab(o);
+  std::ifstream in(fs::path(o.out) / "run.json");
+  const auto    run = nlohmann::json::parse(in);
+
+  const std::vector<const ClusteringMethod*> methods = validateOptions(o);
+  const ThreadLimit                          limit(o.trace.threads);
+  const PreparedScene                        scene = prepareScene(o);
+  EmbreeDevice                               device(o.trace.threads);
+  const FlatReference                        flat = measureFlat(device, scene, o.trace, false);
+  ASSERT_EQ(flat.views.size(), 2u);
+  for(size_t m = 0; m < methods.size(); ++m)
+  {
+    const MethodResult r = measureMethod(device, scene, flat, *methods[m], o);
+    ASSERT_TRUE(r.clusters);
+    const auto& expected = run["methods"][m];
+    EXPECT_EQ(r.method, expected["method"]);
+    EXPECT_EQ(r.clusters->metrics.basic.clusterCount, expected["cluster_count"]);
+    EXPECT_EQ(r.clusters->visitsPerPrimaryRay, expected["visits_per_primary_ray"].get<double>());
+    EXPECT_EQ(r.clusters->visitsPerAoRay, expected["visits_per_ao_ray"].get<double>());
+    EXPECT_EQ(r.clusters->agreement.fraction(), 1.0);
+    EXPECT_FALSE(r.pictures);
+  }
+  // Another config against the same reference: smaller clusters, more of them.
+  RunOptions small      = o;
+  small.cluster.minSize = 16, small.cluster.maxSize = 32;
+  const MethodResult r = measureMethod(device, scene, flat, *findMethod("clusterlib"), small);
+  EXPECT_GT(r.clusters->metrics.basic.clusterCount, run["methods"][0]["cluster_count"].get<uint32_t>());
+  // Flat measured against itself: no clusters, its own throughput.
+  const MethodResult f = measureMethod(device, scene, flat, *findMethod("flat"), o);
+  EXPECT_FALSE(f.clusters);
+  EXPECT_EQ(f.twoLevel.primaryRays, flat.figures.totals.primaryRays);
+}

@@ -1,0 +1,48 @@
+// What the harness's tests share: a scratch folder, the shared scenes, a
+// small trace and a mesh whose answers can be worked out by hand.
+#pragma once
+
+#include "mesh.hpp"
+#include "shared_scenes.hpp"
+#include "tracing.hpp"
+
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+namespace clusterlab::test {
+
+// A path in this process's own scratch folder (its parent exists).
+inline std::filesystem::path scratch(const std::string& name)
+{
+  namespace fs     = std::filesystem;
+  const fs::path p = fs::temp_directory_path() / ("clusterlab_test_" + std::to_string(::getpid())) / name;
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+inline TraceSettings smallTrace(uint32_t size = 96)
+{
+  TraceSettings s;
+  s.width = size, s.height = size * 3 / 4, s.aoSamples = 4;
+  return s;
+}
+
+// Two quads (4 triangles) facing +z at z = 0, both y in [0, 1]: quad A at x
+// in [x0, x0 + 1] (triangles 0 and 1), quad B at x in [x1, x1 + 1]
+// (triangles 2 and 3). Each quad is corners (x, 0), (x + 1, 0), (x + 1, 1),
+// (x, 1) as vertices b..b+3, triangles (b, b+1, b+2) and (b, b+2, b+3).
+inline TriangleMesh twoQuads(float x0 = 0.0f, float x1 = 100.0f)
+{
+  TriangleMesh m;
+  for(float x : {x0, x1})
+  {
+    const uint32_t b = uint32_t(m.positions.size());
+    m.positions.insert(m.positions.end(), {{x, 0, 0}, {x + 1, 0, 0}, {x + 1, 1, 0}, {x, 1, 0}});
+    m.triangles.push_back({b, b + 1, b + 2});
+    m.triangles.push_back({b, b + 2, b + 3});
+  }
+  return m;
+}
+
+}  // namespace clusterlab::test
