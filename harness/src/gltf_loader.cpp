@@ -193,8 +193,10 @@ struct Loader
       for(size_t k = 0; k < vertexCount; ++k)
         indices[k] = uint32_t(k);
     }
-    // Strips and fans give n - 2 triangles with the specification's vertex
-    // order; nothing is dropped, so triangle ids stay stable.
+    // Strips and fans give n - 2 triangles: strip triangle k is (k, k+1, k+2),
+    // its first two corners swapped for odd k so every triangle keeps the
+    // strip's winding; fan triangle k is (k, k+1, 0). Nothing is dropped, so
+    // triangle ids stay stable.
     const size_t n = indices.size();
     if(mode == TINYGLTF_MODE_TRIANGLES)
       for(size_t k = 0; k + 2 < n; k += 3)

@@ -25,8 +25,9 @@ struct TriangleMesh
   std::vector<Tri>  triangles;
 };
 
-// One box per triangle and its centre as the centroid (as the reference's
-// samples and meshoptimizer do).
+// One box per triangle, and the box's centre (not the vertex mean) as the
+// centroid: meshoptimizer and NVIDIA's own sample code take the same point,
+// so clusterings compare with theirs.
 struct ClusterItems
 {
   std::vector<nvcluster_AABB>  boxes;
