@@ -159,8 +159,9 @@ void TwoLevelBuild(benchmark::State& state)
   const ClusterItems items = triangleItems(f.mesh);
   ClusterSettings    settings;
   settings.maxSize = settings.minSize = uint32_t(f.mesh.triangles.size() / 10000);
-  double           seconds            = 0;
-  const Clustering clustering         = makeClustering("clusterlib", f.mesh, items, settings, true, seconds);
+  double     seconds                  = 0;
+  const auto clustering =
+      std::make_shared<const Clustering>(makeClustering("clusterlib", f.mesh, items, settings, true, seconds));
   for(auto _ : state)
   {
     ClusteredStructures s(*f.device, f.mesh, clustering, true);
@@ -168,7 +169,7 @@ void TwoLevelBuild(benchmark::State& state)
     state.counters["bottom_s"] = s.bottomStats().seconds;
     state.counters["top_s"]    = s.topStats().seconds;
   }
-  state.counters["clusters"] = double(clustering.ranges.size());
+  state.counters["clusters"] = double(clustering->ranges.size());
 }
 
 }  // namespace

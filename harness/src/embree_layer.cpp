@@ -163,22 +163,23 @@ FlatStructure::FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh)
   });
 }
 
-ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, Clustering clustering,
-                                         bool parallel)
+ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh,
+                                         std::shared_ptr<const Clustering> clustering, bool parallel)
     : m_clustering(std::move(clustering))
 {
-  const size_t clusterCount = m_clustering.ranges.size();
+  const Clustering& source       = *m_clustering;
+  const size_t      clusterCount = source.ranges.size();
   m_bottomScenes.resize(clusterCount);
   m_userData.resize(clusterCount);
 
   // Bottom level: one scene per cluster, committed in parallel.
   m_bottom = timedBuild(device, "building the bottom-level scenes", [&] {
     auto buildOne = [&](size_t c) {
-      const nvcluster_Range r = m_clustering.ranges[c];
+      const nvcluster_Range r = source.ranges[c];
       m_bottomScenes[c]       = newScene(device);
       RTCScene    scene       = m_bottomScenes[c].handle();
       RTCGeometry geometry =
-          makeTriangles(device.handle(), mesh, r.count, [&](uint32_t k) { return m_clustering.items[r.offset + k]; });
+          makeTriangles(device.handle(), mesh, r.count, [&](uint32_t k) { return source.items[r.offset + k]; });
       rtcAttachGeometry(scene, geometry);
       rtcReleaseGeometry(geometry);
       rtcCommitScene(scene);

@@ -124,26 +124,28 @@ struct CountingContext
   uint32_t            visits = 0;
 };
 
-// The two-level and counting structures of one clustering. They own their
-// copy of the clustering (taken by value: move one in that is no longer
-// needed), so hits map back to mesh triangles however long they live.
+// The two-level and counting structures of one clustering. They share
+// ownership of the clustering (hits map back to mesh triangles through it),
+// so it lives as long as they do whatever the caller keeps; a caller that
+// builds many structures of one clustering shares one copy, not many.
 class ClusteredStructures
 {
 public:
-  ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, Clustering clustering, bool parallel);
+  ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh, std::shared_ptr<const Clustering> clustering,
+                      bool parallel);
 
   RTCScene          twoLevel() const { return m_twoLevel.handle(); }
   RTCScene          counting() const { return m_counting.handle(); }
   TraceTarget       twoLevelTarget() const { return {twoLevel(), Structure::twoLevel, this}; }
   TraceTarget       countingTarget() const { return {counting(), Structure::counting, this}; }
-  const Clustering& clustering() const { return m_clustering; }
+  const Clustering& clustering() const { return *m_clustering; }
   const BuildStats& bottomStats() const { return m_bottom; }
   const BuildStats& topStats() const { return m_top; }
   const BuildStats& countingStats() const { return m_countingTop; }
   // The mesh triangle of a hit in cluster `cluster` at local triangle `local`.
   uint32_t triangle(uint32_t cluster, uint32_t local) const
   {
-    return m_clustering.items[m_clustering.ranges[cluster].offset + local];
+    return m_clustering->items[m_clustering->ranges[cluster].offset + local];
   }
 
   // What the counting structure's callbacks need of cluster c.
@@ -154,12 +156,12 @@ public:
   };
 
 private:
-  Clustering                   m_clustering;
-  std::vector<EmbreeScene>     m_bottomScenes;
-  std::vector<ClusterUserData> m_userData;
-  EmbreeScene                  m_twoLevel;
-  EmbreeScene                  m_counting;
-  BuildStats                   m_bottom, m_top, m_countingTop;
+  std::shared_ptr<const Clustering> m_clustering;
+  std::vector<EmbreeScene>          m_bottomScenes;
+  std::vector<ClusterUserData>      m_userData;
+  EmbreeScene                       m_twoLevel;
+  EmbreeScene                       m_counting;
+  BuildStats                        m_bottom, m_top, m_countingTop;
 };
 
 // A primary-ray result: distance and mesh triangle (kNoHit for a miss), and

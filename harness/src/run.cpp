@@ -290,7 +290,7 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   progress(method.name + ": metrics");
   figures.metrics = clusterMetrics(mesh, scene.items, clustering, options.cluster.maxSize, flat.figures.sahCost);
   progress(method.name + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
-  const ClusteredStructures structures(device, mesh, std::move(clustering), true);
+  const ClusteredStructures structures(device, mesh, std::make_shared<const Clustering>(std::move(clustering)), true);
   MethodTraces              traces = traceMethod(structures, scene, flat, method.name, options.trace, options.images);
   figures.visitsPerPrimaryRay = traces.primaryRays ? double(traces.primaryVisits) / double(traces.primaryRays) : 0.0;
   figures.visitsPerAoRay      = traces.aoRays ? double(traces.aoVisits) / double(traces.aoRays) : 0.0;

@@ -90,12 +90,13 @@ TEST(Structures, HitsAgreeOnSharedScenes)
 
 TEST(Structures, VisitsAreDeterministicAcrossThreadsAndRuns)
 {
-  const TriangleMesh    mesh       = makeFoliage(20000);
-  const ClusterItems    items      = triangleItems(mesh);
-  const Bounds          bounds     = meshBounds(mesh);
-  double                seconds    = 0;
-  const Clustering      clustering = makeClustering("clusterlib", mesh, items, ClusterSettings{}, true, seconds);
-  const Camera          camera     = automaticViews(bounds, 1)[0];
+  const TriangleMesh mesh    = makeFoliage(20000);
+  const ClusterItems items   = triangleItems(mesh);
+  const Bounds       bounds  = meshBounds(mesh);
+  double             seconds = 0;
+  const auto         clustering =
+      std::make_shared<const Clustering>(makeClustering("clusterlib", mesh, items, ClusterSettings{}, true, seconds));
+  const Camera          camera = automaticViews(bounds, 1)[0];
   std::vector<uint32_t> reference;
   for(int threads : {1, 2, 1, 2})
   {
@@ -122,9 +123,9 @@ TEST(Structures, KnownVisitCounts)
   // Two clusters (one per quad). A camera at (0.5, 0.5, 2) looking down -z
   // with a narrow field of view sees only quad A: every primary ray hits it
   // after entering exactly one cluster box, B's box is never entered.
-  const TriangleMesh  mesh = twoQuads();
-  Clustering          clustering{"test", {{0, 2}, {2, 2}}, {0, 1, 2, 3}};
-  EmbreeDevice        device(1);
+  const TriangleMesh mesh = twoQuads();
+  const auto   clustering = std::make_shared<const Clustering>(Clustering{"test", {{0, 2}, {2, 2}}, {0, 1, 2, 3}});
+  EmbreeDevice device(1);
   ClusteredStructures structures(device, mesh, clustering, false);
   Camera              camera;
   camera.position   = {0.5f, 0.5f, 2.0f};
