@@ -48,7 +48,10 @@ void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text
       ->capture_default_str();
   run->add_option("--underfill-vertices", options.cluster.underfillVertices, "clusterlib costUnderfillVertices")
       ->capture_default_str();
-  run->add_option("--adjacency", text.adjacency, "clusterlib connection weights: none, edges, vertices")
+  std::string adjacencyList;
+  for(const std::string& name : adjacencyNames())
+    adjacencyList += (adjacencyList.empty() ? "" : ", ") + name;
+  run->add_option("--adjacency", text.adjacency, "clusterlib connection weights: " + adjacencyList)
       ->capture_default_str()
       ->check(CLI::IsMember(adjacencyNames()));
   run->add_option("--clusters", options.clustersFile, "Evaluate this .clu clustering instead of making one")
