@@ -24,9 +24,8 @@ gtest_discover_tests(clusterlib_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60
 # The same checks on the shared glTF scenes, through the harness's scene
 # loader (clusterlab_scene, harness/CMakeLists.txt).
 if(CLUSTERLAB_BUILD_SCENE_TESTS)
-  add_executable(clusterlib_scene_tests test_scenes.cpp shared_scenes.cpp)
+  add_executable(clusterlib_scene_tests test_scenes.cpp scene_meshes.cpp)
   target_link_libraries(clusterlib_scene_tests PRIVATE clusterlib_test_util clusterlab_scene GTest::gtest_main)
-  target_compile_definitions(clusterlib_scene_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   clusterlab_set_warnings(clusterlib_scene_tests)
   gtest_discover_tests(clusterlib_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()

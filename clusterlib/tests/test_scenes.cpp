@@ -3,7 +3,7 @@
 // test_connectivity.cpp check on generated inputs. A separate target, since
 // loading glTF needs the harness's scene loader; each test skips when the
 // scenes are absent.
-#include "shared_scenes.hpp"
+#include "scene_meshes.hpp"
 
 using namespace test;
 

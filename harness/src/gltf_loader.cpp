@@ -297,18 +297,4 @@ GltfScene loadGltf(const std::string& path)
   return scene;
 }
 
-bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error)
-{
-  try
-  {
-    mesh = loadGltf(path).mesh;
-    return true;
-  }
-  catch(const std::runtime_error& e)
-  {
-    error = e.what();
-    return false;
-  }
-}
-
 }  // namespace clusterlab

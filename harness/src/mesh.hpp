@@ -74,9 +74,6 @@ struct GltfScene
 };
 // Throws std::runtime_error with a one-line reason that starts with the path.
 GltfScene loadGltf(const std::string& path);
-// The same for callers that want a flag and the reason: only
-// clusterlib/tests/test_util.cpp, until it takes the throwing form.
-bool loadGltf(const std::string& path, TriangleMesh& mesh, std::string& error);
 
 // The triangles' vertex indices in one array, 3 per triangle (the layout
 // clusterlib and meshoptimizer take).

@@ -9,8 +9,7 @@
 
 namespace test {
 
-// ../shared/scenes/NAME.glb, or empty when absent (callers then skip).
-std::string              sharedScenePath(const std::string& name);
+// Loads ../shared/scenes/NAME.glb; false when absent (callers then skip).
 bool                     loadSharedScene(const std::string& name, Mesh& mesh);
 std::vector<std::string> sharedSceneNames();
 
