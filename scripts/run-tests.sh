@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Everything a fresh Debian 12 machine needs to run all tests: dependencies,
-# the release build and its tests, then the ASan+UBSan build and its tests.
+# the release build and its tests, the library alone and its tests, then the
+# ASan+UBSan build and its tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 echo "== release build and tests"
 bash scripts/build.sh release
 ctest --test-dir build/release --output-on-failure --timeout 900
+echo "== clusterlib alone (no harness dependencies) and its tests"
+bash scripts/build.sh library
+ctest --test-dir build/library --output-on-failure --timeout 900
 echo "== ASan+UBSan build and library tests"
 bash scripts/build.sh sanitize
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -38,6 +38,32 @@ struct SegmentedClusterStorage
   }
 };
 
+namespace detail {
+
+// Sizes the storage to the GetRequirements bound and points the C output at it.
+template <class Storage>
+nvcluster_OutputClusters allocateOutput(Storage& storage, const nvcluster_Counts& required, uint32_t itemCount)
+{
+  storage.clusterItemRanges.resize(required.clusterCount);
+  storage.items.resize(itemCount);
+  return {storage.clusterItemRanges.data(), storage.items.data(), uint32_t(storage.clusterItemRanges.size()),
+          uint32_t(storage.items.size())};
+}
+
+// After a build: keeps what it wrote and frees the rest of the bound.
+template <class Storage>
+nvcluster_Result keepWritten(nvcluster_Result result, const nvcluster_OutputClusters& output, Storage& storage)
+{
+  if(result != NVCLUSTER_SUCCESS)
+    return result;
+  storage.clusterItemRanges.resize(output.clusterCount);
+  storage.items.resize(output.itemCount);
+  storage.shrink_to_fit();
+  return NVCLUSTER_SUCCESS;
+}
+
+}  // namespace detail
+
 inline nvcluster_Result generateClusters(nvcluster_Context context, const nvcluster_Config& config,
                                          const nvcluster_Input& input, ClusterStorage& storage)
 {
@@ -45,17 +71,8 @@ inline nvcluster_Result generateClusters(nvcluster_Context context, const nvclus
   nvcluster_Result result = nvclusterGetRequirements(context, &config, input.itemCount, &required);
   if(result != NVCLUSTER_SUCCESS)
     return result;
-  storage.clusterItemRanges.resize(required.clusterCount);
-  storage.items.resize(input.itemCount);
-  nvcluster_OutputClusters output{storage.clusterItemRanges.data(), storage.items.data(),
-                                  uint32_t(storage.clusterItemRanges.size()), uint32_t(storage.items.size())};
-  result = nvclusterBuild(context, &config, &input, &output);
-  if(result != NVCLUSTER_SUCCESS)
-    return result;
-  storage.clusterItemRanges.resize(output.clusterCount);
-  storage.items.resize(output.itemCount);
-  storage.shrink_to_fit();
-  return NVCLUSTER_SUCCESS;
+  nvcluster_OutputClusters output = detail::allocateOutput(storage, required, input.itemCount);
+  return detail::keepWritten(nvclusterBuild(context, &config, &input, &output), output, storage);
 }
 
 inline nvcluster_Result generateSegmentedClusters(nvcluster_Context context, const nvcluster_Config& config,
@@ -67,17 +84,9 @@ inline nvcluster_Result generateSegmentedClusters(nvcluster_Context context, con
   if(result != NVCLUSTER_SUCCESS)
     return result;
   storage.segmentClusterRanges.resize(segments.segmentCount);
-  storage.clusterItemRanges.resize(required.clusterCount);
-  storage.items.resize(input.itemCount);
-  nvcluster_OutputClusters output{storage.clusterItemRanges.data(), storage.items.data(),
-                                  uint32_t(storage.clusterItemRanges.size()), uint32_t(storage.items.size())};
+  nvcluster_OutputClusters output = detail::allocateOutput(storage, required, input.itemCount);
   result = nvclusterBuildSegmented(context, &config, &input, &segments, &output, storage.segmentClusterRanges.data());
-  if(result != NVCLUSTER_SUCCESS)
-    return result;
-  storage.clusterItemRanges.resize(output.clusterCount);
-  storage.items.resize(output.itemCount);
-  storage.shrink_to_fit();
-  return NVCLUSTER_SUCCESS;
+  return detail::keepWritten(result, output, storage);
 }
 
 }  // namespace nvcluster
