@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace {
@@ -17,65 +18,73 @@ struct RunText
   std::string adjacency;
 };
 
+// "none, edges, vertices", for the help and the error.
+std::string adjacencyList()
+{
+  std::string list;
+  for(const std::string& name : clusterlab::adjacencyNames())
+    list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+// " (LO to HI)": an option's accepted range (run.hpp), for its help text.
+template <class T> std::string range(T lo, T hi)
+{
+  std::ostringstream text;
+  text << " (" << lo << " to " << hi << ")";
+  return text.str();
+}
+
 void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text)
 {
   using namespace clusterlab;
+  using namespace clusterlab::limits;
   text.adjacency = adjacencyName(options.cluster.adjacency);
   CLI::App* run =
       app.add_subcommand("run", "Cluster a scene, trace it, write a results folder (run.json, images, summary)");
   run->add_option("--scene", options.scene, "A built-in scene (clusterlab scenes) or a .gltf/.glb file")
       ->capture_default_str();
-  run->add_option("--triangles", options.triangles, "Triangle budget of a built-in scene")
-      ->capture_default_str()
-      ->check(CLI::Range(2u, 100000000u));
+  run->add_option("--triangles", options.triangles,
+                  "Triangle budget of a built-in scene" + range(kMinTriangles, kMaxTriangles))
+      ->capture_default_str();
   run->add_option("--method", text.methods, "Comma-separated methods: " + listedMethodNames())->capture_default_str();
-  run->add_option("--min-size", options.cluster.minSize, "clusterlib minClusterSize")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  run->add_option("--max-size", options.cluster.maxSize, "Triangles per cluster at most (all methods)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  run->add_option("--underfill", options.cluster.underfill, "clusterlib costUnderfill")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0f, 1000.0f));
-  run->add_option("--overlap", options.cluster.overlap, "clusterlib costOverlap")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0f, 1000.0f));
+  run->add_option("--min-size", options.cluster.minSize, "clusterlib minClusterSize (at least 1)")
+      ->capture_default_str();
+  run->add_option("--max-size", options.cluster.maxSize, "Triangles per cluster at most (all methods; at least 1)")
+      ->capture_default_str();
+  run->add_option("--underfill", options.cluster.underfill, "clusterlib costUnderfill" + range(0.0f, kMaxCostWeight))
+      ->capture_default_str();
+  run->add_option("--overlap", options.cluster.overlap, "clusterlib costOverlap" + range(0.0f, kMaxCostWeight))
+      ->capture_default_str();
   run->add_option("--presplit", options.cluster.presplit, "clusterlib preSplitThreshold (0: off)")
       ->capture_default_str();
   run->add_option("--max-vertices", options.cluster.maxVertices,
                   "Unique vertices per cluster at most (0: no limit; clusterlib, meshopt)")
       ->capture_default_str();
-  run->add_option("--underfill-vertices", options.cluster.underfillVertices, "clusterlib costUnderfillVertices")
+  run->add_option("--underfill-vertices", options.cluster.underfillVertices,
+                  "clusterlib costUnderfillVertices" + range(0.0f, kMaxCostWeight))
       ->capture_default_str();
-  std::string adjacencyList;
-  for(const std::string& name : adjacencyNames())
-    adjacencyList += (adjacencyList.empty() ? "" : ", ") + name;
-  run->add_option("--adjacency", text.adjacency, "clusterlib connection weights: " + adjacencyList)
-      ->capture_default_str()
-      ->check(CLI::IsMember(adjacencyNames()));
-  run->add_option("--clusters", options.clustersFile, "Evaluate this .clu clustering instead of making one")
-      ->check(CLI::ExistingFile);
+  run->add_option("--adjacency", text.adjacency, "clusterlib connection weights: " + adjacencyList())
+      ->capture_default_str();
+  run->add_option("--clusters", options.clustersFile, "Evaluate this .clu clustering instead of making one");
   run->add_option("--export-clusters", options.exportClusters, "Write METHOD.clu for each method run into this folder");
-  run->add_option("--width", options.trace.width, "Image width")->capture_default_str()->check(CLI::Range(1u, 16384u));
-  run->add_option("--height", options.trace.height, "Image height")
-      ->capture_default_str()
-      ->check(CLI::Range(1u, 16384u));
+  run->add_option("--width", options.trace.width, "Image width" + range(1u, kMaxImageSide))->capture_default_str();
+  run->add_option("--height", options.trace.height, "Image height" + range(1u, kMaxImageSide))->capture_default_str();
   run->add_option("--views", options.views,
-                  "Automatic views: 1 oblique, 2 + front, 3 + top (glTF cameras when the file has them)")
-      ->capture_default_str()
-      ->check(CLI::Range(1u, 3u));
-  run->add_option("--ao-samples", options.trace.aoSamples, "Ambient-occlusion rays per primary hit")
-      ->capture_default_str()
-      ->check(CLI::Range(0u, 1024u));
-  run->add_option("--ao-distance", options.trace.aoDistance, "AO ray length, as a fraction of the scene's diagonal")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0f, 10.0f));
+                  "Automatic views" + range(1u, kMaxViews) +
+                      ": 1 oblique, 2 + front, 3 + top (glTF cameras when the file has them)")
+      ->capture_default_str();
+  run->add_option("--ao-samples", options.trace.aoSamples,
+                  "Ambient-occlusion rays per primary hit" + range(0u, kMaxAoSamples))
+      ->capture_default_str();
+  run->add_option("--ao-distance", options.trace.aoDistance,
+                  "AO ray length, as a fraction of the scene's diagonal" + range(0.0f, kMaxAoDistance))
+      ->capture_default_str();
   run->add_flag("--packets", options.trace.packets,
                 "Trace flat and two-level in packets of 4 rays (visit counts stay single rays)");
-  run->add_option("--threads", options.trace.threads, "Threads for clustering, builds and tracing (0: all)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 1024));
+  run->add_option("--threads", options.trace.threads,
+                  "Threads for clustering, builds and tracing, 0: all" + range(0, kMaxThreads))
+      ->capture_default_str();
   run->add_option("--out", options.out, "Results folder (default: results/runs/SCENE-TIME)");
   run->add_flag("!--no-images", options.images, "Skip the images");
 }
@@ -118,7 +127,10 @@ int main(int argc, char** argv)
     std::stringstream list(text.methods);
     for(std::string m; std::getline(list, m, ',');)
       options.methods.push_back(m);
-    options.cluster.adjacency = *parseAdjacency(text.adjacency);  // IsMember checked the name
+    const std::optional<Adjacency> adjacency = parseAdjacency(text.adjacency);
+    if(!adjacency)
+      throw std::runtime_error("unknown --adjacency '" + text.adjacency + "' (" + adjacencyList() + ")");
+    options.cluster.adjacency = *adjacency;
     for(int i = 0; i < argc; ++i)
       options.commandLine += (i ? " " : "") + std::string(argv[i]);
     const std::string folder = runClusterlab(options);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -34,6 +35,26 @@ void progressDone()
 {
   if(onTerminal())
     std::fprintf(stderr, "\r\033[K");
+}
+
+// Throws "OPTION must be LO to HI (got VALUE)" unless lo <= value <= hi;
+// NaN is outside every range.
+template <class T> void requireRange(const char* option, T value, T lo, T hi)
+{
+  if(value >= lo && value <= hi)
+    return;
+  std::ostringstream message;
+  message << option << " must be " << lo << " to " << hi << " (got " << value << ")";
+  throw std::runtime_error(message.str());
+}
+
+template <class T> void requireAtLeast(const char* option, T value, T lo)
+{
+  if(value >= lo)
+    return;
+  std::ostringstream message;
+  message << option << " must be at least " << lo << " (got " << value << ")";
+  throw std::runtime_error(message.str());
 }
 
 std::string timestamp()
@@ -155,7 +176,11 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
 {
   std::vector<const ClusteringMethod*> methods;
   if(!options.clustersFile.empty())
+  {
+    if(!fs::is_regular_file(options.clustersFile))
+      throw std::runtime_error("--clusters: no file named '" + options.clustersFile + "'");
     methods.push_back(findMethod("file"));
+  }
   else
     for(const std::string& name : options.methods)
     {
@@ -166,17 +191,28 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
     }
   if(methods.empty())
     throw std::runtime_error("--method lists no method");
+
+  // Every number, for the command line and library callers alike (the
+  // command line does not check them itself).
   const ClusterSettings& c = options.cluster;
-  if(c.minSize == 0 || c.maxSize == 0)
-    throw std::runtime_error("--min-size and --max-size must be at least 1");
+  const TraceSettings&   t = options.trace;
+  using namespace limits;
+  requireRange("--triangles", options.triangles, kMinTriangles, kMaxTriangles);
+  requireAtLeast("--min-size", c.minSize, 1u);
+  requireAtLeast("--max-size", c.maxSize, 1u);
   if(c.minSize > c.maxSize)
     throw std::runtime_error("--min-size must not exceed --max-size");
+  requireRange("--underfill", c.underfill, 0.0f, kMaxCostWeight);
+  requireRange("--overlap", c.overlap, 0.0f, kMaxCostWeight);
+  requireRange("--underfill-vertices", c.underfillVertices, 0.0f, kMaxCostWeight);
   if(c.maxVertices != 0 && c.maxVertices < 3)
     throw std::runtime_error("--max-vertices must be 0 (no limit) or at least 3, a triangle's vertices");
-  if(options.trace.width == 0 || options.trace.height == 0)
-    throw std::runtime_error("--width and --height must be at least 1");
-  if(options.views == 0)
-    throw std::runtime_error("--views must be at least 1");
+  requireRange("--width", t.width, 1u, kMaxImageSide);
+  requireRange("--height", t.height, 1u, kMaxImageSide);
+  requireRange("--views", options.views, 1u, kMaxViews);
+  requireRange("--ao-samples", t.aoSamples, 0u, kMaxAoSamples);
+  requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);
+  requireRange("--threads", t.threads, 0, kMaxThreads);
   return methods;
 }
 

@@ -57,6 +57,19 @@ private:
   std::shared_ptr<void> m_control;
 };
 
+// The accepted ranges of the numeric options: validateOptions checks them and
+// the command's help shows them. Far beyond any useful value, small enough
+// that no product of them overflows.
+namespace limits {
+constexpr uint32_t kMinTriangles = 2, kMaxTriangles = 100'000'000;  // a built-in scene's budget
+constexpr float    kMaxCostWeight = 1000.0f;                        // underfill, overlap, underfill-vertices
+constexpr uint32_t kMaxImageSide  = 16384;
+constexpr uint32_t kMaxViews      = 3;  // the automatic views there are
+constexpr uint32_t kMaxAoSamples  = 1024;
+constexpr float    kMaxAoDistance = 10.0f;  // scene diagonals
+constexpr int      kMaxThreads    = 1024;
+}  // namespace limits
+
 // Checks the options; throws std::runtime_error with a one-line reason.
 // Returns the methods the run measures, in order: --clusters means "file".
 std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options);

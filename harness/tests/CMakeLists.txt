@@ -6,8 +6,11 @@ clusterlab_set_warnings(harness_tests)
 include(GoogleTest)
 gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
-# The command itself: --help, a small run, and a clear error for a bad scene.
+# The command itself: --help, a small run, and clear errors for a bad scene and a bad value.
 add_test(NAME harness.help COMMAND clusterlab --help)
 add_test(NAME harness.run_small COMMAND clusterlab run --triangles 20000 --width 64 --height 48 --out ${CMAKE_CURRENT_BINARY_DIR}/run_small)
 add_test(NAME harness.bad_scene COMMAND clusterlab run --scene no-such-file.glb --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad)
 set_tests_properties(harness.bad_scene PROPERTIES WILL_FAIL TRUE)
+# A value out of range is refused by validateOptions, before any work.
+add_test(NAME harness.bad_option COMMAND clusterlab run --width 0 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad_option)
+set_tests_properties(harness.bad_option PROPERTIES WILL_FAIL TRUE)

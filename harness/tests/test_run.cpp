@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -120,18 +122,30 @@ TEST(EndToEnd, BadOptionsAreClearErrorsInALibraryCall)
     void (*change)(RunOptions&);
   };
   const Case cases[] = {
-      {"--width and --height must be at least 1", [](RunOptions& o) { o.trace.width = 0; }},
-      {"--width and --height must be at least 1", [](RunOptions& o) { o.trace.height = 0; }},
+      {"--width must be 1 to 16384 (got 0)", [](RunOptions& o) { o.trace.width = 0; }},
+      {"--height must be 1 to 16384 (got 0)", [](RunOptions& o) { o.trace.height = 0; }},
+      {"--width must be 1 to 16384 (got 16385)", [](RunOptions& o) { o.trace.width = 16385; }},
       {"unknown method 'fast' (clusterlib, index, morton, random, meshopt, flat)",
        [](RunOptions& o) {
          o.methods = {"morton", "fast"};
        }},
       {"unknown method 'file'", [](RunOptions& o) { o.methods = {"file"}; }},
       {"--method lists no method", [](RunOptions& o) { o.methods.clear(); }},
-      {"--min-size and --max-size must be at least 1", [](RunOptions& o) { o.cluster.maxSize = 0; }},
+      {"--clusters: no file named", [](RunOptions& o) { o.clustersFile = "no-such-file.clu"; }},
+      {"--max-size must be at least 1 (got 0)", [](RunOptions& o) { o.cluster.maxSize = 0; }},
+      {"--min-size must be at least 1 (got 0)", [](RunOptions& o) { o.cluster.minSize = 0; }},
       {"--min-size must not exceed --max-size", [](RunOptions& o) { o.cluster.minSize = 200; }},
       {"--max-vertices must be 0", [](RunOptions& o) { o.cluster.maxVertices = 2; }},
-      {"--views must be at least 1", [](RunOptions& o) { o.views = 0; }},
+      {"--underfill must be 0 to 1000 (got -1)", [](RunOptions& o) { o.cluster.underfill = -1.0f; }},
+      {"--overlap must be 0 to 1000 (got nan)", [](RunOptions& o) { o.cluster.overlap = std::nanf(""); }},
+      {"--underfill-vertices must be 0 to 1000 (got inf)",
+       [](RunOptions& o) { o.cluster.underfillVertices = INFINITY; }},
+      {"--views must be 1 to 3 (got 0)", [](RunOptions& o) { o.views = 0; }},
+      {"--views must be 1 to 3 (got 4)", [](RunOptions& o) { o.views = 4; }},
+      {"--triangles must be 2 to 100000000 (got 1)", [](RunOptions& o) { o.triangles = 1; }},
+      {"--ao-samples must be 0 to 1024 (got 1025)", [](RunOptions& o) { o.trace.aoSamples = 1025; }},
+      {"--ao-distance must be 0 to 10 (got nan)", [](RunOptions& o) { o.trace.aoDistance = std::nanf(""); }},
+      {"--threads must be 0 to 1024 (got -1)", [](RunOptions& o) { o.trace.threads = -1; }},
   };
   for(const Case& c : cases)
   {
