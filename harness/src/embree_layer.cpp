@@ -4,9 +4,14 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace clusterlab {
 namespace {
@@ -112,12 +117,118 @@ void clusterOccluded(const RTCOccludedFunctionNArguments* args)
   rtcOccluded1(data->bottom, &plain, ray);
 }
 
+// Pierce structure callbacks: the segment rides in the context, and a
+// candidate's own box decides.
+struct PierceContext
+{
+  RTCIntersectContext                context;  // first: Embree passes this pointer back
+  const Segment*                     segment = nullptr;
+  const std::vector<nvcluster_AABB>* boxes   = nullptr;
+  uint32_t                           count   = 0;
+};
+
+void pierceBounds(const RTCBoundsFunctionArguments* args)
+{
+  const auto&           boxes = *static_cast<const std::vector<nvcluster_AABB>*>(args->geometryUserPtr);
+  const nvcluster_AABB& b     = boxes[args->primID];
+  // Padded by a little more than float rounding, so that Embree's own box
+  // test never drops a box that pierces() counts (a grazing or planar one).
+  float size = 0.0f;
+  for(int a = 0; a < 3; ++a)
+    size = std::max({size, std::fabs(b.bboxMin[a]), std::fabs(b.bboxMax[a]), b.bboxMax[a] - b.bboxMin[a]});
+  const float pad = size * 1e-5f + 1e-30f;
+  *args->bounds_o = RTCBounds{b.bboxMin[0] - pad, b.bboxMin[1] - pad, b.bboxMin[2] - pad, 0.0f,
+                              b.bboxMax[0] + pad, b.bboxMax[1] + pad, b.bboxMax[2] + pad, 0.0f};
+}
+
+void pierceIntersect(const RTCIntersectFunctionNArguments* args)
+{
+  if(args->N != 1 || args->valid[0] != -1)
+    return;
+  auto* ctx = reinterpret_cast<PierceContext*>(args->context);
+  ctx->count += pierces(*ctx->segment, (*ctx->boxes)[args->primID]) ? 1 : 0;
+}
+
+// Runs `body` with the process's standard output sent to a temporary file
+// and returns what was written there (Embree's verbose output goes to it).
+template <class Body> std::string captureStdout(const Body& body)
+{
+  std::fflush(stdout);
+  std::FILE* file  = std::tmpfile();
+  const int  saved = file ? dup(STDOUT_FILENO) : -1;
+  if(saved < 0 || dup2(fileno(file), STDOUT_FILENO) < 0)
+  {
+    if(file)
+      std::fclose(file);
+    if(saved >= 0)
+      close(saved);
+    throw std::runtime_error("cannot capture Embree's output");
+  }
+  body();
+  std::fflush(stdout);
+  dup2(saved, STDOUT_FILENO);
+  close(saved);
+  std::string text;
+  std::rewind(file);
+  for(int c; (c = std::fgetc(file)) != EOF;)
+    text += char(c);
+  std::fclose(file);
+  return text;
+}
+
+std::vector<std::string> words(const std::string& text)
+{
+  std::vector<std::string> list;
+  std::istringstream       in(text);
+  for(std::string w; in >> w;)
+    list.push_back(w);
+  return list;
+}
+
+// The best ISA of Embree's verbose device report: its "Config" section
+// lists the targets the device supports ("Targets : ... (supported)") and,
+// on the next line, those the library was built with ("... (compile time
+// enabled)"); the last target on both lists is the one Embree uses.
+std::string bestIsa(const std::string& report)
+{
+  const size_t config    = report.find("\n  Config");
+  const size_t targets   = report.find("Targets", config == std::string::npos ? report.size() : config);
+  const size_t colon     = report.find(':', targets == std::string::npos ? report.size() : targets);
+  const size_t supported = report.find("(supported)", colon == std::string::npos ? report.size() : colon);
+  const size_t enabled =
+      report.find("(compile time enabled)", supported == std::string::npos ? report.size() : supported);
+  if(enabled == std::string::npos)
+    return "unknown";
+  const size_t                   builtStart = supported + std::string("(supported)").size();
+  const std::vector<std::string> built      = words(report.substr(builtStart, enabled - builtStart));
+  std::string                    best       = "unknown";
+  for(const std::string& w : words(report.substr(colon + 1, supported - colon - 1)))
+    if(std::find(built.begin(), built.end(), w) != built.end())
+      best = w;
+  for(char& c : best)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return best;
+}
+
+// The kernel named on the first "intersector1  = " line, or "unknown".
+std::string triangleKernel(const std::string& report)
+{
+  const std::string key = "intersector1  = ";
+  const size_t      at  = report.find(key);
+  if(at == std::string::npos)
+    return "unknown";
+  const size_t start = at + key.size();
+  return report.substr(start, report.find('\n', start) - start);
+}
+
 }  // namespace
 
-EmbreeDevice::EmbreeDevice(int threads)
+EmbreeDevice::EmbreeDevice(int threads, const std::string& extra)
 {
-  const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : std::string();
-  m_device                 = rtcNewDevice(config.c_str());
+  std::string config = threads > 0 ? "threads=" + std::to_string(threads) : std::string();
+  if(!extra.empty())
+    config += (config.empty() ? "" : ",") + extra;
+  m_device = rtcNewDevice(config.c_str());
   if(m_device == nullptr)
     throw std::runtime_error("Embree could not create a device (error " +
                              std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
@@ -227,6 +338,55 @@ ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMes
     }
     rtcCommitScene(m_counting.handle());
   });
+}
+
+EmbreeChoice probeEmbree(const std::string& config)
+{
+  const std::string report = captureStdout([&] {
+    // verbose last, so that the configuration's own verbose does not hide
+    // the lines the probe reads.
+    EmbreeDevice  device(0, config + (config.empty() ? "" : ",") + "verbose=2");
+    const Vec3    corner[3]{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    TriangleMesh  triangle{{corner[0], corner[1], corner[2]}, {{0, 1, 2}}};
+    FlatStructure structure(device, triangle);
+  });
+  return {bestIsa(report), triangleKernel(report)};
+}
+
+PierceStructure::PierceStructure(EmbreeDevice& device, std::vector<nvcluster_AABB> boxes) : m_boxes(std::move(boxes))
+{
+  m_stats = timedBuild(device, "building the pierce structure", [&] {
+    m_scene          = EmbreeScene(rtcNewScene(device.handle()));
+    RTCGeometry user = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(user, unsigned(m_boxes.size()));
+    rtcSetGeometryUserData(user, &m_boxes);
+    rtcSetGeometryBoundsFunction(user, &pierceBounds, nullptr);
+    rtcSetGeometryIntersectFunction(user, &pierceIntersect);
+    rtcSetGeometryOccludedFunction(user, [](const RTCOccludedFunctionNArguments*) {});
+    rtcCommitGeometry(user);
+    rtcAttachGeometry(m_scene.handle(), user);
+    rtcReleaseGeometry(user);
+    rtcCommitScene(m_scene.handle());
+  });
+}
+
+uint32_t PierceStructure::count(const RayCount& ray) const
+{
+  const Segment& segment = ray.tested;
+  uint32_t       count   = 0;
+  if(segment.tnear <= segment.tend)
+  {
+    // The ray covers the segment and a little more; pierces() trims it back.
+    const float   tfar = segment.tend + std::fabs(segment.tend) * 1e-4f + 1e-30f;
+    RTCRayHit     rh   = makeRayHit(segment.origin, segment.direction, 0.0f, std::min(tfar, 3.4e38f));
+    PierceContext ctx;
+    rtcInitIntersectContext(&ctx.context);
+    ctx.segment = &segment;
+    ctx.boxes   = &m_boxes;
+    rtcIntersect1(m_scene.handle(), &ctx.context, &rh);
+    count = ctx.count;
+  }
+  return count + hitBoxShare(ray, m_boxes);
 }
 
 std::string embreeVersion()

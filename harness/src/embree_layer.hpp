@@ -8,7 +8,11 @@
 //               geometries, one per cluster with the cluster's box as bounds:
 //               its callbacks count the visit and trace into the cluster's
 //               scene, so a ray's visit count is the number of cluster boxes
-//               it entered.
+//               it entered;
+//   pierce      user geometries over the cluster boxes (our own float boxes)
+//               whose callback only counts the boxes a fixed segment pierces
+//               (pierce.hpp) and never shortens the ray, so the count does
+//               not depend on Embree's order.
 // Embree is called here and in embree_layer.cpp only, with one exception:
 // bench/bench_tracing.cpp traces the flat scene straight through
 // rtcIntersect1 to measure what this layer costs. Lifetimes follow Embree's
@@ -18,6 +22,7 @@
 
 #include "clustering.hpp"
 #include "mesh.hpp"
+#include "pierce.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -29,10 +34,12 @@
 
 namespace clusterlab {
 
+// `config` is appended to the device configuration after "threads=N" (for
+// example "isa=avx2" or "verbose=1"; Embree's syntax, see rtcNewDevice).
 class EmbreeDevice
 {
 public:
-  explicit EmbreeDevice(int threads);
+  explicit EmbreeDevice(int threads, const std::string& config = "");
   ~EmbreeDevice();
   EmbreeDevice(const EmbreeDevice&)            = delete;
   EmbreeDevice& operator=(const EmbreeDevice&) = delete;
@@ -81,6 +88,20 @@ struct BuildStats
   double  seconds = 0.0;
   int64_t bytes   = 0;  // Embree memory held by the structure, by its monitor
 };
+
+// What Embree chooses with a device configuration, found by a probe device of
+// that configuration with verbose output (Embree 3 has no property to query):
+// `isa` is the best instruction set both the device's enabled targets and
+// the library's build support ("sse2", "sse4.2", "avx", "avx2", "avx512"),
+// `kernel` the single-ray triangle kernel a committed scene gets (for example
+// "avx2::BVH8Triangle4Intersector1Moeller": its prefix is the traversal's
+// ISA, BVH4 or BVH8 the tree's width). "unknown" when the output has no such
+// line.
+struct EmbreeChoice
+{
+  std::string isa, kernel;
+};
+EmbreeChoice probeEmbree(const std::string& config);
 
 // A triangle hit: the triangle's index in the mesh, or kNoHit.
 inline constexpr uint32_t kNoHit = 0xffffffffu;
@@ -173,15 +194,13 @@ struct Hit
   float    normal[3]{0, 0, 0};
 };
 
-// Closest hit of one ray; for the counting structure `visits` receives the
-// cluster boxes entered. Inline: it is the inner loop of every trace.
-inline void intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar, Hit& hit,
-                      uint32_t* visits = nullptr)
+// The ray setup every single-ray query shares.
+inline RTCRayHit makeRayHit(const float origin[3], const float direction[3], float tnear, float tfar)
 {
   RTCRayHit rh;
   rh.ray.org_x = origin[0], rh.ray.org_y = origin[1], rh.ray.org_z = origin[2];
   rh.ray.dir_x = direction[0], rh.ray.dir_y = direction[1], rh.ray.dir_z = direction[2];
-  rh.ray.tnear     = 0.0f;
+  rh.ray.tnear     = tnear;
   rh.ray.tfar      = tfar;
   rh.ray.time      = 0.0f;
   rh.ray.mask      = 0xffffffffu;
@@ -189,6 +208,15 @@ inline void intersect(const TraceTarget& target, const float origin[3], const fl
   rh.ray.flags     = 0;
   rh.hit.geomID    = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+// Closest hit of one ray; for the counting structure `visits` receives the
+// cluster boxes entered. Inline: it is the inner loop of every trace.
+inline void intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar, Hit& hit,
+                      uint32_t* visits = nullptr)
+{
+  RTCRayHit       rh = makeRayHit(origin, direction, 0.0f, tfar);
   CountingContext ctx;
   rtcInitIntersectContext(&ctx.context);
   rtcIntersect1(target.scene, &ctx.context, &rh);
@@ -221,6 +249,23 @@ inline Hit intersect(const TraceTarget& target, const float origin[3], const flo
   Hit hit;
   intersect(target, origin, direction, tfar, hit, visits);
   return hit;
+}
+
+// The closest hit of a flat structure between tnear and tfar: its distance
+// and triangle, or tfar and kNoHit (the end of an AO ray's segment).
+struct RayEnd
+{
+  float    t        = 0.0f;
+  uint32_t triangle = kNoHit;
+};
+inline RayEnd closestFlatHit(const FlatStructure& flat, const float origin[3], const float direction[3], float tnear,
+                             float tfar)
+{
+  RTCRayHit           rh = makeRayHit(origin, direction, tnear, tfar);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(flat.scene(), &context, &rh);
+  return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? RayEnd{tfar, kNoHit} : RayEnd{rh.ray.tfar, rh.hit.primID};
 }
 
 // Whether anything blocks the ray between tnear and tfar; for the counting
@@ -299,6 +344,25 @@ inline uint32_t occluded4(const TraceTarget& target, const bool active[4], const
     blocked |= (active[i] && ray.tfar[i] < 0.0f) ? (1u << i) : 0u;
   return blocked;
 }
+
+// The pierce structure over a clustering's boxes: count(ray) is the ray's
+// count (pierce.hpp), as countPiercedBruteForce gives it.
+// Embree only proposes candidates: each box is given to it padded and the
+// ray a little longer than the segment, and the callback decides with
+// pierces() on the box itself, counts, and never reports a hit, so every
+// candidate is tested once whatever the order.
+class PierceStructure
+{
+public:
+  PierceStructure(EmbreeDevice& device, std::vector<nvcluster_AABB> boxes);
+  uint32_t          count(const RayCount& ray) const;
+  const BuildStats& stats() const { return m_stats; }
+
+private:
+  std::vector<nvcluster_AABB> m_boxes;
+  EmbreeScene                 m_scene;
+  BuildStats                  m_stats;
+};
 
 std::string embreeVersion();
 

@@ -14,7 +14,7 @@
 
 namespace clusterlab {
 
-Environment currentEnvironment()
+Environment currentEnvironment(const std::string& embreeConfig)
 {
   Environment   e;
   std::ifstream cpuinfo("/proc/cpuinfo");
@@ -24,8 +24,11 @@ Environment currentEnvironment()
       e.cpu = line.substr(line.find(':') + 2);
       break;
     }
-  e.hardwareThreads = int(std::thread::hardware_concurrency());
-  e.embree          = embreeVersion();
+  e.hardwareThreads         = int(std::thread::hardware_concurrency());
+  e.embree                  = embreeVersion();
+  const EmbreeChoice choice = probeEmbree(embreeConfig);
+  e.embreeIsa               = choice.isa;
+  e.embreeKernel            = choice.kernel;
 #if defined(__clang__)
   e.compiler = "clang " __clang_version__;
 #elif defined(__GNUC__)

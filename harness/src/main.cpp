@@ -85,6 +85,10 @@ void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text
   run->add_option("--threads", options.trace.threads,
                   "Threads for clustering, builds and tracing, 0: all" + range(0, kMaxThreads))
       ->capture_default_str();
+  run->add_option("--embree-config", options.embreeConfig,
+                  "Appended to Embree's device configuration, e.g. isa=sse4.2 or verbose=1 (not threads; the ISA "
+                  "Embree chose is in run.json's environment). Changes Embree's visits, never the exact pierced "
+                  "counts");
   run->add_option("--out", options.out, "Results folder (default: results/runs/SCENE-TIME)");
   run->add_flag("!--no-images", options.images, "Skip the images");
 }

@@ -106,6 +106,24 @@ double flatSahCost(const ClusterItems& items)
   return sahCost(items.boxes, 4, boxHalfArea(root));
 }
 
+std::vector<nvcluster_AABB> clusterBoxes(const ClusterItems& items, const Clustering& clustering)
+{
+  std::vector<nvcluster_AABB> boxes(clustering.ranges.size());
+  for(size_t c = 0; c < clustering.ranges.size(); ++c)
+    for(uint32_t k = clustering.ranges[c].offset; k < clustering.ranges[c].offset + clustering.ranges[c].count; ++k)
+      growBox(boxes[c], items.boxes[clustering.items[k]]);
+  return boxes;
+}
+
+std::vector<uint32_t> clusterOfTriangle(const Clustering& clustering, uint32_t triangleCount)
+{
+  std::vector<uint32_t> cluster(triangleCount);
+  for(uint32_t c = 0; c < clustering.ranges.size(); ++c)
+    for(uint32_t k = 0; k < clustering.ranges[c].count; ++k)
+      cluster[clustering.items[clustering.ranges[c].offset + k]] = c;
+  return cluster;
+}
+
 ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& items, const Clustering& clustering,
                               uint32_t maxClusterSize, double flatCost)
 {
@@ -116,20 +134,16 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
     growBox(root, b);
   const double rootHalfArea = boxHalfArea(root);
 
-  std::vector<nvcluster_AABB> clusterBoxes(clustering.ranges.size());
-  const std::vector<uint32_t> indices = flattenIndices(mesh);
-  std::vector<uint32_t>       vertices;
-  double                      bottomCost = 0.0;
+  const std::vector<nvcluster_AABB> boxes   = clusterBoxes(items, clustering);
+  const std::vector<uint32_t>       indices = flattenIndices(mesh);
+  std::vector<uint32_t>             vertices;
+  double                            bottomCost = 0.0;
   for(size_t c = 0; c < clustering.ranges.size(); ++c)
   {
     const nvcluster_Range       r = clustering.ranges[c];
     std::vector<nvcluster_AABB> own;
     for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
-    {
-      const uint32_t t = clustering.items[k];
-      growBox(clusterBoxes[c], items.boxes[t]);
-      own.push_back(items.boxes[t]);
-    }
+      own.push_back(items.boxes[clustering.items[k]]);
     const uint32_t unique = uniqueVertexCount(indices, r, clustering.items, vertices);
     m.meanUniqueVertices += unique;
     m.maxUniqueVertices = std::max(m.maxUniqueVertices, unique);
@@ -142,18 +156,18 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
     m.meanUniqueVertices /= double(clustering.ranges.size());
 
   // Pairwise overlaps: sweep along x over clusters sorted by their min x.
-  std::vector<uint32_t> order(clusterBoxes.size());
+  std::vector<uint32_t> order(boxes.size());
   for(uint32_t i = 0; i < order.size(); ++i)
     order[i] = i;
   std::sort(order.begin(), order.end(),
-            [&](uint32_t a, uint32_t b) { return clusterBoxes[a].bboxMin[0] < clusterBoxes[b].bboxMin[0]; });
+            [&](uint32_t a, uint32_t b) { return boxes[a].bboxMin[0] < boxes[b].bboxMin[0]; });
   double overlap = 0.0;
   for(size_t i = 0; i < order.size(); ++i)
   {
-    const nvcluster_AABB& a = clusterBoxes[order[i]];
-    for(size_t j = i + 1; j < order.size() && clusterBoxes[order[j]].bboxMin[0] <= a.bboxMax[0]; ++j)
+    const nvcluster_AABB& a = boxes[order[i]];
+    for(size_t j = i + 1; j < order.size() && boxes[order[j]].bboxMin[0] <= a.bboxMax[0]; ++j)
     {
-      const nvcluster_AABB& b = clusterBoxes[order[j]];
+      const nvcluster_AABB& b = boxes[order[j]];
       nvcluster_AABB        x;
       bool                  empty = false;
       for(int k = 0; k < 3; ++k)
@@ -169,9 +183,9 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
   m.overlapRatio = rootHalfArea > 0 ? overlap / rootHalfArea : 0.0;
   // Two-level cost: the top tree over cluster boxes (a cluster per leaf,
   // its leaf cost replaced by the cluster's own tree), plus those trees.
-  const double topCost   = sahCost(clusterBoxes, 1, rootHalfArea);
+  const double topCost   = sahCost(boxes, 1, rootHalfArea);
   double       topLeaves = 0.0;
-  for(const nvcluster_AABB& b : clusterBoxes)
+  for(const nvcluster_AABB& b : boxes)
     topLeaves += boxHalfArea(b) / rootHalfArea;
   m.sahCostRatio = flatCost > 0 ? (topCost - topLeaves + bottomCost) / flatCost : 0.0;
   return m;

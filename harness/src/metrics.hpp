@@ -27,6 +27,12 @@ struct ClusterMetrics
 // items x area(leaf) / area(root) per leaf (traversal and intersection cost 1).
 double sahCost(const std::vector<nvcluster_AABB>& boxes, uint32_t leafSize, double rootHalfArea);
 
+// The box of each cluster: the union of its triangles' boxes.
+std::vector<nvcluster_AABB> clusterBoxes(const ClusterItems& items, const Clustering& clustering);
+
+// The cluster of each of the mesh's triangleCount triangles.
+std::vector<uint32_t> clusterOfTriangle(const Clustering& clustering, uint32_t triangleCount);
+
 ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& items, const Clustering& clustering,
                               uint32_t maxClusterSize, double flatSahCost);
 

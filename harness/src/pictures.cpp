@@ -31,10 +31,12 @@ std::string caption(const MethodResult& m, const FlatFigures& flat)
 {
   const ClusterFigures& c = *m.clusters;
   char                  text[256];
-  std::snprintf(text, sizeof(text),
-                "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nvisits/primary %.2f\ntwo-level/flat %.2f", m.method.c_str(),
-                c.metrics.basic.clusterCount, c.metrics.basic.fill, c.metrics.basic.saRatio, c.visitsPerPrimaryRay,
-                throughputRatio(m.twoLevel.primaryMrays(), flat.totals.primaryMrays()));
+  std::snprintf(
+      text, sizeof(text),
+      "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nvisits/primary %.2f\npierced/primary %.2f\ntwo-level/flat %.2f",
+      m.method.c_str(), c.metrics.basic.clusterCount, c.metrics.basic.fill, c.metrics.basic.saRatio,
+      c.visitsPerPrimaryRay, c.piercedPerPrimaryRay,
+      throughputRatio(m.twoLevel.primaryMrays(), flat.totals.primaryMrays()));
   return text;
 }
 
@@ -67,8 +69,9 @@ PictureFiles writePictures(const std::string& folder, const FlatReference& flat,
   std::vector<SheetRow> rows;
   rows.push_back({"flat\n(no clusters)",
                   {aoImage(flatAo, hit, w, h), Image(w, h + std::max(28u, h / 12), 0.08f),
+                   Image(w, h + std::max(28u, h / 12), 0.08f),
                    heatmapImage(view0.cycles, w, h, maxCycles, "trace time (cycles)")}});
-  writePng((out / "flat_time.png").string(), rows.back().images[2]);
+  writePng((out / "flat_time.png").string(), rows.back().images[3]);
   writeExr((out / "flat_time.exr").string(), view0.cycles, w, h);
   for(const MethodResult& m : methods)
   {
@@ -78,22 +81,29 @@ PictureFiles writePictures(const std::string& folder, const FlatReference& flat,
     const MethodPictureFiles names{m.method,
                                    m.method + "_clusters.png",
                                    m.method + "_visits.png",
+                                   m.method + "_pierced.png",
                                    m.method + "_time.png",
                                    m.method + "_visits.exr",
+                                   m.method + "_pierced.exr",
                                    m.method + "_time.exr"};
     const Image              clusters = clusterImage(p.clusterOfPixel, aoOrOpen(p.ao, pixels), w, h);
     const Image              visits   = heatmapImage(p.visits, w, h, maxVisits, "cluster visits per primary ray");
-    const Image              cycles   = heatmapImage(p.cycles, w, h, maxCycles, "trace time (cycles)");
+    // On the visits' scale, so that the two kinds of count compare by colour.
+    const Image pierced = heatmapImage(p.pierced, w, h, maxVisits, "cluster boxes pierced per primary ray");
+    const Image cycles  = heatmapImage(p.cycles, w, h, maxCycles, "trace time (cycles)");
     writePng((out / names.clusters).string(), clusters);
     writePng((out / names.visits).string(), visits);
     writePng((out / names.time).string(), cycles);
+    writePng((out / names.pierced).string(), pierced);
     writeExr((out / names.visitsExr).string(), p.visits, w, h);
+    writeExr((out / names.piercedExr).string(), p.pierced, w, h);
     writeExr((out / names.timeExr).string(), p.cycles, w, h);
     files.methods.push_back(names);
-    rows.push_back({caption(m, flat.figures), {clusters, visits, cycles}});
+    rows.push_back({caption(m, flat.figures), {clusters, visits, pierced, cycles}});
   }
   files.comparison = "comparison.png";
-  writePng((out / files.comparison).string(), comparisonSheet(rows, {"clusters", "cluster visits", "trace time"}));
+  writePng((out / files.comparison).string(),
+           comparisonSheet(rows, {"clusters", "cluster visits (Embree)", "boxes pierced (exact)", "trace time"}));
   return files;
 }
 

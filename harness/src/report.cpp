@@ -35,10 +35,8 @@ json imagesJson(const PictureFiles& files)
   images["ao"]         = files.ao;
   images["comparison"] = files.comparison;
   for(const MethodPictureFiles& m : files.methods)
-    images[m.method] = {{"clusters", m.clusters},
-                        {"visits", m.visits},
-                        {"time", m.time},
-                        {"visits_exr", m.visitsExr},
+    images[m.method] = {{"clusters", m.clusters}, {"visits", m.visits},        {"pierced", m.pierced},
+                        {"time", m.time},         {"visits_exr", m.visitsExr}, {"pierced_exr", m.piercedExr},
                         {"time_exr", m.timeExr}};
   return images;
 }
@@ -50,7 +48,7 @@ void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
   if(!r.clusters)
   {
     for(const char* k : {"cluster_count", "fill", "sa_ratio", "overlap_ratio", "visits_per_primary_ray",
-                         "visits_per_ao_ray", "clustering_seconds"})
+                         "visits_per_ao_ray", "pierced_per_primary_ray", "pierced_per_ao_ray", "clustering_seconds"})
       m[k] = nullptr;
     m["sah_cost_ratio"] = 1.0;
     m["primary_ratio"]  = 1.0;
@@ -70,6 +68,8 @@ void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
   m["sah_cost_ratio"]                = c.metrics.sahCostRatio;
   m["visits_per_primary_ray"]        = c.visitsPerPrimaryRay;
   m["visits_per_ao_ray"]             = c.visitsPerAoRay;
+  m["pierced_per_primary_ray"]       = c.piercedPerPrimaryRay;
+  m["pierced_per_ao_ray"]            = c.piercedPerAoRay;
   m["primary_ratio"]                 = throughputRatio(r.twoLevel.primaryMrays(), flat.totals.primaryMrays());
   m["ao_ratio"]                      = throughputRatio(r.twoLevel.aoMrays(), flat.totals.aoMrays());
   m["hit_agreement"]                 = c.agreement.fraction();
@@ -149,6 +149,8 @@ std::string runJson(const RunRecord& r)
                            {"hardware_threads", env.hardwareThreads},
                            {"threads", r.trace.threads},
                            {"embree_version", env.embree},
+                           {"embree_isa", env.embreeIsa},
+                           {"embree_kernel", env.embreeKernel},
                            {"compiler", env.compiler},
                            {"git_commit", env.gitCommit}}},
            {"scene",
@@ -164,7 +166,8 @@ std::string runJson(const RunRecord& r)
                            {"camera_source", r.cameraSource},
                            {"ao_samples", r.trace.aoSamples},
                            {"ao_distance", r.trace.aoDistance},
-                           {"packets", r.trace.packets}}},
+                           {"packets", r.trace.packets},
+                           {"embree_config", r.embreeConfig}}},
            {"flat",
                           {{"build_seconds", r.flat.build.seconds},
                            {"memory_bytes", r.flat.build.bytes},

@@ -7,6 +7,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -55,6 +56,34 @@ template <class T> void requireAtLeast(const char* option, T value, T lo)
   std::ostringstream message;
   message << option << " must be at least " << lo << " (got " << value << ")";
   throw std::runtime_error(message.str());
+}
+
+// Embree's configuration syntax: KEY=VALUE tokens apart by commas or spaces.
+// The thread count is --threads's (the run records it), so the string may
+// not set it.
+void checkEmbreeConfig(const std::string& config)
+{
+  if(config.size() > limits::kMaxEmbreeConfig)
+    throw std::runtime_error("--embree-config is longer than " + std::to_string(limits::kMaxEmbreeConfig) +
+                             " characters");
+  std::string token;
+  for(size_t k = 0; k <= config.size(); ++k)
+  {
+    const char c = k < config.size() ? config[k] : ',';
+    if(c != ',' && c != ' ')
+    {
+      if(!std::isprint(static_cast<unsigned char>(c)))
+        throw std::runtime_error("--embree-config holds a control character");
+      token += c;
+      continue;
+    }
+    const size_t equals = token.find('=');
+    if(!token.empty() && (equals == 0 || equals == std::string::npos))
+      throw std::runtime_error("--embree-config: '" + token + "' is not KEY=VALUE");
+    if(token.substr(0, equals) == "threads")
+      throw std::runtime_error("--embree-config may not set threads (use --threads)");
+    token.clear();
+  }
 }
 
 std::string timestamp()
@@ -113,32 +142,46 @@ struct MethodTraces
   RayTotals                     totals;
   Agreement                     twoLevel, counting;
   uint64_t                      primaryVisits = 0, aoVisits = 0, primaryRays = 0, aoRays = 0;
+  uint64_t                      primaryPierced = 0, aoPierced = 0;
   std::optional<MethodPictures> pictures;
 };
 
-MethodPictures methodPictures(const ClusteredStructures& structures, const PreparedScene& scene,
-                              const TraceSettings& trace, const TracedView& traced, const VisitView& visits)
+uint64_t sum(const std::vector<uint32_t>& values)
 {
-  const Clustering&     clustering = structures.clustering();
-  std::vector<uint32_t> clusterOfTriangle(scene.triangleCount());
-  for(uint32_t c = 0; c < clustering.ranges.size(); ++c)
-    for(uint32_t k = 0; k < clustering.ranges[c].count; ++k)
-      clusterOfTriangle[clustering.items[clustering.ranges[c].offset + k]] = c;
-  MethodPictures picture;
+  uint64_t total = 0;
+  for(uint32_t x : values)
+    total += x;
+  return total;
+}
+
+double perRay(uint64_t total, uint64_t rays)
+{
+  return rays ? double(total) / double(rays) : 0.0;
+}
+
+MethodPictures methodPictures(const ClusteredStructures& structures, const PreparedScene& scene,
+                              const TraceSettings& trace, const TracedView& traced, const VisitView& visits,
+                              const PiercedView& pierced)
+{
+  const std::vector<uint32_t> cluster = clusterOfTriangle(structures.clustering(), scene.triangleCount());
+  MethodPictures              picture;
   for(const Hit& h : traced.primary.hits)
-    picture.clusterOfPixel.push_back(h.triangle == kNoHit ? ~0u : clusterOfTriangle[h.triangle]);
+    picture.clusterOfPixel.push_back(h.triangle == kNoHit ? ~0u : cluster[h.triangle]);
   picture.ao     = traced.ao;
   picture.cycles = pixelTimes(structures.twoLevelTarget(), scene, trace);
   picture.visits.assign(visits.primaryVisits.begin(), visits.primaryVisits.end());
+  picture.pierced.assign(pierced.primary.begin(), pierced.primary.end());
   return picture;
 }
 
-MethodTraces traceMethod(const ClusteredStructures& structures, const PreparedScene& scene, const FlatReference& flat,
-                         const std::string& name, const TraceSettings& trace, bool pictures)
+MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStructure& pierce,
+                         const PreparedScene& scene, const FlatReference& flat, const std::string& name,
+                         const TraceSettings& trace, bool pictures)
 {
   warmUp(structures.twoLevelTarget(), scene, trace);
-  MethodTraces   result;
-  const uint32_t viewCount = uint32_t(scene.views.size());
+  MethodTraces                result;
+  const uint32_t              viewCount = uint32_t(scene.views.size());
+  const std::vector<uint32_t> cluster   = clusterOfTriangle(structures.clustering(), scene.triangleCount());
   for(uint32_t v = 0; v < viewCount; ++v)
   {
     progress(name + ": tracing view " + std::to_string(v + 1) + "/" + std::to_string(viewCount));
@@ -148,14 +191,17 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PreparedSc
     const VisitView visits = countVisits(structures, scene.views[v], v, scene.bounds, trace);
     addAgreement(result.twoLevel, compareHits(flat.views[v].primary, traced.primary));
     addAgreement(result.counting, compareHits(flat.views[v].primary, visits.primary));
-    for(uint32_t x : visits.primaryVisits)
-      result.primaryVisits += x;
-    for(uint32_t x : visits.aoVisits)
-      result.aoVisits += x;
+    progress(name + ": counting pierced cluster boxes, view " + std::to_string(v + 1));
+    const PiercedView pierced =
+        countPierced(pierce, cluster, scene.views[v], v, scene.bounds, trace, flat.views[v].primary, flat.aoEnds[v]);
+    result.primaryVisits += sum(visits.primaryVisits);
+    result.aoVisits += sum(visits.aoVisits);
+    result.primaryPierced += sum(pierced.primary);
+    result.aoPierced += sum(pierced.ao);
     result.primaryRays += visits.primaryVisits.size();
     result.aoRays += visits.aoRays;
     if(v == 0 && pictures)
-      result.pictures = methodPictures(structures, scene, trace, traced, visits);
+      result.pictures = methodPictures(structures, scene, trace, traced, visits, pierced);
   }
   if(result.twoLevel.agreeing != result.twoLevel.rays || result.counting.agreeing != result.counting.rays)
     throw std::runtime_error("hit check failed for '" + name + "': two-level agrees with flat on " +
@@ -213,6 +259,7 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
   requireRange("--ao-samples", t.aoSamples, 0u, kMaxAoSamples);
   requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);
   requireRange("--threads", t.threads, 0, kMaxThreads);
+  checkEmbreeConfig(options.embreeConfig);
   return methods;
 }
 
@@ -301,6 +348,8 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
     progress("tracing view " + std::to_string(v + 1) + "/" + std::to_string(scene.views.size()) + " (flat)");
     flat.views.push_back(traceView(structure.target(), scene.views[v], v, scene.bounds, trace));
     flat.figures.totals.add(flat.views.back());
+    progress("AO ray ends, view " + std::to_string(v + 1) + " (flat)");
+    flat.aoEnds.push_back(aoEnds(structure, scene.views[v], v, scene.bounds, trace, flat.views[v].primary));
     if(v == 0 && pictures)
       flat.views[0].cycles = pixelTimes(structure.target(), scene, trace);
   }
@@ -327,16 +376,19 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   figures.metrics = clusterMetrics(mesh, scene.items, clustering, options.cluster.maxSize, flat.figures.sahCost);
   progress(method.name + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
   const ClusteredStructures structures(device, mesh, std::make_shared<const Clustering>(std::move(clustering)), true);
-  MethodTraces              traces = traceMethod(structures, scene, flat, method.name, options.trace, options.images);
-  figures.visitsPerPrimaryRay = traces.primaryRays ? double(traces.primaryVisits) / double(traces.primaryRays) : 0.0;
-  figures.visitsPerAoRay      = traces.aoRays ? double(traces.aoVisits) / double(traces.aoRays) : 0.0;
-  figures.agreement           = traces.twoLevel;
-  figures.bottom              = structures.bottomStats();
-  figures.top                 = structures.topStats();
-  figures.countingTop         = structures.countingStats();
-  result.twoLevel             = traces.totals;
-  result.clusters             = std::move(figures);
-  result.pictures             = std::move(traces.pictures);
+  const PierceStructure     pierce(device, clusterBoxes(scene.items, structures.clustering()));
+  MethodTraces traces = traceMethod(structures, pierce, scene, flat, method.name, options.trace, options.images);
+  figures.visitsPerPrimaryRay  = perRay(traces.primaryVisits, traces.primaryRays);
+  figures.visitsPerAoRay       = perRay(traces.aoVisits, traces.aoRays);
+  figures.piercedPerPrimaryRay = perRay(traces.primaryPierced, traces.primaryRays);
+  figures.piercedPerAoRay      = perRay(traces.aoPierced, traces.aoRays);
+  figures.agreement            = traces.twoLevel;
+  figures.bottom               = structures.bottomStats();
+  figures.top                  = structures.topStats();
+  figures.countingTop          = structures.countingStats();
+  result.twoLevel              = traces.totals;
+  result.clusters              = std::move(figures);
+  result.pictures              = std::move(traces.pictures);
   return result;
 }
 
@@ -345,7 +397,8 @@ RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, 
 {
   RunRecord r;
   r.commandLine  = options.commandLine;
-  r.environment  = currentEnvironment();
+  r.environment  = currentEnvironment(options.embreeConfig);
+  r.embreeConfig = options.embreeConfig;
   r.trace        = options.trace;
   r.sceneName    = scene.loaded.name;
   r.sceneSource  = scene.loaded.source;
@@ -367,7 +420,7 @@ std::string runClusterlab(const RunOptions& options)
   const PreparedScene                        scene = prepareScene(options);
   const fs::path                             out   = prepareOutput(options, scene.loaded.name);
 
-  EmbreeDevice              device(options.trace.threads);
+  EmbreeDevice              device(options.trace.threads, options.embreeConfig);
   const FlatReference       flat = measureFlat(device, scene, options.trace, options.images);
   std::vector<MethodResult> results;
   for(const ClusteringMethod* method : methods)

@@ -36,7 +36,8 @@ struct RunOptions
   // trace.threads is the run's thread limit: clustering, builds and tracing.
   TraceSettings trace;
   uint32_t      views = 1;
-  std::string   out;  // results folder; default results/runs/SCENE-TIME
+  std::string   embreeConfig;  // appended to Embree's device configuration
+  std::string   out;           // results folder; default results/runs/SCENE-TIME
   bool          images = true;
   std::string   commandLine;
 };
@@ -62,12 +63,13 @@ private:
 // that no product of them overflows.
 namespace limits {
 constexpr uint32_t kMinTriangles = 2, kMaxTriangles = 100'000'000;  // a built-in scene's budget
-constexpr float    kMaxCostWeight = 1000.0f;                        // underfill, overlap, underfill-vertices
-constexpr uint32_t kMaxImageSide  = 16384;
-constexpr uint32_t kMaxViews      = 3;  // the automatic views there are
-constexpr uint32_t kMaxAoSamples  = 1024;
-constexpr float    kMaxAoDistance = 10.0f;  // scene diagonals
-constexpr int      kMaxThreads    = 1024;
+constexpr float    kMaxCostWeight   = 1000.0f;                      // underfill, overlap, underfill-vertices
+constexpr uint32_t kMaxImageSide    = 16384;
+constexpr uint32_t kMaxViews        = 3;  // the automatic views there are
+constexpr uint32_t kMaxAoSamples    = 1024;
+constexpr float    kMaxAoDistance   = 10.0f;  // scene diagonals
+constexpr int      kMaxThreads      = 1024;
+constexpr size_t   kMaxEmbreeConfig = 256;  // characters of --embree-config
 }  // namespace limits
 
 // Checks the options; throws std::runtime_error with a one-line reason.
@@ -121,13 +123,15 @@ struct FlatFigures
   RayTotals  totals;
 };
 
-// The flat reference: its figures and every view's hits (the agreement check
-// of each method compares against them). View 0 has per-pixel times when the
-// run makes pictures.
+// The flat reference: its figures, every view's hits (the agreement check
+// of each method compares against them, and the exact metric's primary rays
+// end at them) and where every view's AO rays end (aoEnds). View 0 has
+// per-pixel times when the run makes pictures.
 struct FlatReference
 {
-  FlatFigures             figures;
-  std::vector<TracedView> views;
+  FlatFigures                      figures;
+  std::vector<TracedView>          views;
+  std::vector<std::vector<RayEnd>> aoEnds;
 };
 FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, const TraceSettings& trace, bool pictures);
 
@@ -137,7 +141,8 @@ struct MethodPictures
 {
   std::vector<uint32_t> clusterOfPixel;  // ~0u for a miss
   std::vector<float>    ao;
-  std::vector<float>    visits;  // primary visits per pixel
+  std::vector<float>    visits;   // primary visits per pixel
+  std::vector<float>    pierced;  // cluster boxes each primary ray pierces
   std::vector<float>    cycles;
 };
 
@@ -145,11 +150,15 @@ struct MethodPictures
 struct ClusterFigures
 {
   ClusterMetrics metrics;
-  double         clusteringSeconds   = 0.0;
-  double         visitsPerPrimaryRay = 0.0;
-  double         visitsPerAoRay      = 0.0;
-  Agreement      agreement;  // two-level against flat, primary rays
-  BuildStats     bottom, top, countingTop;
+  double         clusteringSeconds = 0.0;
+  // Embree's visits on this CPU (the counting structure), and the exact
+  // boxes pierced (pierce.hpp), the same on every machine.
+  double     visitsPerPrimaryRay  = 0.0;
+  double     visitsPerAoRay       = 0.0;
+  double     piercedPerPrimaryRay = 0.0;
+  double     piercedPerAoRay      = 0.0;
+  Agreement  agreement;  // two-level against flat, primary rays
+  BuildStats bottom, top, countingTop;
 };
 
 struct MethodResult
@@ -170,7 +179,7 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
 // The image files a run wrote, relative to its folder; empty without images.
 struct MethodPictureFiles
 {
-  std::string method, clusters, visits, time, visitsExr, timeExr;
+  std::string method, clusters, visits, pierced, time, visitsExr, piercedExr, timeExr;
 };
 struct PictureFiles
 {
@@ -183,6 +192,7 @@ struct RunRecord
 {
   std::string               commandLine;
   Environment               environment;
+  std::string               embreeConfig;
   TraceSettings             trace;
   std::string               sceneName, sceneSource, cameraSource;  // cameras: "automatic" or "gltf"
   uint32_t                  triangles = 0;

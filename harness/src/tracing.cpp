@@ -85,6 +85,24 @@ void hitFrame(const float origin[3], const float direction[3], const Hit& hit, f
   }
 }
 
+// The AO rays of one hit pixel: body(sample, origin, direction, tnear, tfar)
+// for each sample, the rays traceAo and countVisits trace.
+template <class Body>
+void forEachAoRay(const CameraRays& rays, uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s, uint32_t x,
+                  uint32_t y, const Hit& hit, const Body& body)
+{
+  float d[3], p[3], n[3];
+  rays.direction(x, y, d);
+  hitFrame(rays.origin(), d, hit, p, n);
+  const float aoDistance = s.aoDistance * bounds.diagonal(), epsilon = 1e-5f * bounds.diagonal();
+  for(uint32_t k = 0; k < s.aoSamples; ++k)
+  {
+    float a[3];
+    aoDirection(n, viewIndex, y * s.width + x, k, a);
+    body(k, p, a, epsilon, aoDistance);
+  }
+}
+
 }  // namespace
 
 float Bounds::diagonal() const
@@ -312,8 +330,6 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
   out.primary.hits.resize(pixels);
   out.primaryVisits.assign(pixels, 0);
   out.aoVisits.assign(pixels, 0);
-  const float       aoDistance = s.aoDistance * bounds.diagonal();
-  const float       epsilon    = 1e-5f * bounds.diagonal();
   const CameraRays  rays(camera, s.width, s.height);
   const TraceTarget counting = clusters.countingTarget();
   forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
@@ -324,18 +340,62 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
     out.primary.hits[pixel] = hit;
     if(hit.triangle == kNoHit)
       return;
-    float p[3], n[3];
-    hitFrame(rays.origin(), d, hit, p, n);
-    for(uint32_t k = 0; k < s.aoSamples; ++k)
-    {
-      float    a[3];
-      uint32_t visits = 0;
-      aoDirection(n, viewIndex, pixel, k, a);
-      occluded(counting, p, a, epsilon, aoDistance, &visits);
-      out.aoVisits[pixel] += visits;
-    }
+    forEachAoRay(rays, viewIndex, bounds, s, x, y, hit,
+                 [&](uint32_t, const float p[3], const float a[3], float tnear, float tfar) {
+                   uint32_t visits = 0;
+                   occluded(counting, p, a, tnear, tfar, &visits);
+                   out.aoVisits[pixel] += visits;
+                 });
   });
   for(const Hit& h : out.primary.hits)
+    out.aoRays += h.triangle != kNoHit ? s.aoSamples : 0;
+  return out;
+}
+
+std::vector<RayEnd> aoEnds(const FlatStructure& flat, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
+                           const TraceSettings& s, const PrimaryFrame& flatHits)
+{
+  std::vector<RayEnd> ends(size_t(s.width) * s.height * s.aoSamples);
+  const CameraRays    rays(camera, s.width, s.height);
+  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+    const size_t pixel = size_t(y) * s.width + x;
+    if(flatHits.hits[pixel].triangle == kNoHit)
+      return;
+    forEachAoRay(rays, viewIndex, bounds, s, x, y, flatHits.hits[pixel],
+                 [&](uint32_t k, const float p[3], const float a[3], float tnear, float tfar) {
+                   ends[pixel * s.aoSamples + k] = closestFlatHit(flat, p, a, tnear, tfar);
+                 });
+  });
+  return ends;
+}
+
+PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_t>& clusterOfTriangle,
+                         const Camera& camera, uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s,
+                         const PrimaryFrame& flatHits, const std::vector<RayEnd>& ends)
+{
+  PiercedView  out;
+  const size_t pixels = size_t(s.width) * s.height;
+  out.primary.assign(pixels, 0);
+  out.ao.assign(pixels, 0);
+  const float      diagonal = bounds.diagonal();
+  const CameraRays rays(camera, s.width, s.height);
+  auto             boxOf = [&](uint32_t triangle) { return triangle == kNoHit ? kNoBox : clusterOfTriangle[triangle]; };
+  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+    const size_t pixel = size_t(y) * s.width + x;
+    const Hit&   hit   = flatHits.hits[pixel];
+    float        d[3];
+    rays.direction(x, y, d);
+    const float end    = hit.triangle == kNoHit ? kHuge : hit.t;
+    out.primary[pixel] = boxes.count(rayCount(rays.origin(), d, 0.0f, end, boxOf(hit.triangle), diagonal));
+    if(hit.triangle == kNoHit)
+      return;
+    forEachAoRay(rays, viewIndex, bounds, s, x, y, hit,
+                 [&](uint32_t k, const float p[3], const float a[3], float tnear, float) {
+                   const RayEnd& e = ends[pixel * s.aoSamples + k];
+                   out.ao[pixel] += boxes.count(rayCount(p, a, tnear, e.t, boxOf(e.triangle), diagonal));
+                 });
+  });
+  for(const Hit& h : flatHits.hits)
     out.aoRays += h.triangle != kNoHit ? s.aoSamples : 0;
   return out;
 }
