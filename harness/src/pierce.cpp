@@ -7,24 +7,35 @@ namespace clusterlab {
 
 bool pierces(const Segment& s, const nvcluster_AABB& box)
 {
+  // The segment's parameters inside the box: from lo to hi, each end open
+  // or closed.
   float lo = s.tnear, hi = s.tend;
+  bool  loOpen = false, hiOpen = false;
   for(int a = 0; a < 3; ++a)
   {
-    const float o = s.origin[a], d = s.direction[a];
+    const float bmin = box.bboxMin[a], bmax = box.bboxMax[a], o = s.origin[a], d = s.direction[a];
+    if(!(bmin <= bmax))
+      return false;                  // empty
+    const bool thin = bmin == bmax;  // closed; a proper axis is open
     if(d == 0.0f)
     {
       // Parallel to the slab: inside it everywhere or nowhere (no 0 / 0).
-      if(o < box.bboxMin[a] || o > box.bboxMax[a])
+      if(thin ? o != bmin : !(o > bmin && o < bmax))
         return false;
       continue;
     }
-    const float t0 = (box.bboxMin[a] - o) / d, t1 = (box.bboxMax[a] - o) / d;
-    lo = std::max(lo, std::min(t0, t1));
-    hi = std::min(hi, std::max(t0, t1));
+    const float t0 = (bmin - o) / d, t1 = (bmax - o) / d;
+    const float nearT = std::min(t0, t1), farT = std::max(t0, t1);
+    if(nearT > lo)
+      lo = nearT, loOpen = !thin;
+    else if(nearT == lo)
+      loOpen = loOpen || !thin;
+    if(farT < hi)
+      hi = farT, hiOpen = !thin;
+    else if(farT == hi)
+      hiOpen = hiOpen || !thin;
   }
-  // min and max of t0, t1 do not see an inverted box: it is checked here.
-  return lo <= hi && box.bboxMin[0] <= box.bboxMax[0] && box.bboxMin[1] <= box.bboxMax[1] &&
-         box.bboxMin[2] <= box.bboxMax[2];
+  return lo < hi || (lo == hi && !loOpen && !hiOpen);
 }
 
 RayCount rayCount(const float origin[3], const float direction[3], float tnear, float end, uint32_t hitBox,

@@ -23,19 +23,25 @@ struct Segment
   float tend  = 0.0f;
 };
 
-// The slab test, the one place the convention lives. The box and the segment
-// are closed sets, and the box is pierced when they share a point:
-//   - touching counts: a segment that grazes a face, an edge or a corner, or
-//     that ends exactly on the box, pierces it;
-//   - a zero-thickness box (a planar cluster) is pierced where the segment
-//     crosses its plane inside it; a segment lying in that plane pierces it
-//     when it meets the rectangle;
+// The slab test, the one place the convention lives. The segment is closed
+// (tnear and tend belong to it). The box is open along every axis where it
+// has thickness and closed along an axis where it has none, and it is
+// pierced when the segment has a point in it:
+//   - touching does not count: a segment that grazes a face, an edge or a
+//     corner of a box, or that ends or starts on its surface, does not pierce
+//     it (Embree's own box test may or may not enter such a box, so counting
+//     it would break the lower bound of Embree's visits);
+//   - a zero-thickness box (a planar cluster, its two proper axes open) is
+//     pierced where the segment crosses its plane strictly inside its
+//     rectangle, and by a segment lying in the plane when it passes through
+//     the rectangle's inside; a point box (closed on all three axes) when the
+//     segment passes through the point;
 //   - an empty box (min > max on an axis) or an empty segment (tend < tnear)
 //     is never pierced.
 // Each axis is worked out as t = (bound - origin) / direction in float (an
 // IEEE division, no reciprocal, no multiply-add to contract), or, when the
-// direction's component is exactly 0, as "origin within [min, max]": the
-// result has the same bits on every IEEE machine.
+// direction's component is exactly 0, by comparing the origin with the
+// slab: the result has the same bits on every IEEE machine.
 bool pierces(const Segment& segment, const nvcluster_AABB& box);
 
 // No box: a ray that hit nothing.

@@ -192,8 +192,8 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
     addAgreement(result.twoLevel, compareHits(flat.views[v].primary, traced.primary));
     addAgreement(result.counting, compareHits(flat.views[v].primary, visits.primary));
     progress(name + ": counting pierced cluster boxes, view " + std::to_string(v + 1));
-    const PiercedView pierced =
-        countPierced(pierce, cluster, scene.views[v], v, scene.bounds, trace, flat.views[v].primary, flat.aoEnds[v]);
+    const PiercedView pierced = countPierced(pierce, scene.loaded.mesh, cluster, scene.views[v], v, scene.bounds, trace,
+                                             flat.views[v].primary, flat.aoEnds[v]);
     result.primaryVisits += sum(visits.primaryVisits);
     result.aoVisits += sum(visits.aoVisits);
     result.primaryPierced += sum(pierced.primary);
@@ -349,7 +349,8 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
     flat.views.push_back(traceView(structure.target(), scene.views[v], v, scene.bounds, trace));
     flat.figures.totals.add(flat.views.back());
     progress("AO ray ends, view " + std::to_string(v + 1) + " (flat)");
-    flat.aoEnds.push_back(aoEnds(structure, scene.views[v], v, scene.bounds, trace, flat.views[v].primary));
+    flat.aoEnds.push_back(
+        aoEnds(structure, scene.loaded.mesh, scene.views[v], v, scene.bounds, trace, flat.views[v].primary));
     if(v == 0 && pictures)
       flat.views[0].cycles = pixelTimes(structure.target(), scene, trace);
   }

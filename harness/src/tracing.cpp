@@ -85,22 +85,50 @@ void hitFrame(const float origin[3], const float direction[3], const Hit& hit, f
   }
 }
 
-// The AO rays of one hit pixel: body(sample, origin, direction, tnear, tfar)
-// for each sample, the rays traceAo and countVisits trace.
+// The AO rays of one hit pixel from its hit point and its normal facing the
+// viewer: body(sample, origin, direction, tnear, tfar) for each sample.
 template <class Body>
-void forEachAoRay(const CameraRays& rays, uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s, uint32_t x,
-                  uint32_t y, const Hit& hit, const Body& body)
+void forEachAoRay(const float point[3], const float normal[3], uint32_t viewIndex, uint32_t pixel, const Bounds& bounds,
+                  const TraceSettings& s, const Body& body)
 {
-  float d[3], p[3], n[3];
-  rays.direction(x, y, d);
-  hitFrame(rays.origin(), d, hit, p, n);
   const float aoDistance = s.aoDistance * bounds.diagonal(), epsilon = 1e-5f * bounds.diagonal();
   for(uint32_t k = 0; k < s.aoSamples; ++k)
   {
     float a[3];
-    aoDirection(n, viewIndex, y * s.width + x, k, a);
-    body(k, p, a, epsilon, aoDistance);
+    aoDirection(normal, viewIndex, pixel, k, a);
+    body(k, point, a, epsilon, aoDistance);
   }
+}
+
+// The exact metric's own hit frame on mesh triangle `triangle`: the ray's
+// distance to the triangle's plane, the point there and the plane's normal
+// facing the viewer, in double from the vertices. Unlike Embree's distance
+// and normal, whose last bits change with the ISA's kernels, these are the
+// same on every machine, and with them the AO rays the exact metric counts.
+float exactHitFrame(const TriangleMesh& mesh, uint32_t triangle, const float origin[3], const float direction[3],
+                    float point[3], float normal[3])
+{
+  const Tri& tri = mesh.triangles[triangle];
+  double     v[3][3], o[3], d[3];
+  for(size_t a = 0; a < 3; ++a)
+  {
+    for(size_t j = 0; j < 3; ++j)
+      v[j][a] = mesh.positions[tri[j]][a];
+    o[a] = origin[a], d[a] = direction[a];
+  }
+  const double e1[3]{v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]};
+  const double e2[3]{v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2]};
+  const double n[3]{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  const double nd = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+  const double t  = nd != 0 ? (n[0] * (v[0][0] - o[0]) + n[1] * (v[0][1] - o[1]) + n[2] * (v[0][2] - o[2])) / nd : 0.0;
+  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const double facing = (nd > 0 ? -1.0 : 1.0) / (length > 0 ? length : 1.0);
+  for(size_t a = 0; a < 3; ++a)
+  {
+    point[a]  = float(o[a] + t * d[a]);
+    normal[a] = length > 0 ? float(n[a] * facing) : (a == 2 ? 1.0f : 0.0f);
+  }
+  return float(t);
 }
 
 }  // namespace
@@ -340,10 +368,12 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
     out.primary.hits[pixel] = hit;
     if(hit.triangle == kNoHit)
       return;
-    forEachAoRay(rays, viewIndex, bounds, s, x, y, hit,
-                 [&](uint32_t, const float p[3], const float a[3], float tnear, float tfar) {
+    float p[3], n[3];
+    hitFrame(rays.origin(), d, hit, p, n);
+    forEachAoRay(p, n, viewIndex, pixel, bounds, s,
+                 [&](uint32_t, const float o[3], const float a[3], float tnear, float tfar) {
                    uint32_t visits = 0;
-                   occluded(counting, p, a, tnear, tfar, &visits);
+                   occluded(counting, o, a, tnear, tfar, &visits);
                    out.aoVisits[pixel] += visits;
                  });
   });
@@ -352,26 +382,31 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
   return out;
 }
 
-std::vector<RayEnd> aoEnds(const FlatStructure& flat, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
-                           const TraceSettings& s, const PrimaryFrame& flatHits)
+std::vector<RayEnd> aoEnds(const FlatStructure& flat, const TriangleMesh& mesh, const Camera& camera,
+                           uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s,
+                           const PrimaryFrame& flatHits)
 {
   std::vector<RayEnd> ends(size_t(s.width) * s.height * s.aoSamples);
   const CameraRays    rays(camera, s.width, s.height);
   forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-    const size_t pixel = size_t(y) * s.width + x;
+    const uint32_t pixel = y * s.width + x;
     if(flatHits.hits[pixel].triangle == kNoHit)
       return;
-    forEachAoRay(rays, viewIndex, bounds, s, x, y, flatHits.hits[pixel],
-                 [&](uint32_t k, const float p[3], const float a[3], float tnear, float tfar) {
-                   ends[pixel * s.aoSamples + k] = closestFlatHit(flat, p, a, tnear, tfar);
+    float d[3], p[3], n[3];
+    rays.direction(x, y, d);
+    exactHitFrame(mesh, flatHits.hits[pixel].triangle, rays.origin(), d, p, n);
+    forEachAoRay(p, n, viewIndex, pixel, bounds, s,
+                 [&](uint32_t k, const float o[3], const float a[3], float tnear, float tfar) {
+                   ends[size_t(pixel) * s.aoSamples + k] = closestFlatHit(flat, o, a, tnear, tfar);
                  });
   });
   return ends;
 }
 
-PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_t>& clusterOfTriangle,
-                         const Camera& camera, uint32_t viewIndex, const Bounds& bounds, const TraceSettings& s,
-                         const PrimaryFrame& flatHits, const std::vector<RayEnd>& ends)
+PiercedView countPierced(const PierceStructure& boxes, const TriangleMesh& mesh,
+                         const std::vector<uint32_t>& clusterOfTriangle, const Camera& camera, uint32_t viewIndex,
+                         const Bounds& bounds, const TraceSettings& s, const PrimaryFrame& flatHits,
+                         const std::vector<RayEnd>& ends)
 {
   PiercedView  out;
   const size_t pixels = size_t(s.width) * s.height;
@@ -381,18 +416,22 @@ PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_
   const CameraRays rays(camera, s.width, s.height);
   auto             boxOf = [&](uint32_t triangle) { return triangle == kNoHit ? kNoBox : clusterOfTriangle[triangle]; };
   forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-    const size_t pixel = size_t(y) * s.width + x;
-    const Hit&   hit   = flatHits.hits[pixel];
-    float        d[3];
+    const uint32_t pixel = y * s.width + x;
+    const Hit&     hit   = flatHits.hits[pixel];
+    float          d[3];
     rays.direction(x, y, d);
-    const float end    = hit.triangle == kNoHit ? kHuge : hit.t;
-    out.primary[pixel] = boxes.count(rayCount(rays.origin(), d, 0.0f, end, boxOf(hit.triangle), diagonal));
     if(hit.triangle == kNoHit)
+    {
+      out.primary[pixel] = boxes.count(rayCount(rays.origin(), d, 0.0f, kHuge, kNoBox, diagonal));
       return;
-    forEachAoRay(rays, viewIndex, bounds, s, x, y, hit,
-                 [&](uint32_t k, const float p[3], const float a[3], float tnear, float) {
-                   const RayEnd& e = ends[pixel * s.aoSamples + k];
-                   out.ao[pixel] += boxes.count(rayCount(p, a, tnear, e.t, boxOf(e.triangle), diagonal));
+    }
+    float       p[3], n[3];
+    const float t      = exactHitFrame(mesh, hit.triangle, rays.origin(), d, p, n);
+    out.primary[pixel] = boxes.count(rayCount(rays.origin(), d, 0.0f, t, boxOf(hit.triangle), diagonal));
+    forEachAoRay(p, n, viewIndex, pixel, bounds, s,
+                 [&](uint32_t k, const float o[3], const float a[3], float tnear, float) {
+                   const RayEnd& e = ends[size_t(pixel) * s.aoSamples + k];
+                   out.ao[pixel] += boxes.count(rayCount(o, a, tnear, e.t, boxOf(e.triangle), diagonal));
                  });
   });
   for(const Hit& h : flatHits.hits)

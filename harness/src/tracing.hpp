@@ -109,25 +109,29 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
 // Where a view's AO rays end, for the exact metric: for each pixel and AO
 // sample (pixel * aoSamples + sample), the closest hit of `flat` between the
 // AO ray's start and the AO distance (a closest-hit query: an occlusion
-// query stops at any hit), or the AO distance and kNoHit. The rays start at
-// the flat hits `flatHits`; a missed pixel has no AO rays.
-std::vector<RayEnd> aoEnds(const FlatStructure& flat, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
-                           const TraceSettings& settings, const PrimaryFrame& flatHits);
+// query stops at any hit), or the AO distance and kNoHit. The rays start on
+// the triangles of the flat hits `flatHits` (of `mesh`), at a point and with
+// a normal worked out in double from the triangle (not Embree's distance
+// and normal, whose last bits depend on the ISA); a missed pixel has none.
+std::vector<RayEnd> aoEnds(const FlatStructure& flat, const TriangleMesh& mesh, const Camera& camera,
+                           uint32_t viewIndex, const Bounds& bounds, const TraceSettings& settings,
+                           const PrimaryFrame& flatHits);
 
 // The exact count of each ray (pierce.hpp, rayCount): a primary ray's from
-// the camera to the flat hit (to kHuge on a miss), an AO ray's from its
-// start to its aoEnds entry; per pixel, primary and the sum over its AO
-// rays. clusterOfTriangle maps a hit to its box. Deterministic on every
-// machine.
+// the camera to the flat hit's triangle (to kHuge on a miss), an AO ray's
+// (the rays of aoEnds) from its start to its aoEnds entry; per pixel,
+// primary and the sum over its AO rays. clusterOfTriangle maps a hit to its
+// box. Deterministic on every machine.
 struct PiercedView
 {
   std::vector<uint32_t> primary;
   std::vector<uint32_t> ao;
   uint64_t              aoRays = 0;
 };
-PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_t>& clusterOfTriangle,
-                         const Camera& camera, uint32_t viewIndex, const Bounds& bounds, const TraceSettings& settings,
-                         const PrimaryFrame& flatHits, const std::vector<RayEnd>& aoEnds);
+PiercedView countPierced(const PierceStructure& boxes, const TriangleMesh& mesh,
+                         const std::vector<uint32_t>& clusterOfTriangle, const Camera& camera, uint32_t viewIndex,
+                         const Bounds& bounds, const TraceSettings& settings, const PrimaryFrame& flatHits,
+                         const std::vector<RayEnd>& aoEnds);
 
 // Hits agree when both miss, or both hit at distances within a relative
 // 1e-4; a different triangle at the same distance is a tie (shared edge or
