@@ -35,18 +35,25 @@ TEST(EndToEnd, RunWritesEveryDocumentedField)
     EXPECT_TRUE(run.contains(key)) << key;
   for(const char* key : {"name", "triangles", "bounds"})
     EXPECT_TRUE(run["scene"].contains(key)) << key;
-  for(const char* key : {"cpu", "threads", "embree_version", "compiler", "git_commit"})
+  for(const char* key : {"cpu", "threads", "embree_version", "embree_isa", "embree_kernel", "compiler", "git_commit"})
     EXPECT_TRUE(run["environment"].contains(key)) << key;
+  EXPECT_NE(run["environment"]["embree_isa"], "unknown");
+  EXPECT_NE(run["environment"]["embree_kernel"], "unknown");
+  EXPECT_EQ(run["settings"]["embree_config"], "");
   ASSERT_EQ(run["methods"].size(), 3u);
   for(const auto& m : run["methods"])
     for(const char* key : {"method", "config", "cluster_count", "fill", "sa_ratio", "overlap_ratio", "sah_cost_ratio",
-                           "visits_per_primary_ray", "visits_per_ao_ray", "primary_mrays_flat",
-                           "primary_mrays_two_level", "ao_mrays_flat", "ao_mrays_two_level", "hit_agreement", "build"})
+                           "visits_per_primary_ray", "visits_per_ao_ray", "pierced_per_primary_ray",
+                           "pierced_per_ao_ray", "primary_mrays_flat", "primary_mrays_two_level", "ao_mrays_flat",
+                           "ao_mrays_two_level", "hit_agreement", "build"})
       EXPECT_TRUE(m.contains(key)) << m["method"] << " " << key;
   EXPECT_GT(run["methods"][0]["cluster_count"].get<int>(), 0);
   EXPECT_GT(run["methods"][0]["visits_per_primary_ray"].get<double>(), 0.0);
-  for(const char* image :
-      {"ao.png", "clusterlib_clusters.png", "clusterlib_visits.png", "clusterlib_time.png", "comparison.png"})
+  EXPECT_GT(run["methods"][0]["pierced_per_primary_ray"].get<double>(), 0.0);
+  EXPECT_EQ(run["images"]["clusterlib"]["pierced"], "clusterlib_pierced.png");
+  EXPECT_TRUE(fs::exists(fs::path(o.out) / "clusterlib_pierced.exr"));
+  for(const char* image : {"ao.png", "clusterlib_clusters.png", "clusterlib_visits.png", "clusterlib_pierced.png",
+                           "clusterlib_time.png", "comparison.png"})
   {
     uint32_t w = 0, h = 0;
     bool     varies = false;
@@ -146,6 +153,10 @@ TEST(EndToEnd, BadOptionsAreClearErrorsInALibraryCall)
       {"--ao-samples must be 0 to 1024 (got 1025)", [](RunOptions& o) { o.trace.aoSamples = 1025; }},
       {"--ao-distance must be 0 to 10 (got nan)", [](RunOptions& o) { o.trace.aoDistance = std::nanf(""); }},
       {"--threads must be 0 to 1024 (got -1)", [](RunOptions& o) { o.trace.threads = -1; }},
+      {"--embree-config may not set threads (use --threads)",
+       [](RunOptions& o) { o.embreeConfig = "isa=avx2,threads=4"; }},
+      {"--embree-config: 'avx2' is not KEY=VALUE", [](RunOptions& o) { o.embreeConfig = "verbose=0 avx2"; }},
+      {"--embree-config: '=1' is not KEY=VALUE", [](RunOptions& o) { o.embreeConfig = "=1"; }},
   };
   for(const Case& c : cases)
   {
@@ -189,6 +200,8 @@ TEST(Stages, OneFlatReferenceServesManyMethods)
     EXPECT_EQ(r.clusters->metrics.basic.clusterCount, expected["cluster_count"]);
     EXPECT_EQ(r.clusters->visitsPerPrimaryRay, expected["visits_per_primary_ray"].get<double>());
     EXPECT_EQ(r.clusters->visitsPerAoRay, expected["visits_per_ao_ray"].get<double>());
+    EXPECT_EQ(r.clusters->piercedPerPrimaryRay, expected["pierced_per_primary_ray"].get<double>());
+    EXPECT_EQ(r.clusters->piercedPerAoRay, expected["pierced_per_ao_ray"].get<double>());
     EXPECT_EQ(r.clusters->agreement.fraction(), 1.0);
     EXPECT_FALSE(r.pictures);
   }
