@@ -164,10 +164,24 @@ template <class Body> std::string captureStdout(const Body& body)
       close(saved);
     throw std::runtime_error("cannot capture Embree's output");
   }
-  body();
-  std::fflush(stdout);
-  dup2(saved, STDOUT_FILENO);
-  close(saved);
+  auto restore = [&] {
+    std::fflush(stdout);
+    dup2(saved, STDOUT_FILENO);
+    close(saved);
+  };
+  try
+  {
+    body();
+  }
+  catch(...)
+  {
+    // A probe that throws (a configuration Embree refuses) must not leave
+    // the process's output in the temporary file.
+    restore();
+    std::fclose(file);
+    throw;
+  }
+  restore();
   std::string text;
   std::rewind(file);
   for(int c; (c = std::fgetc(file)) != EOF;)

@@ -19,6 +19,9 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
 
 using namespace clusterlab;
 using namespace clusterlab::test;
@@ -374,4 +377,23 @@ TEST(Pierce, SameFieldsAtEveryIsaOnASharedScene)
   if(path.empty())
     GTEST_SKIP() << "no ../shared/scenes/bunny.glb";
   expectSameAtEveryIsa(path, "bunny");
+}
+
+TEST(Pierce, EmbreeProbeNamesTheIsaAndSurvivesARefusedConfiguration)
+{
+  const EmbreeChoice plain = probeEmbree("");
+  EXPECT_NE(plain.isa, "unknown");
+  EXPECT_NE(plain.kernel.find("Intersector1"), std::string::npos) << plain.kernel;
+  // Embree falls back to SSE2 on a name it does not know; the probe says so.
+  EXPECT_EQ(probeEmbree("isa=no-such-isa").isa, "sse2");
+  // A configuration Embree refuses throws, and standard output is the
+  // process's own again afterwards (same file), not the probe's capture.
+  struct stat before
+  {
+  }, after{};
+  ASSERT_EQ(fstat(STDOUT_FILENO, &before), 0);
+  EXPECT_THROW(probeEmbree("verbose=x"), std::runtime_error);
+  ASSERT_EQ(fstat(STDOUT_FILENO, &after), 0);
+  EXPECT_EQ(before.st_ino, after.st_ino);
+  EXPECT_EQ(before.st_dev, after.st_dev);
 }
