@@ -14,6 +14,18 @@ clusterlab_set_warnings(clusterlab_scene)
 # tinygltf's header is not clean under our warnings; only its one file is relaxed.
 set_source_files_properties(src/gltf_loader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-pedantic;-Wno-unused-parameter")
 
+# The glTF loader's tests need only the scene modules, so the sanitizer build
+# (no harness, no Embree) runs them too.
+if(CLUSTERLAB_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  add_executable(gltf_loader_tests tests/test_gltf.cpp)
+  target_link_libraries(gltf_loader_tests PRIVATE clusterlab_scene nlohmann_json::nlohmann_json GTest::gtest_main)
+  clusterlab_set_warnings(gltf_loader_tests)
+  include(GoogleTest)
+  gtest_discover_tests(gltf_loader_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
+
 if(CLUSTERLAB_BUILD_HARNESS)
   find_package(embree 3 REQUIRED)
   find_package(PkgConfig REQUIRED)

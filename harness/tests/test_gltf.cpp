@@ -1,7 +1,7 @@
 // glTF loading: every layout, node transforms, and one clear error for each
 // kind of broken file.
 #include "mesh.hpp"
-#include "test_support.hpp"
+#include "test_scratch.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -4,22 +4,12 @@
 
 #include "mesh.hpp"
 #include "shared_scenes.hpp"
+#include "test_scratch.hpp"
 #include "tracing.hpp"
 
-#include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace clusterlab::test {
-
-// A path in this process's own scratch folder (its parent exists).
-inline std::filesystem::path scratch(const std::string& name)
-{
-  namespace fs     = std::filesystem;
-  const fs::path p = fs::temp_directory_path() / ("clusterlab_test_" + std::to_string(::getpid())) / name;
-  fs::create_directories(p.parent_path());
-  return p;
-}
 
 inline TraceSettings smallTrace(uint32_t size = 96)
 {
