@@ -5,8 +5,8 @@ find_package(TBB REQUIRED)
 # input for them and cluster statistics; no Embree. Linked by the command,
 # the benchmarks and clusterlib's scene tests. The root CMakeLists.txt adds
 # this folder for any of them; the rest needs the harness.
-add_library(clusterlab_scene STATIC src/mesh.cpp src/procedural.cpp src/gltf_loader.cpp src/cluster_stats.cpp
-                                    src/clusterlib_input.cpp src/shared_scenes.cpp)
+add_library(clusterlab_scene STATIC src/mesh.cpp src/procedural.cpp src/gltf_loader.cpp src/gltf_file.cpp
+                                    src/json_depth.cpp src/cluster_stats.cpp src/clusterlib_input.cpp src/shared_scenes.cpp)
 target_include_directories(clusterlab_scene PUBLIC src)
 target_link_libraries(clusterlab_scene PUBLIC clusterlib)
 target_compile_definitions(clusterlab_scene PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,7 @@
 // glTF loading: every layout, node transforms, and one clear error for each
 // kind of broken file.
+#include "gltf_limits.hpp"
+#include "json_depth.hpp"
 #include "mesh.hpp"
 #include "test_scratch.hpp"
 
@@ -7,11 +9,18 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <stdexcept>
+#include <sys/stat.h>
+#include <thread>
+#include <unistd.h>
 
 using namespace clusterlab;
 using namespace clusterlab::test;
@@ -23,14 +32,15 @@ namespace {
 // optional indices, one mesh, one node.
 struct GltfWriter
 {
-  std::vector<float>         positions;
-  std::vector<unsigned char> indexBytes;
-  int                        indexComponent = 0;  // 5121, 5123, 5125 or 0 for none
-  size_t                     indexCount     = 0;
-  int                        mode           = 4;
-  std::string                nodeExtra;       // e.g. a transform
-  std::string                primitiveExtra;  // e.g. an extension
-  std::string                uri;             // external buffer name (empty: data in .bin beside)
+  std::vector<float>                   positions;
+  std::vector<unsigned char>           indexBytes;
+  int                                  indexComponent = 0;  // 5121, 5123, 5125 or 0 for none
+  size_t                               indexCount     = 0;
+  int                                  mode           = 4;
+  std::string                          nodeExtra;       // e.g. a transform
+  std::string                          primitiveExtra;  // e.g. an extension
+  std::string                          uri;             // external buffer name (empty: data in .bin beside)
+  std::function<void(nlohmann::json&)> patch;           // edits the JSON last, for hostile files
 
   nlohmann::json json(size_t binLength) const
   {
@@ -53,6 +63,8 @@ struct GltfWriter
       primitive["indices"] = 1;
     }
     j["meshes"] = {{{"primitives", {primitive}}}};
+    if(patch)
+      patch(j);
     return j;
   }
   std::vector<unsigned char> bin() const
@@ -74,10 +86,11 @@ struct GltfWriter
         .write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size()));
     return path.string();
   }
-  std::string writeGlb(const std::string& name) const
+  std::string writeGlb(const std::string& name) const { return writeGlbText(name, json(bin().size()).dump()); }
+  // A GLB of this writer's buffer with `text` as its JSON chunk.
+  std::string writeGlbText(const std::string& name, std::string text) const
   {
-    const auto  data = bin();
-    std::string text = json(data.size()).dump();
+    const auto data = bin();
     while(text.size() % 4)
       text.push_back(' ');
     const fs::path path = scratch(name + ".glb");
@@ -240,4 +253,328 @@ TEST(Gltf, BrokenFilesGiveOneClearError)
     EXPECT_EQ(loadTriangles(d.writeGlb("draco"), error), size_t(-1));
     EXPECT_NE(error.find("compression"), std::string::npos) << error;
   }
+}
+
+namespace {
+
+// A triangle list of the grid, 2 triangles, the base of the hostile files.
+GltfWriter twoTriangles()
+{
+  GltfWriter w = gridWriter();
+  w.setIndices<uint16_t>({0, 1, 4, 0, 4, 3}, 5123);
+  return w;
+}
+
+// The file's JSON text with `insert` just inside its outermost object.
+std::string withMember(const GltfWriter& w, const std::string& insert)
+{
+  std::string text = w.json(w.bin().size()).dump();
+  return text.insert(1, insert + ",");
+}
+
+std::string writeText(const std::string& name, const std::string& text)
+{
+  const fs::path p = scratch(name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+// Expects the load to fail with one line that starts with the path and holds `what`.
+void expectRefused(const std::string& path, const std::string& what)
+{
+  std::string error;
+  EXPECT_EQ(loadTriangles(path, error), size_t(-1)) << path;
+  EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+  EXPECT_NE(error.find(what), std::string::npos) << "expected '" << what << "' in: " << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  EXPECT_EQ(error.find("vector::"), std::string::npos) << error;
+  EXPECT_EQ(error.find("std::"), std::string::npos) << error;
+}
+
+}  // namespace
+
+// Defect 1 of issue 10: sizes that wrap 64 bits once passed the bounds check.
+TEST(GltfHostile, AccessorSizesThatWrapAreRefused)
+{
+  // 2^62 positions of 12 bytes: count * stride wraps to 0, the old end
+  // (count - 1) * 12 + 12 too, and the copy read far past the buffer.
+  GltfWriter w = twoTriangles();
+  w.patch      = [](nlohmann::json& j) { j["accessors"][0]["count"] = uint64_t(1) << 62; };
+  expectRefused(w.writeGlb("wrap_count"), "accessor 0 reaches outside its buffer view");
+  // A byteOffset of 2^64 - 36 with 3 positions: the end wraps to 0 and the
+  // data pointer to 36 bytes before the buffer.
+  w.patch = [](nlohmann::json& j) {
+    j["accessors"][0]["count"]      = 3;
+    j["accessors"][0]["byteOffset"] = ~uint64_t(0) - 35;
+  };
+  expectRefused(w.writeGlb("wrap_offset"), "accessor 0 reaches outside its buffer view");
+  // An index accessor of 2^63 + 2 u16 elements: (count - 1) * 2 wraps to 2.
+  w.patch = [](nlohmann::json& j) { j["accessors"][1]["count"] = (uint64_t(1) << 63) + 3; };
+  expectRefused(w.writeGlb("wrap_index_count"), "accessor 1 reaches outside its buffer view");
+  w.patch = [](nlohmann::json& j) { j["accessors"][1]["byteOffset"] = ~uint64_t(0) - 3; };
+  expectRefused(w.writeGlb("wrap_index_offset"), "accessor 1 reaches outside its buffer view");
+  // A buffer view past its buffer, by offset and by a length that wraps.
+  w.patch = [](nlohmann::json& j) { j["bufferViews"][0]["byteOffset"] = ~uint64_t(0) - 7; };
+  expectRefused(w.writeGlb("wrap_view_offset"), "buffer view 0 reaches outside its buffer");
+  w.patch = [](nlohmann::json& j) { j["bufferViews"][1]["byteLength"] = ~uint64_t(0); };
+  expectRefused(w.writeGlb("wrap_view_length"), "buffer view 1 reaches outside its buffer");
+  // Exactly up to the end still loads: the last position ends the view.
+  w.patch = [](nlohmann::json& j) { j["accessors"][0]["count"] = 9; };
+  std::string error;
+  EXPECT_EQ(loadTriangles(w.writeGlb("exact_end"), error), 2u) << error;
+  w.patch = [](nlohmann::json& j) { j["accessors"][0]["count"] = 10; };
+  expectRefused(w.writeGlb("one_past_end"), "accessor 0 reaches outside its buffer view");
+}
+
+TEST(GltfHostile, JsonDepthIsMeasuredWithoutCountingStrings)
+{
+  EXPECT_FALSE(jsonNestedDeeperThan("{}", 1));
+  EXPECT_TRUE(jsonNestedDeeperThan("{\"a\": []}", 1));
+  EXPECT_FALSE(jsonNestedDeeperThan("{\"a\": []}", 2));
+  EXPECT_FALSE(jsonNestedDeeperThan("[\"[[[{{\"]", 1));
+  EXPECT_FALSE(jsonNestedDeeperThan("[\"\\\"[[[\", \"\\\\\"]", 1));  // an escaped quote, then an escaped backslash
+  EXPECT_TRUE(jsonNestedDeeperThan("[\"\\\\\", [[]]]", 2));          // the string ends after \\ .
+  EXPECT_FALSE(jsonNestedDeeperThan("[]]]][]", 1));                  // stray closers do not go below zero
+}
+
+// Defect 3: tinygltf recursed once per level and overflowed the stack.
+TEST(GltfHostile, DeeplyNestedJsonIsRefused)
+{
+  const GltfWriter w      = twoTriangles();
+  const auto       nested = [](size_t levels) {
+    return "\"extras\": " + std::string(levels, '[') + std::string(levels, ']');
+  };
+  // The root object is level 1, so extras of kMaxJsonDepth - 1 arrays reach the limit exactly.
+  std::string error;
+  std::string text = withMember(w, nested(kMaxJsonDepth - 1));
+  EXPECT_EQ(loadTriangles(w.writeGlbText("deep_limit", text), error), 2u) << error;
+  text = withMember(w, nested(kMaxJsonDepth));
+  expectRefused(w.writeGlbText("deep_glb", text), "nests deeper than 256 levels");
+  expectRefused(writeText("deep_over.gltf", text), "nests deeper than 256 levels");
+  // What crashed: a hundred thousand levels.
+  text = withMember(w, nested(100'000));
+  expectRefused(w.writeGlbText("very_deep", text), "nests deeper than");
+  expectRefused(writeText("very_deep.gltf", text), "nests deeper than");
+  // Brackets in a string are not nesting.
+  text = withMember(w, "\"extras\": \"\\\"" + std::string(100'000, '[') + "\"");
+  EXPECT_EQ(loadTriangles(w.writeGlbText("brackets_in_string", text), error), 2u) << error;
+}
+
+namespace {
+
+// `count` nodes; node k's children are `children(k)`, node k holds mesh 0 when `hasMesh(k)`.
+void setNodes(nlohmann::json& j, int count, const std::function<std::vector<int>(int)>& children,
+              const std::function<bool(int)>& hasMesh)
+{
+  j["nodes"] = nlohmann::json::array();
+  for(int k = 0; k < count; ++k)
+  {
+    nlohmann::json node = nlohmann::json::object();
+    if(hasMesh(k))
+      node["mesh"] = 0;
+    if(const std::vector<int> c = children(k); !c.empty())
+      node["children"] = c;
+    j["nodes"].push_back(node);
+  }
+}
+
+}  // namespace
+
+// Defect 4: a node listed twice as a child doubled its subtree per level, and
+// the walk recursed with a depth limit of 256.
+TEST(GltfHostile, NodeHierarchyIsATreeOfAnyDepth)
+{
+  GltfWriter w = twoTriangles();
+  // Node 1 is a child of node 0 twice; node 2 a child of nodes 0 and 1.
+  w.patch = [](nlohmann::json& j) {
+    setNodes(
+        j, 2,
+        [](int k) {
+          return k == 0 ? std::vector<int>{1, 1} : std::vector<int>{};
+        },
+        [](int) { return true; });
+  };
+  expectRefused(w.writeGlb("child_twice"), "node 1 has two parents (nodes 0 and 0)");
+  w.patch = [](nlohmann::json& j) {
+    setNodes(
+        j, 3,
+        [](int k) {
+          return k == 0 ? std::vector<int>{1, 2} : k == 1 ? std::vector<int>{2} : std::vector<int>{};
+        },
+        [](int) { return true; });
+  };
+  expectRefused(w.writeGlb("two_parents"), "node 2 has two parents (nodes 0 and 1)");
+  // The 1 KB file that exhausted memory: 40 levels, each child listed twice.
+  w.patch = [](nlohmann::json& j) {
+    setNodes(
+        j, 40,
+        [](int k) {
+          return k < 39 ? std::vector<int>{k + 1, k + 1} : std::vector<int>{};
+        },
+        [](int k) { return k == 39; });
+  };
+  expectRefused(w.writeGlb("exponential"), "has two parents");
+  // A cycle, a root that is a child, a root listed twice, a child out of range.
+  w.patch = [](nlohmann::json& j) {
+    setNodes(
+        j, 2, [](int k) { return std::vector<int>{1 - k}; }, [](int) { return true; });
+  };
+  expectRefused(w.writeGlb("cycle"), "node 0 of scene 0 is a root but the child of node 1");
+  w.patch = [](nlohmann::json& j) {
+    setNodes(
+        j, 2, [](int k) { return k == 0 ? std::vector<int>{1} : std::vector<int>{}; }, [](int) { return true; });
+    j["scenes"][0]["nodes"] = {0, 1};
+  };
+  expectRefused(w.writeGlb("root_child"), "node 1 of scene 0 is a root but the child of node 0");
+  w.patch = [](nlohmann::json& j) { j["scenes"][0]["nodes"] = {0, 0}; };
+  expectRefused(w.writeGlb("root_twice"), "node 0 of scene 0 is listed twice");
+  w.patch = [](nlohmann::json& j) { j["nodes"][0]["children"] = {7}; };
+  expectRefused(w.writeGlb("child_range"), "node 0 has a child 7 out of range");
+  // Valid chains of 300 and 5000 nodes, the mesh at every level: a 2-triangle
+  // mesh per node, each moved by one more unit in x.
+  for(int depth : {300, 5000})
+  {
+    w.patch = [depth](nlohmann::json& j) {
+      setNodes(
+          j, depth, [depth](int k) { return k + 1 < depth ? std::vector<int>{k + 1} : std::vector<int>{}; },
+          [](int) { return true; });
+      for(auto& node : j["nodes"])
+        node["translation"] = {1, 0, 0};
+    };
+    const GltfScene scene = loadGltf(w.writeGlb("chain"));
+    ASSERT_EQ(scene.mesh.triangles.size(), size_t(2 * depth));
+    // The deepest node's copy of vertex 0 is moved by depth units, in pre-order last.
+    EXPECT_FLOAT_EQ(scene.mesh.positions[scene.mesh.positions.size() - 9][0], float(depth));
+  }
+}
+
+// Defect 4: the instanced triangle count is bounded before anything is allocated.
+TEST(GltfHostile, InstancedTriangleCountIsBounded)
+{
+  // A strip of 1,000,002 u8 indices (1,000,000 triangles) instanced by
+  // nodes: 100 instances reach kMaxSceneTriangles exactly, 101 pass it.
+  static_assert(kMaxSceneTriangles == 100'000'000);
+  GltfWriter w = gridWriter();
+  w.mode       = 5;
+  w.setIndices<uint8_t>(std::vector<uint32_t>(1'000'002, 0), 5121);
+  const auto instanced = [&w](int nodes) {
+    w.patch = [nodes](nlohmann::json& j) {
+      setNodes(
+          j, nodes, [](int) { return std::vector<int>{}; }, [](int) { return true; });
+      j["scenes"][0]["nodes"] = nlohmann::json::array();
+      for(int k = 0; k < nodes; ++k)
+        j["scenes"][0]["nodes"].push_back(k);
+    };
+    return w.writeGlb("instanced_" + std::to_string(nodes));
+  };
+  expectRefused(instanced(101), "more than 100000000 triangles (the loader's limit)");
+  std::string error;
+  EXPECT_EQ(loadTriangles(instanced(3), error), 3'000'000u) << error;
+}
+
+// Defect 10: what glTF 2.0 says a loader must refuse.
+TEST(GltfHostile, NonConformingFilesAreRefused)
+{
+  GltfWriter w = twoTriangles();
+  w.patch      = [](nlohmann::json& j) { j["extensionsRequired"] = {"EXT_unknown_geometry"}; };
+  expectRefused(w.writeGlb("ext_required"), "requires the extension EXT_unknown_geometry, which is not supported");
+  // An extension that changes only materials is ignored, as materials are.
+  w.patch = [](nlohmann::json& j) { j["extensionsRequired"] = {"KHR_materials_unlit"}; };
+  std::string error;
+  EXPECT_EQ(loadTriangles(w.writeGlb("ext_materials"), error), 2u) << error;
+  // GLB version 1.
+  {
+    w.patch                = nullptr;
+    const std::string path = w.writeGlb("glb_v1");
+    std::fstream      f(path, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(4);
+    f.put(1);
+    f.close();
+    expectRefused(path, "GLB version 1 is not supported");
+  }
+  w.patch = [](nlohmann::json& j) { j["scene"] = 5; };
+  expectRefused(w.writeGlb("scene_range"), "the default scene 5 is out of range (there are 1)");
+  w.patch = [](nlohmann::json& j) { j["scene"] = -2; };
+  expectRefused(w.writeGlb("scene_negative"), "the default scene -2 is out of range");
+  w.patch = [](nlohmann::json& j) { j["nodes"][0]["mesh"] = -3; };
+  expectRefused(w.writeGlb("mesh_negative"), "node 0: mesh -3 is out of range (there are 1)");
+  w.patch = [](nlohmann::json& j) { j["nodes"][0]["mesh"] = 1; };
+  expectRefused(w.writeGlb("mesh_range"), "node 0: mesh 1 is out of range (there are 1)");
+  w.patch = [](nlohmann::json& j) { j["nodes"][0]["camera"] = 0; };
+  expectRefused(w.writeGlb("camera_range"), "node 0: camera 0 is out of range (there are 0)");
+  w.patch = [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["indices"] = -4; };
+  expectRefused(w.writeGlb("indices_negative"), "index accessor -4 is out of range");
+  w.patch = [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["indices"] = 9; };
+  expectRefused(w.writeGlb("indices_range"), "indices accessor out of bounds");  // tinygltf's own check
+  w.patch = [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = -7; };
+  expectRefused(w.writeGlb("position_negative"), "accessor index -7 is out of range");
+  w.patch = [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["material"] = 2; };
+  expectRefused(w.writeGlb("material_range"), "material 2 is out of range (there are 0)");
+  w.patch = [](nlohmann::json& j) { j["scenes"][0]["nodes"] = {-1}; };
+  expectRefused(w.writeGlb("root_negative"), "node -1 of scene 0 is out of range");
+  w.patch = [](nlohmann::json& j) { j["nodes"][0]["children"] = {-5}; };
+  expectRefused(w.writeGlb("child_negative"), "node 0 has a child -5 out of range");
+  // Four indices (or, unindexed, four vertices) of TRIANGLES.
+  w.patch = nullptr;
+  w.setIndices<uint16_t>({0, 1, 4, 0}, 5123);
+  expectRefused(w.writeGlb("four_indices"), "has 4 indices, not a multiple of 3 for TRIANGLES");
+  w.indexComponent = 0;
+  w.patch          = [](nlohmann::json& j) { j["accessors"][0]["count"] = 4; };
+  expectRefused(w.writeGlb("four_vertices"), "has 4 indices, not a multiple of 3 for TRIANGLES");
+  // A stride of 4 for 12-byte positions: elements would overlap.
+  w       = twoTriangles();
+  w.patch = [](nlohmann::json& j) { j["bufferViews"][0]["byteStride"] = 4; };
+  expectRefused(w.writeGlb("stride_small"), "buffer view 0 has a byteStride of 4, smaller than the 12-byte elements");
+  w.patch = [](nlohmann::json& j) { j["bufferViews"][0]["byteStride"] = 12; };
+  EXPECT_EQ(loadTriangles(w.writeGlb("stride_exact"), error), 2u) << error;
+}
+
+// Defect 9: the file's kind comes from its bytes and its type, never from its
+// name, and nothing blocks on a FIFO.
+TEST(GltfHostile, FileKindsAreRecognised)
+{
+  const GltfWriter w = twoTriangles();
+  std::string      error;
+  // A GLB named .gltf and a JSON file named .GLB load as what they are.
+  const fs::path glb = w.writeGlb("kind_glb");
+  fs::copy_file(glb, scratch("kind_glb_named.gltf"), fs::copy_options::overwrite_existing);
+  EXPECT_EQ(loadTriangles(scratch("kind_glb_named.gltf").string(), error), 2u) << error;
+  const fs::path text = w.writeGltf("kind_text");
+  fs::copy_file(text, scratch("kind_text_named.GLB"), fs::copy_options::overwrite_existing);
+  EXPECT_EQ(loadTriangles(scratch("kind_text_named.GLB").string(), error), 2u) << error;
+  // A directory, a FIFO and a device as the scene.
+  fs::create_directories(scratch("scene_dir.glb"));
+  expectRefused(scratch("scene_dir.glb").string(), "is a directory");
+  const fs::path fifo = scratch("scene_fifo.glb");
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expectRefused(fifo.string(), "is a FIFO");
+  expectRefused("/dev/zero", "is a device");
+  // A directory and a FIFO as a buffer.
+  GltfWriter d = w;
+  d.uri        = "buffer_dir";
+  fs::create_directories(scratch("buffer_dir"));
+  expectRefused(d.writeGltf("buffer_dir_scene"), "buffer_dir : is a directory");
+  GltfWriter f = w;
+  f.uri        = "buffer_fifo.bin";
+  fs::remove(scratch("buffer_fifo.bin"));
+  ASSERT_EQ(::mkfifo(scratch("buffer_fifo.bin").c_str(), 0600), 0);
+  // Were the FIFO opened, this writer would let the open return (with no
+  // data) rather than hang the test.
+  std::atomic<bool> done{false};
+  std::thread       unblock([&] {
+    while(!done)
+    {
+      const int fd = ::open(scratch("buffer_fifo.bin").c_str(), O_WRONLY | O_NONBLOCK);
+      if(fd >= 0)
+        ::close(fd);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  const std::string fifoScene = f.writeGltf("buffer_fifo_scene");
+  EXPECT_EQ(loadTriangles(fifoScene, error), size_t(-1));
+  done = true;
+  unblock.join();
+  EXPECT_EQ(error.rfind(fifoScene + ": ", 0), 0u) << error;
+  EXPECT_NE(error.find("buffer_fifo.bin : is a FIFO"), std::string::npos) << error;
 }
