@@ -154,7 +154,11 @@ nvcluster_Result checkBuildInput(const nvcluster_Config& config, const nvcluster
       return NVCLUSTER_ERROR_NO_CONNECTION_ATTRIBUTES;
     // User vertex bits work with a limit (difference 2 in doc/algorithm.md, "The
     // C boundary"): only a limit with no way to count vertices is refused.
-    if(hasVertexLimit(config) && input.connectionVertexBits == nullptr)
+    // Connection ranges of zero connections need no bits: every item stands
+    // alone, as in a triangle soup, and nv_cluster_builder accepts it.
+    const bool canCountVertices =
+        input.connectionVertexBits != nullptr || (input.itemConnectionRanges != nullptr && input.connectionCount == 0);
+    if(hasVertexLimit(config) && !canCountVertices)
       return NVCLUSTER_ERROR_MAX_CLUSTER_VERTICES_WITHOUT_CONNECTION_BITS;
   }
   if(!validClusterSizes(config))

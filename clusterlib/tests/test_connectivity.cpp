@@ -300,3 +300,64 @@ TEST(Connectivity, TriangleConnectionsHelper)
   for(uint32_t count : clusterVertexCounts(limited, flat, 3))
     EXPECT_LE(count, 64u);
 }
+
+// A vertex limit on a triangle soup: connection ranges of zero connections and
+// null vertex bits are valid (issue 10, defect 5; deliberate difference 2 of
+// the API contract), as in nv_cluster_builder.
+TEST(VertexLimit, NoConnectionsNeedNoBits)
+{
+  Items items;
+  items.add(box({0, 0, 0}, {1, 1, 0}));
+  items.add(box({5, 0, 0}, {6, 1, 0}));
+  std::vector<nvcluster_Range> ranges(2, nvcluster_Range{0, 0});
+  nvcluster_Input              input = items.input();
+  input.itemConnectionRanges         = ranges.data();
+  input.connectionCount              = 0;
+  ASSERT_EQ(input.connectionTargetItems, nullptr);
+  ASSERT_EQ(input.connectionVertexBits, nullptr);
+  const nvcluster_Config       config = limitConfig(8, 4);  // 3 vertices per item: one triangle each
+  ScopedContext                context;
+  std::vector<nvcluster_Range> clusterRanges(2);
+  std::vector<uint32_t>        clusterItems(2);
+  nvcluster_OutputClusters     output{clusterRanges.data(), clusterItems.data(), 2, 2};
+  ASSERT_EQ(nvclusterBuild(context.context, &config, &input, &output), NVCLUSTER_SUCCESS);
+  EXPECT_EQ(output.clusterCount, 2u);
+  EXPECT_EQ(clusterRanges[0].count, 1u);
+  EXPECT_EQ(clusterRanges[1].count, 1u);
+  // Connections without bits, or no connection ranges at all, still cannot count vertices.
+  std::vector<uint32_t> targets{1, 0};
+  ranges                      = {{0, 1}, {1, 1}};
+  std::vector<float> weights  = {1.0f, 1.0f};
+  input.connectionTargetItems = targets.data();
+  input.connectionWeights     = weights.data();
+  input.connectionCount       = 2;
+  EXPECT_EQ(nvclusterBuild(context.context, &config, &input, &output),
+            NVCLUSTER_ERROR_MAX_CLUSTER_VERTICES_WITHOUT_CONNECTION_BITS);
+  input = items.input();
+  EXPECT_EQ(nvclusterBuild(context.context, &config, &input, &output),
+            NVCLUSTER_ERROR_MAX_CLUSTER_VERTICES_WITHOUT_CONNECTION_BITS);
+}
+
+TEST(VertexLimit, TriangleSoupThroughItemConnections)
+{
+  // Two triangles that share no vertex: attach() gives empty ranges and the
+  // null data() of the empty connection arrays.
+  const std::vector<uint32_t> indices{0, 1, 2, 3, 4, 5};
+  const Items                 items = [] {
+    Items i;
+    i.add(box({0, 0, 0}, {1, 1, 0}));
+    i.add(box({5, 0, 0}, {6, 1, 0}));
+    return i;
+  }();
+  for(nvcluster::TriangleAdjacency adjacency :
+      {nvcluster::TriangleAdjacency::SharedEdges, nvcluster::TriangleAdjacency::SharedVertices})
+  {
+    const nvcluster::ItemConnections connections = nvcluster::makeTriangleConnections(indices.data(), 2, adjacency);
+    nvcluster_Input                  input       = items.input();
+    connections.attach(input);
+    EXPECT_EQ(input.connectionCount, 0u);
+    EXPECT_EQ(input.connectionVertexBits, nullptr);
+    const nvcluster::ClusterStorage result = cluster(input, limitConfig(8, 4));
+    EXPECT_EQ(result.clusterItemRanges.size(), 2u);
+  }
+}
