@@ -41,6 +41,18 @@ struct Reader
       return float(below(4));  // many equal values
     return float(int32_t(u32() % 2001) - 1000) * 0.01f;
   }
+  // A cost weight: usually one of 0, 0.25 ... 1, sometimes NaN, negative or infinite.
+  float cost()
+  {
+    const uint32_t kind = below(256);
+    if(kind == 0)
+      return std::numeric_limits<float>::quiet_NaN();
+    if(kind == 1)
+      return -0.25f;
+    if(kind == 2)
+      return std::numeric_limits<float>::infinity();
+    return float(kind % 5) * 0.25f;
+  }
 };
 
 void require(bool condition, const char* what)
@@ -61,11 +73,15 @@ bool fuzzOne(const uint8_t* data, size_t size)
   nvcluster_Config config{};
   config.minClusterSize = in.below(16) == 0 ? 0 : 1 + in.below(9);
   config.maxClusterSize = in.below(8) == 0 ? ~0u : config.minClusterSize + in.below(20) - (in.below(16) == 0 ? 3 : 0);
-  config.maxClusterVertices = in.below(4) == 0 ? in.below(40) : ~0u;
-  config.costUnderfill      = float(in.below(5)) * 0.25f;
-  config.costOverlap        = float(in.below(5)) * 0.25f;
-  config.itemVertexCount    = in.below(8) == 0 ? in.below(10) : 3;
-  config.preSplitThreshold  = in.below(3) == 0 ? in.below(200) : 0;
+  config.maxClusterVertices    = in.below(4) == 0 ? in.below(40) : ~0u;
+  config.costUnderfill         = in.cost();
+  config.costOverlap           = in.cost();
+  config.costUnderfillVertices = in.below(4) == 0 ? in.cost() : 0.0f;
+  const bool invalidCost       = !std::isfinite(config.costUnderfill) || config.costUnderfill < 0.0f ||
+                           !std::isfinite(config.costOverlap) || config.costOverlap < 0.0f ||
+                           !std::isfinite(config.costUnderfillVertices) || config.costUnderfillVertices < 0.0f;
+  config.itemVertexCount   = in.below(8) == 0 ? in.below(10) : 3;
+  config.preSplitThreshold = in.below(3) == 0 ? in.below(200) : 0;
 
   const uint32_t               itemCount = in.below(600);
   std::vector<nvcluster_AABB>  boxes(itemCount);
@@ -175,6 +191,7 @@ bool fuzzOne(const uint8_t* data, size_t size)
       segmented ? nvclusterBuildSegmented(context, &config, &input, &segments, &output, clusterSegments.data())
                 : nvclusterBuild(context, &config, &input, &output);
   require(std::strlen(nvclusterResultString(result)) > 0, "result string");
+  require(!invalidCost || result != NVCLUSTER_SUCCESS, "a build with a NaN, negative or infinite cost succeeded");
   for(uint32_t g = 0; g < kGuard; ++g)
   {
     require(std::memcmp(&clusterRanges[capacity + g], &canary, sizeof(canary)) == 0, "write past the cluster capacity");

@@ -183,6 +183,11 @@ nvcluster_Result checkBuildInput(const nvcluster_Config& config, const nvcluster
     return NVCLUSTER_ERROR_INPUT_TOO_LARGE;
   if(input.itemVertices && uint64_t(input.itemCount) * config.itemVertexCount > 0xffffffffull)
     return NVCLUSTER_ERROR_INPUT_TOO_LARGE;
+  // clusterlib's own: a NaN cost makes every split compare false, a negative
+  // or infinite one rewards or forbids what the weights only trade off.
+  for(float cost : {config.costUnderfill, config.costOverlap, config.costUnderfillVertices})
+    if(!std::isfinite(cost) || cost < 0.0f)
+      return NVCLUSTER_ERROR_INVALID_COST;
   return NVCLUSTER_SUCCESS;
 }
 
@@ -338,6 +343,7 @@ const char* nvclusterResultString(nvcluster_Result result)
     NVCLUSTER_NAME(NVCLUSTER_ERROR_INPUT_TOO_LARGE)
     NVCLUSTER_NAME(NVCLUSTER_ERROR_INVALID_CONNECTION_WEIGHT)
     NVCLUSTER_NAME(NVCLUSTER_ERROR_OUT_OF_MEMORY)
+    NVCLUSTER_NAME(NVCLUSTER_ERROR_INVALID_COST)
 #undef NVCLUSTER_NAME
   }
   return "<invalid nvcluster_Result>";

@@ -75,8 +75,11 @@ TEST(ResultCodes, ValuesAndStrings)
   EXPECT_STREQ(nvclusterResultString(NVCLUSTER_SUCCESS), "SUCCESS");
   EXPECT_STREQ(nvclusterResultString(NVCLUSTER_ERROR_NULL_INPUT), "NVCLUSTER_ERROR_NULL_INPUT");
   EXPECT_STREQ(nvclusterResultString(NVCLUSTER_ERROR_OUT_OF_MEMORY), "NVCLUSTER_ERROR_OUT_OF_MEMORY");
-  EXPECT_STREQ(nvclusterResultString(nvcluster_Result(int(NVCLUSTER_ERROR_OUT_OF_MEMORY) + 1)),
-               "<invalid nvcluster_Result>");
+  EXPECT_EQ(int(NVCLUSTER_ERROR_OUT_OF_MEMORY), 30);
+  EXPECT_EQ(int(NVCLUSTER_ERROR_INVALID_COST), 31);  // appended after the last code
+  EXPECT_STREQ(nvclusterResultString(NVCLUSTER_ERROR_INVALID_COST), "NVCLUSTER_ERROR_INVALID_COST");
+  // One past the last code is outside the C++ enum's range of values (0..31)
+  // now: test_c_api.c, in C, checks its string.
   EXPECT_EQ(nvclusterVersion(), 2u);
 }
 
@@ -394,6 +397,29 @@ TEST(ResultCodes, InvalidConnectionWeight)
   EXPECT_EQ(c.build(), NVCLUSTER_ERROR_INVALID_CONNECTION_WEIGHT);
   weights[1] = std::numeric_limits<float>::quiet_NaN();
   EXPECT_EQ(c.build(), NVCLUSTER_ERROR_INVALID_CONNECTION_WEIGHT);
+}
+
+TEST(ResultCodes, InvalidCost)
+{
+  // Each of the three costs, NaN, negative or infinite, refused (issue 10, defect 8).
+  for(float nvcluster_Config::*cost :
+      {&nvcluster_Config::costUnderfill, &nvcluster_Config::costOverlap, &nvcluster_Config::costUnderfillVertices})
+  {
+    for(float bad : {std::numeric_limits<float>::quiet_NaN(), -1.0f, -std::numeric_limits<float>::denorm_min(),
+                     std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()})
+    {
+      BuildCase c;
+      c.config.*cost = bad;
+      EXPECT_EQ(c.build(), NVCLUSTER_ERROR_INVALID_COST) << bad;
+    }
+    // Zero and large finite values are costs like any other.
+    for(float good : {0.0f, 1e30f})
+    {
+      BuildCase c;
+      c.config.*cost = good;
+      EXPECT_EQ(c.build(), NVCLUSTER_SUCCESS) << good;
+    }
+  }
 }
 
 TEST(ResultCodes, ItemVertexOutOfBounds)

@@ -3,6 +3,7 @@
 #include <nvcluster/nvcluster.h>
 
 #include <stdio.h>
+#include <string.h>
 
 #if defined(NVCLUSTER_BUILDER_COMPILING)
 #error NVCLUSTER_BUILDER_COMPILING leaked out of the library build
@@ -67,6 +68,13 @@ int main(void)
   if(output.clusterCount != 2 || items[0] != 0 || items[1] != 2 || items[2] != 1 || items[3] != 3)
   {
     printf("unexpected clusters\n");
+    return 1;
+  }
+  /* In C an enum holds any int: one past the last code has the fixed string. */
+  if(strcmp(nvclusterResultString((nvcluster_Result)((int)NVCLUSTER_ERROR_INVALID_COST + 1)),
+            "<invalid nvcluster_Result>") != 0)
+  {
+    printf("unexpected string for an unknown result\n");
     return 1;
   }
   printf("%s\n", nvclusterResultString(nvclusterDestroyContext(context)));

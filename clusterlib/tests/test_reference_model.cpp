@@ -4,6 +4,7 @@
 // std::stable_partition. The library's SIMD sweep, its pruning of positions
 // that cannot win, its chunking and its parallel scheduling must all give
 // exactly the same clusters.
+#include "../src/bisection.hpp"
 #include "../src/cost_model.hpp"
 #include "../src/split_sweep.hpp"
 #include "test_util.hpp"
@@ -147,10 +148,42 @@ TEST(ReferenceModel, NodesLargerThanOneSweepChunk)
 
 TEST(ReferenceModel, NegativeCostWeightsDisablePruningOnly)
 {
-  // Negative weights are outside the documented range but must not change
-  // which position is cheapest.
-  expectSameAsNaive(randomBoxes(3000, 41, 2.0f), makeConfig(8, 32, -0.2f, 0.1f));
-  expectSameAsNaive(randomBoxes(3000, 42, 2.0f), makeConfig(8, 32, 0.1f, -0.3f));
+  // The C API refuses negative weights (NVCLUSTER_ERROR_INVALID_COST), but the
+  // sweep's pruning must still not depend on their sign: built through the
+  // library's own entry, they must not change which position is cheapest.
+  for(const auto& [items, config] : {std::pair{randomBoxes(3000, 41, 2.0f), makeConfig(8, 32, -0.2f, 0.1f)},
+                                     std::pair{randomBoxes(3000, 42, 2.0f), makeConfig(8, 32, 0.1f, -0.3f)}})
+  {
+    NaiveClusterer naive{items, config, {}, {}};
+    naive.run();
+    nvcluster::BisectionConfig bisection;
+    bisection.minClusterSize = config.minClusterSize;
+    bisection.maxClusterSize = config.maxClusterSize;
+    bisection.costUnderfill  = config.costUnderfill;
+    bisection.costOverlap    = config.costOverlap;
+    const nvcluster_Range whole{0, uint32_t(items.boxes.size())};
+    for(bool parallel : {false, true})
+    {
+      std::vector<uint32_t>  order(items.boxes.size());
+      nvcluster::Clustering  clustering;
+      const nvcluster_Result r = nvcluster::buildClusters(parallel, bisection, {items.boxes, items.centroids, {}},
+                                                          {&whole, 1}, order, clustering);
+      ASSERT_EQ(r, NVCLUSTER_SUCCESS);
+      EXPECT_EQ(order, naive.lists[0]) << (parallel ? "parallel" : "sequential");
+      ASSERT_EQ(clustering.clusterItemRanges.size(), naive.clusters.size());
+      for(size_t c = 0; c < naive.clusters.size(); ++c)
+      {
+        EXPECT_EQ(clustering.clusterItemRanges[c].offset, naive.clusters[c].offset);
+        EXPECT_EQ(clustering.clusterItemRanges[c].count, naive.clusters[c].count);
+      }
+    }
+    ScopedContext                context;
+    const nvcluster_Input        input = items.input();
+    std::vector<nvcluster_Range> ranges(items.boxes.size());
+    std::vector<uint32_t>        out(items.boxes.size());
+    nvcluster_OutputClusters     output{ranges.data(), out.data(), uint32_t(ranges.size()), uint32_t(out.size())};
+    EXPECT_EQ(nvclusterBuild(context.context, &config, &input, &output), NVCLUSTER_ERROR_INVALID_COST);
+  }
 }
 
 TEST(ReferenceModel, SimdSweepEqualsScalarSweep)

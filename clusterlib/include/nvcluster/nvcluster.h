@@ -110,6 +110,9 @@ typedef enum nvcluster_Result
   NVCLUSTER_ERROR_INVALID_CONNECTION_WEIGHT,
   /* The library could not allocate its scratch memory. */
   NVCLUSTER_ERROR_OUT_OF_MEMORY,
+  /* costUnderfill, costOverlap or costUnderfillVertices is negative or not
+     finite. */
+  NVCLUSTER_ERROR_INVALID_COST,
 } nvcluster_Result;
 
 typedef struct nvcluster_Vec3f
