@@ -233,7 +233,8 @@ struct Loader
     checkOptionalIndex(prim.indices, model.accessors.size(), "mesh '" + meshName + "': index accessor");
     const size_t n = prim.indices >= 0 ? accessorBytes(prim.indices, TINYGLTF_TYPE_SCALAR).count : positions.count;
     if(mode == TINYGLTF_MODE_TRIANGLES && n % 3 != 0)
-      fail("mesh '" + meshName + "' has " + std::to_string(n) + " indices, not a multiple of 3 for TRIANGLES");
+      fail("mesh '" + meshName + "' has " + std::to_string(n) + (prim.indices >= 0 ? " indices" : " vertices") +
+           ", not a multiple of 3 for TRIANGLES");
     return {positions.count, mode == TINYGLTF_MODE_TRIANGLES ? n / 3 : (n >= 3 ? n - 2 : 0)};
   }
 

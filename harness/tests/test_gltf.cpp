@@ -520,7 +520,7 @@ TEST(GltfHostile, NonConformingFilesAreRefused)
   expectRefused(w.writeGlb("four_indices"), "has 4 indices, not a multiple of 3 for TRIANGLES");
   w.indexComponent = 0;
   w.patch          = [](nlohmann::json& j) { j["accessors"][0]["count"] = 4; };
-  expectRefused(w.writeGlb("four_vertices"), "has 4 indices, not a multiple of 3 for TRIANGLES");
+  expectRefused(w.writeGlb("four_vertices"), "has 4 vertices, not a multiple of 3 for TRIANGLES");
   // A stride of 4 for 12-byte positions: elements would overlap.
   w       = twoTriangles();
   w.patch = [](nlohmann::json& j) { j["bufferViews"][0]["byteStride"] = 4; };
