@@ -3,6 +3,7 @@
 #include "pictures.hpp"
 #include "report.hpp"
 #include "timing.hpp"
+#include "traceable_scene.hpp"
 
 #include <tbb/global_control.h>
 
@@ -293,7 +294,7 @@ PreparedScene prepareScene(const RunOptions& options)
   PreparedScene scene;
   scene.loaded           = loadScene(options.scene, options.triangles);
   scene.items            = triangleItems(scene.loaded.mesh);
-  scene.bounds           = meshBounds(scene.loaded.mesh);
+  scene.bounds           = traceableBounds(scene.loaded, options);
   const TraceSettings& t = options.trace;
   scene.views            = scene.loaded.cameras.empty()
                                ? automaticViews(scene.bounds, options.views, float(t.width) / float(std::max(1u, t.height)))
