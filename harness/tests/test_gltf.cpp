@@ -362,20 +362,29 @@ TEST(GltfHostile, DeeplyNestedJsonIsRefused)
 
 namespace {
 
-// `count` nodes; node k's children are `children(k)`, node k holds mesh 0 when `hasMesh(k)`.
-void setNodes(nlohmann::json& j, int count, const std::function<std::vector<int>(int)>& children,
-              const std::function<bool(int)>& hasMesh)
+// One node per entry of `children`, with those children; every node holds
+// mesh 0, or only node `meshNode` when it is given.
+void setNodes(nlohmann::json& j, const std::vector<std::vector<int>>& children, int meshNode = -1)
 {
   j["nodes"] = nlohmann::json::array();
-  for(int k = 0; k < count; ++k)
+  for(size_t k = 0; k < children.size(); ++k)
   {
     nlohmann::json node = nlohmann::json::object();
-    if(hasMesh(k))
+    if(meshNode < 0 || size_t(meshNode) == k)
       node["mesh"] = 0;
-    if(const std::vector<int> c = children(k); !c.empty())
-      node["children"] = c;
+    if(!children[k].empty())
+      node["children"] = children[k];
     j["nodes"].push_back(node);
   }
+}
+
+// A chain of `count` nodes, node k the parent of k + 1 (`twice`: listed twice).
+std::vector<std::vector<int>> chain(int count, bool twice)
+{
+  std::vector<std::vector<int>> children(static_cast<size_t>(count));
+  for(int k = 0; k + 1 < count; ++k)
+    children[size_t(k)] = twice ? std::vector<int>{k + 1, k + 1} : std::vector<int>{k + 1};
+  return children;
 }
 
 }  // namespace
@@ -386,43 +395,18 @@ TEST(GltfHostile, NodeHierarchyIsATreeOfAnyDepth)
 {
   GltfWriter w = twoTriangles();
   // Node 1 is a child of node 0 twice; node 2 a child of nodes 0 and 1.
-  w.patch = [](nlohmann::json& j) {
-    setNodes(
-        j, 2,
-        [](int k) {
-          return k == 0 ? std::vector<int>{1, 1} : std::vector<int>{};
-        },
-        [](int) { return true; });
-  };
+  w.patch = [](nlohmann::json& j) { setNodes(j, {{1, 1}, {}}); };
   expectRefused(w.writeGlb("child_twice"), "node 1 has two parents (nodes 0 and 0)");
-  w.patch = [](nlohmann::json& j) {
-    setNodes(
-        j, 3,
-        [](int k) {
-          return k == 0 ? std::vector<int>{1, 2} : k == 1 ? std::vector<int>{2} : std::vector<int>{};
-        },
-        [](int) { return true; });
-  };
+  w.patch = [](nlohmann::json& j) { setNodes(j, {{1, 2}, {2}, {}}); };
   expectRefused(w.writeGlb("two_parents"), "node 2 has two parents (nodes 0 and 1)");
   // The 1 KB file that exhausted memory: 40 levels, each child listed twice.
-  w.patch = [](nlohmann::json& j) {
-    setNodes(
-        j, 40,
-        [](int k) {
-          return k < 39 ? std::vector<int>{k + 1, k + 1} : std::vector<int>{};
-        },
-        [](int k) { return k == 39; });
-  };
+  w.patch = [](nlohmann::json& j) { setNodes(j, chain(40, true), 39); };
   expectRefused(w.writeGlb("exponential"), "has two parents");
   // A cycle, a root that is a child, a root listed twice, a child out of range.
-  w.patch = [](nlohmann::json& j) {
-    setNodes(
-        j, 2, [](int k) { return std::vector<int>{1 - k}; }, [](int) { return true; });
-  };
+  w.patch = [](nlohmann::json& j) { setNodes(j, {{1}, {0}}); };
   expectRefused(w.writeGlb("cycle"), "node 0 of scene 0 is a root but the child of node 1");
   w.patch = [](nlohmann::json& j) {
-    setNodes(
-        j, 2, [](int k) { return k == 0 ? std::vector<int>{1} : std::vector<int>{}; }, [](int) { return true; });
+    setNodes(j, {{1}, {}});
     j["scenes"][0]["nodes"] = {0, 1};
   };
   expectRefused(w.writeGlb("root_child"), "node 1 of scene 0 is a root but the child of node 0");
@@ -435,9 +419,7 @@ TEST(GltfHostile, NodeHierarchyIsATreeOfAnyDepth)
   for(int depth : {300, 5000})
   {
     w.patch = [depth](nlohmann::json& j) {
-      setNodes(
-          j, depth, [depth](int k) { return k + 1 < depth ? std::vector<int>{k + 1} : std::vector<int>{}; },
-          [](int) { return true; });
+      setNodes(j, chain(depth, false));
       for(auto& node : j["nodes"])
         node["translation"] = {1, 0, 0};
     };
@@ -452,15 +434,14 @@ TEST(GltfHostile, NodeHierarchyIsATreeOfAnyDepth)
 TEST(GltfHostile, InstancedTriangleCountIsBounded)
 {
   // A strip of 1,000,002 u8 indices (1,000,000 triangles) instanced by
-  // nodes: 100 instances reach kMaxSceneTriangles exactly, 101 pass it.
+  // nodes: 101 instances pass kMaxSceneTriangles (100 would reach it).
   static_assert(kMaxSceneTriangles == 100'000'000);
   GltfWriter w = gridWriter();
   w.mode       = 5;
   w.setIndices<uint8_t>(std::vector<uint32_t>(1'000'002, 0), 5121);
   const auto instanced = [&w](int nodes) {
     w.patch = [nodes](nlohmann::json& j) {
-      setNodes(
-          j, nodes, [](int) { return std::vector<int>{}; }, [](int) { return true; });
+      setNodes(j, std::vector<std::vector<int>>(size_t(nodes)));
       j["scenes"][0]["nodes"] = nlohmann::json::array();
       for(int k = 0; k < nodes; ++k)
         j["scenes"][0]["nodes"].push_back(k);
