@@ -108,9 +108,13 @@ std::string cell(std::optional<double> value, const char* format)
   return s;
 }
 
+// The summary table's columns: the exact pierced counts (the same on every
+// machine) before Embree's visits on this CPU, then the throughput ratios.
+constexpr const char* kRowFormat = "%-11s %9s %6s %8s %8s %9s %10s %9s %9s %9s %10s\n";
+
 std::string tableRow(const MethodResult& r, const FlatFigures& flat)
 {
-  std::optional<double> clusters, fill, saRatio, visitsPrimary, visitsAo;
+  std::optional<double> clusters, fill, saRatio, piercedPrimary, piercedAo, visitsPrimary, visitsAo;
   double                sahRatio = 1.0, primaryRatio = 1.0, aoRatio = 1.0;  // flat against itself
   if(r.clusters)
   {
@@ -119,16 +123,19 @@ std::string tableRow(const MethodResult& r, const FlatFigures& flat)
     fill                    = c.metrics.basic.fill;
     saRatio                 = c.metrics.basic.saRatio;
     sahRatio                = c.metrics.sahCostRatio;
+    piercedPrimary          = c.piercedPerPrimaryRay;
+    piercedAo               = c.piercedPerAoRay;
     visitsPrimary           = c.visitsPerPrimaryRay;
     visitsAo                = c.visitsPerAoRay;
     primaryRatio            = throughputRatio(r.twoLevel.primaryMrays(), flat.totals.primaryMrays());
     aoRatio                 = throughputRatio(r.twoLevel.aoMrays(), flat.totals.aoMrays());
   }
   char line[512];
-  std::snprintf(line, sizeof(line), "%-11s %9s %6s %8s %8s %9s %9s %9s %9s\n", r.method.c_str(),
-                cell(clusters, "%.0f").c_str(), cell(fill, "%.3f").c_str(), cell(saRatio, "%.3f").c_str(),
-                cell(sahRatio, "%.3f").c_str(), cell(visitsPrimary, "%.3f").c_str(), cell(visitsAo, "%.3f").c_str(),
-                cell(primaryRatio, "%.3f").c_str(), cell(aoRatio, "%.3f").c_str());
+  std::snprintf(line, sizeof(line), kRowFormat, r.method.c_str(), cell(clusters, "%.0f").c_str(),
+                cell(fill, "%.3f").c_str(), cell(saRatio, "%.3f").c_str(), cell(sahRatio, "%.3f").c_str(),
+                cell(piercedPrimary, "%.3f").c_str(), cell(piercedAo, "%.3f").c_str(),
+                cell(visitsPrimary, "%.3f").c_str(), cell(visitsAo, "%.3f").c_str(), cell(primaryRatio, "%.3f").c_str(),
+                cell(aoRatio, "%.3f").c_str());
   return line;
 }
 
@@ -188,8 +195,8 @@ std::string summaryTable(const RunRecord& r)
   std::snprintf(line, sizeof(line), "clusterlab: %s (%u triangles), %ux%u, %zu view(s), %u AO rays per hit\n",
                 r.sceneName.c_str(), r.triangles, r.trace.width, r.trace.height, r.views, r.trace.aoSamples);
   table += line;
-  std::snprintf(line, sizeof(line), "%-11s %9s %6s %8s %8s %9s %9s %9s %9s\n", "method", "clusters", "fill", "SA-ratio",
-                "SAH/flat", "visits/P", "visits/AO", "P 2L/flat", "AO 2L/flat");
+  std::snprintf(line, sizeof(line), kRowFormat, "method", "clusters", "fill", "SA-ratio", "SAH/flat", "pierced/P",
+                "pierced/AO", "visits/P", "visits/AO", "P 2L/flat", "AO 2L/flat");
   table += line;
   for(const MethodResult& m : r.methods)
     table += tableRow(m, r.flat);
