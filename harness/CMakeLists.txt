@@ -45,6 +45,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
   # Everything of the command but main(), so tests and benchmarks link the
   # same code.
   add_library(clusterlab_harness STATIC
+    src/compare.cpp src/compare_input.cpp src/compare_metrics.cpp src/compare_report.cpp
     src/embree_layer.cpp src/environment.cpp src/images.cpp src/methods.cpp src/metrics.cpp src/pictures.cpp
     src/pierce.cpp src/report.cpp src/run.cpp src/traceable_scene.cpp src/tracing.cpp)
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
@@ -55,7 +56,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
   # OpenImageIO's headers are not clean under -Wconversion.
   set_source_files_properties(src/images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-sign-conversion")
 
-  add_executable(clusterlab src/main.cpp)
+  add_executable(clusterlab src/main.cpp src/compare_command.cpp)
   target_link_libraries(clusterlab PRIVATE clusterlab_harness CLI11::CLI11)
   clusterlab_set_warnings(clusterlab)
 

@@ -1,5 +1,6 @@
 // clusterlab: measure what clusterings cost a ray tracer. The command line
 // only: it fills RunOptions; run.cpp checks them (validateOptions) and runs.
+#include "compare_command.hpp"
 #include "methods.hpp"
 #include "run.hpp"
 
@@ -108,6 +109,7 @@ int main(int argc, char** argv)
   RunText    text;
   addRunCommand(app, options, text);
   app.add_subcommand("scenes", "List the built-in scenes");
+  const CompareCommand compare(app);
 
   try
   {
@@ -118,6 +120,8 @@ int main(int argc, char** argv)
     return app.exit(e);
   }
 
+  if(const int code = compare.runIfChosen(); code >= 0)
+    return code;
   if(app.got_subcommand("scenes"))
   {
     for(const BuiltinScene& s : builtinScenes())

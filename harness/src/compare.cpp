@@ -1,0 +1,139 @@
+#include "compare.hpp"
+
+#include "compare_metrics.hpp"
+#include "compare_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+std::optional<double> numberField(const nlohmann::json& fields, const char* name)
+{
+  if(!fields.contains(name) || !fields[name].is_number())
+    return std::nullopt;
+  return fields[name].get<double>();
+}
+
+double relativeChange(double base, double fresh)
+{
+  if(base == fresh)
+    return 0.0;
+  if(base == 0.0)
+    return fresh > 0.0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  return (fresh - base) / std::fabs(base);
+}
+
+// The change of one metric, or nothing when the values are the same.
+std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& base, const ComparePoint& fresh,
+                                  const std::map<std::string, double>& tolerances)
+{
+  MetricChange change{base.key(), rule.name, numberField(base.fields, rule.name), numberField(fresh.fields, rule.name)};
+  change.gated = rule.gated;
+  if(rule.gated)
+    change.tolerance = tolerances.at(rule.name);
+  if(!change.base)
+    return change.fresh ? std::optional<MetricChange>(change) : std::nullopt;
+  if(!change.fresh)  // a gated figure that NEW lost is a regression
+  {
+    change.regressed = rule.gated;
+    return change;
+  }
+  change.relative = relativeChange(*change.base, *change.fresh);
+  if(change.relative == 0.0)
+    return std::nullopt;
+  const double worse = rule.worse == Worse::higher ? change.relative : -change.relative;
+  change.regressed   = rule.gated && worse > change.tolerance;
+  return change;
+}
+
+int changeRank(const MetricChange& c)
+{
+  return c.regressed ? 0 : c.gated ? 1 : 2;
+}
+
+}  // namespace
+
+Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::map<std::string, double>& tolerances)
+{
+  Comparison result;
+  for(const ComparePoint& b : base.points)
+  {
+    const auto match = std::find_if(fresh.points.begin(), fresh.points.end(),
+                                    [&](const ComparePoint& f) { return f.key() == b.key(); });
+    if(match == fresh.points.end())
+    {
+      result.onlyInBase.push_back(b.key());
+      continue;
+    }
+    ++result.matched;
+    for(const MetricRule& rule : compareMetrics())
+      if(std::optional<MetricChange> change = judge(rule, b, *match, tolerances))
+        result.changes.push_back(*change);
+  }
+  for(const ComparePoint& f : fresh.points)
+    if(std::none_of(base.points.begin(), base.points.end(), [&](const ComparePoint& b) { return b.key() == f.key(); }))
+      result.onlyInNew.push_back(f.key());
+  std::stable_sort(result.changes.begin(), result.changes.end(),
+                   [](const MetricChange& a, const MetricChange& b) { return changeRank(a) < changeRank(b); });
+  return result;
+}
+
+namespace {
+
+void writeFile(const std::string& path, const std::string& text)
+{
+  std::ofstream file(path);
+  file << text;
+  if(!file.flush())
+    throw std::runtime_error(path + ": cannot be written");
+}
+
+std::string defaultJsonFile(const std::string& fresh)
+{
+  return std::filesystem::is_directory(fresh) ? (std::filesystem::path(fresh) / "compare.json").string() : "";
+}
+
+// Throws for input that cannot be compared: mixed schema versions, no match.
+void checkUsable(const PointSet& base, const PointSet& fresh, const Comparison& result)
+{
+  std::vector<int> versions = base.schemaVersions;
+  versions.insert(versions.end(), fresh.schemaVersions.begin(), fresh.schemaVersions.end());
+  if(std::adjacent_find(versions.begin(), versions.end(), std::not_equal_to<>()) != versions.end())
+    throw std::runtime_error("BASE and NEW mix schema versions; compare results of one schema");
+  if(result.matched == 0)
+    throw std::runtime_error("no point of BASE matches one of NEW (scene, method and config)");
+}
+
+}  // namespace
+
+int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& err)
+{
+  try
+  {
+    const std::map<std::string, double> tolerances = tolerancesWith(options.tolerances);
+    const PointSet                      base       = loadPoints(options.base);
+    const PointSet                      fresh      = loadPoints(options.fresh);
+    const Comparison                    result     = compareSets(base, fresh, tolerances);
+    checkUsable(base, fresh, result);
+    out << compareText(result, options.base, options.fresh);
+    const std::string jsonFile = options.jsonFile.empty() ? defaultJsonFile(options.fresh) : options.jsonFile;
+    if(!jsonFile.empty())
+      writeFile(jsonFile, compareJson(result, options.base, options.fresh, tolerances));
+    if(!options.markdownFile.empty())
+      writeFile(options.markdownFile, compareMarkdown(result, options.base, options.fresh));
+    return result.regressed() ? 1 : 0;
+  }
+  catch(const std::exception& e)
+  {
+    err << "clusterlab compare: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,120 @@
+#include "compare_input.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+void noteSchema(PointSet& set, const json& holder, const std::string& origin)
+{
+  if(!holder.contains("schema_version") || !holder["schema_version"].is_number_integer())
+    throw std::runtime_error(origin + ": no integer schema_version");
+  const int version = holder["schema_version"].get<int>();
+  if(std::find(set.schemaVersions.begin(), set.schemaVersions.end(), version) == set.schemaVersions.end())
+    set.schemaVersions.push_back(version);
+}
+
+ComparePoint pointFrom(const json& fields, const std::string& scene, const std::string& origin)
+{
+  if(!fields.is_object() || !fields.contains("method") || !fields["method"].is_string() || !fields.contains("config") ||
+     !fields["config"].is_object())
+    throw std::runtime_error(origin + ": a point without method or config");
+  return {scene, fields["method"].get<std::string>(), fields["config"], fields, origin};
+}
+
+json parseFile(const fs::path& file)
+{
+  std::ifstream in(file);
+  if(!in)
+    throw std::runtime_error(file.string() + ": cannot be read");
+  json parsed = json::parse(in, nullptr, false);
+  if(parsed.is_discarded() || !parsed.is_object())
+    throw std::runtime_error(file.string() + ": not a JSON object");
+  return parsed;
+}
+
+void addRunJson(PointSet& set, const fs::path& file)
+{
+  const json run = parseFile(file);
+  noteSchema(set, run, file.string());
+  if(!run.contains("scene") || !run["scene"].contains("name") || !run["scene"]["name"].is_string() ||
+     !run.contains("methods") || !run["methods"].is_array())
+    throw std::runtime_error(file.string() + ": no scene name or methods");
+  const std::string scene = run["scene"]["name"].get<std::string>();
+  for(const json& method : run["methods"])
+    set.points.push_back(pointFrom(method, scene, file.string()));
+}
+
+void addPointsJsonl(PointSet& set, const fs::path& file)
+{
+  std::ifstream in(file);
+  if(!in)
+    throw std::runtime_error(file.string() + ": cannot be read");
+  size_t number = 0;
+  for(std::string line; std::getline(in, line);)
+  {
+    const std::string origin = file.string() + ":" + std::to_string(++number);
+    if(line.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
+    const json point = json::parse(line, nullptr, false);
+    if(point.is_discarded() || !point.is_object() || !point.contains("scene") || !point["scene"].is_string())
+      throw std::runtime_error(origin + ": not a JSON object with a scene name");
+    noteSchema(set, point, origin);
+    set.points.push_back(pointFrom(point, point["scene"].get<std::string>(), origin));
+  }
+}
+
+// Adds the folder's own results; false when it has none.
+bool addResultFolder(PointSet& set, const fs::path& folder)
+{
+  const bool run = fs::is_regular_file(folder / "run.json"), sweep = fs::is_regular_file(folder / "points.jsonl");
+  if(run)
+    addRunJson(set, folder / "run.json");
+  if(sweep)
+    addPointsJsonl(set, folder / "points.jsonl");
+  return run || sweep;
+}
+
+void addPath(PointSet& set, const fs::path& path)
+{
+  if(fs::is_regular_file(path))
+    return path.extension() == ".jsonl" ? addPointsJsonl(set, path) : addRunJson(set, path);
+  if(!fs::is_directory(path))
+    throw std::runtime_error(path.string() + ": no such file or folder");
+  if(addResultFolder(set, path))
+    return;
+  std::vector<fs::path> folders;
+  for(const fs::directory_entry& entry : fs::directory_iterator(path))
+    if(entry.is_directory())
+      folders.push_back(entry.path());
+  std::sort(folders.begin(), folders.end());
+  for(const fs::path& folder : folders)
+    addResultFolder(set, folder);
+}
+
+}  // namespace
+
+std::string ComparePoint::key() const
+{
+  return scene + " " + method + " " + config.dump();
+}
+
+PointSet loadPoints(const std::string& path)
+{
+  PointSet set;
+  addPath(set, path);
+  std::set<std::string> keys;
+  for(const ComparePoint& point : set.points)
+    if(!keys.insert(point.key()).second)
+      throw std::runtime_error(point.origin + ": a second point " + point.key() + " in " + path);
+  return set;
+}
+
+}  // namespace clusterlab

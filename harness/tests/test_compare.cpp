@@ -1,0 +1,275 @@
+// clusterlab compare: result sets built as run.json-like files in scratch
+// folders, judged through runCompare (the command without its command line).
+#include "compare.hpp"
+#include "compare_metrics.hpp"
+#include "test_scratch.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace clusterlab;
+
+// A run.json `methods` entry with plausible figures.
+json methodEntry(const std::string& method)
+{
+  return {{"method", method},
+          {"config", {{"max_size", 128}}},
+          {"cluster_count", 200},
+          {"fill", 0.8},
+          {"sa_ratio", 3.5},
+          {"overlap_ratio", 0.4},
+          {"sah_cost_ratio", 1.2},
+          {"pierced_per_primary_ray", 2.5},
+          {"pierced_per_ao_ray", 1.5},
+          {"hit_agreement", 0.999},
+          {"visits_per_primary_ray", 3.0},
+          {"visits_per_ao_ray", 2.0},
+          {"clustering_seconds", 0.01},
+          {"primary_ratio", 0.9},
+          {"ao_ratio", 0.8}};
+}
+
+json runWith(const std::string& scene, const std::vector<json>& methods, int schema = 1)
+{
+  return {{"schema_version", schema}, {"scene", {{"name", scene}}}, {"methods", methods}};
+}
+
+// Writes `run` as FOLDER/run.json under this test's scratch folder.
+std::string writeRun(const std::string& folder, const json& run)
+{
+  const fs::path dir = test::scratch(::testing::UnitTest::GetInstance()->current_test_info()->name()) / folder;
+  fs::create_directories(dir);
+  std::ofstream(dir / "run.json") << run.dump(2);
+  return dir.string();
+}
+
+struct Outcome
+{
+  int         code;
+  std::string out, err;
+};
+
+Outcome compare(const std::string& base, const std::string& fresh, std::vector<std::string> tolerances = {})
+{
+  CompareOptions     options{base, fresh, std::move(tolerances), "", ""};
+  std::ostringstream out, err;
+  const int          code = runCompare(options, out, err);
+  return {code, out.str(), err.str()};
+}
+
+// A line of the terminal table that names `metric` with `verdict`.
+bool listed(const std::string& out, const std::string& verdict, const std::string& metric)
+{
+  std::istringstream lines(out);
+  for(std::string line; std::getline(lines, line);)
+    if(line.rfind(verdict, 0) == 0 && line.find(" " + metric + " ") != std::string::npos)
+      return true;
+  return false;
+}
+
+TEST(Compare, IdenticalInputsPass)
+{
+  const std::string base = writeRun("base", runWith("terrain", {methodEntry("clusterlib"), methodEntry("morton")}));
+  const Outcome     r    = compare(base, base);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("2 point(s) matched, 0 regression(s)"), std::string::npos) << r.out;
+}
+
+TEST(Compare, WorseBeyondToleranceFailsNamingMetricAndPoint)
+{
+  json worse          = methodEntry("clusterlib");
+  worse["sa_ratio"]   = 3.5 * 1.01;
+  const std::string b = writeRun("base", runWith("terrain", {methodEntry("clusterlib"), methodEntry("morton")}));
+  const std::string n = writeRun("new", runWith("terrain", {worse, methodEntry("morton")}));
+  const Outcome     r = compare(b, n);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_TRUE(listed(r.out, "REGRESSED", "sa_ratio")) << r.out;
+  EXPECT_NE(r.out.find("terrain clusterlib"), std::string::npos) << r.out;
+  EXPECT_FALSE(listed(r.out, "REGRESSED", "fill")) << r.out;
+  // Regressions come first: the table's first row is the regression.
+  const size_t header = r.out.find("verdict");
+  ASSERT_NE(header, std::string::npos);
+  EXPECT_EQ(r.out.find("REGRESSED", header), r.out.find('\n', header) + 1) << r.out;
+}
+
+TEST(Compare, EachDirectionIsPerMetric)
+{
+  // Lower fill and lower hit agreement are worse; higher pierced counts are.
+  for(const auto& [metric, factor] : std::vector<std::pair<std::string, double>>{
+          {"fill", 0.99}, {"hit_agreement", 0.99}, {"pierced_per_ao_ray", 1.01}, {"overlap_ratio", 1.01}})
+  {
+    json worse      = methodEntry("clusterlib");
+    worse[metric]   = worse[metric].get<double>() * factor;
+    const Outcome r = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")})),
+                              writeRun("new", runWith("terrain", {worse})));
+    EXPECT_EQ(r.code, 1) << metric << "\n" << r.out;
+    EXPECT_TRUE(listed(r.out, "REGRESSED", metric)) << r.out;
+  }
+}
+
+TEST(Compare, BetterOrEqualMetricsPass)
+{
+  json better                       = methodEntry("clusterlib");
+  better["fill"]                    = 0.9;
+  better["sa_ratio"]                = 3.0;
+  better["pierced_per_primary_ray"] = 2.0;
+  better["hit_agreement"]           = 1.0;
+  const Outcome r                   = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")})),
+                                              writeRun("new", runWith("terrain", {better})));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(listed(r.out, "ok (gated)", "sa_ratio")) << r.out;
+  EXPECT_TRUE(listed(r.out, "ok (gated)", "fill")) << r.out;
+}
+
+TEST(Compare, TimingAndVisitsChangesAreReportedNeverFail)
+{
+  json slower                      = methodEntry("clusterlib");
+  slower["clustering_seconds"]     = 10.0;
+  slower["primary_ratio"]          = 0.1;
+  slower["visits_per_primary_ray"] = 30.0;
+  slower["cluster_count"]          = 400;
+  const Outcome r                  = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")})),
+                                             writeRun("new", runWith("terrain", {slower})));
+  EXPECT_EQ(r.code, 0) << r.out;
+  for(const char* metric : {"clustering_seconds", "primary_ratio", "visits_per_primary_ray", "cluster_count"})
+    EXPECT_TRUE(listed(r.out, "reported", metric)) << metric << "\n" << r.out;
+}
+
+TEST(Compare, UnmatchedPointsAreListedAndSkipped)
+{
+  const std::string reference = test::scratch("reference_set").string();
+  fs::remove_all(reference);
+  const std::string base = writeRun("reference/terrain", runWith("terrain", {methodEntry("clusterlib")}));
+  writeRun("reference/bunny", runWith("bunny", {methodEntry("clusterlib")}));
+  const std::string fresh = writeRun("new", runWith("terrain", {methodEntry("clusterlib"), methodEntry("meshopt")}));
+  const Outcome     r     = compare(fs::path(base).parent_path().string(), fresh);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("1 point(s) matched"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("only in BASE (skipped): bunny clusterlib"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("only in NEW: terrain meshopt"), std::string::npos) << r.out;
+}
+
+TEST(Compare, ConfigIsPartOfThePoint)
+{
+  json other                  = methodEntry("clusterlib");
+  other["config"]["max_size"] = 64;
+  const Outcome r             = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")})),
+                                        writeRun("new", runWith("terrain", {other})));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.err.find("no point of BASE matches"), std::string::npos) << r.err;
+}
+
+TEST(Compare, MixedSchemaVersionsAreUnusable)
+{
+  const Outcome r = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")}, 1)),
+                            writeRun("new", runWith("terrain", {methodEntry("clusterlib")}, 2)));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.err.find("schema"), std::string::npos) << r.err;
+}
+
+TEST(Compare, UnreadableInputIsUnusable)
+{
+  const std::string base = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
+  EXPECT_EQ(compare(base, base + "/no-such-folder").code, 2);
+  std::ofstream(fs::path(base) / "broken.json") << "{ not json";
+  const Outcome r = compare(base, base + "/broken.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
+}
+
+TEST(Compare, ToleranceOverrideWorks)
+{
+  json moved                       = methodEntry("clusterlib");
+  moved["pierced_per_primary_ray"] = 2.5 * 1.01;
+  const std::string b              = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
+  const std::string n              = writeRun("new", runWith("terrain", {moved}));
+  EXPECT_EQ(compare(b, n).code, 1);
+  EXPECT_EQ(compare(b, n, {"pierced_per_primary_ray=0.02"}).code, 0);
+  EXPECT_EQ(compare(b, n, {"pierced_per_primary_ray=0.005"}).code, 1);
+  EXPECT_EQ(compare(b, n, {"no_such_metric=0.1"}).code, 2);
+  EXPECT_EQ(compare(b, n, {"clustering_seconds=0.1"}).code, 2);  // reported, not gated
+  EXPECT_EQ(compare(b, n, {"pierced_per_primary_ray=-1"}).code, 2);
+}
+
+TEST(Compare, DefaultPiercedToleranceAllowsAnIsaPixel)
+{
+  // README: the exact counts move by ~4e-5 relative between ISAs.
+  json moved                       = methodEntry("clusterlib");
+  moved["pierced_per_primary_ray"] = 2.5 * (1.0 + 4e-5);
+  const Outcome r                  = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")})),
+                                             writeRun("new", runWith("terrain", {moved})));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(listed(r.out, "ok (gated)", "pierced_per_primary_ray")) << r.out;
+}
+
+TEST(Compare, LostGatedFigureIsARegression)
+{
+  json lost = methodEntry("clusterlib");
+  lost.erase("sah_cost_ratio");
+  const Outcome r = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")})),
+                            writeRun("new", runWith("terrain", {lost})));
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_TRUE(listed(r.out, "REGRESSED", "sah_cost_ratio")) << r.out;
+}
+
+TEST(Compare, SweepPointsJsonlIsAccepted)
+{
+  const std::string base  = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
+  const fs::path    sweep = fs::path(base).parent_path() / "sweep";
+  fs::create_directories(sweep);
+  json point              = methodEntry("clusterlib");
+  point["scene"]          = "terrain";
+  point["schema_version"] = 1;
+  point["fill"]           = 0.5;
+  std::ofstream(sweep / "points.jsonl") << point.dump() << "\n";
+  const Outcome r = compare(base, sweep.string());
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_TRUE(listed(r.out, "REGRESSED", "fill")) << r.out;
+}
+
+TEST(Compare, WritesJsonIntoNewAndMarkdownOnRequest)
+{
+  json worse              = methodEntry("clusterlib");
+  worse["sah_cost_ratio"] = 2.0;
+  const std::string  b    = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
+  const std::string  n    = writeRun("new", runWith("terrain", {worse}));
+  const fs::path     md   = fs::path(n) / "gate.md";
+  std::ostringstream out, err;
+  EXPECT_EQ(runCompare({b, n, {}, md.string(), ""}, out, err), 1);
+  const json written = json::parse(std::ifstream(fs::path(n) / "compare.json"));
+  EXPECT_TRUE(written["regressed"].get<bool>());
+  ASSERT_FALSE(written["changes"].empty());
+  EXPECT_EQ(written["changes"][0]["metric"], "sah_cost_ratio");
+  std::stringstream markdown;
+  markdown << std::ifstream(md).rdbuf();
+  EXPECT_NE(markdown.str().find("| REGRESSED | sah_cost_ratio |"), std::string::npos) << markdown.str();
+}
+
+TEST(Compare, TheTableGatesTheExactCountsNotEmbreesVisits)
+{
+  const std::vector<std::string> reportedOnly{"visits_per_primary_ray", "visits_per_ao_ray", "clustering_seconds",
+                                              "primary_ratio",          "ao_ratio",          "cluster_count"};
+  for(const MetricRule& rule : compareMetrics())
+  {
+    const std::string name = rule.name;
+    if(std::find(reportedOnly.begin(), reportedOnly.end(), name) != reportedOnly.end())
+    {
+      EXPECT_FALSE(rule.gated) << name;
+    }
+    if(name.rfind("pierced_per_", 0) == 0)
+    {
+      EXPECT_TRUE(rule.gated && rule.tolerance >= 1e-4 && rule.tolerance < 1e-3) << name;
+    }
+  }
+}
+
+}  // namespace
