@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 namespace clusterlab {
@@ -52,6 +53,15 @@ std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& ba
   return change;
 }
 
+// Throws when two points of one side would match the same point.
+void checkUnique(const PointSet& set, bool withConfig)
+{
+  std::set<std::string> keys;
+  for(const ComparePoint& point : set.points)
+    if(!keys.insert(point.key(withConfig)).second)
+      throw std::runtime_error(point.origin + ": a second point " + point.key(withConfig) + " on the same side");
+}
+
 int changeRank(const MetricChange& c)
 {
   return c.regressed ? 0 : c.gated ? 1 : 2;
@@ -59,16 +69,19 @@ int changeRank(const MetricChange& c)
 
 }  // namespace
 
-Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::map<std::string, double>& tolerances)
+Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::map<std::string, double>& tolerances,
+                       bool withConfig)
 {
+  checkUnique(base, withConfig);
+  checkUnique(fresh, withConfig);
   Comparison result;
   for(const ComparePoint& b : base.points)
   {
     const auto match = std::find_if(fresh.points.begin(), fresh.points.end(),
-                                    [&](const ComparePoint& f) { return f.key() == b.key(); });
+                                    [&](const ComparePoint& f) { return f.key(withConfig) == b.key(withConfig); });
     if(match == fresh.points.end())
     {
-      result.onlyInBase.push_back(b.key());
+      result.onlyInBase.push_back(b.key(withConfig));
       continue;
     }
     ++result.matched;
@@ -77,8 +90,9 @@ Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::m
         result.changes.push_back(*change);
   }
   for(const ComparePoint& f : fresh.points)
-    if(std::none_of(base.points.begin(), base.points.end(), [&](const ComparePoint& b) { return b.key() == f.key(); }))
-      result.onlyInNew.push_back(f.key());
+    if(std::none_of(base.points.begin(), base.points.end(),
+                    [&](const ComparePoint& b) { return b.key(withConfig) == f.key(withConfig); }))
+      result.onlyInNew.push_back(f.key(withConfig));
   std::stable_sort(result.changes.begin(), result.changes.end(),
                    [](const MetricChange& a, const MetricChange& b) { return changeRank(a) < changeRank(b); });
   return result;
@@ -107,7 +121,7 @@ void checkUsable(const PointSet& base, const PointSet& fresh, const Comparison& 
   if(std::adjacent_find(versions.begin(), versions.end(), std::not_equal_to<>()) != versions.end())
     throw std::runtime_error("BASE and NEW mix schema versions; compare results of one schema");
   if(result.matched == 0)
-    throw std::runtime_error("no point of BASE matches one of NEW (scene, method and config)");
+    throw std::runtime_error("no point of BASE matches one of NEW (scene, method and config unless --ignore-config)");
 }
 
 }  // namespace
@@ -119,7 +133,7 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
     const std::map<std::string, double> tolerances = tolerancesWith(options.tolerances);
     const PointSet                      base       = loadPoints(options.base);
     const PointSet                      fresh      = loadPoints(options.fresh);
-    const Comparison                    result     = compareSets(base, fresh, tolerances);
+    const Comparison                    result     = compareSets(base, fresh, tolerances, !options.ignoreConfig);
     checkUsable(base, fresh, result);
     out << compareText(result, options.base, options.fresh);
     const std::string jsonFile = options.jsonFile.empty() ? defaultJsonFile(options.fresh) : options.jsonFile;

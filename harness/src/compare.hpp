@@ -34,14 +34,18 @@ struct Comparison
   bool regressed() const { return !changes.empty() && changes.front().regressed; }
 };
 
-Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::map<std::string, double>& tolerances);
+// `withConfig` false matches points by scene and method alone (two knob
+// settings of one method); each side must then hold one config per pair.
+Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::map<std::string, double>& tolerances,
+                       bool withConfig = true);
 
 struct CompareOptions
 {
   std::string              base, fresh;
-  std::vector<std::string> tolerances;    // METRIC=VALUE
-  std::string              markdownFile;  // empty: none
-  std::string              jsonFile;      // empty: NEW/compare.json if NEW is a folder, else none
+  std::vector<std::string> tolerances;            // METRIC=VALUE
+  std::string              markdownFile;          // empty: none
+  std::string              jsonFile;              // empty: NEW/compare.json if NEW is a folder, else none
+  bool                     ignoreConfig = false;  // match by scene and method alone
 };
 
 // The whole command: loads, compares, prints the table to `out` and writes

@@ -47,6 +47,8 @@ CompareCommand::CompareCommand(CLI::App& app)
       ->take_all();
   command_->add_option("--markdown", o.markdownFile, "Also write the summary as Markdown to this file");
   command_->add_option("--json", o.jsonFile, "Where compare.json goes (default: into NEW when it is a folder)");
+  command_->add_flag("--ignore-config", o.ignoreConfig,
+                     "Match points by scene and method alone, e.g. to compare two knob settings");
   command_->footer(metricTable());
 }
 

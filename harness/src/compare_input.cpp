@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <stdexcept>
 
 namespace clusterlab {
@@ -101,19 +100,19 @@ void addPath(PointSet& set, const fs::path& path)
 
 }  // namespace
 
-std::string ComparePoint::key() const
+std::string ComparePoint::key(bool withConfig) const
 {
-  return scene + " " + method + " " + config.dump();
+  std::string key = scene;
+  key.append(1, ' ').append(method);
+  if(withConfig)
+    key.append(1, ' ').append(config.dump());
+  return key;
 }
 
 PointSet loadPoints(const std::string& path)
 {
   PointSet set;
   addPath(set, path);
-  std::set<std::string> keys;
-  for(const ComparePoint& point : set.points)
-    if(!keys.insert(point.key()).second)
-      throw std::runtime_error(point.origin + ": a second point " + point.key() + " in " + path);
   return set;
 }
 

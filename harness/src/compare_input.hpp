@@ -21,8 +21,9 @@ struct ComparePoint
   nlohmann::json fields;  // the point's figures (a `methods` entry)
   std::string    origin;  // the file it came from, for messages
 
-  // scene, method and config in one string: points with equal keys match.
-  std::string key() const;
+  // scene, method and (unless left out) config in one string: points with
+  // equal keys match.
+  std::string key(bool withConfig = true) const;
 };
 
 struct PointSet
@@ -32,8 +33,8 @@ struct PointSet
 };
 
 // All points under `path`. Throws std::runtime_error naming the file for an
-// unreadable path, malformed JSON, a point without scene/method/config or
-// schema_version, or two points with the same key.
+// unreadable path, malformed JSON, or a point without scene, method, config
+// or schema_version.
 PointSet loadPoints(const std::string& path);
 
 }  // namespace clusterlab

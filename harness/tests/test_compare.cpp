@@ -168,6 +168,28 @@ TEST(Compare, ConfigIsPartOfThePoint)
   EXPECT_NE(r.err.find("no point of BASE matches"), std::string::npos) << r.err;
 }
 
+TEST(Compare, IgnoreConfigComparesTwoKnobSettings)
+{
+  json other                  = methodEntry("clusterlib");
+  other["config"]["max_size"] = 64;
+  other["fill"]               = 0.7;
+  const std::string  b        = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
+  const std::string  n        = writeRun("new", runWith("terrain", {other}));
+  std::ostringstream out, err;
+  CompareOptions     options{b, n, {}, "", ""};
+  options.ignoreConfig = true;
+  EXPECT_EQ(runCompare(options, out, err), 1) << out.str() << err.str();
+  EXPECT_TRUE(listed(out.str(), "REGRESSED", "fill")) << out.str();
+}
+
+TEST(Compare, TwoPointsWithOneKeyAreUnusable)
+{
+  const std::string b = writeRun("base", runWith("terrain", {methodEntry("clusterlib"), methodEntry("clusterlib")}));
+  const Outcome     r = compare(b, b);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.err.find("a second point"), std::string::npos) << r.err;
+}
+
 TEST(Compare, MixedSchemaVersionsAreUnusable)
 {
   const Outcome r = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")}, 1)),
