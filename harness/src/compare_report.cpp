@@ -43,24 +43,59 @@ std::string summaryLine(const Comparison& r)
 
 }  // namespace
 
-std::string compareText(const Comparison& result, const std::string& base, const std::string& fresh)
+namespace {
+
+// Gated changes, one row each: the regressions first, then those within
+// tolerance or better.
+std::string gatedRows(const Comparison& result)
 {
-  std::string text = "clusterlab compare " + base + " " + fresh + "\n" + summaryLine(result) + "\n";
+  std::string text;
   char        line[1024];
-  if(!result.changes.empty())
-  {
-    std::snprintf(line, sizeof(line), "%-10s %-24s %12s %12s %12s %9s  %s\n", "verdict", "metric", "base", "new",
-                  "change", "tolerance", "point");
-    text += line;
-  }
   for(const MetricChange& c : result.changes)
   {
-    const std::string tolerance = c.gated ? number(c.tolerance) : "-";
+    if(!c.gated)
+      continue;
+    if(text.empty())
+    {
+      std::snprintf(line, sizeof(line), "%-10s %-24s %12s %12s %12s %9s  %s\n", "verdict", "metric", "base", "new",
+                    "change", "tolerance", "point");
+      text += line;
+    }
     std::snprintf(line, sizeof(line), "%-10s %-24s %12s %12s %12s %9s  %s\n", verdict(c), c.metric.c_str(),
-                  number(c.base).c_str(), number(c.fresh).c_str(), percent(c).c_str(), tolerance.c_str(),
+                  number(c.base).c_str(), number(c.fresh).c_str(), percent(c).c_str(), number(c.tolerance).c_str(),
                   c.point.c_str());
     text += line;
   }
+  return text;
+}
+
+// Reported changes (timing, Embree's visits, cluster count), one line per
+// point: they never fail, so they are kept short.
+std::string reportedLines(const Comparison& result)
+{
+  std::string text, point;
+  for(const MetricChange& c : result.changes)
+  {
+    if(c.gated)
+      continue;
+    if(c.point != point)
+    {
+      if(!point.empty())
+        text.append(1, '\n');
+      text.append("reported   ").append(c.point).append(1, ':');
+    }
+    point = c.point;
+    text.append(1, ' ').append(c.metric).append(1, ' ').append(percent(c));
+  }
+  return text.empty() ? text : text + "\n";
+}
+
+}  // namespace
+
+std::string compareText(const Comparison& result, const std::string& base, const std::string& fresh)
+{
+  std::string text = "clusterlab compare " + base + " " + fresh + "\n" + summaryLine(result) + "\n";
+  text += gatedRows(result) + reportedLines(result);
   for(const std::string& key : result.onlyInBase)
     text += "only in BASE (skipped): " + key + "\n";
   for(const std::string& key : result.onlyInNew)

@@ -66,12 +66,13 @@ Outcome compare(const std::string& base, const std::string& fresh, std::vector<s
   return {code, out.str(), err.str()};
 }
 
-// A line of the terminal table that names `metric` with `verdict`.
+// A line of the terminal output that starts with `verdict` and names
+// `metric`: a table row of a gated metric, or a point's line of reported ones.
 bool listed(const std::string& out, const std::string& verdict, const std::string& metric)
 {
   std::istringstream lines(out);
   for(std::string line; std::getline(lines, line);)
-    if(line.rfind(verdict, 0) == 0 && line.find(" " + metric + " ") != std::string::npos)
+    if(line.rfind(verdict, 0) == 0 && (line + " ").find(" " + metric + " ") != std::string::npos)
       return true;
   return false;
 }
