@@ -4,8 +4,8 @@
 
 # Small enough that all cases take well under a minute on 2 cores; the
 # deterministic figures do not depend on --threads (results/README.md).
-REFERENCE_FLAGS=(--triangles 20000 --width 96 --height 72 --views 2 --ao-samples 2 --no-images
-                 --method clusterlib,morton,meshopt)
+REFERENCE_FLAGS=(--triangles 20000 --width 96 --height 72 --views 2 --ao-samples 2 --no-images)
+REFERENCE_METHODS=clusterlib,morton,meshopt
 REFERENCE_THREADS=2
 REFERENCE_BUILTIN=(terrain city foliage spheres)
 REFERENCE_SHARED_DIR=${CLUSTERLAB_SHARED_SCENES:-../shared/scenes}  # a fork may have none
@@ -25,6 +25,6 @@ reference_cases() {
 run_reference_cases() {
   local clusterlab=$1 out=$2 threads=${3:-$REFERENCE_THREADS} name scene
   while read -r name scene; do
-    "$clusterlab" run --scene "$scene" "${REFERENCE_FLAGS[@]}" --threads "$threads" --out "$out/$name" > /dev/null
+    "$clusterlab" run --scene "$scene" "${REFERENCE_FLAGS[@]}" --method "$REFERENCE_METHODS" --threads "$threads" --out "$out/$name" > /dev/null
   done < <(reference_cases)
 }

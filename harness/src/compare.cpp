@@ -32,9 +32,10 @@ double relativeChange(double base, double fresh)
 
 // The change of one metric, or nothing when the values are the same.
 std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& base, const ComparePoint& fresh,
-                                  const std::map<std::string, double>& tolerances)
+                                  const std::map<std::string, double>& tolerances, bool withConfig)
 {
-  MetricChange change{base.key(), rule.name, numberField(base.fields, rule.name), numberField(fresh.fields, rule.name)};
+  MetricChange change{base.key(withConfig), rule.name, numberField(base.fields, rule.name),
+                      numberField(fresh.fields, rule.name)};
   change.gated = rule.gated;
   if(rule.gated)
     change.tolerance = tolerances.at(rule.name);
@@ -86,7 +87,7 @@ Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::m
     }
     ++result.matched;
     for(const MetricRule& rule : compareMetrics())
-      if(std::optional<MetricChange> change = judge(rule, b, *match, tolerances))
+      if(std::optional<MetricChange> change = judge(rule, b, *match, tolerances, withConfig))
         result.changes.push_back(*change);
   }
   for(const ComparePoint& f : fresh.points)

@@ -16,7 +16,7 @@ namespace clusterlab {
 // One metric of one matched point whose value differs (or regressed).
 struct MetricChange
 {
-  std::string           point;   // ComparePoint::key()
+  std::string           point;   // ComparePoint::key() as matched
   std::string           metric;  // the field's name
   std::optional<double> base, fresh;
   double                relative  = 0.0;  // (fresh - base) / |base|; +-inf from 0

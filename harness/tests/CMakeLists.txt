@@ -15,3 +15,10 @@ set_tests_properties(harness.bad_scene PROPERTIES WILL_FAIL TRUE)
 # A value out of range is refused by validateOptions, before any work.
 add_test(NAME harness.bad_option COMMAND clusterlab run --width 0 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad_option)
 set_tests_properties(harness.bad_option PROPERTIES WILL_FAIL TRUE)
+
+# The regression gate (scripts/gate.sh, results/reference): it fails on a
+# deliberately worse clustering, and passes with the shared scenes absent.
+add_test(NAME gate.catches_worse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_catches_worse.sh
+                                         $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/gate_worse)
+add_test(NAME gate.without_shared_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_without_shared.sh
+                                                 ${CMAKE_CURRENT_BINARY_DIR}/gate_no_shared $<TARGET_FILE:clusterlab>)
