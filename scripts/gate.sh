@@ -2,8 +2,9 @@
 # The regression gate: runs the reference cases (scripts/reference-cases.sh)
 # fresh into a temporary folder and compares them with results/reference.
 # Exit 0 nothing regressed, 1 a gated metric got worse, 2 unusable input.
-# GATE_OUT=DIR keeps the fresh runs, compare.json and gate.md there
-# (CI uploads them); otherwise they go to a temporary folder.
+# GATE_OUT=DIR keeps the fresh runs (with their comparison.png sheets),
+# compare.json and gate.md there (CI uploads them); otherwise they go to a
+# temporary folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/reference-cases.sh
@@ -13,7 +14,7 @@ out=${GATE_OUT:-$(mktemp -d)}
 rm -rf "$out/runs"
 mkdir -p "$out"
 start=$SECONDS
-run_reference_cases "$clusterlab" "$out/runs"
+run_reference_cases "$clusterlab" "$out/runs" "$REFERENCE_THREADS" images
 status=0
 "$clusterlab" compare results/reference "$out/runs" --json "$out/compare.json" --markdown "$out/gate.md" || status=$?
 echo "gate: $((SECONDS - start)) s, exit $status; compare.json and gate.md in $out"

@@ -4,7 +4,7 @@
 
 # Small enough that all cases take well under a minute on 2 cores; the
 # deterministic figures do not depend on --threads (results/README.md).
-REFERENCE_FLAGS=(--triangles 20000 --width 96 --height 72 --views 2 --ao-samples 2 --no-images)
+REFERENCE_FLAGS=(--triangles 20000 --width 96 --height 72 --views 2 --ao-samples 2)
 REFERENCE_METHODS=clusterlib,morton,meshopt
 REFERENCE_THREADS=2
 REFERENCE_BUILTIN=(terrain city foliage spheres)
@@ -21,10 +21,14 @@ reference_cases() {
   return 0
 }
 
-# run_reference_cases CLUSTERLAB OUT [THREADS]: every case into OUT/NAME.
+# run_reference_cases CLUSTERLAB OUT [THREADS] [images]: every case into
+# OUT/NAME; images (the gate's comparison sheets for CI) only when asked,
+# since the committed reference keeps run.json and summary.txt alone.
 run_reference_cases() {
-  local clusterlab=$1 out=$2 threads=${3:-$REFERENCE_THREADS} name scene
+  local clusterlab=$1 out=$2 threads=${3:-$REFERENCE_THREADS} name scene images=(--no-images)
+  [ "${4:-}" = images ] && images=()
   while read -r name scene; do
-    "$clusterlab" run --scene "$scene" "${REFERENCE_FLAGS[@]}" --method "$REFERENCE_METHODS" --threads "$threads" --out "$out/$name" > /dev/null
+    "$clusterlab" run --scene "$scene" "${REFERENCE_FLAGS[@]}" --method "$REFERENCE_METHODS" --threads "$threads" \
+      "${images[@]}" --out "$out/$name" > /dev/null
   done < <(reference_cases)
 }

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/../.."
 source scripts/reference-cases.sh
 rm -rf "$out"
 "$clusterlab" run --scene terrain "${REFERENCE_FLAGS[@]}" --method clusterlib --threads "$REFERENCE_THREADS" \
-  --overlap 0 --min-size 1 --out "$out/terrain" > /dev/null || exit 1
+  --no-images --overlap 0 --min-size 1 --out "$out/terrain" > /dev/null || exit 1
 "$clusterlab" compare results/reference/terrain "$out" --ignore-config | tee "$out/compare.txt"
 status=${PIPESTATUS[0]}
 [ "$status" = 1 ] || { echo "gate_catches_worse: compare exited $status, not 1" >&2; exit 1; }
