@@ -86,6 +86,9 @@ Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::m
       continue;
     }
     ++result.matched;
+    if(!b.conditions.is_null() && !match->conditions.is_null() && b.conditions != match->conditions)
+      result.notes.push_back(b.key(withConfig) + ": measured differently, BASE " + b.conditions.dump() + ", NEW " +
+                             match->conditions.dump());
     for(const MetricRule& rule : compareMetrics())
       if(std::optional<MetricChange> change = judge(rule, b, *match, tolerances, withConfig))
         result.changes.push_back(*change);

@@ -30,6 +30,7 @@ struct Comparison
   size_t                    matched = 0;
   std::vector<MetricChange> changes;  // regressions first, then gated, then reported
   std::vector<std::string>  onlyInBase, onlyInNew;
+  std::vector<std::string>  notes;  // matched points measured under different conditions
 
   bool regressed() const { return !changes.empty() && changes.front().regressed; }
 };

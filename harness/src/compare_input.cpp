@@ -25,7 +25,18 @@ ComparePoint pointFrom(const json& fields, const std::string& scene, const std::
   if(!fields.is_object() || !fields.contains("method") || !fields["method"].is_string() || !fields.contains("config") ||
      !fields["config"].is_object())
     throw std::runtime_error(origin + ": a point without method or config");
-  return {scene, fields["method"].get<std::string>(), fields["config"], fields, origin};
+  return {scene, fields["method"].get<std::string>(), fields["config"], fields, nullptr, origin};
+}
+
+// A run's triangle count and trace settings, which two matched points
+// should share for their figures to be comparable.
+json conditionsOf(const json& run)
+{
+  json conditions = run.contains("settings") ? run["settings"] : json::object();
+  conditions.erase("embree_config");  // changes Embree's visits only
+  if(run.contains("scene") && run["scene"].is_object() && run["scene"].contains("triangles"))
+    conditions["triangles"] = run["scene"]["triangles"];
+  return conditions;
 }
 
 json parseFile(const fs::path& file)
@@ -48,7 +59,10 @@ void addRunJson(PointSet& set, const fs::path& file)
     throw std::runtime_error(file.string() + ": no scene name or methods");
   const std::string scene = run["scene"]["name"].get<std::string>();
   for(const json& method : run["methods"])
+  {
     set.points.push_back(pointFrom(method, scene, file.string()));
+    set.points.back().conditions = conditionsOf(run);
+  }
 }
 
 void addPointsJsonl(PointSet& set, const fs::path& file)
@@ -67,6 +81,8 @@ void addPointsJsonl(PointSet& set, const fs::path& file)
       throw std::runtime_error(origin + ": not a JSON object with a scene name");
     noteSchema(set, point, origin);
     set.points.push_back(pointFrom(point, point["scene"].get<std::string>(), origin));
+    if(point.contains("settings"))
+      set.points.back().conditions = conditionsOf(point);
   }
 }
 

@@ -15,11 +15,12 @@ namespace clusterlab {
 // One measured point: a method with its config on a scene.
 struct ComparePoint
 {
-  std::string    scene;   // the scene's name
-  std::string    method;  // e.g. clusterlib
-  nlohmann::json config;  // the method's config object
-  nlohmann::json fields;  // the point's figures (a `methods` entry)
-  std::string    origin;  // the file it came from, for messages
+  std::string    scene;       // the scene's name
+  std::string    method;      // e.g. clusterlib
+  nlohmann::json config;      // the method's config object
+  nlohmann::json fields;      // the point's figures (a `methods` entry)
+  nlohmann::json conditions;  // what was measured: triangles and trace settings (null when not given)
+  std::string    origin;      // the file it came from, for messages
 
   // scene, method and (unless left out) config in one string: points with
   // equal keys match.

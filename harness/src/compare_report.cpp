@@ -96,6 +96,8 @@ std::string compareText(const Comparison& result, const std::string& base, const
 {
   std::string text = "clusterlab compare " + base + " " + fresh + "\n" + summaryLine(result) + "\n";
   text += gatedRows(result) + reportedLines(result);
+  for(const std::string& note : result.notes)
+    text += "note: " + note + "\n";
   for(const std::string& key : result.onlyInBase)
     text += "only in BASE (skipped): " + key + "\n";
   for(const std::string& key : result.onlyInNew)
@@ -112,6 +114,8 @@ std::string compareMarkdown(const Comparison& result, const std::string& base, c
   for(const MetricChange& c : result.changes)
     md += "| " + std::string(verdict(c)) + " | " + c.metric + " | " + number(c.base) + " | " + number(c.fresh) + " | " +
           percent(c) + " | " + (c.gated ? number(c.tolerance) : "-") + " | `" + c.point + "` |\n";
+  for(const std::string& note : result.notes)
+    md += "\nNote: `" + note + "`\n";
   if(!result.onlyInBase.empty() || !result.onlyInNew.empty())
     md += "\n## Unmatched points\n\n";
   for(const std::string& key : result.onlyInBase)
@@ -148,7 +152,8 @@ std::string compareJson(const Comparison& result, const std::string& base, const
                  {"tolerances", tolerances},
                  {"changes", changes},
                  {"only_in_base", result.onlyInBase},
-                 {"only_in_new", result.onlyInNew}};
+                 {"only_in_new", result.onlyInNew},
+                 {"notes", result.notes}};
   return out.dump(2) + "\n";
 }
 

@@ -191,6 +191,21 @@ TEST(Compare, TwoPointsWithOneKeyAreUnusable)
   EXPECT_NE(r.err.find("a second point"), std::string::npos) << r.err;
 }
 
+TEST(Compare, DifferentRunSettingsAreNoted)
+{
+  json small = runWith("terrain", {methodEntry("clusterlib")}), large = small;
+  small["settings"]                 = {{"width", 96}, {"height", 72}, {"embree_config", ""}};
+  large["settings"]                 = {{"width", 256}, {"height", 72}, {"embree_config", "isa=sse4.2"}};
+  json same                         = small;
+  same["settings"]["embree_config"] = "isa=avx2";  // Embree's own choice only: not noted
+  const std::string b               = writeRun("base", small);
+  const Outcome     r               = compare(b, writeRun("new", large));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("note: terrain clusterlib"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"width\":256"), std::string::npos) << r.out;
+  EXPECT_EQ(compare(b, writeRun("same", same)).out.find("note:"), std::string::npos);
+}
+
 TEST(Compare, MixedSchemaVersionsAreUnusable)
 {
   const Outcome r = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")}, 1)),
