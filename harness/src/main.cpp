@@ -1,6 +1,7 @@
 // clusterlab: measure what clusterings cost a ray tracer. The command line
 // only: it fills RunOptions; run.cpp checks them (validateOptions) and runs.
 #include "compare_command.hpp"
+#include "interrupt.hpp"
 #include "methods.hpp"
 #include "run.hpp"
 
@@ -90,7 +91,9 @@ void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text
                   "Appended to Embree's device configuration, e.g. isa=sse4.2 or verbose=1 (not threads; the ISA "
                   "Embree chose is in run.json's environment). Changes Embree's visits, never the exact pierced "
                   "counts");
-  run->add_option("--out", options.out, "Results folder (default: results/runs/SCENE-TIME)");
+  run->add_option("--out", options.out,
+                  "Results folder (default: results/runs/SCENE-TIME); if it exists, empty or a previous results "
+                  "folder, which is replaced");
   run->add_flag("!--no-images", options.images, "Skip the images");
 }
 
@@ -144,6 +147,11 @@ int main(int argc, char** argv)
     const std::string folder = runClusterlab(options);
     std::printf("results: %s\n", folder.c_str());
     return 0;
+  }
+  catch(const Interrupted& e)
+  {
+    std::fprintf(stderr, "clusterlab: %s\n", e.what());
+    return 128 + e.signal();  // 130 for SIGINT, as a shell reports it
   }
   catch(const std::exception& e)
   {

@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numeric>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace clusterlab {
 namespace {
@@ -306,22 +308,40 @@ void validateClustering(const Clustering& c, uint32_t triangleCount, uint32_t ma
     throw std::runtime_error(who + std::to_string(triangleCount - covered) + " triangles are in no cluster");
 }
 
+// Written to a temporary file beside `path` and renamed over it, so that
+// `path` is never a half-written file.
 void writeClu(const std::string& path, const Clustering& c)
 {
-  std::ofstream out(path, std::ios::binary);
-  auto          u32 = [&](uint32_t v) {
-    const unsigned char b[4]{uint8_t(v), uint8_t(v >> 8), uint8_t(v >> 16), uint8_t(v >> 24)};
-    out.write(reinterpret_cast<const char*>(b), 4);
-  };
-  out.write("CLU1", 4);
-  u32(uint32_t(c.ranges.size()));
-  u32(uint32_t(c.items.size()));
-  for(const nvcluster_Range& r : c.ranges)
-    u32(r.offset), u32(r.count);
-  for(uint32_t item : c.items)
-    u32(item);
-  if(!out)
-    throw std::runtime_error(path + ": cannot write");
+  const std::filesystem::path target(path);
+  std::string                 name = ".";  // not "." + ...: GCC 12 warns wrongly (-Wrestrict)
+  name += target.filename().string();
+  name += ".tmp-" + std::to_string(::getpid());
+  const std::filesystem::path temporary = target.parent_path() / name;
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    auto          u32 = [&](uint32_t v) {
+      const unsigned char b[4]{uint8_t(v), uint8_t(v >> 8), uint8_t(v >> 16), uint8_t(v >> 24)};
+      out.write(reinterpret_cast<const char*>(b), 4);
+    };
+    out.write("CLU1", 4);
+    u32(uint32_t(c.ranges.size()));
+    u32(uint32_t(c.items.size()));
+    for(const nvcluster_Range& r : c.ranges)
+      u32(r.offset), u32(r.count);
+    for(uint32_t item : c.items)
+      u32(item);
+    out.close();
+    if(out)
+    {
+      std::error_code ec;
+      std::filesystem::rename(temporary, target, ec);
+      if(!ec)
+        return;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::remove(temporary, ec);
+  throw std::runtime_error(path + ": cannot write");
 }
 
 Clustering readClu(const std::string& path, uint32_t triangleCount)

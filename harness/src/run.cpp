@@ -1,7 +1,9 @@
 #include "run.hpp"
 
+#include "interrupt.hpp"
 #include "pictures.hpp"
 #include "report.hpp"
+#include "results_folder.hpp"
 #include "timing.hpp"
 #include "traceable_scene.hpp"
 
@@ -11,7 +13,6 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -87,31 +88,32 @@ void checkEmbreeConfig(const std::string& config)
   }
 }
 
-std::string timestamp()
+// The scene's name as loadScene gives it, before loading: the default
+// results folder is named after it.
+std::string sceneNameOf(const std::string& scene)
 {
-  const std::time_t now = std::time(nullptr);
-  char              s[32];
-  std::strftime(s, sizeof(s), "%Y%m%d-%H%M%S", std::localtime(&now));
-  return s;
+  for(const BuiltinScene& b : builtinScenes())
+    if(scene == b.name)
+      return b.name;
+  return fs::path(scene).stem().string();
 }
 
-// The results folder (and the export folder) exist when this returns.
-fs::path prepareOutput(const RunOptions& options, const std::string& sceneName)
+// The export folder exists when this returns.
+void prepareExportFolder(const RunOptions& options)
 {
-  const fs::path out =
-      options.out.empty() ? fs::path("results/runs") / (sceneName + "-" + timestamp()) : fs::path(options.out);
+  if(options.exportClusters.empty())
+    return;
   std::error_code ec;
-  fs::create_directories(out, ec);
+  fs::create_directories(options.exportClusters, ec);
   if(ec)
-    throw std::runtime_error(out.string() + ": cannot create the results folder: " + ec.message());
-  if(!options.exportClusters.empty())
-  {
-    fs::create_directories(options.exportClusters, ec);
-    if(ec)
-      throw std::runtime_error(options.exportClusters + ": cannot create the folder: " + ec.message());
-  }
-  return out;
+    throw std::runtime_error(options.exportClusters + ": cannot create the folder: " + ec.message());
 }
+
+// Clears the progress line however the run ends.
+struct ProgressLine
+{
+  ~ProgressLine() { progressDone(); }
+};
 
 // A small untimed trace first: thread start-up and Embree's lazy set-up
 // must not land in the first measured view.
@@ -185,6 +187,7 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
   const std::vector<uint32_t> cluster   = clusterOfTriangle(structures.clustering(), scene.triangleCount());
   for(uint32_t v = 0; v < viewCount; ++v)
   {
+    checkInterrupt();
     progress(name + ": tracing view " + std::to_string(v + 1) + "/" + std::to_string(viewCount));
     const TracedView traced = traceView(structures.twoLevelTarget(), scene.views[v], v, scene.bounds, trace);
     result.totals.add(traced);
@@ -292,7 +295,8 @@ LoadedScene loadScene(const std::string& scene, uint32_t triangles)
 PreparedScene prepareScene(const RunOptions& options)
 {
   PreparedScene scene;
-  scene.loaded           = loadScene(options.scene, options.triangles);
+  scene.loaded = loadScene(options.scene, options.triangles);
+  checkInterrupt();
   scene.items            = triangleItems(scene.loaded.mesh);
   scene.bounds           = traceableBounds(scene.loaded, options);
   const TraceSettings& t = options.trace;
@@ -346,6 +350,7 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
   warmUp(structure.target(), scene, trace);
   for(uint32_t v = 0; v < scene.views.size(); ++v)
   {
+    checkInterrupt();
     progress("tracing view " + std::to_string(v + 1) + "/" + std::to_string(scene.views.size()) + " (flat)");
     flat.views.push_back(traceView(structure.target(), scene.views[v], v, scene.bounds, trace));
     flat.figures.totals.add(flat.views.back());
@@ -416,28 +421,36 @@ RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, 
 
 std::string runClusterlab(const RunOptions& options)
 {
-  const auto                                 start   = std::chrono::steady_clock::now();
+  const auto                                 start = std::chrono::steady_clock::now();
+  const InterruptGuard                       interrupts;
+  const ProgressLine                         progressLine;
   const std::vector<const ClusteringMethod*> methods = validateOptions(options);
-  const ThreadLimit                          threadLimit(options.trace.threads);
-  const PreparedScene                        scene = prepareScene(options);
-  const fs::path                             out   = prepareOutput(options, scene.loaded.name);
+  ResultsFolder                              folder(options.out, sceneNameOf(options.scene));
+  prepareExportFolder(options);
+  const ThreadLimit   threadLimit(options.trace.threads);
+  const PreparedScene scene = prepareScene(options);
 
   EmbreeDevice              device(options.trace.threads, options.embreeConfig);
   const FlatReference       flat = measureFlat(device, scene, options.trace, options.images);
   std::vector<MethodResult> results;
   for(const ClusteringMethod* method : methods)
+  {
+    checkInterrupt();
     results.push_back(measureMethod(device, scene, flat, *method, options));
+  }
 
+  checkInterrupt();
   RunRecord record = assembleRecord(options, scene, flat, std::move(results));
   if(options.images)
   {
     progress("writing images");
-    record.images = writePictures(out.string(), flat, record.methods, options.trace);
+    record.images = writePictures(folder.temporary().string(), flat, record.methods, options.trace);
   }
   progressDone();
   record.totalSeconds = secondsSince(start);
-  writeReport(out.string(), record);
-  return out.string();
+  writeReport(folder.temporary().string(), record);
+  checkInterrupt();
+  return folder.commit().string();
 }
 
 }  // namespace clusterlab

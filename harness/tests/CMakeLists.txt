@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_pierce.cpp
-                             test_traceable.cpp test_compare.cpp)
+                             test_traceable.cpp test_compare.cpp test_results.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(harness_tests)
@@ -22,3 +22,8 @@ add_test(NAME gate.catches_worse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_c
                                          $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/gate_worse)
 add_test(NAME gate.without_shared_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_without_shared.sh
                                                  ${CMAKE_CURRENT_BINARY_DIR}/gate_no_shared $<TARGET_FILE:clusterlab>)
+# Ctrl-C and SIGTERM stop a run cleanly: exit 130 or 143, one line, nothing left behind.
+add_test(NAME harness.interrupt_int COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_run.sh $<TARGET_FILE:clusterlab>
+                                            ${CMAKE_CURRENT_BINARY_DIR}/interrupt_int INT 130)
+add_test(NAME harness.interrupt_term COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_run.sh $<TARGET_FILE:clusterlab>
+                                             ${CMAKE_CURRENT_BINARY_DIR}/interrupt_term TERM 143)
