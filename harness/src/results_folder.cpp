@@ -106,6 +106,17 @@ ResultsFolder::~ResultsFolder()
     removeQuietly(m_temporary);
 }
 
+std::string ResultsFolder::inside(const std::string& path) const
+{
+  if(path.empty())
+    return path;
+  const fs::path destination = fs::absolute(m_destination).lexically_normal();
+  const fs::path relative    = fs::absolute(path).lexically_normal().lexically_relative(destination);
+  if(relative.empty() || *relative.begin() == "..")
+    return path;
+  return (m_temporary / relative).lexically_normal().string();
+}
+
 fs::path ResultsFolder::commit()
 {
   m_committed = true;  // from here on the results are kept, in place or in the temporary folder

@@ -28,6 +28,9 @@ public:
 
   // Where the run writes until commit.
   const std::filesystem::path& temporary() const { return m_temporary; }
+  // `path` moved into the temporary folder when it lies inside the
+  // destination (--export-clusters OUT/clu), so it lands with the rest.
+  std::string inside(const std::string& path) const;
   // Moves the folder into place and returns its final path.
   std::filesystem::path commit();
 

@@ -426,7 +426,9 @@ std::string runClusterlab(const RunOptions& options)
   const ProgressLine                         progressLine;
   const std::vector<const ClusteringMethod*> methods = validateOptions(options);
   ResultsFolder                              folder(options.out, sceneNameOf(options.scene));
-  prepareExportFolder(options);
+  RunOptions                                 run = options;
+  run.exportClusters                             = folder.inside(options.exportClusters);
+  prepareExportFolder(run);
   const ThreadLimit   threadLimit(options.trace.threads);
   const PreparedScene scene = prepareScene(options);
 
@@ -436,7 +438,7 @@ std::string runClusterlab(const RunOptions& options)
   for(const ClusteringMethod* method : methods)
   {
     checkInterrupt();
-    results.push_back(measureMethod(device, scene, flat, *method, options));
+    results.push_back(measureMethod(device, scene, flat, *method, run));
   }
 
   checkInterrupt();

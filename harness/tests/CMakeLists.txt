@@ -27,3 +27,7 @@ add_test(NAME harness.interrupt_int COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/int
                                             ${CMAKE_CURRENT_BINARY_DIR}/interrupt_int INT 130)
 add_test(NAME harness.interrupt_term COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_run.sh $<TARGET_FILE:clusterlab>
                                              ${CMAKE_CURRENT_BINARY_DIR}/interrupt_term TERM 143)
+# --export-clusters inside --out: the .clu files land with the folder.
+add_test(NAME harness.export_inside_out
+         COMMAND bash -c "rm -rf \"$1\" && \"$0\" run --triangles 2000 --width 32 --height 24 --no-images --method morton --out \"$1\" --export-clusters \"$1/clu\" && test -s \"$1/clu/morton.clu\" && test -s \"$1/run.json\""
+                 $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/export_inside)

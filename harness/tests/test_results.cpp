@@ -81,6 +81,18 @@ TEST(ResultsFolder, WritesBesideTheDestinationAndRenamesAtCommit)
   EXPECT_EQ(namesIn(out), std::vector<std::string>{"run.json"});
 }
 
+TEST(ResultsFolder, AnExportFolderInsideGoesIntoTheTemporaryFolder)
+{
+  const fs::path parent = scratch("rf_inside");
+  fs::remove_all(parent);
+  const ResultsFolder folder((parent / "out").string(), "terrain");
+  EXPECT_EQ(folder.inside((parent / "out" / "clu").string()), (folder.temporary() / "clu").string());
+  EXPECT_EQ(folder.inside((parent / "out" / "a" / ".." / "clu").string()), (folder.temporary() / "clu").string());
+  EXPECT_EQ(folder.inside((parent / "elsewhere").string()), (parent / "elsewhere").string());
+  EXPECT_EQ(folder.inside((parent / "out2").string()), (parent / "out2").string());
+  EXPECT_EQ(folder.inside(""), "");
+}
+
 TEST(ResultsFolder, AFailedRunLeavesNothing)
 {
   const fs::path parent = scratch("rf_failed");
