@@ -95,6 +95,8 @@ void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text
                   "Results folder (default: results/runs/SCENE-TIME); if it exists, empty or a previous results "
                   "folder, which is replaced");
   run->add_flag("!--no-images", options.images, "Skip the images");
+  run->add_flag("--ignore-memory-estimate", options.ignoreMemoryEstimate,
+                "Run even when the estimated memory exceeds the machine's");
 }
 
 }  // namespace

@@ -344,6 +344,26 @@ void writeClu(const std::string& path, const Clustering& c)
   throw std::runtime_error(path + ": cannot write");
 }
 
+void checkCluFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if(!in)
+    throw std::runtime_error(path + ": cannot open");
+  const uint64_t size = uint64_t(in.tellg());
+  unsigned char  header[12]{};
+  in.seekg(0);
+  if(size < 12 || !in.read(reinterpret_cast<char*>(header), 12) || std::memcmp(header, "CLU1", 4) != 0)
+    throw std::runtime_error(path + ": not a .clu file (no CLU1 header)");
+  auto u32 = [&](int at) {
+    return uint32_t(header[at]) | uint32_t(header[at + 1]) << 8 | uint32_t(header[at + 2]) << 16 |
+           uint32_t(header[at + 3]) << 24;
+  };
+  const uint32_t clusters = u32(4), items = u32(8);
+  if(size != 12 + 8 * uint64_t(clusters) + 4 * uint64_t(items))
+    throw std::runtime_error(path + ": the file's size does not match its " + std::to_string(clusters) +
+                             " clusters and " + std::to_string(items) + " items");
+}
+
 Clustering readClu(const std::string& path, uint32_t triangleCount)
 {
   std::ifstream in(path, std::ios::binary);

@@ -96,7 +96,10 @@ void validateClustering(const Clustering& clustering, uint32_t triangleCount, ui
 
 // The .clu format (little-endian): "CLU1", uint32 clusterCount, uint32
 // itemCount, clusterCount (offset, count) pairs, itemCount triangle ids.
-void       writeClu(const std::string& path, const Clustering& clustering);
+void writeClu(const std::string& path, const Clustering& clustering);
+// Checks that `path` is a readable .clu file whose size matches its header,
+// without reading the clustering; throws std::runtime_error.
+void       checkCluFile(const std::string& path);
 Clustering readClu(const std::string& path, uint32_t triangleCount);
 
 }  // namespace clusterlab

@@ -88,14 +88,38 @@ void checkEmbreeConfig(const std::string& config)
   }
 }
 
+std::string gigabytes(uint64_t bytes)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f GB", double(bytes) / 1e9);
+  return text;
+}
+
+bool isBuiltinScene(const std::string& scene)
+{
+  for(const BuiltinScene& b : builtinScenes())
+    if(scene == b.name)
+      return true;
+  return false;
+}
+
+// The export folder, when it exists already, must take files.
+void checkExportFolder(const std::string& folder)
+{
+  std::error_code ec;
+  if(folder.empty() || !fs::exists(folder, ec))
+    return;
+  if(!fs::is_directory(folder, ec))
+    throw std::runtime_error("--export-clusters " + folder + ": exists and is not a folder");
+  if(::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw std::runtime_error("--export-clusters " + folder + ": the folder is not writable");
+}
+
 // The scene's name as loadScene gives it, before loading: the default
 // results folder is named after it.
 std::string sceneNameOf(const std::string& scene)
 {
-  for(const BuiltinScene& b : builtinScenes())
-    if(scene == b.name)
-      return b.name;
-  return fs::path(scene).stem().string();
+  return isBuiltinScene(scene) ? scene : fs::path(scene).stem().string();
 }
 
 // The export folder exists when this returns.
@@ -222,6 +246,33 @@ ThreadLimit::ThreadLimit(int threads)
     m_control = std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(threads));
 }
 
+uint64_t estimatedRunBytes(uint64_t triangles, const RunOptions& options)
+{
+  const TraceSettings& t      = options.trace;
+  const uint64_t       pixels = uint64_t(t.width) * t.height;
+  return triangles * memory::kBytesPerTriangle +
+         pixels * (memory::kBytesPerPixel + memory::kBytesPerAoSample * uint64_t(t.aoSamples) * options.views);
+}
+
+uint64_t physicalMemoryBytes()
+{
+  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && pageSize > 0 ? uint64_t(pages) * uint64_t(pageSize) : 0;
+}
+
+void checkMemoryEstimate(uint64_t triangles, const RunOptions& options, uint64_t physicalBytes)
+{
+  const uint64_t bytes = estimatedRunBytes(triangles, options);
+  if(options.ignoreMemoryEstimate || physicalBytes == 0 || bytes <= physicalBytes)
+    return;
+  const TraceSettings& t = options.trace;
+  throw std::runtime_error("the run needs about " + gigabytes(bytes) + " (" + std::to_string(triangles) +
+                           " triangles, " + std::to_string(t.width) + "x" + std::to_string(t.height) + " pixels, " +
+                           std::to_string(t.aoSamples) + " AO samples, " + std::to_string(options.views) +
+                           " view(s)), more than this machine's " + gigabytes(physicalBytes) +
+                           " of memory; --ignore-memory-estimate runs it anyway");
+}
+
 std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
 {
   std::vector<const ClusteringMethod*> methods;
@@ -229,6 +280,7 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
   {
     if(!fs::is_regular_file(options.clustersFile))
       throw std::runtime_error("--clusters: no file named '" + options.clustersFile + "'");
+    checkCluFile(options.clustersFile);
     methods.push_back(findMethod("file"));
   }
   else
@@ -264,6 +316,9 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
   requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);
   requireRange("--threads", t.threads, 0, kMaxThreads);
   checkEmbreeConfig(options.embreeConfig);
+  checkExportFolder(options.exportClusters);
+  if(isBuiltinScene(options.scene))
+    checkMemoryEstimate(options.triangles, options, physicalMemoryBytes());
   return methods;
 }
 

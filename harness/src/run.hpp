@@ -38,7 +38,8 @@ struct RunOptions
   uint32_t      views = 1;
   std::string   embreeConfig;  // appended to Embree's device configuration
   std::string   out;           // results folder; default results/runs/SCENE-TIME
-  bool          images = true;
+  bool          images               = true;
+  bool          ignoreMemoryEstimate = false;  // run even when the estimate exceeds the memory
   std::string   commandLine;
 };
 
@@ -72,8 +73,27 @@ constexpr int      kMaxThreads      = 1024;
 constexpr size_t   kMaxEmbreeConfig = 256;  // characters of --embree-config
 }  // namespace limits
 
+// What a run needs, roughly, measured as peak resident memory of
+// `clusterlab run` (clusterlib with a vertex limit, meshopt and morton: about
+// 470 bytes per triangle; about 660 bytes per pixel at 8 AO samples, 9 more
+// per AO sample, with images), rounded up. Refusing from an estimate avoids a
+// bad_alloc or the OOM killer after minutes of work.
+namespace memory {
+constexpr uint64_t kBytesPerTriangle = 500, kBytesPerPixel = 700, kBytesPerAoSample = 16;
+}  // namespace memory
+// The estimate for `triangles` and the options' image, AO samples and views.
+uint64_t estimatedRunBytes(uint64_t triangles, const RunOptions& options);
+// The machine's physical memory (sysconf), 0 if unknown.
+uint64_t physicalMemoryBytes();
+// Throws when the estimate exceeds `physicalBytes` (0: unknown, no check)
+// unless options.ignoreMemoryEstimate; the message gives the estimate.
+void checkMemoryEstimate(uint64_t triangles, const RunOptions& options, uint64_t physicalBytes);
+
 // Checks the options; throws std::runtime_error with a one-line reason.
 // Returns the methods the run measures, in order: --clusters means "file".
+// Also checks, before any expensive step, that the --clusters file is a
+// readable .clu file and that a built-in scene of options.triangles fits in
+// memory (a glTF scene is checked by prepareScene, once its size is known).
 std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options);
 
 // A scene by built-in name or file path (with cameras when the file has

@@ -1,6 +1,5 @@
 find_package(GTest REQUIRED)
-add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_pierce.cpp
-                             test_traceable.cpp test_compare.cpp test_results.cpp)
+add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_pierce.cpp test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(harness_tests)
@@ -31,3 +30,7 @@ add_test(NAME harness.interrupt_term COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in
 add_test(NAME harness.export_inside_out
          COMMAND bash -c "rm -rf \"$1\" && \"$0\" run --triangles 2000 --width 32 --height 24 --no-images --method morton --out \"$1\" --export-clusters \"$1/clu\" && test -s \"$1/clu/morton.clu\" && test -s \"$1/run.json\""
                  $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/export_inside)
+# An image that cannot fit in memory is refused from the estimate, at once.
+add_test(NAME harness.memory_estimate COMMAND clusterlab run --width 16384 --height 16384 --ao-samples 1024
+                                              --out ${CMAKE_CURRENT_BINARY_DIR}/run_memory)
+set_tests_properties(harness.memory_estimate PROPERTIES PASS_REGULAR_EXPRESSION "the run needs about [0-9.]+ GB .*--ignore-memory-estimate runs it anyway" TIMEOUT 20)

@@ -1,0 +1,129 @@
+// Issue 10's checks before any expensive work: paths first (defect 7), a
+// memory estimate, and options that conflict (defect 11).
+#include "methods.hpp"
+#include "run.hpp"
+#include "test_scratch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+using namespace clusterlab;
+using namespace clusterlab::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string runError(const RunOptions& o)
+{
+  try
+  {
+    runClusterlab(o);
+  }
+  catch(const std::runtime_error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+// Small, and with a scene that does not exist: an error about anything else
+// shows that it came before the scene was loaded.
+RunOptions beforeTheScene(const std::string& name)
+{
+  RunOptions o;
+  o.scene        = (scratch(name) / "no-such-scene.glb").string();
+  o.trace.width  = 32;
+  o.trace.height = 24;
+  o.images       = false;
+  o.out          = (scratch(name) / "out").string();
+  return o;
+}
+
+}  // namespace
+
+TEST(PathsFirst, TheSceneErrorIsTheOnlyOneOfAGoodSetUp)
+{
+  EXPECT_EQ(runError(beforeTheScene("paths_good")).find("no built-in scene or file named"), 0u);
+}
+
+TEST(PathsFirst, ABadClustersFileIsFoundBeforeTheScene)
+{
+  RunOptions o = beforeTheScene("paths_clu");
+  fs::create_directories(scratch("paths_clu"));
+  const fs::path clu = scratch("paths_clu") / "bad.clu";
+  std::ofstream(clu) << "CLU2 and some bytes";
+  o.clustersFile = clu.string();
+  o.methods.clear();
+  EXPECT_EQ(runError(o), clu.string() + ": not a .clu file (no CLU1 header)");
+  std::ofstream(clu, std::ios::binary).write("CLU1\1\0\0\0\2\0\0\0", 12);  // 1 cluster, 2 items, no body
+  EXPECT_EQ(runError(o), clu.string() + ": the file's size does not match its 1 clusters and 2 items");
+}
+
+TEST(PathsFirst, AnUnusableOutIsFoundBeforeTheScene)
+{
+  RunOptions o = beforeTheScene("paths_out");
+  fs::remove_all(scratch("paths_out"));
+  fs::create_directories(scratch("paths_out"));
+  std::ofstream(scratch("paths_out") / "file") << "x";
+  o.out = (scratch("paths_out") / "file").string();
+  EXPECT_EQ(runError(o), "--out " + o.out + ": exists and is not a folder");
+  o.out = (scratch("paths_out") / "file" / "below").string();  // a parent that is a file
+  EXPECT_NE(runError(o).find("cannot create the results folder's parent"), std::string::npos);
+}
+
+TEST(PathsFirst, AnUnusableExportFolderIsFoundBeforeTheScene)
+{
+  RunOptions o = beforeTheScene("paths_export");
+  fs::remove_all(scratch("paths_export"));
+  fs::create_directories(scratch("paths_export"));
+  std::ofstream(scratch("paths_export") / "file") << "x";
+  o.exportClusters = (scratch("paths_export") / "file").string();
+  EXPECT_EQ(runError(o), "--export-clusters " + o.exportClusters + ": exists and is not a folder");
+  o.exportClusters = (scratch("paths_export") / "file" / "clu").string();
+  EXPECT_NE(runError(o).find(": cannot create the folder"), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(scratch("paths_export") / "file"));
+  EXPECT_FALSE(fs::exists(scratch("paths_export") / "out"));  // no results folder either
+}
+
+TEST(MemoryEstimate, GrowsWithTrianglesPixelsAndSamples)
+{
+  RunOptions o;
+  o.trace.width = 100, o.trace.height = 10, o.trace.aoSamples = 4, o.views = 2;
+  EXPECT_EQ(estimatedRunBytes(1000, o),
+            1000 * memory::kBytesPerTriangle + 1000 * (memory::kBytesPerPixel + 8 * memory::kBytesPerAoSample));
+}
+
+TEST(MemoryEstimate, RefusesWhatCannotFitUnlessTold)
+{
+  RunOptions     o;  // 1024x768, 8 AO samples, 1 view
+  const uint64_t gb = 1'000'000'000;
+  EXPECT_NO_THROW(checkMemoryEstimate(1'000'000, o, 4 * gb));
+  EXPECT_NO_THROW(checkMemoryEstimate(100'000'000, o, 0));  // memory unknown: no check
+  try
+  {
+    checkMemoryEstimate(100'000'000, o, 4 * gb);
+    FAIL() << "expected a refusal";
+  }
+  catch(const std::runtime_error& e)
+  {
+    EXPECT_STREQ(e.what(),
+                 "the run needs about 50.7 GB (100000000 triangles, 1024x768 pixels, 8 AO samples, 1 view(s)), more "
+                 "than this machine's 4.0 GB of memory; --ignore-memory-estimate runs it anyway");
+  }
+  o.ignoreMemoryEstimate = true;
+  EXPECT_NO_THROW(checkMemoryEstimate(100'000'000, o, 4 * gb));
+}
+
+TEST(MemoryEstimate, AHugeImageIsRefusedByValidateOptions)
+{
+  RunOptions o;
+  o.triangles   = 2000;
+  o.trace.width = o.trace.height = limits::kMaxImageSide;
+  o.trace.aoSamples              = limits::kMaxAoSamples;  // about 4.6 TB
+  EXPECT_THROW(validateOptions(o), std::runtime_error);
+  o.ignoreMemoryEstimate = true;
+  EXPECT_NO_THROW(validateOptions(o));
+}
