@@ -136,6 +136,8 @@ int main(int argc, char** argv)
 
   try
   {
+    options.methodsGiven   = app.get_subcommand("run")->count("--method") > 0;
+    options.trianglesGiven = app.get_subcommand("run")->count("--triangles") > 0;
     options.methods.clear();
     std::stringstream list(text.methods);
     for(std::string m; std::getline(list, m, ',');)

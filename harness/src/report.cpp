@@ -154,7 +154,7 @@ std::string runJson(const RunRecord& r)
            {"environment",
                           {{"cpu", env.cpu},
                            {"hardware_threads", env.hardwareThreads},
-                           {"threads", r.trace.threads},
+                           {"threads", r.threads},
                            {"embree_version", env.embree},
                            {"embree_isa", env.embreeIsa},
                            {"embree_kernel", env.embreeKernel},

@@ -8,6 +8,7 @@
 #include "traceable_scene.hpp"
 
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cctype>
@@ -289,8 +290,15 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
       const ClusteringMethod* method = findMethod(name);
       if(method == nullptr || method->readsClusters)
         throw std::runtime_error("unknown method '" + name + "' (" + listedMethodNames() + ")");
+      if(std::find(methods.begin(), methods.end(), method) != methods.end())
+        throw std::runtime_error("--method lists '" + name + "' twice");
       methods.push_back(method);
     }
+  if(!options.clustersFile.empty() && options.methodsGiven)
+    throw std::runtime_error("--method and --clusters exclude each other: --clusters measures the file's clustering");
+  if(options.trianglesGiven && !isBuiltinScene(options.scene))
+    std::fprintf(stderr, "clusterlab: warning: --triangles applies to built-in scenes only; %s has its own\n",
+                 options.scene.c_str());
   if(methods.empty())
     throw std::runtime_error("--method lists no method");
 
@@ -454,6 +462,12 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   return result;
 }
 
+int usedThreads()
+{
+  const size_t limit = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return int(std::min<size_t>(limit, size_t(tbb::this_task_arena::max_concurrency())));
+}
+
 RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, const FlatReference& flat,
                          std::vector<MethodResult> methods)
 {
@@ -462,6 +476,7 @@ RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, 
   r.environment  = currentEnvironment(options.embreeConfig);
   r.embreeConfig = options.embreeConfig;
   r.trace        = options.trace;
+  r.threads      = usedThreads();
   r.sceneName    = scene.loaded.name;
   r.sceneSource  = scene.loaded.source;
   r.cameraSource = scene.loaded.cameras.empty() ? "automatic" : "gltf";

@@ -40,7 +40,11 @@ struct RunOptions
   std::string   out;           // results folder; default results/runs/SCENE-TIME
   bool          images               = true;
   bool          ignoreMemoryEstimate = false;  // run even when the estimate exceeds the memory
-  std::string   commandLine;
+  // Whether --method and --triangles were given (the command line sets
+  // them): --method with --clusters is refused, --triangles with a glTF
+  // scene is warned about.
+  bool        methodsGiven = false, trianglesGiven = false;
+  std::string commandLine;
 };
 
 // Runs every stage and writes the results folder; returns its path. Throws
@@ -214,6 +218,7 @@ struct RunRecord
   Environment               environment;
   std::string               embreeConfig;
   TraceSettings             trace;
+  int                       threads = 0;  // what the run's parallel steps could use (usedThreads)
   std::string               sceneName, sceneSource, cameraSource;  // cameras: "automatic" or "gltf"
   uint32_t                  triangles = 0;
   size_t                    vertices = 0, views = 0;
@@ -223,6 +228,10 @@ struct RunRecord
   PictureFiles              images;
   double                    totalSeconds = 0.0;
 };
+// The threads parallel steps may use now: the hardware's, under a
+// ThreadLimit's limit.
+int usedThreads();
+
 RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, const FlatReference& flat,
                          std::vector<MethodResult> methods);
 

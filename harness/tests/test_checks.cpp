@@ -4,6 +4,9 @@
 #include "run.hpp"
 #include "test_scratch.hpp"
 
+#include <nlohmann/json.hpp>
+#include <tbb/task_arena.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -126,4 +129,59 @@ TEST(MemoryEstimate, AHugeImageIsRefusedByValidateOptions)
   EXPECT_THROW(validateOptions(o), std::runtime_error);
   o.ignoreMemoryEstimate = true;
   EXPECT_NO_THROW(validateOptions(o));
+}
+
+TEST(Conflicts, ADuplicateMethodIsRefused)
+{
+  RunOptions o = beforeTheScene("dup");
+  o.methods    = {"morton", "index", "morton"};
+  EXPECT_EQ(runError(o), "--method lists 'morton' twice");
+}
+
+TEST(Conflicts, MethodWithClustersIsRefused)
+{
+  RunOptions o = beforeTheScene("method_clusters");
+  fs::create_directories(scratch("method_clusters"));
+  const fs::path clu = scratch("method_clusters") / "two.clu";
+  writeClu(clu.string(), Clustering{"index", {{0, 2}}, {0, 1}});
+  o.clustersFile = clu.string();
+  EXPECT_EQ(runError(o).find("no built-in scene or file named"), 0u);  // the default methods: not given
+  o.methodsGiven = true;
+  EXPECT_EQ(runError(o), "--method and --clusters exclude each other: --clusters measures the file's clustering");
+}
+
+TEST(Conflicts, TrianglesWithAFileSceneIsWarnedAbout)
+{
+  RunOptions o;
+  o.scene          = "some/scene.glb";
+  o.trianglesGiven = true;
+  testing::internal::CaptureStderr();
+  validateOptions(o);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "clusterlab: warning: --triangles applies to built-in scenes only; some/scene.glb has its own\n");
+  o.scene = "terrain";  // a built-in: no warning
+  testing::internal::CaptureStderr();
+  validateOptions(o);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+TEST(Threads, TheRecordHasTheThreadsUsed)
+{
+  EXPECT_EQ(usedThreads(), tbb::this_task_arena::max_concurrency());
+  {
+    const ThreadLimit one(1);
+    EXPECT_EQ(usedThreads(), 1);
+  }
+  // --threads 0 is "all": the record gives the count, not the option's 0.
+  RunOptions o = beforeTheScene("threads");
+  o.scene      = "terrain";
+  o.triangles  = 2000;
+  o.methods    = {"morton"};
+  for(int threads : {0, 1})
+  {
+    o.trace.threads = threads;
+    runClusterlab(o);
+    const nlohmann::json run = nlohmann::json::parse(std::ifstream(fs::path(o.out) / "run.json"));
+    EXPECT_EQ(run["environment"]["threads"], threads == 0 ? tbb::this_task_arena::max_concurrency() : 1);
+  }
 }
