@@ -207,11 +207,13 @@ std::vector<ConfigValue> clusterlibConfig(const ClusterSettings& s)
           {"adjacency", adjacencyName(s.adjacency)}};
 }
 
-// The vertex default without meshoptimizer's clamp, as run.json has always
-// recorded it.
+// The sizes meshoptimizer is given, which may be below the settings'
+// (run.json has recorded the settings' before: a --max-size of 130 as 130,
+// not the 128 used).
 std::vector<ConfigValue> meshoptConfig(const ClusterSettings& s)
 {
-  return {{"max_size", s.maxSize}, {"max_vertices", s.maxVertices == 0 ? 255u : s.maxVertices}};
+  const ClusterLimits used = meshoptLimits(s);
+  return {{"max_size", used.triangles}, {"max_vertices", used.vertices}};
 }
 
 const std::vector<ClusteringMethod> kMethods{
@@ -259,6 +261,18 @@ std::string listedMethodNames()
     if(!m.readsClusters)
       names += (names.empty() ? "" : ", ") + m.name;
   return names;
+}
+
+std::string cannotHonour(const ClusteringMethod& method, const ClusterSettings& s)
+{
+  const ClusterLimits used = method.limits(s);
+  if(used.triangles > s.maxSize && s.maxSize != 0)
+    return method.name + " cannot honour --max-size " + std::to_string(s.maxSize) + ": its clusters may hold " +
+           std::to_string(used.triangles) + " triangles";
+  if(used.vertices > s.maxVertices && s.maxVertices != 0)
+    return method.name + " cannot honour --max-vertices " + std::to_string(s.maxVertices) + ": its clusters may hold " +
+           std::to_string(used.vertices) + " vertices";
+  return "";
 }
 
 Clustering makeClustering(const ClusteringMethod& method, const MethodInput& input, double& seconds)

@@ -73,7 +73,8 @@ struct ClusteringMethod
 //   random      chunks of maxSize of a shuffled order (fixed seed)
 //   meshopt     meshoptimizer's greedy meshopt_buildMeshlets (maxSize
 //               triangles rounded down to a multiple of 4, at most 512;
-//               maxVertices or 255 vertices)
+//               maxVertices or 255 vertices, at most 255; run.json records
+//               the sizes used; a maxSize below 4 is refused)
 //   flat        no clusters: the reference
 //   file        the clustering of a .clu file
 const std::vector<ClusteringMethod>& clusteringMethods();
@@ -81,6 +82,10 @@ const std::vector<ClusteringMethod>& clusteringMethods();
 const ClusteringMethod* findMethod(const std::string& name);
 // The names --method takes, comma-separated, in the table's order.
 std::string listedMethodNames();
+
+// "" when `method` can keep its clusters within the settings' sizes, else
+// why not (meshopt with a maxSize below 4).
+std::string cannotHonour(const ClusteringMethod& method, const ClusterSettings& settings);
 
 // Makes a clustering with a method of the table (not flat); `seconds`
 // receives the clustering time (0 for a method that is not timed). Throws

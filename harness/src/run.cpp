@@ -324,6 +324,9 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
   requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);
   requireRange("--threads", t.threads, 0, kMaxThreads);
   checkEmbreeConfig(options.embreeConfig);
+  for(const ClusteringMethod* method : methods)
+    if(const std::string reason = cannotHonour(*method, c); !reason.empty())
+      throw std::runtime_error(reason);
   checkExportFolder(options.exportClusters);
   if(isBuiltinScene(options.scene))
     checkMemoryEstimate(options.triangles, options, physicalMemoryBytes());

@@ -185,3 +185,46 @@ TEST(Threads, TheRecordHasTheThreadsUsed)
     EXPECT_EQ(run["environment"]["threads"], threads == 0 ? tbb::this_task_arena::max_concurrency() : 1);
   }
 }
+
+namespace {
+
+// The numbers of a method's config, by key.
+uint64_t configNumber(const std::vector<ConfigValue>& config, const std::string& key)
+{
+  for(const ConfigValue& c : config)
+    if(c.key == key)
+      return std::get<uint32_t>(c.value);
+  ADD_FAILURE() << "no " << key;
+  return 0;
+}
+
+}  // namespace
+
+TEST(MethodSizes, MeshoptRecordsTheSizesItWasGiven)
+{
+  const ClusteringMethod& meshopt = *findMethod("meshopt");
+  struct Case
+  {
+    uint32_t maxSize, maxVertices, recordedSize, recordedVertices;
+  };
+  for(const Case& c : {Case{128, 0, 128, 255}, Case{130, 64, 128, 64}, Case{1000, 300, 512, 255}, Case{4, 3, 4, 3}})
+  {
+    ClusterSettings s;
+    s.maxSize = c.maxSize, s.maxVertices = c.maxVertices;
+    const std::vector<ConfigValue> config = meshopt.config(s);
+    EXPECT_EQ(configNumber(config, "max_size"), c.recordedSize) << c.maxSize;
+    EXPECT_EQ(configNumber(config, "max_vertices"), c.recordedVertices) << c.maxVertices;
+    EXPECT_EQ(cannotHonour(meshopt, s), "");
+  }
+}
+
+TEST(MethodSizes, WhatAMethodCannotHonourIsRefused)
+{
+  RunOptions o      = beforeTheScene("meshopt_small");
+  o.methods         = {"morton", "meshopt"};
+  o.cluster.maxSize = 3, o.cluster.minSize = 1;
+  EXPECT_EQ(runError(o), "meshopt cannot honour --max-size 3: its clusters may hold 4 triangles");
+  o.methods         = {"clusterlib", "index", "morton", "random", "flat"};  // these honour any size
+  o.cluster.maxSize = 1, o.cluster.maxVertices = 3;
+  EXPECT_EQ(runError(o).find("no built-in scene or file named"), 0u);
+}
