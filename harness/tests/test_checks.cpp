@@ -2,7 +2,7 @@
 // memory estimate, and options that conflict (defect 11).
 #include "methods.hpp"
 #include "run.hpp"
-#include "test_scratch.hpp"
+#include "test_support.hpp"
 
 #include <nlohmann/json.hpp>
 #include <tbb/task_arena.h>
@@ -18,19 +18,6 @@ using namespace clusterlab::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string runError(const RunOptions& o)
-{
-  try
-  {
-    runClusterlab(o);
-  }
-  catch(const std::runtime_error& e)
-  {
-    return e.what();
-  }
-  return "";
-}
 
 // Small, and with a scene that does not exist: an error about anything else
 // shows that it came before the scene was loaded.

@@ -96,24 +96,6 @@ TEST(EndToEnd, BadSceneIsAClearError)
   }
 }
 
-namespace {
-
-// The one-line error runClusterlab gives for these options, or "" if none.
-std::string runError(const RunOptions& o)
-{
-  try
-  {
-    runClusterlab(o);
-  }
-  catch(const std::runtime_error& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
-
 TEST(EndToEnd, BadOptionsAreClearErrorsInALibraryCall)
 {
   // Library callers get the checks the command line gets, before any work.

@@ -3,13 +3,29 @@
 #pragma once
 
 #include "mesh.hpp"
+#include "run.hpp"
 #include "shared_scenes.hpp"
 #include "test_scratch.hpp"
 #include "tracing.hpp"
 
+#include <stdexcept>
 #include <string>
 
 namespace clusterlab::test {
+
+// The one-line error runClusterlab gives for these options, or "" if none.
+inline std::string runError(const RunOptions& o)
+{
+  try
+  {
+    runClusterlab(o);
+  }
+  catch(const std::runtime_error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
 
 inline TraceSettings smallTrace(uint32_t size = 96)
 {
