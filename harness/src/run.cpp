@@ -443,6 +443,7 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   Clustering     clustering = makeClustering(
           method, MethodInput{mesh, scene.items, options.cluster, options.clustersFile, true}, figures.clusteringSeconds);
   validateClustering(clustering, scene.triangleCount(), method.limits(options.cluster).triangles);
+  checkInterrupt();  // before the builds, the longest steps without a safe point
   if(!options.exportClusters.empty())
     writeClu((fs::path(options.exportClusters) / (method.name + ".clu")).string(), clustering);
   progress(method.name + ": metrics");
