@@ -4,8 +4,14 @@
 //     against a minimal loop over the same rays written directly against
 //     Embree, alternating in one run; counter harness_over_direct is their
 //     throughput ratio. HarnessPrimary and DirectPrimary time each alone.
-//   StructureBuild: the flat build of a mesh and the two-level build of the
-//     same triangles in about 10,000 clusters (bottom levels in parallel).
+//   FlatBuild, TwoLevelBuild: the flat build of a mesh and the two-level
+//     build of the same triangles in about 10,000 clusters (bottom levels in
+//     parallel; counters bottom_s and top_s).
+//   Traversal/flat|two_level: primary and AO rays (4 per hit) through the
+//     flat structure and through the two-level one of clusterlib's clusters
+//     at [32,128]; counters primary_Mrays_per_s, ao_Mrays_per_s and, for
+//     two-level, Embree's cluster visits per primary and per AO ray
+//     (visits_per_primary_ray, visits_per_ao_ray; counted once, untimed).
 // Arguments: --triangles=N (default 1000000), --size=W (image width, 4:3).
 #include "bench_flags.hpp"
 #include "embree_layer.hpp"
@@ -172,6 +178,51 @@ void TwoLevelBuild(benchmark::State& state)
   state.counters["clusters"] = double(clustering->ranges.size());
 }
 
+// The two-level structure of clusterlib's clusters at [32,128], made once.
+const ClusteredStructures& clusteredFixture()
+{
+  static const std::unique_ptr<ClusteredStructures> structures = [] {
+    Fixture&           f          = fixture();
+    const ClusterItems items      = triangleItems(f.mesh);
+    double             seconds    = 0;
+    auto               clustering = std::make_shared<const Clustering>(
+        makeClustering("clusterlib", f.mesh, items, ClusterSettings{}, true, seconds));
+    return std::make_unique<ClusteredStructures>(*f.device, f.mesh, clustering, true);
+  }();
+  return *structures;
+}
+
+// state.range(0): 0 flat, 1 two-level.
+void Traversal(benchmark::State& state)
+{
+  Fixture&      f          = fixture();
+  const bool    twoLevel   = state.range(0) == 1;
+  TraceSettings s          = primaryOnly();
+  s.aoSamples              = 4;
+  const TraceTarget target = twoLevel ? clusteredFixture().twoLevelTarget() : f.flat->target();
+  TracedView        v;
+  TraceTimes        total;
+  for(auto _ : state)
+  {
+    traceView(target, f.camera, 0, f.bounds, s, v);
+    total.primarySeconds += v.times.primarySeconds, total.aoSeconds += v.times.aoSeconds;
+    total.primaryRays += v.times.primaryRays, total.aoRays += v.times.aoRays;
+  }
+  state.counters["primary_Mrays_per_s"] = double(total.primaryRays) / total.primarySeconds * 1e-6;
+  state.counters["ao_Mrays_per_s"]      = double(total.aoRays) / total.aoSeconds * 1e-6;
+  if(twoLevel)
+  {
+    const VisitView visits  = countVisits(clusteredFixture(), f.camera, 0, f.bounds, s);
+    uint64_t        primary = 0, ao = 0;
+    for(uint32_t x : visits.primaryVisits)
+      primary += x;
+    for(uint32_t x : visits.aoVisits)
+      ao += x;
+    state.counters["visits_per_primary_ray"] = double(primary) / double(visits.primaryVisits.size());
+    state.counters["visits_per_ao_ray"]      = visits.aoRays ? double(ao) / double(visits.aoRays) : 0.0;
+  }
+}
+
 }  // namespace
 
 BENCHMARK(HarnessOverhead)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(4.0);
@@ -179,6 +230,7 @@ BENCHMARK(HarnessPrimary)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime
 BENCHMARK(DirectPrimary)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(FlatBuild)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(TwoLevelBuild)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(Traversal)->ArgName("two_level")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 int main(int argc, char** argv)
 {
