@@ -1,8 +1,12 @@
 #include "compare_input.hpp"
 
+#include "gltf_limits.hpp"
+#include "json_depth.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace clusterlab {
@@ -39,12 +43,22 @@ json conditionsOf(const json& run)
   return conditions;
 }
 
+// nlohmann's parser recurses: a hostile file nested deep enough would
+// exhaust the stack, so the depth is measured first, as for glTF files.
+json parseText(const std::string& text, const std::string& origin)
+{
+  if(jsonNestedDeeperThan(text, kMaxJsonDepth))
+    throw std::runtime_error(origin + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  return json::parse(text, nullptr, false);
+}
+
 json parseFile(const fs::path& file)
 {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if(!in)
     throw std::runtime_error(file.string() + ": cannot be read");
-  json parsed = json::parse(in, nullptr, false);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  json              parsed = parseText(text, file.string());
   if(parsed.is_discarded() || !parsed.is_object())
     throw std::runtime_error(file.string() + ": not a JSON object");
   return parsed;
@@ -57,11 +71,12 @@ void addRunJson(PointSet& set, const fs::path& file)
   if(!run.contains("scene") || !run["scene"].contains("name") || !run["scene"]["name"].is_string() ||
      !run.contains("methods") || !run["methods"].is_array())
     throw std::runtime_error(file.string() + ": no scene name or methods");
-  const std::string scene = run["scene"]["name"].get<std::string>();
+  const std::string scene      = run["scene"]["name"].get<std::string>();
+  const json        conditions = conditionsOf(run);
   for(const json& method : run["methods"])
   {
     set.points.push_back(pointFrom(method, scene, file.string()));
-    set.points.back().conditions = conditionsOf(run);
+    set.points.back().conditions = conditions;
   }
 }
 
@@ -76,7 +91,7 @@ void addPointsJsonl(PointSet& set, const fs::path& file)
     const std::string origin = file.string() + ":" + std::to_string(++number);
     if(line.find_first_not_of(" \t\r") == std::string::npos)
       continue;
-    const json point = json::parse(line, nullptr, false);
+    const json point = parseText(line, origin);
     if(point.is_discarded() || !point.is_object() || !point.contains("scene") || !point["scene"].is_string())
       throw std::runtime_error(origin + ": not a JSON object with a scene name");
     noteSchema(set, point, origin);

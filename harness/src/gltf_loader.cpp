@@ -102,8 +102,14 @@ bool readFileInsideFolder(std::vector<unsigned char>* out, std::string* err, con
   // Checked before opening: a FIFO would block the open, a directory or a
   // device is no buffer.
   std::string reason = notRegularFileReason(file);
-  if(reason.empty() && fs::file_size(file, ec) > kMaxGltfFileBytes)
-    reason = "is larger than 4 GiB";
+  if(reason.empty())
+  {
+    const auto size = fs::file_size(file, ec);  // uintmax_t(-1) on an error
+    if(ec)
+      reason = "cannot be read (" + ec.message() + ")";
+    else if(size > kMaxGltfFileBytes)
+      reason = "is larger than 4 GiB";
+  }
   if(!reason.empty())
   {
     if(err)

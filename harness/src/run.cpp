@@ -96,12 +96,17 @@ std::string gigabytes(uint64_t bytes)
   return text;
 }
 
-bool isBuiltinScene(const std::string& scene)
+const BuiltinScene* findBuiltinScene(const std::string& scene)
 {
   for(const BuiltinScene& b : builtinScenes())
     if(scene == b.name)
-      return true;
-  return false;
+      return &b;
+  return nullptr;
+}
+
+bool isBuiltinScene(const std::string& scene)
+{
+  return findBuiltinScene(scene) != nullptr;
 }
 
 // The export folder, when it exists already, must take files.
@@ -187,12 +192,12 @@ double perRay(uint64_t total, uint64_t rays)
   return rays ? double(total) / double(rays) : 0.0;
 }
 
-MethodPictures methodPictures(const ClusteredStructures& structures, const PreparedScene& scene,
-                              const TraceSettings& trace, const TracedView& traced, const VisitView& visits,
-                              const PiercedView& pierced)
+// `cluster`: each triangle's cluster, as traceMethod made it for the pierce counts.
+MethodPictures methodPictures(const ClusteredStructures& structures, const std::vector<uint32_t>& cluster,
+                              const PreparedScene& scene, const TraceSettings& trace, const TracedView& traced,
+                              const VisitView& visits, const PiercedView& pierced)
 {
-  const std::vector<uint32_t> cluster = clusterOfTriangle(structures.clustering(), scene.triangleCount());
-  MethodPictures              picture;
+  MethodPictures picture;
   for(const Hit& h : traced.primary.hits)
     picture.clusterOfPixel.push_back(h.triangle == kNoHit ? ~0u : cluster[h.triangle]);
   picture.ao     = traced.ao;
@@ -230,7 +235,7 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
     result.primaryRays += visits.primaryVisits.size();
     result.aoRays += visits.aoRays;
     if(v == 0 && pictures)
-      result.pictures = methodPictures(structures, scene, trace, traced, visits, pierced);
+      result.pictures = methodPictures(structures, cluster, scene, trace, traced, visits, pierced);
   }
   if(result.twoLevel.agreeing != result.twoLevel.rays || result.counting.agreeing != result.counting.rays)
     throw std::runtime_error("hit check failed for '" + name + "': two-level agrees with flat on " +
@@ -336,14 +341,13 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
 LoadedScene loadScene(const std::string& scene, uint32_t triangles)
 {
   LoadedScene loaded;
-  for(const BuiltinScene& b : builtinScenes())
-    if(scene == b.name)
-    {
-      loaded.name   = b.name;
-      loaded.source = "built-in";
-      loaded.mesh   = b.make(triangles);
-      return loaded;
-    }
+  loaded.name = sceneNameOf(scene);
+  if(const BuiltinScene* builtin = findBuiltinScene(scene))
+  {
+    loaded.source = "built-in";
+    loaded.mesh   = builtin->make(triangles);
+    return loaded;
+  }
   if(!fs::exists(scene))
     throw std::runtime_error("no built-in scene or file named '" + scene + "' (clusterlab scenes lists the built-ins)");
   GltfScene gltf = loadGltf(scene);
@@ -351,7 +355,6 @@ LoadedScene loadScene(const std::string& scene, uint32_t triangles)
     std::fprintf(stderr, "clusterlab: warning: %s\n", w.c_str());
   if(gltf.mesh.triangles.empty())
     throw std::runtime_error(scene + ": no triangles to trace");
-  loaded.name    = fs::path(scene).stem().string();
   loaded.source  = scene;
   loaded.mesh    = std::move(gltf.mesh);
   loaded.cameras = std::move(gltf.cameras);

@@ -224,6 +224,18 @@ TEST(Compare, UnreadableInputIsUnusable)
   EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
 }
 
+TEST(Compare, DeeplyNestedInputIsUnusableNotACrash)
+{
+  // nlohmann's parser recurses: 100,000 nested arrays would overflow the
+  // stack if they reached it.
+  const std::string base    = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
+  const fs::path    hostile = fs::path(base) / "deep.json";
+  std::ofstream(hostile) << std::string(100000, '[') << std::string(100000, ']');
+  const Outcome r = compare(base, hostile.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nested deeper than"), std::string::npos) << r.err;
+}
+
 TEST(Compare, ToleranceOverrideWorks)
 {
   json moved                       = methodEntry("clusterlib");
