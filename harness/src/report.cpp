@@ -188,6 +188,14 @@ std::string runJson(const RunRecord& r)
   return run.dump(2) + "\n";
 }
 
+std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat)
+{
+  json point              = methodJson(result, flat);
+  point["scene"]          = sceneName;
+  point["schema_version"] = 1;
+  return point.dump();
+}
+
 std::string summaryTable(const RunRecord& r)
 {
   std::string table;

@@ -12,6 +12,11 @@ namespace clusterlab {
 // run.json's text (schema_version 1).
 std::string runJson(const RunRecord& record);
 
+// One line of a sweep's points.jsonl (no newline): the run.json `methods`
+// entry of `result` plus "scene" and "schema_version", which is what
+// `clusterlab compare` reads. A sweep and a tune write their points with it.
+std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat);
+
 // The table of methods, as the terminal and summary.txt show it.
 std::string summaryTable(const RunRecord& record);
 

@@ -1,7 +1,9 @@
 // clusterlab compare: result sets built as run.json-like files in scratch
 // folders, judged through runCompare (the command without its command line).
 #include "compare.hpp"
+#include "compare_input.hpp"
 #include "compare_metrics.hpp"
+#include "report.hpp"
 #include "test_scratch.hpp"
 
 #include <gtest/gtest.h>
@@ -323,3 +325,30 @@ TEST(Compare, TheTableGatesTheExactCountsNotEmbreesVisits)
 }
 
 }  // namespace
+
+// A sweep's line (report.cpp's pointJson) is a point compare reads back:
+// its scene, method, config and figures.
+TEST(Compare, PointJsonIsReadAsAPoint)
+{
+  MethodResult result;
+  result.method = "clusterlib";
+  result.config = {{"max_size", uint32_t(64)}, {"underfill", 0.25f}};
+  result.clusters.emplace();
+  result.clusters->metrics.basic.saRatio = 3.25;
+  const FlatFigures flat;
+  const fs::path    file = test::scratch("point_json") / "points.jsonl";
+  fs::create_directories(file.parent_path());
+  const std::string line = pointJson("bunny", result, flat);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  std::ofstream(file) << line << "\n" << pointJson("city", result, flat) << "\n";
+
+  const PointSet set = loadPoints(file.string());
+  ASSERT_EQ(set.points.size(), 2u);
+  EXPECT_EQ(set.points[0].scene, "bunny");
+  EXPECT_EQ(set.points[1].scene, "city");
+  EXPECT_EQ(set.points[0].method, "clusterlib");
+  EXPECT_EQ(set.points[0].config["max_size"], 64);
+  EXPECT_EQ(set.points[0].config["underfill"], 0.25);
+  EXPECT_EQ(set.points[0].fields["sa_ratio"], 3.25);
+  EXPECT_EQ(set.schemaVersions, std::vector<int>{1});
+}
