@@ -18,6 +18,7 @@
 #include "methods.hpp"
 #include "timing.hpp"
 #include "tracing.hpp"
+#include "views.hpp"
 
 #include <benchmark/benchmark.h>
 #include <tbb/parallel_for.h>

@@ -344,12 +344,13 @@ struct Loader
   {
     if(model.cameras[size_t(node.camera)].type != "perspective")
       return;
-    // glTF cameras look down -z with +y up, in the node's frame.
+    // glTF cameras look down -z with +y up, in the node's frame: the point
+    // one unit ahead of the eye is the target.
     Camera c;
     for(int row = 0; row < 3; ++row)
     {
       c.position[size_t(row)] = float(world[size_t(12 + row)]);
-      c.forward[size_t(row)]  = float(-world[size_t(8 + row)]);
+      c.target[size_t(row)]   = float(world[size_t(12 + row)] - world[size_t(8 + row)]);
       c.up[size_t(row)]       = float(world[size_t(4 + row)]);
     }
     c.yfov = float(model.cameras[size_t(node.camera)].perspective.yfov);

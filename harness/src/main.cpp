@@ -4,6 +4,7 @@
 #include "interrupt.hpp"
 #include "methods.hpp"
 #include "run.hpp"
+#include "views.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -16,8 +17,9 @@ namespace {
 // What `clusterlab run` takes as text before it becomes RunOptions.
 struct RunText
 {
-  std::string methods = "clusterlib,morton,index";
-  std::string adjacency;
+  std::string              methods = "clusterlib,morton,index";
+  std::string              adjacency;
+  std::vector<std::string> cameras;
 };
 
 // "none, edges, vertices", for the help and the error.
@@ -74,8 +76,13 @@ void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text
   run->add_option("--height", options.trace.height, "Image height" + range(1u, kMaxImageSide))->capture_default_str();
   run->add_option("--views", options.views,
                   "Automatic views" + range(1u, kMaxViews) +
-                      ": 1 oblique, 2 + front, 3 + top (glTF cameras when the file has them)")
+                      ": 1 oblique, 2 + front, 3 + top; without it a glTF file's own cameras are used, all of them, "
+                      "when it has any")
       ->capture_default_str();
+  run->add_option("--camera", text.cameras,
+                  "A view to trace instead of the automatic or glTF ones, as run.json's cameras record it: "
+                  "ex,ey,ez,tx,ty,tz,ux,uy,uz,fovy_deg (eye, target, up, vertical field of view in degrees); "
+                  "repeatable");
   run->add_option("--ao-samples", options.trace.aoSamples,
                   "Ambient-occlusion rays per primary hit" + range(0u, kMaxAoSamples))
       ->capture_default_str();
@@ -138,6 +145,9 @@ int main(int argc, char** argv)
   {
     options.methodsGiven   = app.get_subcommand("run")->count("--method") > 0;
     options.trianglesGiven = app.get_subcommand("run")->count("--triangles") > 0;
+    options.viewsGiven     = app.get_subcommand("run")->count("--views") > 0;
+    for(const std::string& camera : text.cameras)
+      options.cameras.push_back(parseCamera(camera));
     options.methods.clear();
     std::stringstream list(text.methods);
     for(std::string m; std::getline(list, m, ',');)

@@ -53,14 +53,18 @@ struct BuiltinScene
 };
 const std::vector<BuiltinScene>& builtinScenes();
 
-// A pinhole camera: position, the direction it looks, its up vector and
-// vertical field of view (radians).
+// A pinhole camera: its position, a point it looks at, its up vector and
+// vertical field of view (radians). These four are what run.json records and
+// --camera gives, so a recorded camera traces the same rays bit for bit: the
+// direction is always worked out as target - position, never stored.
 struct Camera
 {
   Vec3  position{0, 0, 0};
-  Vec3  forward{0, 0, -1};
+  Vec3  target{0, 0, -1};
   Vec3  up{0, 1, 0};
   float yfov = 0.8f;
+
+  Vec3 forward() const { return {target[0] - position[0], target[1] - position[1], target[2] - position[2]}; }
 };
 
 // Every triangle primitive of a glTF 2.0 file (.glb or .gltf), in scene order

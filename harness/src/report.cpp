@@ -1,5 +1,7 @@
 #include "report.hpp"
 
+#include "views.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -139,6 +141,25 @@ std::string tableRow(const MethodResult& r, const FlatFigures& flat)
   return line;
 }
 
+// Every camera as --camera takes it, plus its aspect and hit fraction.
+json camerasJson(const RunRecord& r)
+{
+  json        cameras = json::array();
+  const float aspect  = float(r.trace.width) / float(std::max(1u, r.trace.height));
+  for(size_t v = 0; v < r.cameras.size(); ++v)
+  {
+    const Camera& c = r.cameras[v];
+    cameras.push_back({{"eye", c.position},
+                       {"target", c.target},
+                       {"up", c.up},
+                       {"yfov_deg", degrees(c.yfov)},
+                       {"aspect", aspect},
+                       {"hit_fraction", v < r.hitFractions.size() ? r.hitFractions[v] : 0.0},
+                       {"camera", cameraText(c)}});
+  }
+  return cameras;
+}
+
 }  // namespace
 
 std::string runJson(const RunRecord& r)
@@ -171,6 +192,7 @@ std::string runJson(const RunRecord& r)
                            {"height", r.trace.height},
                            {"views", r.views},
                            {"camera_source", r.cameraSource},
+                           {"cameras", camerasJson(r)},
                            {"ao_samples", r.trace.aoSamples},
                            {"ao_distance", r.trace.aoDistance},
                            {"packets", r.trace.packets},
@@ -208,6 +230,13 @@ std::string summaryTable(const RunRecord& r)
   table += line;
   for(const MethodResult& m : r.methods)
     table += tableRow(m, r.flat);
+  for(size_t v = 0; v < r.cameras.size(); ++v)
+  {
+    std::snprintf(line, sizeof(line), "view %zu (%s): %.1f%% of primary rays hit; --camera %s\n", v + 1,
+                  r.cameraSource.c_str(), 100.0 * (v < r.hitFractions.size() ? r.hitFractions[v] : 0.0),
+                  cameraText(r.cameras[v]).c_str());
+    table += line;
+  }
   std::snprintf(line, sizeof(line), "flat: %.2f M primary rays/s, %.2f M AO rays/s; total %.1f s\n",
                 r.flat.totals.primaryMrays(), r.flat.totals.aoMrays(), r.totalSeconds);
   table += line;

@@ -252,12 +252,19 @@ ThreadLimit::ThreadLimit(int threads)
     m_control = std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(threads));
 }
 
+// The views a run will trace, as far as the options tell (a glTF file's own
+// cameras are known once it is loaded).
+static uint64_t viewCount(const RunOptions& options)
+{
+  return options.cameras.empty() ? options.views : options.cameras.size();
+}
+
 uint64_t estimatedRunBytes(uint64_t triangles, const RunOptions& options)
 {
   const TraceSettings& t      = options.trace;
   const uint64_t       pixels = uint64_t(t.width) * t.height;
   return triangles * memory::kBytesPerTriangle +
-         pixels * (memory::kBytesPerPixel + memory::kBytesPerAoSample * uint64_t(t.aoSamples) * options.views);
+         pixels * (memory::kBytesPerPixel + memory::kBytesPerAoSample * uint64_t(t.aoSamples) * viewCount(options));
 }
 
 uint64_t physicalMemoryBytes()
@@ -274,7 +281,7 @@ void checkMemoryEstimate(uint64_t triangles, const RunOptions& options, uint64_t
   const TraceSettings& t = options.trace;
   throw std::runtime_error("the run needs about " + gigabytes(bytes) + " (" + std::to_string(triangles) +
                            " triangles, " + std::to_string(t.width) + "x" + std::to_string(t.height) + " pixels, " +
-                           std::to_string(t.aoSamples) + " AO samples, " + std::to_string(options.views) +
+                           std::to_string(t.aoSamples) + " AO samples, " + std::to_string(viewCount(options)) +
                            " view(s)), more than this machine's " + gigabytes(physicalBytes) +
                            " of memory; --ignore-memory-estimate runs it anyway");
 }
@@ -325,6 +332,11 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
   requireRange("--width", t.width, 1u, kMaxImageSide);
   requireRange("--height", t.height, 1u, kMaxImageSide);
   requireRange("--views", options.views, 1u, kMaxViews);
+  if(!options.cameras.empty() && options.viewsGiven)
+    throw std::runtime_error("--camera and --views exclude each other: --camera gives the views");
+  if(options.cameras.size() > kMaxCameras)
+    throw std::runtime_error("--camera is given " + std::to_string(options.cameras.size()) + " times, at most " +
+                             std::to_string(kMaxCameras));
   requireRange("--ao-samples", t.aoSamples, 0u, kMaxAoSamples);
   requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);
   requireRange("--threads", t.threads, 0, kMaxThreads);
@@ -366,14 +378,11 @@ PreparedScene prepareScene(const RunOptions& options)
   PreparedScene scene;
   scene.loaded = loadScene(options.scene, options.triangles);
   checkInterrupt();
-  scene.items            = triangleItems(scene.loaded.mesh);
-  scene.bounds           = traceableBounds(scene.loaded, options);
-  const TraceSettings& t = options.trace;
-  scene.views            = scene.loaded.cameras.empty()
-                               ? automaticViews(scene.bounds, options.views, float(t.width) / float(std::max(1u, t.height)))
-                               : scene.loaded.cameras;
-  if(scene.views.size() > options.views)
-    scene.views.resize(std::max(1u, options.views));
+  scene.items              = triangleItems(scene.loaded.mesh);
+  TraceableScene traceable = traceableScene(scene.loaded, options);
+  scene.bounds             = traceable.bounds;
+  scene.views              = std::move(traceable.views);
+  scene.cameraSource       = std::move(traceable.cameraSource);
   return scene;
 }
 
@@ -486,13 +495,20 @@ RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, 
   r.threads      = usedThreads();
   r.sceneName    = scene.loaded.name;
   r.sceneSource  = scene.loaded.source;
-  r.cameraSource = scene.loaded.cameras.empty() ? "automatic" : "gltf";
+  r.cameraSource = scene.cameraSource;
   r.triangles    = scene.triangleCount();
   r.vertices     = scene.loaded.mesh.positions.size();
   r.views        = scene.views.size();
-  r.bounds       = scene.bounds;
-  r.flat         = flat.figures;
-  r.methods      = std::move(methods);
+  r.cameras      = scene.views;
+  for(const TracedView& view : flat.views)
+  {
+    const auto hits = std::count_if(view.primary.hits.begin(), view.primary.hits.end(),
+                                    [](const Hit& h) { return h.triangle != kNoHit; });
+    r.hitFractions.push_back(view.primary.hits.empty() ? 0.0 : double(hits) / double(view.primary.hits.size()));
+  }
+  r.bounds  = scene.bounds;
+  r.flat    = flat.figures;
+  r.methods = std::move(methods);
   return r;
 }
 

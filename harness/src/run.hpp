@@ -34,12 +34,14 @@ struct RunOptions
   std::string              clustersFile;    // evaluate this .clu instead of making one
   std::string              exportClusters;  // folder for METHOD.clu
   // trace.threads is the run's thread limit: clustering, builds and tracing.
-  TraceSettings trace;
-  uint32_t      views = 1;
-  std::string   embreeConfig;  // appended to Embree's device configuration
-  std::string   out;           // results folder; default results/runs/SCENE-TIME
-  bool          images               = true;
-  bool          ignoreMemoryEstimate = false;  // run even when the estimate exceeds the memory
+  TraceSettings       trace;
+  uint32_t            views      = 3;      // automatic views: used when there is no --camera nor a glTF camera
+  bool                viewsGiven = false;  // --views given: automatic views even when the file has cameras
+  std::vector<Camera> cameras;             // --camera: these views, nothing else
+  std::string         embreeConfig;        // appended to Embree's device configuration
+  std::string         out;                 // results folder; default results/runs/SCENE-TIME
+  bool                images               = true;
+  bool                ignoreMemoryEstimate = false;  // run even when the estimate exceeds the memory
   // Whether --method and --triangles were given (the command line sets
   // them): --method with --clusters is refused, --triangles with a glTF
   // scene is warned about.
@@ -70,7 +72,8 @@ namespace limits {
 constexpr uint32_t kMinTriangles = 2, kMaxTriangles = 100'000'000;  // a built-in scene's budget
 constexpr float    kMaxCostWeight   = 1000.0f;                      // underfill, overlap, underfill-vertices
 constexpr uint32_t kMaxImageSide    = 16384;
-constexpr uint32_t kMaxViews        = 3;  // the automatic views there are
+constexpr uint32_t kMaxViews        = 3;   // the automatic views there are
+constexpr size_t   kMaxCameras      = 64;  // --camera
 constexpr uint32_t kMaxAoSamples    = 1024;
 constexpr float    kMaxAoDistance   = 10.0f;  // scene diagonals
 constexpr int      kMaxThreads      = 1024;
@@ -117,7 +120,8 @@ struct PreparedScene
   LoadedScene         loaded;
   ClusterItems        items;
   Bounds              bounds;
-  std::vector<Camera> views;  // the glTF cameras, or automatic views
+  std::vector<Camera> views;         // traceable_scene.hpp: --camera's, the file's or automatic
+  std::string         cameraSource;  // "command line", "gltf" or "automatic"
 
   uint32_t triangleCount() const { return uint32_t(loaded.mesh.triangles.size()); }
 };
@@ -219,9 +223,11 @@ struct RunRecord
   std::string               embreeConfig;
   TraceSettings             trace;
   int                       threads = 0;  // what the run's parallel steps could use (usedThreads)
-  std::string               sceneName, sceneSource, cameraSource;  // cameras: "automatic" or "gltf"
+  std::string               sceneName, sceneSource, cameraSource;  // PreparedScene's
   uint32_t                  triangles = 0;
   size_t                    vertices = 0, views = 0;
+  std::vector<Camera>       cameras;       // every view's, in order
+  std::vector<double>       hitFractions;  // per view: the primary rays that hit (flat)
   Bounds                    bounds;
   FlatFigures               flat;
   std::vector<MethodResult> methods;

@@ -1,5 +1,7 @@
 #include "traceable_scene.hpp"
 
+#include "views.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -56,16 +58,34 @@ std::string cameraProblem(const Camera& c)
   if(!finite(c.position) || beyondLimit(c.position))
     return " lies at " + where(c.position) + ", beyond +-" + format(kMaxTraceCoordinate) +
            ", where Embree cannot trace";
-  const bool noForward = c.forward[0] == 0.0f && c.forward[1] == 0.0f && c.forward[2] == 0.0f;
-  if(!finite(c.forward) || !finite(c.up) || noForward || !std::isfinite(c.yfov) || c.yfov <= 0.0f ||
+  const Vec3 forward   = c.forward();
+  const bool noForward = forward[0] == 0.0f && forward[1] == 0.0f && forward[2] == 0.0f;
+  if(!finite(c.target) || !finite(forward) || !finite(c.up) || noForward || !std::isfinite(c.yfov) || c.yfov <= 0.0f ||
      c.yfov >= 3.14159265f)
     return " has no usable direction or field of view";
   return "";
 }
 
+// --camera's cameras, else the file's (all of them) unless --views asks for
+// automatic views, else the automatic views.
+void chooseViews(const LoadedScene& scene, const RunOptions& options, TraceableScene& out)
+{
+  const TraceSettings& t = options.trace;
+  if(!options.cameras.empty())
+    out.views = options.cameras, out.cameraSource = "command line";
+  else if(!scene.cameras.empty() && !options.viewsGiven)
+    out.views = scene.cameras, out.cameraSource = "gltf";
+  else
+  {
+    out.views =
+        automaticViews(referencedPositions(scene.mesh), options.views, float(t.width) / float(std::max(1u, t.height)));
+    out.cameraSource = "automatic";
+  }
+}
+
 }  // namespace
 
-Bounds traceableBounds(const LoadedScene& scene, const RunOptions& options)
+TraceableScene traceableScene(const LoadedScene& scene, const RunOptions& options)
 {
   const std::string   name = scene.source == "built-in" ? scene.name : scene.source;
   const TriangleMesh& mesh = scene.mesh;
@@ -91,18 +111,15 @@ Bounds traceableBounds(const LoadedScene& scene, const RunOptions& options)
     fail("every triangle lies at the one point " + where(b.lo) + ": the scene has zero extent");
   if(!anyArea)
     fail("every triangle has zero area: there is no surface to trace");
-  // The cameras prepareScene will use: the file's own (as many as the views
-  // asked for), or the automatic views.
-  const TraceSettings& t     = options.trace;
-  std::vector<Camera>  views = scene.cameras.empty()
-                                   ? automaticViews(b, options.views, float(t.width) / float(std::max(1u, t.height)))
-                                   : scene.cameras;
-  if(views.size() > options.views)
-    views.resize(std::max(1u, options.views));
-  for(const Camera& c : views)
+  TraceableScene traceable{b, {}, ""};
+  chooseViews(scene, options, traceable);
+  const std::string what = traceable.cameraSource == "automatic" ? "an automatic view"
+                           : traceable.cameraSource == "gltf"    ? "a camera of the file"
+                                                                 : "a --camera";
+  for(const Camera& c : traceable.views)
     if(const std::string problem = cameraProblem(c); !problem.empty())
-      fail(std::string(scene.cameras.empty() ? "an automatic view" : "a camera of the file") + problem);
-  return b;
+      fail(what + problem);
+  return traceable;
 }
 
 }  // namespace clusterlab

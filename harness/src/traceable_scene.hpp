@@ -14,10 +14,18 @@ namespace clusterlab {
 // and automatic camera must lie within this of the origin.
 inline constexpr float kMaxTraceCoordinate = 1e18f;
 
-// The bounds of the referenced vertices. Throws std::runtime_error with one
-// line that starts with the scene's name or path when a vertex or a camera
-// lies beyond kMaxTraceCoordinate, the bounds have zero extent, or every
-// triangle has zero area.
-Bounds traceableBounds(const LoadedScene& scene, const RunOptions& options);
+// The bounds of the referenced vertices and the cameras a run traces:
+// options.cameras (--camera), else every camera of the file unless --views
+// was given, else options.views automatic views (views.hpp).
+struct TraceableScene
+{
+  Bounds              bounds;
+  std::vector<Camera> views;
+  std::string         cameraSource;  // "command line", "gltf" or "automatic"
+};
+// Throws std::runtime_error with one line that starts with the scene's name
+// or path when a vertex or a camera lies beyond kMaxTraceCoordinate, the
+// bounds have zero extent, or every triangle has zero area.
+TraceableScene traceableScene(const LoadedScene& scene, const RunOptions& options);
 
 }  // namespace clusterlab

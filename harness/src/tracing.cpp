@@ -1,6 +1,7 @@
 #include "tracing.hpp"
 
 #include "timing.hpp"
+#include "vec3.hpp"
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -26,17 +27,6 @@ uint64_t cycleCounter()
 #else
   return uint64_t(std::chrono::steady_clock::now().time_since_epoch().count());
 #endif
-}
-
-Vec3 normalize(Vec3 v)
-{
-  const float length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return length > 0 ? Vec3{v[0] / length, v[1] / length, v[2] / length} : Vec3{0, 0, 1};
-}
-
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
 uint32_t hash(uint32_t x)
@@ -148,44 +138,8 @@ Bounds meshBounds(const TriangleMesh& mesh)
   return b;
 }
 
-std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count, float aspect)
-{
-  const Vec3  centre{(bounds.lo[0] + bounds.hi[0]) / 2, (bounds.lo[1] + bounds.hi[1]) / 2,
-                    (bounds.lo[2] + bounds.hi[2]) / 2};
-  const float yfov = 0.7f, tanV = std::tan(yfov / 2), tanH = tanV * aspect;
-  // Directions from the centre to the eye: oblique, front, top.
-  const Vec3          eyes[3]{normalize({0.8f, 0.65f, 1.0f}), {0, 0, 1}, normalize({0.0f, 1.0f, 0.001f})};
-  std::vector<Camera> views;
-  for(uint32_t v = 0; v < std::min(count, 3u); ++v)
-  {
-    Camera c;
-    c.forward = {-eyes[v][0], -eyes[v][1], -eyes[v][2]};
-    c.up      = {0, 1, 0};
-    c.yfov    = yfov;
-    // The eye sits at centre - forward * d, with d the smallest distance at
-    // which every corner of the box is inside the view (a corner at (x, y, z)
-    // in camera axes needs d + z >= |x| / tanH and >= |y| / tanV).
-    const Vec3 forward = normalize(c.forward), right = normalize(cross(forward, c.up)), up = cross(right, forward);
-    float      distance = 1e-6f;
-    for(int corner = 0; corner < 8; ++corner)
-    {
-      const Vec3 p{(corner & 1) ? bounds.hi[0] : bounds.lo[0], (corner & 2) ? bounds.hi[1] : bounds.lo[1],
-                   (corner & 4) ? bounds.hi[2] : bounds.lo[2]};
-      const Vec3 o{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
-      auto       dot = [&](const Vec3& a) { return a[0] * o[0] + a[1] * o[1] + a[2] * o[2]; };
-      distance =
-          std::max({distance, std::fabs(dot(right)) / tanH - dot(forward), std::fabs(dot(up)) / tanV - dot(forward)});
-    }
-    distance *= 1.05f;
-    for(size_t a = 0; a < 3; ++a)
-      c.position[a] = centre[a] - forward[a] * distance;
-    views.push_back(c);
-  }
-  return views;
-}
-
 CameraRays::CameraRays(const Camera& camera, uint32_t width, uint32_t height)
-    : m_origin{camera.position[0], camera.position[1], camera.position[2]}, m_forward(normalize(camera.forward)),
+    : m_origin{camera.position[0], camera.position[1], camera.position[2]}, m_forward(normalize(camera.forward())),
       m_right(normalize(cross(m_forward, camera.up))), m_up(cross(m_right, m_forward)),
       m_scale(std::tan(camera.yfov / 2)), m_aspect(float(width) / float(height)), m_width(width), m_height(height)
 {

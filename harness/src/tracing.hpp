@@ -18,11 +18,6 @@ struct Bounds
 };
 Bounds meshBounds(const TriangleMesh& mesh);
 
-// Views framed on the bounds, deterministic: oblique, front, top (the first
-// `count`, at most 3), each as close as the box's corners allow at the
-// image's aspect ratio.
-std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count, float aspect = 4.0f / 3.0f);
-
 struct TraceSettings
 {
   uint32_t width      = 1024;

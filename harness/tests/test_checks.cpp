@@ -100,7 +100,7 @@ TEST(MemoryEstimate, RefusesWhatCannotFitUnlessTold)
   catch(const std::runtime_error& e)
   {
     EXPECT_STREQ(e.what(),
-                 "the run needs about 50.7 GB (100000000 triangles, 1024x768 pixels, 8 AO samples, 1 view(s)), more "
+                 "the run needs about 50.9 GB (100000000 triangles, 1024x768 pixels, 8 AO samples, 3 view(s)), more "
                  "than this machine's 4.0 GB of memory; --ignore-memory-estimate runs it anyway");
   }
   o.ignoreMemoryEstimate = true;

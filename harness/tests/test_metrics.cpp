@@ -140,67 +140,6 @@ TEST(Metrics, FarApartClustersKeepTheirOwnBoxes)
   EXPECT_DOUBLE_EQ(m.sahCostRatio, 105.0 / 404.0);
 }
 
-TEST(Views, AutomaticViewsFitTheBox)
-{
-  // The cube [-1, 1]^3 seen from the front (view 1: looking down -z). The
-  // nearest face, at z = 1, binds: its corners at (+-1, +-1) need the eye at
-  // 1 + 1 / tan(fov / 2) on the axis (vertically, tan(0.35) = 0.365 is the
-  // tighter at aspect 4:3), then 5% of margin.
-  Bounds cube;
-  cube.lo                         = {-1, -1, -1};
-  cube.hi                         = {1, 1, 1};
-  const std::vector<Camera> views = automaticViews(cube, 3, 4.0f / 3.0f);
-  ASSERT_EQ(views.size(), 3u);
-  const Camera& front    = views[1];
-  const double  distance = 1.05 * (1.0 + 1.0 / std::tan(0.35));
-  EXPECT_NEAR(front.position[0], 0.0, 1e-5);
-  EXPECT_NEAR(front.position[1], 0.0, 1e-5);
-  EXPECT_NEAR(front.position[2], distance, 1e-4);
-  EXPECT_FLOAT_EQ(front.forward[2], -1.0f);
-  EXPECT_FLOAT_EQ(front.yfov, 0.7f);
-  // A tall image (aspect 1/4): now the horizontal half-width binds, with
-  // tan(0.35) / 4 in place of tan(0.35).
-  const Camera tall = automaticViews(cube, 2, 0.25f)[1];
-  EXPECT_NEAR(tall.position[2], 1.05 * (1.0 + 4.0 / std::tan(0.35)), 1e-3);
-  // At most three views, whatever is asked.
-  EXPECT_EQ(automaticViews(cube, 7).size(), 3u);
-  EXPECT_TRUE(automaticViews(cube, 0).empty());
-}
-
-TEST(Views, EveryCornerIsInsideTheObliqueView)
-{
-  // The oblique view of a flat, wide box: every corner projects inside the
-  // image (|u| <= 1, |v| <= 1), and one within the 5% margin of an edge.
-  Bounds b;
-  b.lo                   = {0, 0, 0};
-  b.hi                   = {10, 1, 4};
-  const float  aspect    = 16.0f / 9.0f;
-  const Camera c         = automaticViews(b, 1, aspect)[0];
-  auto         normalize = [](Vec3 v) {
-    const float l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    return Vec3{v[0] / l, v[1] / l, v[2] / l};
-  };
-  auto cross = [](const Vec3& a, const Vec3& d) {
-    return Vec3{a[1] * d[2] - a[2] * d[1], a[2] * d[0] - a[0] * d[2], a[0] * d[1] - a[1] * d[0]};
-  };
-  const Vec3  f = normalize(c.forward), r = normalize(cross(f, c.up)), u = cross(r, f);
-  const float tanV = std::tan(c.yfov / 2), tanH = tanV * aspect;
-  float       largest = 0;
-  for(int corner = 0; corner < 8; ++corner)
-  {
-    const Vec3  p{(corner & 1) ? b.hi[0] : b.lo[0], (corner & 2) ? b.hi[1] : b.lo[1], (corner & 4) ? b.hi[2] : b.lo[2]};
-    const Vec3 o{p[0] - c.position[0], p[1] - c.position[1], p[2] - c.position[2]};
-    auto        dot   = [&](const Vec3& a) { return a[0] * o[0] + a[1] * o[1] + a[2] * o[2]; };
-    const float depth = dot(f);
-    ASSERT_GT(depth, 0.0f) << corner;
-    const float x = std::fabs(dot(r)) / (depth * tanH), y = std::fabs(dot(u)) / (depth * tanV);
-    EXPECT_LE(x, 1.0f) << corner;
-    EXPECT_LE(y, 1.0f) << corner;
-    largest = std::max({largest, x, y});
-  }
-  EXPECT_GT(largest, 0.9f);  // fitted, not merely inside
-}
-
 TEST(Hits, CompareHitsCountsAgreementAndTies)
 {
   PrimaryFrame reference, other;

@@ -5,6 +5,7 @@
 #include "run.hpp"
 #include "test_support.hpp"
 #include "tracing.hpp"
+#include "views.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -129,7 +130,7 @@ TEST(Structures, KnownVisitCounts)
   ClusteredStructures structures(device, mesh, clustering, false);
   Camera              camera;
   camera.position   = {0.5f, 0.5f, 2.0f};
-  camera.forward    = {0, 0, -1};
+  camera.target     = {0.5f, 0.5f, 1.0f};
   camera.yfov       = 0.2f;
   TraceSettings s   = smallTrace(32);
   s.aoSamples       = 0;

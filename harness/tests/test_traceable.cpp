@@ -29,12 +29,12 @@ LoadedScene loaded(TriangleMesh mesh, std::vector<Camera> cameras = {})
   return s;
 }
 
-// The one-line reason traceableBounds gives, or "" when it accepts the scene.
+// The one-line reason traceableScene gives, or "" when it accepts the scene.
 std::string refusal(const LoadedScene& scene, RunOptions options = {})
 {
   try
   {
-    traceableBounds(scene, options);
+    traceableScene(scene, options);
     return "";
   }
   catch(const std::runtime_error& e)
@@ -143,19 +143,26 @@ TEST(Traceable, CamerasMustBeTraceable)
   EXPECT_EQ(refusal(loaded(twoQuads(), {far})),
             "hostile.glb: a camera of the file lies at (0, 0, 5e+18), beyond +-1e+18, where Embree cannot trace");
   Camera nan;
-  nan.forward = {std::numeric_limits<float>::quiet_NaN(), 0, -1};
+  nan.target = {std::numeric_limits<float>::quiet_NaN(), 0, -1};
   EXPECT_EQ(refusal(loaded(twoQuads(), {nan})),
             "hostile.glb: a camera of the file has no usable direction or field of view");
   Camera flat;
   flat.yfov = 0;
   EXPECT_NE(refusal(loaded(twoQuads(), {flat})).find("no usable direction"), std::string::npos);
-  // Only the cameras the run uses: one view, the far camera second.
+  // Every camera of the file is used, so a far second one is refused too;
+  // --views asks for automatic views instead, and the file's are not used.
   Camera near;
   near.position = {0, 0, 10};
-  EXPECT_EQ(refusal(loaded(twoQuads(), {near, far})), "");
-  RunOptions three;
-  three.views = 3;
-  EXPECT_NE(refusal(loaded(twoQuads(), {near, far}), three).find("a camera of the file"), std::string::npos);
+  EXPECT_NE(refusal(loaded(twoQuads(), {near, far})).find("a camera of the file lies at"), std::string::npos);
+  RunOptions automatic;
+  automatic.viewsGiven = true;
+  EXPECT_EQ(refusal(loaded(twoQuads(), {near, far}), automatic), "");
+  // A --camera is checked as the file's are, and replaces them.
+  RunOptions given;
+  given.cameras = {near};
+  EXPECT_EQ(refusal(loaded(twoQuads(), {far}), given), "");
+  given.cameras = {far};
+  EXPECT_NE(refusal(loaded(twoQuads()), given).find("a --camera lies at"), std::string::npos);
   // The automatic views of a scene that fits, but whose framing would put
   // the eye beyond the limit: 1e17 wide at 1:16384.
   TriangleMesh wide = twoQuads();
