@@ -45,7 +45,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
   # Everything of the command but main(), so tests and benchmarks link the
   # same code.
   add_library(clusterlab_harness STATIC
-    src/compare.cpp src/compare_input.cpp src/compare_metrics.cpp src/compare_report.cpp
+    src/compare.cpp src/compare_input.cpp src/json_file.cpp src/replay.cpp src/compare_metrics.cpp src/compare_report.cpp
     src/embree_layer.cpp src/environment.cpp src/images.cpp src/methods.cpp src/metrics.cpp src/pictures.cpp
     src/interrupt.cpp src/pierce.cpp src/report.cpp src/results_folder.cpp src/run.cpp src/traceable_scene.cpp src/tracing.cpp src/views.cpp)
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json

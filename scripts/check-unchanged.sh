@@ -22,7 +22,7 @@ cases=(
   "foliage    --scene foliage --triangles 60000 --method clusterlib,morton --underfill 0.5 --overlap 0.5 --presplit 4096"
   "spheres    --scene spheres --triangles 60000 --method clusterlib,meshopt --max-vertices 64 --adjacency edges"
   "spheres-v  --scene spheres --triangles 60000 --method clusterlib --max-vertices 96 --underfill-vertices 0.5 --adjacency vertices"
-  "terrain-p  --scene terrain --triangles 60000 --method clusterlib,morton --packets"
+  "terrain-p  --scene terrain --triangles 60000 --method clusterlib,morton --packets 4"
   # A clustering read from a .clu file: the one the first case exported.
   "terrain-file --scene terrain --triangles 60000 --clusters $work/before/terrain/clu/morton.clu"
 )

@@ -1,7 +1,6 @@
 #include "compare_input.hpp"
 
-#include "gltf_limits.hpp"
-#include "json_depth.hpp"
+#include "json_file.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -43,25 +42,9 @@ json conditionsOf(const json& run)
   return conditions;
 }
 
-// nlohmann's parser recurses: a hostile file nested deep enough would
-// exhaust the stack, so the depth is measured first, as for glTF files.
-json parseText(const std::string& text, const std::string& origin)
-{
-  if(jsonNestedDeeperThan(text, kMaxJsonDepth))
-    throw std::runtime_error(origin + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-  return json::parse(text, nullptr, false);
-}
-
 json parseFile(const fs::path& file)
 {
-  std::ifstream in(file, std::ios::binary);
-  if(!in)
-    throw std::runtime_error(file.string() + ": cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  json              parsed = parseText(text, file.string());
-  if(parsed.is_discarded() || !parsed.is_object())
-    throw std::runtime_error(file.string() + ": not a JSON object");
-  return parsed;
+  return readJsonObject(file.string());
 }
 
 void addRunJson(PointSet& set, const fs::path& file)
@@ -91,7 +74,7 @@ void addPointsJsonl(PointSet& set, const fs::path& file)
     const std::string origin = file.string() + ":" + std::to_string(++number);
     if(line.find_first_not_of(" \t\r") == std::string::npos)
       continue;
-    const json point = parseText(line, origin);
+    const json point = parseJsonText(line, origin);
     if(point.is_discarded() || !point.is_object() || !point.contains("scene") || !point["scene"].is_string())
       throw std::runtime_error(origin + ": not a JSON object with a scene name");
     noteSchema(set, point, origin);

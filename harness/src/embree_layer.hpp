@@ -287,14 +287,48 @@ inline bool occluded(const TraceTarget& target, const float origin[3], const flo
   return ray.tfar < 0.0f;  // set to -inf when blocked
 }
 
-// Packets of up to 4 rays (active[i] false for unused lanes), for flat and
-// two-level structures: closest hits into hits[i], and occlusion.
-inline void intersect4(const TraceTarget& target, const bool active[4], const float origin[4][3],
-                       const float direction[4][3], float tfar, Hit hits[4])
+// Embree's packet types and calls of width N (4, 8 or 16).
+template <int N> struct RayPacket;
+template <> struct RayPacket<4>
 {
-  alignas(16) int        valid[4];
-  alignas(16) RTCRayHit4 rh{};
-  for(int i = 0; i < 4; ++i)
+  using RayHit = RTCRayHit4;
+  using Ray    = RTCRay4;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RayHit* r)
+  {
+    rtcIntersect4(valid, s, c, r);
+  }
+  static void occluded(const int* valid, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded4(valid, s, c, r); }
+};
+template <> struct RayPacket<8>
+{
+  using RayHit = RTCRayHit8;
+  using Ray    = RTCRay8;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RayHit* r)
+  {
+    rtcIntersect8(valid, s, c, r);
+  }
+  static void occluded(const int* valid, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded8(valid, s, c, r); }
+};
+template <> struct RayPacket<16>
+{
+  using RayHit = RTCRayHit16;
+  using Ray    = RTCRay16;
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RayHit* r)
+  {
+    rtcIntersect16(valid, s, c, r);
+  }
+  static void occluded(const int* valid, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded16(valid, s, c, r); }
+};
+
+// Packets of N rays (active[i] false for unused lanes), for flat and
+// two-level structures: closest hits into hits[i].
+template <int N>
+void intersectPacket(const TraceTarget& target, const bool active[N], const float origin[N][3],
+                     const float direction[N][3], float tfar, Hit hits[N])
+{
+  alignas(64) int                           valid[N];
+  alignas(64) typename RayPacket<N>::RayHit rh{};
+  for(int i = 0; i < N; ++i)
   {
     valid[i]        = active[i] ? -1 : 0;
     rh.ray.org_x[i] = origin[i][0], rh.ray.org_y[i] = origin[i][1], rh.ray.org_z[i] = origin[i][2];
@@ -307,8 +341,8 @@ inline void intersect4(const TraceTarget& target, const bool active[4], const fl
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  rtcIntersect4(valid, target.scene, &context, &rh);
-  for(int i = 0; i < 4; ++i)
+  RayPacket<N>::intersect(valid, target.scene, &context, &rh);
+  for(int i = 0; i < N; ++i)
   {
     hits[i] = Hit{};
     if(!active[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
@@ -321,13 +355,14 @@ inline void intersect4(const TraceTarget& target, const bool active[4], const fl
   }
 }
 
-// Returns a mask of the blocked lanes.
-inline uint32_t occluded4(const TraceTarget& target, const bool active[4], const float origin[3],
-                          const float direction[4][3], float tnear, float tfar)
+// Occlusion of N rays from one origin; returns a mask of the blocked lanes.
+template <int N>
+uint32_t occludedPacket(const TraceTarget& target, const bool active[N], const float origin[3],
+                        const float direction[N][3], float tnear, float tfar)
 {
-  alignas(16) int     valid[4];
-  alignas(16) RTCRay4 ray{};
-  for(int i = 0; i < 4; ++i)
+  alignas(64) int                        valid[N];
+  alignas(64) typename RayPacket<N>::Ray ray{};
+  for(int i = 0; i < N; ++i)
   {
     valid[i]     = active[i] ? -1 : 0;
     ray.org_x[i] = origin[0], ray.org_y[i] = origin[1], ray.org_z[i] = origin[2];
@@ -338,9 +373,9 @@ inline uint32_t occluded4(const TraceTarget& target, const bool active[4], const
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  rtcOccluded4(valid, target.scene, &context, &ray);
+  RayPacket<N>::occluded(valid, target.scene, &context, &ray);
   uint32_t blocked = 0;
-  for(int i = 0; i < 4; ++i)
+  for(int i = 0; i < N; ++i)
     blocked |= (active[i] && ray.tfar[i] < 0.0f) ? (1u << i) : 0u;
   return blocked;
 }

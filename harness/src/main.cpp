@@ -3,6 +3,7 @@
 #include "compare_command.hpp"
 #include "interrupt.hpp"
 #include "methods.hpp"
+#include "replay.hpp"
 #include "run.hpp"
 #include "views.hpp"
 
@@ -20,7 +21,36 @@ struct RunText
   std::string              methods = "clusterlib,morton,index";
   std::string              adjacency;
   std::vector<std::string> cameras;
+  std::string              replay;
 };
+
+// The options --replay may be given with: where the results go and how
+// fast, never what is measured.
+bool replayMayAdd(const std::string& option)
+{
+  for(const char* name :
+      {"--replay", "--out", "--no-images", "--threads", "--export-clusters", "--ignore-memory-estimate", "--help"})
+    if(option == name)
+      return true;
+  return false;
+}
+
+// The run --replay FILE asks for: FILE's options, with the few additions.
+clusterlab::RunOptions replayedOptions(const CLI::App& run, const clusterlab::RunOptions& given, const RunText& text)
+{
+  for(const CLI::Option* option : run.get_options())
+    if(option->count() > 0 && !replayMayAdd(option->get_name()))
+      throw std::runtime_error("--replay reruns what " + text.replay + " records; " + option->get_name() +
+                               " cannot be given with it");
+  clusterlab::RunOptions o = clusterlab::replayOptions(text.replay);
+  o.out                    = given.out;
+  o.exportClusters         = given.exportClusters;
+  o.ignoreMemoryEstimate   = given.ignoreMemoryEstimate;
+  o.images                 = o.images && given.images;
+  if(run.count("--threads") > 0)
+    o.trace.threads = given.trace.threads;
+  return o;
+}
 
 // "none, edges, vertices", for the help and the error.
 std::string adjacencyList()
@@ -89,8 +119,10 @@ void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text
   run->add_option("--ao-distance", options.trace.aoDistance,
                   "AO ray length, as a fraction of the scene's diagonal" + range(0.0f, kMaxAoDistance))
       ->capture_default_str();
-  run->add_flag("--packets", options.trace.packets,
-                "Trace flat and two-level in packets of 4 rays (visit counts stay single rays)");
+  run->add_option("--packets", options.trace.packets,
+                  "Rays per Embree call for flat and two-level: 1 (single rays), 4, 8 or 16 (rtcIntersect4/8/16, "
+                  "rtcOccluded4/8/16); visit counts always use single rays")
+      ->capture_default_str();
   run->add_option("--threads", options.trace.threads,
                   "Threads for clustering, builds and tracing, 0: all" + range(0, kMaxThreads))
       ->capture_default_str();
@@ -102,6 +134,9 @@ void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text
                   "Results folder (default: results/runs/SCENE-TIME); if it exists, empty or a previous results "
                   "folder, which is replaced");
   run->add_flag("!--no-images", options.images, "Skip the images");
+  run->add_option("--replay", text.replay,
+                  "Rerun what this run.json recorded (scene, methods, knobs, cameras, rays, threads); only --out, "
+                  "--no-images, --threads, --export-clusters and --ignore-memory-estimate may be added");
   run->add_flag("--ignore-memory-estimate", options.ignoreMemoryEstimate,
                 "Run even when the estimated memory exceeds the machine's");
 }
@@ -156,6 +191,8 @@ int main(int argc, char** argv)
     if(!adjacency)
       throw std::runtime_error("unknown --adjacency '" + text.adjacency + "' (" + adjacencyList() + ")");
     options.cluster.adjacency = *adjacency;
+    if(!text.replay.empty())
+      options = replayedOptions(*app.get_subcommand("run"), options, text);
     for(int i = 0; i < argc; ++i)
       options.commandLine += (i ? " " : "") + std::string(argv[i]);
     const std::string folder = runClusterlab(options);

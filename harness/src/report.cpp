@@ -185,6 +185,7 @@ std::string runJson(const RunRecord& r)
                           {{"name", r.sceneName},
                            {"source", r.sceneSource},
                            {"triangles", r.triangles},
+                           {"triangle_budget", r.triangleBudget ? json(r.triangleBudget) : json(nullptr)},
                            {"vertices", r.vertices},
                            {"bounds", boundsJson(r.bounds)}}},
            {"settings",

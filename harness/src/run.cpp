@@ -338,6 +338,8 @@ std::vector<const ClusteringMethod*> validateOptions(const RunOptions& options)
     throw std::runtime_error("--camera is given " + std::to_string(options.cameras.size()) + " times, at most " +
                              std::to_string(kMaxCameras));
   requireRange("--ao-samples", t.aoSamples, 0u, kMaxAoSamples);
+  if(t.packets != 1 && t.packets != 4 && t.packets != 8 && t.packets != 16)
+    throw std::runtime_error("--packets must be 1, 4, 8 or 16 (got " + std::to_string(t.packets) + ")");
   requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);
   requireRange("--threads", t.threads, 0, kMaxThreads);
   checkEmbreeConfig(options.embreeConfig);
@@ -488,18 +490,19 @@ RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, 
                          std::vector<MethodResult> methods)
 {
   RunRecord r;
-  r.commandLine  = options.commandLine;
-  r.environment  = currentEnvironment(options.embreeConfig);
-  r.embreeConfig = options.embreeConfig;
-  r.trace        = options.trace;
-  r.threads      = usedThreads();
-  r.sceneName    = scene.loaded.name;
-  r.sceneSource  = scene.loaded.source;
-  r.cameraSource = scene.cameraSource;
-  r.triangles    = scene.triangleCount();
-  r.vertices     = scene.loaded.mesh.positions.size();
-  r.views        = scene.views.size();
-  r.cameras      = scene.views;
+  r.commandLine    = options.commandLine;
+  r.environment    = currentEnvironment(options.embreeConfig);
+  r.embreeConfig   = options.embreeConfig;
+  r.trace          = options.trace;
+  r.threads        = usedThreads();
+  r.sceneName      = scene.loaded.name;
+  r.sceneSource    = scene.loaded.source;
+  r.cameraSource   = scene.cameraSource;
+  r.triangles      = scene.triangleCount();
+  r.triangleBudget = scene.loaded.source == "built-in" ? options.triangles : 0;
+  r.vertices       = scene.loaded.mesh.positions.size();
+  r.views          = scene.views.size();
+  r.cameras        = scene.views;
   for(const TracedView& view : flat.views)
   {
     const auto hits = std::count_if(view.primary.hits.begin(), view.primary.hits.end(),

@@ -224,7 +224,7 @@ struct RunRecord
   TraceSettings             trace;
   int                       threads = 0;  // what the run's parallel steps could use (usedThreads)
   std::string               sceneName, sceneSource, cameraSource;  // PreparedScene's
-  uint32_t                  triangles = 0;
+  uint32_t                  triangles = 0, triangleBudget = 0;     // the budget: built-in scenes only, else 0
   size_t                    vertices = 0, views = 0;
   std::vector<Camera>       cameras;       // every view's, in order
   std::vector<double>       hitFractions;  // per view: the primary rays that hit (flat)

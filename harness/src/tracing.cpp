@@ -171,52 +171,118 @@ void aoDirection(const float normal[3], uint32_t view, uint32_t pixel, uint32_t 
     direction[a] = lx * t[a] + ly * b[a] + lz * n[a];
 }
 
-// Whether the packet paths apply: the counting structure traces single rays.
-bool usePackets(const TraceTarget& target, const TraceSettings& s)
+// The packet width the trace uses: the counting structure traces single
+// rays (its callbacks count one ray's visits).
+uint32_t packetWidth(const TraceTarget& target, const TraceSettings& s)
 {
-  return s.packets && target.kind != Structure::counting;
+  return target.kind == Structure::counting ? 1u : s.packets;
+}
+
+// Primary rays in packets of N: blocks 4 pixels wide and N / 4 high, which
+// tile the 16x16 tiles exactly; lanes outside the image are inactive.
+template <int N>
+void tracePrimaryPackets(const TraceTarget& target, const CameraRays& rays, const TraceSettings& s, TracedView& out)
+{
+  constexpr uint32_t kBlockWidth = 4, kBlockHeight = uint32_t(N) / kBlockWidth;
+  const bool         timed = s.pixelTimes;
+  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+    if(x % kBlockWidth != 0 || y % kBlockHeight != 0)
+      return;
+    bool  active[N];
+    float origins[N][3], directions[N][3];
+    for(uint32_t i = 0; i < uint32_t(N); ++i)
+    {
+      const uint32_t px = x + i % kBlockWidth, py = y + i / kBlockWidth;
+      active[i] = px < s.width && py < s.height;
+      for(int a = 0; a < 3; ++a)
+        origins[i][a] = rays.origin()[a];
+      rays.direction(std::min(px, s.width - 1), std::min(py, s.height - 1), directions[i]);
+    }
+    const uint64_t c0 = timed ? cycleCounter() : 0;
+    Hit            hits[N];
+    intersectPacket<N>(target, active, origins, directions, kHuge, hits);
+    const float share = timed ? float(cycleCounter() - c0) / float(N) : 0.0f;
+    for(uint32_t i = 0; i < uint32_t(N); ++i)
+      if(active[i])
+      {
+        const size_t pixel      = size_t(y + i / kBlockWidth) * s.width + x + i % kBlockWidth;
+        out.primary.hits[pixel] = hits[i];
+        if(timed)
+          out.cycles[pixel] = share;
+      }
+  });
 }
 
 // The primary hits of every pixel, and their cycles with pixelTimes.
 void tracePrimary(const TraceTarget& target, const CameraRays& rays, const TraceSettings& s, TracedView& out)
 {
-  const bool timed = s.pixelTimes;
-  if(usePackets(target, s))
+  switch(packetWidth(target, s))
   {
-    // Four horizontally adjacent pixels per packet: each tile row of 16.
-    forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-      if(x % 4 != 0)
-        return;
-      bool  active[4];
-      float origins[4][3], directions[4][3];
-      for(uint32_t i = 0; i < 4; ++i)
-      {
-        active[i] = x + i < s.width;
-        for(int a = 0; a < 3; ++a)
-          origins[i][a] = rays.origin()[a];
-        rays.direction(std::min(x + i, s.width - 1), y, directions[i]);
-      }
-      const uint64_t c0 = timed ? cycleCounter() : 0;
-      Hit            hits[4];
-      intersect4(target, active, origins, directions, kHuge, hits);
-      const float share = timed ? float(cycleCounter() - c0) / 4.0f : 0.0f;
-      for(uint32_t i = 0; i < 4 && x + i < s.width; ++i)
-      {
-        out.primary.hits[size_t(y) * s.width + x + i] = hits[i];
-        if(timed)
-          out.cycles[size_t(y) * s.width + x + i] = share;
-      }
-    });
+  case 4:
+    return tracePrimaryPackets<4>(target, rays, s, out);
+  case 8:
+    return tracePrimaryPackets<8>(target, rays, s, out);
+  case 16:
+    return tracePrimaryPackets<16>(target, rays, s, out);
+  default:
+    break;
   }
-  else
-    forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-      float          d[3];
-      const uint64_t c0 = timed ? cycleCounter() : 0;
-      rays.direction(x, y, d);
-      intersect(target, rays.origin(), d, kHuge, out.primary.hits[size_t(y) * s.width + x]);
-      if(timed)
-        out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
-    });
+  const bool timed = s.pixelTimes;
+  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+    float          d[3];
+    const uint64_t c0 = timed ? cycleCounter() : 0;
+    rays.direction(x, y, d);
+    intersect(target, rays.origin(), d, kHuge, out.primary.hits[size_t(y) * s.width + x]);
+    if(timed)
+      out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
+  });
+}
+
+// The unoccluded AO rays of one hit, `samples` of them from `point` around
+// `normal`, in packets of N.
+template <int N>
+uint32_t openAoRaysPackets(const TraceTarget& target, const float point[3], const float normal[3], uint32_t viewIndex,
+                           uint32_t pixel, uint32_t samples, float tnear, float tfar)
+{
+  uint32_t open = 0;
+  for(uint32_t k = 0; k < samples; k += uint32_t(N))
+  {
+    bool  active[N];
+    float a[N][3];
+    for(uint32_t i = 0; i < uint32_t(N); ++i)
+    {
+      active[i] = k + i < samples;
+      aoDirection(normal, viewIndex, pixel, std::min(k + i, samples - 1), a[i]);
+    }
+    const uint32_t blocked = occludedPacket<N>(target, active, point, a, tnear, tfar);
+    for(uint32_t i = 0; i < uint32_t(N); ++i)
+      open += (active[i] && !(blocked & (1u << i))) ? 1 : 0;
+  }
+  return open;
+}
+
+uint32_t openAoRays(const TraceTarget& target, uint32_t width, const float point[3], const float normal[3],
+                    uint32_t viewIndex, uint32_t pixel, uint32_t samples, float tnear, float tfar)
+{
+  switch(width)
+  {
+  case 4:
+    return openAoRaysPackets<4>(target, point, normal, viewIndex, pixel, samples, tnear, tfar);
+  case 8:
+    return openAoRaysPackets<8>(target, point, normal, viewIndex, pixel, samples, tnear, tfar);
+  case 16:
+    return openAoRaysPackets<16>(target, point, normal, viewIndex, pixel, samples, tnear, tfar);
+  default:
+    break;
+  }
+  uint32_t open = 0;
+  for(uint32_t k = 0; k < samples; ++k)
+  {
+    float a[3];
+    aoDirection(normal, viewIndex, pixel, k, a);
+    open += occluded(target, point, a, tnear, tfar) ? 0 : 1;
+  }
+  return open;
 }
 
 // The AO fraction of every hit pixel (cycles added with pixelTimes); returns
@@ -225,7 +291,7 @@ uint64_t traceAo(const TraceTarget& target, const CameraRays& rays, uint32_t vie
                  const TraceSettings& s, TracedView& out)
 {
   const bool            timed      = s.pixelTimes;
-  const bool            packets    = usePackets(target, s);
+  const uint32_t        width      = packetWidth(target, s);
   const float           aoDistance = s.aoDistance * bounds.diagonal();
   const float           epsilon    = 1e-5f * bounds.diagonal();
   std::atomic<uint64_t> aoRays{0};
@@ -240,29 +306,8 @@ uint64_t traceAo(const TraceTarget& target, const CameraRays& rays, uint32_t vie
     float          d[3], p[3], n[3];
     rays.direction(x, y, d);
     hitFrame(rays.origin(), d, hit, p, n);
-    uint32_t open = 0;
-    if(packets)
-      for(uint32_t k = 0; k < s.aoSamples; k += 4)
-      {
-        bool  active[4];
-        float a[4][3];
-        for(uint32_t i = 0; i < 4; ++i)
-        {
-          active[i] = k + i < s.aoSamples;
-          aoDirection(n, viewIndex, pixel, std::min(k + i, s.aoSamples - 1), a[i]);
-        }
-        const uint32_t blocked = occluded4(target, active, p, a, epsilon, aoDistance);
-        for(uint32_t i = 0; i < 4; ++i)
-          open += (active[i] && !(blocked & (1u << i))) ? 1 : 0;
-      }
-    else
-      for(uint32_t k = 0; k < s.aoSamples; ++k)
-      {
-        float a[3];
-        aoDirection(n, viewIndex, pixel, k, a);
-        open += occluded(target, p, a, epsilon, aoDistance) ? 0 : 1;
-      }
-    out.ao[pixel] = float(open) / float(s.aoSamples);
+    const uint32_t open = openAoRays(target, width, p, n, viewIndex, pixel, s.aoSamples, epsilon, aoDistance);
+    out.ao[pixel]       = float(open) / float(s.aoSamples);
     if(timed)
       out.cycles[pixel] += float(cycleCounter() - c0);
   });

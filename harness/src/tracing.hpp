@@ -25,9 +25,10 @@ struct TraceSettings
   uint32_t aoSamples  = 8;
   float    aoDistance = 0.1f;  // fraction of the scene's diagonal
   int      threads    = 0;     // 0: all
-  // Trace in packets of 4 rays (rtcIntersect4 / rtcOccluded4) instead of
-  // single rays. Visit counts always use single rays.
-  bool packets = false;
+  // Rays per Embree call for flat and two-level: 1 (rtcIntersect1 /
+  // rtcOccluded1), 4, 8 or 16 (rtcIntersect4/8/16, rtcOccluded4/8/16).
+  // Visit counts always use single rays.
+  uint32_t packets = 1;
   // Read the cycle counter around every pixel (for the trace-time heatmap).
   // Off for the passes that measure rays per second: in a virtual machine the
   // counter can cost as much as a ray.

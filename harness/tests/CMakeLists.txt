@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_pierce.cpp
+add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp test_pierce.cpp
                              test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -43,27 +43,34 @@ TEST(Structures, HitsAgreeOnBuiltinScenes)
 
 TEST(Structures, HitsAgreeWithPackets)
 {
-  // Packets of 4 (primary and AO) give the same hits as single rays.
-  RunOptions o;
-  o.scene         = "city";
-  o.triangles     = 30000;
-  o.methods       = {"clusterlib", "morton"};
-  o.trace         = smallTrace(90);
-  o.trace.packets = true;
-  o.images        = false;
-  o.out           = scratch("agree_packets").string();
-  ASSERT_NO_THROW(runClusterlab(o));
-  RunOptions single    = o;
-  single.trace.packets = false;
+  // Packets of 4, 8 and 16 (primary and AO) give the same hits and AO as
+  // single rays, through a whole run.
+  RunOptions single;
+  single.scene         = "city";
+  single.triangles     = 30000;
+  single.methods       = {"clusterlib", "morton"};
+  single.trace         = smallTrace(90);
+  single.trace.packets = 1;
+  single.images        = false;
   single.out           = scratch("agree_single").string();
   ASSERT_NO_THROW(runClusterlab(single));
-  std::ifstream a(fs::path(o.out) / "run.json"), b(fs::path(single.out) / "run.json");
-  const auto    ra = nlohmann::json::parse(a), rb = nlohmann::json::parse(b);
-  for(size_t m = 0; m < ra["methods"].size(); ++m)
+  std::ifstream b(fs::path(single.out) / "run.json");
+  const auto    rb = nlohmann::json::parse(b);
+  for(uint32_t width : {4u, 8u, 16u})
   {
-    EXPECT_EQ(ra["methods"][m]["hit_agreement"].get<double>(), 1.0);
-    EXPECT_EQ(ra["methods"][m]["mean_ao_two_level"], rb["methods"][m]["mean_ao_two_level"]);
-    EXPECT_EQ(ra["methods"][m]["mean_ao_flat"], rb["methods"][m]["mean_ao_flat"]);
+    RunOptions o    = single;
+    o.trace.packets = width;
+    o.out           = scratch("agree_packets_" + std::to_string(width)).string();
+    ASSERT_NO_THROW(runClusterlab(o));
+    std::ifstream a(fs::path(o.out) / "run.json");
+    const auto    ra = nlohmann::json::parse(a);
+    EXPECT_EQ(ra["settings"]["packets"], width);
+    for(size_t m = 0; m < ra["methods"].size(); ++m)
+    {
+      EXPECT_EQ(ra["methods"][m]["hit_agreement"].get<double>(), 1.0);
+      EXPECT_EQ(ra["methods"][m]["mean_ao_two_level"], rb["methods"][m]["mean_ao_two_level"]) << width;
+      EXPECT_EQ(ra["methods"][m]["mean_ao_flat"], rb["methods"][m]["mean_ao_flat"]) << width;
+    }
   }
 }
 
