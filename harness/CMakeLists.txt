@@ -47,7 +47,9 @@ if(CLUSTERLAB_BUILD_HARNESS)
   add_library(clusterlab_harness STATIC
     src/compare.cpp src/compare_input.cpp src/json_file.cpp src/replay.cpp src/compare_metrics.cpp src/compare_report.cpp
     src/embree_layer.cpp src/environment.cpp src/images.cpp src/methods.cpp src/metrics.cpp src/pictures.cpp
-    src/interrupt.cpp src/pierce.cpp src/report.cpp src/results_folder.cpp src/run.cpp src/traceable_scene.cpp src/tracing.cpp src/views.cpp)
+    src/interrupt.cpp src/pierce.cpp src/report.cpp src/results_folder.cpp src/run.cpp src/traceable_scene.cpp src/tracing.cpp
+    src/views.cpp src/merge.cpp src/rank_correlation.cpp src/sweep.cpp src/sweep_folder.cpp src/sweep_grid.cpp
+    src/sweep_points.cpp src/sweep_sheet.cpp src/sweep_summary.cpp)
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
                                                   ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
   target_compile_definitions(clusterlab_harness PRIVATE CLUSTERLAB_GIT_COMMIT="${CLUSTERLAB_GIT_COMMIT}"
@@ -56,7 +58,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
   # OpenImageIO's headers are not clean under -Wconversion.
   set_source_files_properties(src/images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-sign-conversion")
 
-  add_executable(clusterlab src/main.cpp src/compare_command.cpp)
+  add_executable(clusterlab src/main.cpp src/compare_command.cpp src/run_command.cpp src/sweep_command.cpp)
   target_link_libraries(clusterlab PRIVATE clusterlab_harness CLI11::CLI11)
   clusterlab_set_warnings(clusterlab)
 

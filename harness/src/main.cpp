@@ -3,145 +3,15 @@
 #include "compare_command.hpp"
 #include "interrupt.hpp"
 #include "methods.hpp"
-#include "replay.hpp"
 #include "run.hpp"
-#include "views.hpp"
+#include "run_command.hpp"
+#include "sweep_command.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <optional>
 #include <sstream>
-
-namespace {
-
-// What `clusterlab run` takes as text before it becomes RunOptions.
-struct RunText
-{
-  std::string              methods = "clusterlib,morton,index";
-  std::string              adjacency;
-  std::vector<std::string> cameras;
-  std::string              replay;
-};
-
-// The options --replay may be given with: where the results go and how
-// fast, never what is measured.
-bool replayMayAdd(const std::string& option)
-{
-  for(const char* name :
-      {"--replay", "--out", "--no-images", "--threads", "--export-clusters", "--ignore-memory-estimate", "--help"})
-    if(option == name)
-      return true;
-  return false;
-}
-
-// The run --replay FILE asks for: FILE's options, with the few additions.
-clusterlab::RunOptions replayedOptions(const CLI::App& run, const clusterlab::RunOptions& given, const RunText& text)
-{
-  for(const CLI::Option* option : run.get_options())
-    if(option->count() > 0 && !replayMayAdd(option->get_name()))
-      throw std::runtime_error("--replay reruns what " + text.replay + " records; " + option->get_name() +
-                               " cannot be given with it");
-  clusterlab::RunOptions o = clusterlab::replayOptions(text.replay);
-  o.out                    = given.out;
-  o.exportClusters         = given.exportClusters;
-  o.ignoreMemoryEstimate   = given.ignoreMemoryEstimate;
-  o.images                 = o.images && given.images;
-  if(run.count("--threads") > 0)
-    o.trace.threads = given.trace.threads;
-  return o;
-}
-
-// "none, edges, vertices", for the help and the error.
-std::string adjacencyList()
-{
-  std::string list;
-  for(const std::string& name : clusterlab::adjacencyNames())
-    list += (list.empty() ? "" : ", ") + name;
-  return list;
-}
-
-// " (LO to HI)": an option's accepted range (run.hpp), for its help text.
-template <class T> std::string range(T lo, T hi)
-{
-  std::ostringstream text;
-  text << " (" << lo << " to " << hi << ")";
-  return text.str();
-}
-
-void addRunCommand(CLI::App& app, clusterlab::RunOptions& options, RunText& text)
-{
-  using namespace clusterlab;
-  using namespace clusterlab::limits;
-  text.adjacency = adjacencyName(options.cluster.adjacency);
-  CLI::App* run =
-      app.add_subcommand("run", "Cluster a scene, trace it, write a results folder (run.json, images, summary)");
-  run->add_option("--scene", options.scene, "A built-in scene (clusterlab scenes) or a .gltf/.glb file")
-      ->capture_default_str();
-  run->add_option("--triangles", options.triangles,
-                  "Triangle budget of a built-in scene" + range(kMinTriangles, kMaxTriangles))
-      ->capture_default_str();
-  run->add_option("--method", text.methods, "Comma-separated methods: " + listedMethodNames())->capture_default_str();
-  run->add_option("--min-size", options.cluster.minSize, "clusterlib minClusterSize (at least 1)")
-      ->capture_default_str();
-  run->add_option("--max-size", options.cluster.maxSize, "Triangles per cluster at most (all methods; at least 1)")
-      ->capture_default_str();
-  run->add_option("--underfill", options.cluster.underfill, "clusterlib costUnderfill" + range(0.0f, kMaxCostWeight))
-      ->capture_default_str();
-  run->add_option("--overlap", options.cluster.overlap, "clusterlib costOverlap" + range(0.0f, kMaxCostWeight))
-      ->capture_default_str();
-  run->add_option("--presplit", options.cluster.presplit, "clusterlib preSplitThreshold (0: off)")
-      ->capture_default_str();
-  run->add_option("--max-vertices", options.cluster.maxVertices,
-                  "Unique vertices per cluster at most (0: no limit; clusterlib, meshopt)")
-      ->capture_default_str();
-  run->add_option("--underfill-vertices", options.cluster.underfillVertices,
-                  "clusterlib costUnderfillVertices" + range(0.0f, kMaxCostWeight))
-      ->capture_default_str();
-  run->add_option("--adjacency", text.adjacency, "clusterlib connection weights: " + adjacencyList())
-      ->capture_default_str();
-  run->add_option("--clusters", options.clustersFile, "Evaluate this .clu clustering instead of making one");
-  run->add_option("--export-clusters", options.exportClusters, "Write METHOD.clu for each method run into this folder");
-  run->add_option("--width", options.trace.width, "Image width" + range(1u, kMaxImageSide))->capture_default_str();
-  run->add_option("--height", options.trace.height, "Image height" + range(1u, kMaxImageSide))->capture_default_str();
-  run->add_option("--views", options.views,
-                  "Automatic views" + range(1u, kMaxViews) +
-                      ": 1 oblique, 2 + front, 3 + top; without it a glTF file's own cameras are used, all of them, "
-                      "when it has any")
-      ->capture_default_str();
-  run->add_option("--camera", text.cameras,
-                  "A view to trace instead of the automatic or glTF ones, as run.json's cameras record it: "
-                  "ex,ey,ez,tx,ty,tz,ux,uy,uz,fovy_deg (eye, target, up, vertical field of view in degrees); "
-                  "repeatable");
-  run->add_option("--ao-samples", options.trace.aoSamples,
-                  "Ambient-occlusion rays per primary hit" + range(0u, kMaxAoSamples))
-      ->capture_default_str();
-  run->add_option("--ao-distance", options.trace.aoDistance,
-                  "AO ray length, as a fraction of the scene's diagonal" + range(0.0f, kMaxAoDistance))
-      ->capture_default_str();
-  run->add_option("--packets", options.trace.packets,
-                  "Rays per Embree call for flat and two-level: 1 (single rays), 4, 8 or 16 (rtcIntersect4/8/16, "
-                  "rtcOccluded4/8/16); visit counts always use single rays")
-      ->capture_default_str();
-  run->add_option("--threads", options.trace.threads,
-                  "Threads for clustering, builds and tracing, 0: all" + range(0, kMaxThreads))
-      ->capture_default_str();
-  run->add_option("--embree-config", options.embreeConfig,
-                  "Appended to Embree's device configuration, e.g. isa=sse4.2 or verbose=1 (not threads; the ISA "
-                  "Embree chose is in run.json's environment). Changes Embree's visits, never the exact pierced "
-                  "counts");
-  run->add_option("--out", options.out,
-                  "Results folder (default: results/runs/SCENE-TIME); if it exists, empty or a previous results "
-                  "folder, which is replaced");
-  run->add_flag("!--no-images", options.images, "Skip the images");
-  run->add_option("--replay", text.replay,
-                  "Rerun what this run.json recorded (scene, methods, knobs, cameras, rays, threads); only --out, "
-                  "--no-images, --threads, --export-clusters and --ignore-memory-estimate may be added");
-  run->add_flag("--ignore-memory-estimate", options.ignoreMemoryEstimate,
-                "Run even when the estimated memory exceeds the machine's");
-}
-
-}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -154,7 +24,11 @@ int main(int argc, char** argv)
 
   RunOptions options;
   RunText    text;
-  addRunCommand(app, options, text);
+  CLI::App*  run =
+      app.add_subcommand("run", "Cluster a scene, trace it, write a results folder (run.json, images, summary)");
+  addRunOptions(*run, options, text, KnobArity::single);
+  const SweepCommand sweep(app);
+  const MergeCommand merge(app);
   app.add_subcommand("scenes", "List the built-in scenes");
   const CompareCommand compare(app);
 
@@ -169,6 +43,10 @@ int main(int argc, char** argv)
 
   if(const int code = compare.runIfChosen(); code >= 0)
     return code;
+  if(const int code = sweep.runIfChosen(argc, argv); code >= 0)
+    return code;
+  if(const int code = merge.runIfChosen(argc, argv); code >= 0)
+    return code;
   if(app.got_subcommand("scenes"))
   {
     for(const BuiltinScene& s : builtinScenes())
@@ -178,23 +56,7 @@ int main(int argc, char** argv)
 
   try
   {
-    options.methodsGiven   = app.get_subcommand("run")->count("--method") > 0;
-    options.trianglesGiven = app.get_subcommand("run")->count("--triangles") > 0;
-    options.viewsGiven     = app.get_subcommand("run")->count("--views") > 0;
-    for(const std::string& camera : text.cameras)
-      options.cameras.push_back(parseCamera(camera));
-    options.methods.clear();
-    std::stringstream list(text.methods);
-    for(std::string m; std::getline(list, m, ',');)
-      options.methods.push_back(m);
-    const std::optional<Adjacency> adjacency = parseAdjacency(text.adjacency);
-    if(!adjacency)
-      throw std::runtime_error("unknown --adjacency '" + text.adjacency + "' (" + adjacencyList() + ")");
-    options.cluster.adjacency = *adjacency;
-    if(!text.replay.empty())
-      options = replayedOptions(*app.get_subcommand("run"), options, text);
-    for(int i = 0; i < argc; ++i)
-      options.commandLine += (i ? " " : "") + std::string(argv[i]);
+    finishRunOptions(*run, options, text, argc, argv);
     const std::string folder = runClusterlab(options);
     std::printf("results: %s\n", folder.c_str());
     return 0;

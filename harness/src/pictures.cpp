@@ -11,16 +11,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Shared scales: the 99th percentile over all methods, so that a few
-// outliers (interrupted pixels, grazing rays) do not flatten the maps.
-float percentile99(std::vector<float> values)
-{
-  if(values.empty())
-    return 1.0f;
-  std::nth_element(values.begin(), values.begin() + ptrdiff_t(values.size() * 99 / 100), values.end());
-  return std::max(1.0f, values[values.size() * 99 / 100]);
-}
-
 // Without AO rays every hit is open.
 std::vector<float> aoOrOpen(const std::vector<float>& ao, size_t pixels)
 {
@@ -41,6 +31,16 @@ std::string caption(const MethodResult& m, const FlatFigures& flat)
 }
 
 }  // namespace
+
+// Shared scales: the 99th percentile over all methods, so that a few
+// outliers (interrupted pixels, grazing rays) do not flatten the maps.
+float percentile99(std::vector<float> values)
+{
+  if(values.empty())
+    return 1.0f;
+  std::nth_element(values.begin(), values.begin() + ptrdiff_t(values.size() * 99 / 100), values.end());
+  return std::max(1.0f, values[values.size() * 99 / 100]);
+}
 
 PictureFiles writePictures(const std::string& folder, const FlatReference& flat,
                            const std::vector<MethodResult>& methods, const TraceSettings& trace)

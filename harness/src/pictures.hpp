@@ -11,6 +11,10 @@
 
 namespace clusterlab {
 
+// The top of a shared heatmap scale: the 99th percentile of every map's
+// values (at least 1), so that a few outliers do not flatten the maps.
+float percentile99(std::vector<float> values);
+
 // Writes the images into `folder` and returns their names. Methods without
 // pictures (flat) get none. Throws std::runtime_error when a file cannot be
 // written.

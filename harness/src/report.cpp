@@ -21,14 +21,6 @@ json boundsJson(const Bounds& b)
   return {{"min", {b.lo[0], b.lo[1], b.lo[2]}}, {"max", {b.hi[0], b.hi[1], b.hi[2]}}};
 }
 
-json configJson(const std::vector<ConfigValue>& config)
-{
-  json c = json::object();
-  for(const ConfigValue& v : config)
-    std::visit([&](const auto& value) { c[v.key] = value; }, v.value);
-  return c;
-}
-
 json imagesJson(const PictureFiles& files)
 {
   json images = json::object();
@@ -162,6 +154,26 @@ json camerasJson(const RunRecord& r)
 
 }  // namespace
 
+json configJson(const std::vector<ConfigValue>& config)
+{
+  json c = json::object();
+  for(const ConfigValue& v : config)
+    std::visit([&](const auto& value) { c[v.key] = value; }, v.value);
+  return c;
+}
+
+json environmentJson(const Environment& env, int threads)
+{
+  return {{"cpu", env.cpu},
+          {"hardware_threads", env.hardwareThreads},
+          {"threads", threads},
+          {"embree_version", env.embree},
+          {"embree_isa", env.embreeIsa},
+          {"embree_kernel", env.embreeKernel},
+          {"compiler", env.compiler},
+          {"git_commit", env.gitCommit}};
+}
+
 std::string runJson(const RunRecord& r)
 {
   json methods = json::array();
@@ -172,15 +184,7 @@ std::string runJson(const RunRecord& r)
            {"tool", "clusterlab"},
            {"version", env.version},
            {"command_line", r.commandLine},
-           {"environment",
-                          {{"cpu", env.cpu},
-                           {"hardware_threads", env.hardwareThreads},
-                           {"threads", r.threads},
-                           {"embree_version", env.embree},
-                           {"embree_isa", env.embreeIsa},
-                           {"embree_kernel", env.embreeKernel},
-                           {"compiler", env.compiler},
-                           {"git_commit", env.gitCommit}}},
+           {"environment", environmentJson(env, r.threads)},
            {"scene",
                           {{"name", r.sceneName},
                            {"source", r.sceneSource},

@@ -5,6 +5,8 @@
 
 #include "run.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 
 namespace clusterlab {
@@ -16,6 +18,11 @@ std::string runJson(const RunRecord& record);
 // entry of `result` plus "scene" and "schema_version", which is what
 // `clusterlab compare` reads. A sweep and a tune write their points with it.
 std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat);
+
+// A method's `config` object, as run.json and points.jsonl give it.
+nlohmann::json configJson(const std::vector<ConfigValue>& config);
+// run.json's `environment` object; sweep.json has the same.
+nlohmann::json environmentJson(const Environment& environment, int threads);
 
 // The table of methods, as the terminal and summary.txt show it.
 std::string summaryTable(const RunRecord& record);

@@ -30,10 +30,15 @@ bool onTerminal()
   static const bool terminal = isatty(STDERR_FILENO) != 0;
   return terminal;
 }
+std::string& progressPrefix()
+{
+  static std::string prefix;
+  return prefix;
+}
 void progress(const std::string& message)
 {
   if(onTerminal())
-    std::fprintf(stderr, "\r\033[K  %s", message.c_str());
+    std::fprintf(stderr, "\r\033[K  %s%s", progressPrefix().c_str(), message.c_str());
 }
 void progressDone()
 {
@@ -245,6 +250,11 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
 }
 
 }  // namespace
+
+void setProgressPrefix(const std::string& prefix)
+{
+  progressPrefix() = prefix;
+}
 
 ThreadLimit::ThreadLimit(int threads)
 {

@@ -53,6 +53,10 @@ struct RunOptions
 // std::runtime_error with a one-line reason.
 std::string runClusterlab(const RunOptions& options);
 
+// Text shown before the stages' progress messages on a terminal (a sweep's
+// points done and time left); empty: none.
+void setProgressPrefix(const std::string& prefix);
+
 // Limits every parallel step (clustering, builds, tracing) to `threads`
 // while it lives; 0: no limit. runClusterlab holds one; a caller of the
 // stages holds its own.
