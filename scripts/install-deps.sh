@@ -18,6 +18,8 @@ packages=(
   libmeshoptimizer-dev  # harness: the meshopt baseline
   valgrind              # instruction-count benchmarks
   clang-format          # the format check of CI (scripts/check-format.sh)
+  parallel              # tests: a sharded sweep through GNU parallel (harness/tests/sweep_shards.sh)
+  jq                    # tests: sweep records compared field by field
 )
 
 missing=()

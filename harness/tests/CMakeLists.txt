@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
-add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp test_pierce.cpp
-                             test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp)
+add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp
+                             test_pierce.cpp test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp
+                             test_sweep.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(harness_tests)
@@ -35,3 +36,17 @@ add_test(NAME harness.export_inside_out
 add_test(NAME harness.memory_estimate COMMAND clusterlab run --width 16384 --height 16384 --ao-samples 1024
                                               --out ${CMAKE_CURRENT_BINARY_DIR}/run_memory)
 set_tests_properties(harness.memory_estimate PROPERTIES PASS_REGULAR_EXPRESSION "the run needs about [0-9.]+ GB .*--ignore-memory-estimate runs it anyway" TIMEOUT 20)
+# clusterlab sweep: shards through GNU parallel merged equal the unsharded sweep, merge refuses bad
+# shard sets; a killed or interrupted sweep resumed equals an uninterrupted one; a bad grid point is
+# refused before any work.
+add_test(NAME sweep.shards_parallel_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh
+                                                  $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_shards)
+add_test(NAME sweep.kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:clusterlab>
+                                            ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume)
+add_test(NAME sweep.bad_grid_point COMMAND clusterlab sweep --min-size 64 --max-size 32,128
+                                           --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
+set_tests_properties(sweep.bad_grid_point PROPERTIES WILL_FAIL TRUE)
+add_test(NAME sweep.bad_grid_point_reason COMMAND clusterlab sweep --min-size 64 --max-size 32,128
+                                                  --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
+set_tests_properties(sweep.bad_grid_point_reason PROPERTIES PASS_REGULAR_EXPRESSION
+                     "grid point 0 \\(terrain clusterlib .*\\): --min-size must not exceed --max-size" TIMEOUT 20)
