@@ -107,8 +107,7 @@ std::string writeSweepSheet(const std::string& folder, const std::vector<SheetPo
   const json&       first = points.front().record;
   const std::string title = first["scene"].get<std::string>() + ", " + first["method"].get<std::string>();
   const std::string name  = fileName(first);
-  writePng((std::filesystem::path(folder) / name).string(),
-           comparisonSheet(rows, {title + ": clusters", "cluster visits per primary ray (one scale)"}));
+  writePng((std::filesystem::path(folder) / name).string(), comparisonSheet(rows, {title, "visits, one scale"}));
   return name;
 }
 

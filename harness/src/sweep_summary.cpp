@@ -11,14 +11,15 @@ namespace {
 
 using nlohmann::json;
 
+// Units short enough for a sheet's row label.
 const std::vector<SweepMetric> kMetrics{
-    {"visits_per_ao_ray", "cluster boxes Embree entered per AO ray"},
-    {"visits_per_primary_ray", "cluster boxes Embree entered per primary ray"},
-    {"pierced_per_ao_ray", "cluster boxes pierced per AO ray (exact)"},
-    {"pierced_per_primary_ray", "cluster boxes pierced per primary ray (exact)"},
-    {"sa_ratio", "cluster box area / scene box area"},
-    {"overlap_ratio", "cluster box overlap area / scene box area"},
-    {"sah_cost_ratio", "two-level / flat SAH cost"},
+    {"visits_per_ao_ray", "boxes entered / AO ray"},
+    {"visits_per_primary_ray", "boxes entered / primary ray"},
+    {"pierced_per_ao_ray", "boxes pierced / AO ray"},
+    {"pierced_per_primary_ray", "boxes pierced / primary ray"},
+    {"sa_ratio", "box area / scene area"},
+    {"overlap_ratio", "overlap area / scene area"},
+    {"sah_cost_ratio", "SAH cost two-level / flat"},
     {"cluster_count", "clusters"},
 };
 
