@@ -162,6 +162,112 @@ void printSummary(const std::vector<SceneTiming>& timings, size_t records, const
   std::printf("sweep: %zu points in points.jsonl\n%s", records, correlationTable(correlation).c_str());
 }
 
+// What a sweep knows while it runs.
+struct SweepState
+{
+  std::vector<SweepPoint>                  grid;
+  std::map<std::string, const SweepPoint*> mine;     // this shard's points by key
+  std::map<std::string, json>              records;  // measured, by key
+  std::vector<SceneTiming>                 timings;
+  std::vector<std::string>                 sheets;
+};
+
+// The records --resume found, each one of this shard's points, once.
+std::map<std::string, json>
+resumedRecords(std::vector<json> found, const std::map<std::string, const SweepPoint*>& mine, const std::string& folder)
+{
+  std::map<std::string, json> records;
+  for(json& r : found)
+  {
+    const std::string key = recordKey(r);
+    if(!mine.count(key) || records.count(key))
+      throw std::runtime_error(folder +
+                               "/points.jsonl: a record that is not one of this shard's points, or is there "
+                               "twice (" +
+                               key + ")");
+    records[key] = std::move(r);
+  }
+  return records;
+}
+
+// One scene: made once with its flat reference, then every pending point
+// measured against it and appended, then the sheets (unsharded sweeps with
+// images, which need the scene even when every point was measured before).
+void measureScene(EmbreeDevice& device, const SweepOptions& o, const std::string& sceneArgument, SweepState& state,
+                  PointWriter& writer, SweepProgress& progress)
+{
+  std::vector<const SweepPoint*> ofScene, pending;
+  for(const SweepPoint& p : state.grid)
+    if(p.scene == sceneArgument && o.shard.holds(p.index))
+    {
+      ofScene.push_back(&p);
+      if(!state.records.count(p.key))
+        pending.push_back(&p);
+    }
+  const bool sheets = o.base.images && o.shard.count == 1;
+  if(pending.empty() && !sheets)
+    return;
+  checkInterrupt();
+  SceneTiming timing;
+  auto        clock         = Clock::now();
+  RunOptions  sceneOptions  = o.base;
+  sceneOptions.scene        = sceneArgument;
+  const PreparedScene scene = prepareScene(sceneOptions);
+  timing.scene              = scene.loaded.name;
+  timing.prepareSeconds     = secondsSince(clock);
+  clock                     = Clock::now();
+  const FlatReference flat  = measureFlat(device, scene, o.base.trace, false);
+  timing.flatSeconds        = secondsSince(clock);
+  for(const SweepPoint* p : pending)
+  {
+    checkInterrupt();
+    const auto pointStart     = Clock::now();
+    RunOptions options        = pointOptions(o.base, *p);
+    options.images            = false;
+    const MethodResult result = measureMethod(device, scene, flat, *p->method, options);
+    const std::string  line   = pointJson(scene.loaded.name, result, flat.figures);
+    writer.append(line);
+    state.records[p->key] = json::parse(line);
+    const double seconds  = secondsSince(pointStart);
+    timing.pointsSeconds += seconds;
+    ++timing.points;
+    progress.pointDone(seconds);
+  }
+  clock = Clock::now();
+  if(sheets)
+    for(const std::string& file : writeSheets(o.base.out, device, scene, flat, o, ofScene, state.records))
+      state.sheets.push_back(file);
+  timing.sheetSeconds = secondsSince(clock);
+  state.timings.push_back(timing);
+}
+
+// points.csv and the complete sweep.json, then the summary on stdout.
+void finishSweep(const SweepOptions& o, const SweepState& state, json& sweep, double totalSeconds)
+{
+  std::vector<json> ordered;
+  for(const SweepPoint& p : state.grid)
+    if(state.records.count(p.key))
+      ordered.push_back(state.records.at(p.key));
+  writePointsCsv((fs::path(o.base.out) / "points.csv").string(), ordered);
+  json   sceneTimes = json::array();
+  double flatSaved = 0, sharedSaved = 0;
+  for(const SceneTiming& t : state.timings)
+  {
+    sceneTimes.push_back(timingJson(t));
+    flatSaved += sceneTimes.back()["flat_saved_seconds"].get<double>();
+    sharedSaved += sceneTimes.back()["shared_saved_seconds"].get<double>();
+  }
+  sweep["status"]      = "complete";
+  sweep["correlation"] = correlationSummary(ordered);
+  sweep["sheets"]      = state.sheets;
+  sweep["timings"]     = {{"total_seconds", totalSeconds},
+                          {"flat_saved_seconds", flatSaved},
+                          {"shared_saved_seconds", sharedSaved},
+                          {"scenes", sceneTimes}};
+  writeSweepJson(o.base.out, sweep);
+  printSummary(state.timings, ordered.size(), sweep["correlation"]);
+}
+
 }  // namespace
 
 std::string runSweep(const SweepOptions& o)
@@ -170,123 +276,40 @@ std::string runSweep(const SweepOptions& o)
   const InterruptGuard interrupts;
   if(findSweepMetric(o.metric) == nullptr)
     throw std::runtime_error("unknown --metric '" + o.metric + "' (" + sweepMetricNames() + ")");
-  const std::vector<SweepPoint> grid = expandGrid(o.lists);
-  validateGrid(grid, o.base);
+  SweepState state;
+  state.grid = expandGrid(o.lists);
+  validateGrid(state.grid, o.base);
   const json gridText  = gridJson(o.lists, o.base);
   const json shardText = {{"index", o.shard.index}, {"count", o.shard.count}};
   PointLines existing  = openSweepFolder(o.base.out, gridText, shardText, o.resume);
-
-  std::map<std::string, const SweepPoint*> mine;
-  for(const SweepPoint& p : grid)
+  for(const SweepPoint& p : state.grid)
     if(o.shard.holds(p.index))
-      mine[p.key] = &p;
-  std::map<std::string, json> records;
-  for(json& r : existing.records)
-  {
-    const std::string key = recordKey(r);
-    if(!mine.count(key) || records.count(key))
-      throw std::runtime_error(o.base.out +
-                               "/points.jsonl: a record that is not one of this shard's points or is "
-                               "there twice (" +
-                               key + ")");
-    records[key] = std::move(r);
-  }
-  json sweep = sweepHeader(o, gridText, shardText, grid.size(), mine.size());
+      state.mine[p.key] = &p;
+  state.records = resumedRecords(std::move(existing.records), state.mine, o.base.out);
+  json sweep    = sweepHeader(o, gridText, shardText, state.grid.size(), state.mine.size());
   writeSweepJson(o.base.out, sweep);
 
-  const std::string        folder = o.base.out;
-  PointWriter              writer((fs::path(folder) / "points.jsonl").string(), existing.wholeBytes);
-  const ThreadLimit        threadLimit(o.base.trace.threads);
-  EmbreeDevice             device(o.base.trace.threads, o.base.embreeConfig);
-  const bool               sheets = o.base.images && o.shard.count == 1;
-  SweepProgress            progress(mine.size() - records.size());
-  std::vector<SceneTiming> timings;
-  std::vector<std::string> sheetFiles;
+  PointWriter       writer((fs::path(o.base.out) / "points.jsonl").string(), existing.wholeBytes);
+  const ThreadLimit threadLimit(o.base.trace.threads);
+  EmbreeDevice      device(o.base.trace.threads, o.base.embreeConfig);
   try
   {
-    for(const std::string& sceneArgument : o.lists.scenes)
-    {
-      std::vector<const SweepPoint*> ofScene, pending;
-      for(const SweepPoint& p : grid)
-        if(p.scene == sceneArgument && o.shard.holds(p.index))
-        {
-          ofScene.push_back(&p);
-          if(!records.count(p.key))
-            pending.push_back(&p);
-        }
-      if(pending.empty() && !sheets)
-        continue;
-      checkInterrupt();
-      SceneTiming timing;
-      auto        clock         = Clock::now();
-      RunOptions  sceneOptions  = o.base;
-      sceneOptions.scene        = sceneArgument;
-      const PreparedScene scene = prepareScene(sceneOptions);
-      timing.scene              = scene.loaded.name;
-      timing.prepareSeconds     = secondsSince(clock);
-      clock                     = Clock::now();
-      const FlatReference flat  = measureFlat(device, scene, o.base.trace, false);
-      timing.flatSeconds        = secondsSince(clock);
-      for(const SweepPoint* p : pending)
-      {
-        checkInterrupt();
-        const auto pointStart     = Clock::now();
-        RunOptions options        = pointOptions(o.base, *p);
-        options.images            = false;
-        const MethodResult result = measureMethod(device, scene, flat, *p->method, options);
-        const std::string  line   = pointJson(scene.loaded.name, result, flat.figures);
-        writer.append(line);
-        records[p->key] = json::parse(line);
-        timing.pointsSeconds += secondsSince(pointStart);
-        ++timing.points;
-        progress.pointDone(secondsSince(pointStart));
-      }
-      clock = Clock::now();
-      if(sheets)
-        for(const std::string& file : writeSheets(folder, device, scene, flat, o, ofScene, records))
-          sheetFiles.push_back(file);
-      timing.sheetSeconds = secondsSince(clock);
-      timings.push_back(timing);
-    }
+    SweepProgress progress(state.mine.size() - state.records.size());
+    for(const std::string& scene : o.lists.scenes)
+      measureScene(device, o, scene, state, writer, progress);
     checkInterrupt();
   }
   catch(const Interrupted& e)
   {
-    if(isatty(STDERR_FILENO))
-      std::fprintf(stderr, "\r\033[K");
     std::fprintf(stderr,
                  "clusterlab: interrupted by SIG%s; %zu of %zu points kept in %s/points.jsonl (--resume "
                  "continues)\n",
-                 e.signal() == SIGTERM ? "TERM" : "INT", records.size(), mine.size(), folder.c_str());
+                 e.signal() == SIGTERM ? "TERM" : "INT", state.records.size(), state.mine.size(), o.base.out.c_str());
     throw;
   }
-  setProgressPrefix("");
-
-  std::vector<json> ordered;
-  for(const SweepPoint& p : grid)
-    if(records.count(p.key))
-      ordered.push_back(records[p.key]);
-  writePointsCsv((fs::path(folder) / "points.csv").string(), ordered);
-  const json correlation = correlationSummary(ordered);
-  json       sceneTimes  = json::array();
-  double     flatSaved = 0, sharedSaved = 0;
-  for(const SceneTiming& t : timings)
-  {
-    sceneTimes.push_back(timingJson(t));
-    flatSaved += sceneTimes.back()["flat_saved_seconds"].get<double>();
-    sharedSaved += sceneTimes.back()["shared_saved_seconds"].get<double>();
-  }
-  sweep["status"]      = "complete";
-  sweep["correlation"] = correlation;
-  sweep["sheets"]      = sheetFiles;
-  sweep["timings"]     = {{"total_seconds", secondsSince(start)},
-                          {"flat_saved_seconds", flatSaved},
-                          {"shared_saved_seconds", sharedSaved},
-                          {"scenes", sceneTimes}};
-  writeSweepJson(folder, sweep);
-  // plots: drawSweepPlots(folder, o.metric);
-  printSummary(timings, ordered.size(), correlation);
-  return folder;
+  finishSweep(o, state, sweep, secondsSince(start));
+  // plots: drawSweepPlots(o.base.out, o.metric);
+  return o.base.out;
 }
 
 }  // namespace clusterlab

@@ -56,4 +56,11 @@ jq -cS "$strip" interrupted/points.jsonl | diff - whole.records > /dev/null || f
 # A different grid in the same folder is refused.
 "$clusterlab" sweep "${grid[@]/0,1/0,2}" --resume --out whole 2> other.err && fail "--resume took another grid"
 grep -q "is a sweep of another grid" other.err || fail "no reason given: $(cat other.err)"
+"$clusterlab" sweep "${grid[@]}" --shard 1/2 --resume --out whole 2> shard.err && fail "--resume took another shard"
+grep -q "is shard 0/1, not 1/2" shard.err || fail "no reason given: $(cat shard.err)"
+"$clusterlab" sweep "${grid[@]}" 2> noout.err && fail "a sweep without --out was accepted"
+grep -q "sweep needs --out DIR" noout.err || fail "no reason given: $(cat noout.err)"
+mkdir -p notasweep && touch notasweep/file
+"$clusterlab" sweep "${grid[@]}" --resume --out notasweep 2> notasweep.err && fail "a non-sweep folder was taken"
+grep -q "not empty and not a sweep folder" notasweep.err || fail "no reason given: $(cat notasweep.err)"
 echo "sweep_resume: killed, interrupted and resumed sweeps equal the uninterrupted one"
