@@ -57,10 +57,21 @@ runuser -u munge -- munged --key-file="$work/munge/munge.key" --socket="$socket"
 # Slurm's munge plugin takes the socket from AuthInfo.
 sed -i "s|^AuthType=auth/munge|AuthType=auth/munge\nAuthInfo=socket=$socket|" "$SLURM_CONF"
 
+# Stops the daemons this script started, by their pid files, and waits until they are gone.
 stop() {
+  local pids=()
   for pidfile in "$work/run/slurmd.pid" "$work/run/slurmctld.pid" "$work/munge/munged.pid"; do
-    [ -s "$pidfile" ] && kill "$(cat "$pidfile")" 2> /dev/null || true
+    [ -s "$pidfile" ] && pids+=("$(cat "$pidfile")")
   done
+  [ ${#pids[@]} -eq 0 ] && return 0
+  kill "${pids[@]}" 2> /dev/null || true
+  for _ in $(seq 1 100); do
+    local alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2> /dev/null && alive=1; done
+    [ "$alive" -eq 0 ] && break
+    sleep 0.1
+  done
+  echo "slurm-local: stopped munged, slurmctld and slurmd"
 }
 trap stop EXIT
 slurmctld
