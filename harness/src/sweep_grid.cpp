@@ -1,6 +1,7 @@
 #include "sweep_grid.hpp"
 
 #include "report.hpp"
+#include "views.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -105,6 +106,16 @@ Shard parseShard(const std::string& text)
   return shard;
 }
 
+// --camera's cameras as run.json records them: a grid with other cameras is
+// another grid.
+static std::vector<std::string> cameraTexts(const std::vector<Camera>& cameras)
+{
+  std::vector<std::string> texts;
+  for(const Camera& c : cameras)
+    texts.push_back(cameraText(c));
+  return texts;
+}
+
 json gridJson(const KnobLists& l, const RunOptions& o)
 {
   return {{"scenes", l.scenes},
@@ -124,6 +135,8 @@ json gridJson(const KnobLists& l, const RunOptions& o)
           {"ao_samples", o.trace.aoSamples},
           {"ao_distance", o.trace.aoDistance},
           {"packets", o.trace.packets},
+          {"cameras", cameraTexts(o.cameras)},
+          {"views_given", o.viewsGiven},
           {"embree_config", o.embreeConfig}};
 }
 
