@@ -8,6 +8,7 @@ set(CLUSTERLIB_SOURCES
   src/bisection.cpp
   src/presort.cpp
   src/split_sweep.cpp
+  src/sweep_plan.cpp
   src/connectivity.cpp
   src/connection_costs.cpp
   src/cost_model.cpp

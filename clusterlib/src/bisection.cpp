@@ -13,9 +13,11 @@
 //              items missing to fill both sides (shared by the three axes).
 //   connection costs (connection_costs.hpp), with connections: per-item
 //              position records and per-position costs, indexed like the lists.
-// The split sweep (split_sweep.cpp) works in chunks of kSweepChunk positions
-// with per-thread scratch of that size, so its scratch stays in cache and does
-// not grow with n.
+// Nodes of at least kPlanMinItems items are planned first (sweep_plan.cpp):
+// block boundaries give a seed cost and blocks that cannot beat it are not
+// swept. The split sweep (split_sweep.cpp) works in runs of at most
+// kSweepChunk positions with per-thread scratch of that size, so its scratch
+// stays in cache and does not grow with n.
 #include "bisection.hpp"
 
 #include "connection_costs.hpp"
@@ -26,6 +28,7 @@
 #include "presort.hpp"
 #include "split_sweep.hpp"
 #include "stable_partition.hpp"
+#include "sweep_plan.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,15 +40,6 @@ namespace {
 
 // Nodes at least this large are split in a task of their own.
 constexpr uint32_t kTaskMinItems = 4096;
-
-struct SweepChunk
-{
-  uint32_t axis;
-  uint32_t begin;  // first position of the chunk, relative to the node
-  uint32_t end;
-  Aabb     leftBefore;  // union of boxes [0, begin)
-  Aabb     rightAfter;  // union of boxes [end, n)
-};
 
 std::optional<VertexUnderfillConfig> vertexUnderfillOf(const BisectionConfig& config, const Connections& connections)
 {
@@ -77,12 +71,12 @@ private:
   void             processNode(Node node);
   Split            findBestSplit(const Node& node);
   Split            sweep(const Node& node, bool relaxed);
-  std::vector<SweepChunk> planSweep(const Node& node, bool parallel) const;
-  Aabb                    unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
-  void                    applySplit(const Node& node, uint32_t axis, uint32_t position);
-  void                    emit(const Node& node) { m_emitted.local().push_back(node); }
-  bool                    isComplete(const Node& node, uint32_t axis);
-  bool                    isParallel(const Node& node) const { return m_parallel && node.count >= kParallelMinItems; }
+  std::vector<SweepRun> sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed) const;
+  Aabb                  unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
+  void                  applySplit(const Node& node, uint32_t axis, uint32_t position);
+  void                  emit(const Node& node) { m_emitted.local().push_back(node); }
+  bool                  isComplete(const Node& node, uint32_t axis);
+  bool                  isParallel(const Node& node) const { return m_parallel && node.count >= kParallelMinItems; }
 
   bool                             m_parallel;
   BisectionConfig                  m_config;
@@ -307,42 +301,43 @@ Aabb Bisection::unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end)
   return unionOfItemBoxes(m_boxes.data(), list + begin, end - begin);
 }
 
-// The chunks of the three axes' sweeps, in axis then position order, each
-// with the union of the boxes before it and after it.
-std::vector<SweepChunk> Bisection::planSweep(const Node& node, bool parallel) const
+// The runs of a node's sweep: every position of every axis for a small node;
+// for a larger one, the positions its plan (sweep_plan.hpp) could not rule out,
+// and the plan's seed, the cheapest block boundary.
+std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed) const
 {
-  const uint32_t          n          = node.count;
-  const uint32_t          chunkCount = (n + kSweepChunk - 1) / kSweepChunk;
-  std::vector<SweepChunk> chunks(size_t(chunkCount) * 3);
+  const uint32_t n = node.count;
   NVCLUSTER_ASSERT(n >= 2);  // complete nodes are never split
-  if(chunkCount == 1)
+  if(n < kPlanMinItems)
   {
+    seed = Split{};
+    std::vector<SweepRun> runs;
     for(uint32_t axis = 0; axis < 3; ++axis)
-      chunks[axis] = SweepChunk{axis, 0, n, kEmptyAabb, kEmptyAabb};
-    return chunks;
+      runs.push_back(SweepRun{axis, 0, n, kEmptyAabb, kEmptyAabb});
+    return runs;
   }
-  std::vector<Aabb> chunkBoxes(chunks.size());
-  forEachChunk(parallel, chunks.size(), [&](size_t c) {
-    const uint32_t axis = uint32_t(c / chunkCount), k = uint32_t(c % chunkCount);
-    chunkBoxes[c] = unionOfBoxes(m_lists[axis] + node.begin, k * kSweepChunk, std::min(n, (k + 1) * kSweepChunk));
-  });
-  for(uint32_t axis = 0; axis < 3; ++axis)
-  {
-    const size_t base = size_t(axis) * chunkCount;
-    Aabb         left = kEmptyAabb;
-    for(uint32_t k = 0; k < chunkCount; ++k)
-    {
-      chunks[base + k] = SweepChunk{axis, k * kSweepChunk, std::min(n, (k + 1) * kSweepChunk), left, kEmptyAabb};
-      left             = unite(left, chunkBoxes[base + k]);
-    }
-    Aabb right = kEmptyAabb;
-    for(uint32_t k = chunkCount; k-- > 0;)
-    {
-      chunks[base + k].rightAfter = right;
-      right                       = unite(right, chunkBoxes[base + k]);
-    }
-  }
-  return chunks;
+  const bool           extraCosts = m_connectionCosts.addsCosts();
+  const SweepPlanInput input{m_boxes.data(),
+                             {m_lists[0] + node.begin, m_lists[1] + node.begin, m_lists[2] + node.begin},
+                             n,
+                             halfArea(node.box),
+                             m_underfill.data() + node.begin,
+                             costUnderfill,
+                             m_config.costOverlap,
+                             {extraCosts ? m_connectionCosts.costs(0, node) : nullptr,
+                              extraCosts ? m_connectionCosts.costs(1, node) : nullptr,
+                              extraCosts ? m_connectionCosts.costs(2, node) : nullptr}};
+  SweepPlan            plan = planSweep(parallel, input);
+  seed                      = plan.seed;
+  return std::move(plan.runs);
+}
+
+// Runs look for costs up to and including the best known: an equal cost
+// earlier in axis then position order must still win.
+float sweepBound(const Split& best)
+{
+  return best.valid() ? std::nextafter(best.cost, std::numeric_limits<float>::infinity())
+                      : std::numeric_limits<float>::max();
 }
 
 Split Bisection::sweep(const Node& node, bool relaxed)
@@ -356,47 +351,47 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   const bool extraCosts = m_connectionCosts.addsCosts();
   if(extraCosts)
     m_connectionCosts.compute(parallel, node, m_lists);
-  const std::vector<SweepChunk> chunks = planSweep(node, parallel);
+  const float           costUnderfill = m_connectionCosts.replacesItemUnderfill() ? 0.0f : m_config.costUnderfill;
+  Split                 seed;
+  std::vector<SweepRun> runs = sweepRuns(node, parallel, costUnderfill, seed);
 
   const float nodeHalfArea     = halfArea(node.box);
   float       maxAbsCoordinate = 0.0f;
   for(int a = 0; a < 3; ++a)
     maxAbsCoordinate = std::max({maxAbsCoordinate, std::fabs(node.box.lo[a]), std::fabs(node.box.hi[a])});
-  const float costUnderfill = m_connectionCosts.replacesItemUnderfill() ? 0.0f : m_config.costUnderfill;
-  auto        sweepOne      = [&](const SweepChunk& chunk, float bound) {
+  auto sweepOne = [&](const SweepRun& run, float bound) {
     const SweepInput  input{m_boxes.data(),
-                           m_lists[chunk.axis] + node.begin + chunk.begin,
-                           chunk.end - chunk.begin,
-                           chunk.begin,
+                           m_lists[run.axis] + node.begin + run.begin,
+                           run.end - run.begin,
+                           run.begin,
                            n,
-                           chunk.leftBefore,
-                           chunk.rightAfter,
+                           run.leftBefore,
+                           run.rightAfter,
                            nodeHalfArea,
                            maxAbsCoordinate,
-                           m_underfill.data() + node.begin + chunk.begin,
+                           m_underfill.data() + node.begin + run.begin,
                            costUnderfill,
                            m_config.costOverlap,
-                           extraCosts ? m_connectionCosts.costs(chunk.axis, node) + chunk.begin : nullptr,
+                           extraCosts ? m_connectionCosts.costs(run.axis, node) + run.begin : nullptr,
                            bound};
     const SweepResult r = sweepChunk(input, m_sweepScratch.local());
-    return r.position == kInvalid ? Split{} : Split{r.cost, chunk.axis, r.position, r.left, r.right};
+    return r.position == kInvalid ? Split{} : Split{r.cost, run.axis, r.position, r.left, r.right};
   };
-  std::vector<Split> best(chunks.size());
+  std::vector<Split> best(runs.size());
   if(parallel)
-    forEachChunk(true, chunks.size(),
-                 [&](size_t c) { best[c] = sweepOne(chunks[c], std::numeric_limits<float>::max()); });
+    forEachChunk(true, runs.size(), [&](size_t c) { best[c] = sweepOne(runs[c], sweepBound(seed)); });
   else
   {
-    // In order, each chunk bounded by the best of those before it.
-    float bound = std::numeric_limits<float>::max();
-    for(size_t c = 0; c < chunks.size(); ++c)
+    // In order, each run bounded by the best found before it.
+    Split sofar = seed;
+    for(size_t c = 0; c < runs.size(); ++c)
     {
-      best[c] = sweepOne(chunks[c], bound);
-      if(best[c].valid())
-        bound = std::min(bound, best[c].cost);
+      best[c] = sweepOne(runs[c], sweepBound(sofar));
+      if(isBetter(best[c], sofar))
+        sofar = best[c];
     }
   }
-  Split result;
+  Split result = seed;
   for(const Split& s : best)
     if(isBetter(s, result))
       result = s;

@@ -146,6 +146,30 @@ TEST(ReferenceModel, NodesLargerThanOneSweepChunk)
   expectSameAsNaive(duplicateCentroids(30000, 900, 32), makeConfig(100, 100, 0.0f, 0.0f));
 }
 
+TEST(ReferenceModel, PlannedSweepsKeepTheFirstOfEqualCosts)
+{
+  // Nodes of at least kPlanMinItems items are swept only where their plan
+  // (sweep_plan.hpp) cannot rule positions out, seeded with the block
+  // boundaries' exact costs. Identical boxes make every position of a node
+  // cost the same up to the underfill, and a lattice of unit boxes makes many
+  // equal costs on every axis: the first in axis then position order must
+  // still win, wherever the seed was found.
+  Items identical;
+  for(uint32_t i = 0; i < 5000; ++i)
+    identical.add(box({0, 0, 0}, {1, 1, 1}));
+  Items lattice;
+  for(uint32_t i = 0; i < 6000; ++i)
+  {
+    const float x = float(i % 20), y = float((i / 20) % 30), z = float(i / 600);
+    lattice.add(box({x, y, z}, {x + 1, y + 1, z + 1}));
+  }
+  for(const nvcluster_Config& config : {makeConfig(32, 128), makeConfig(1, 64, 0.5f, 0.5f), makeConfig(64, 64, 0, 0)})
+  {
+    expectSameAsNaive(identical, config);
+    expectSameAsNaive(lattice, config);
+  }
+}
+
 TEST(ReferenceModel, NegativeCostWeightsDisablePruningOnly)
 {
   // The C API refuses negative weights (NVCLUSTER_ERROR_INVALID_COST), but the
