@@ -74,6 +74,7 @@ private:
   std::vector<SweepRun> sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed) const;
   Aabb                  unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
   void                  applySplit(const Node& node, uint32_t axis, uint32_t position);
+  void                  markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint32_t position);
   void                  emit(const Node& node) { m_emitted.local().push_back(node); }
   bool                  isComplete(const Node& node, uint32_t axis);
   bool                  isParallel(const Node& node) const { return m_parallel && node.count >= kParallelMinItems; }
@@ -398,19 +399,27 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   return result;
 }
 
+// sides[list[k]] = 1 for k < position, else 0, for k in [begin, end); the
+// prefetching part is a loop of its own, without a bound check per item.
+void Bisection::markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint32_t position)
+{
+  uint8_t* sides = m_sides.data();
+  uint32_t k     = begin;
+  for(; k + 64 < end; ++k)
+  {
+    __builtin_prefetch(&sides[list[k + 64]], 1);
+    sides[list[k]] = k < position ? 1 : 0;
+  }
+  for(; k < end; ++k)
+    sides[list[k]] = k < position ? 1 : 0;
+}
+
 void Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
 {
   const uint32_t* list     = m_lists[axis] + node.begin;
   const bool      parallel = isParallel(node);
-  forEachRange(parallel, node.count, kPartitionChunk, [&](ChunkRange chunk) {
-    const uint32_t end = uint32_t(chunk.end);
-    for(uint32_t k = uint32_t(chunk.begin); k < end; ++k)
-    {
-      if(k + 64 < end)
-        __builtin_prefetch(&m_sides[list[k + 64]], 1);
-      m_sides[list[k]] = k < position ? 1 : 0;
-    }
-  });
+  forEachRange(parallel, node.count, kPartitionChunk,
+               [&](ChunkRange chunk) { markSides(list, uint32_t(chunk.begin), uint32_t(chunk.end), position); });
   for(uint32_t other = 0; other < 3; ++other)
     if(other != axis)
     {

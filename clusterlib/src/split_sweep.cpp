@@ -295,18 +295,37 @@ template <bool kOverlap> SweepResult sweepSse(const SweepInput& in, SweepScratch
 
 Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count)
 {
-  __m128 lo = _mm_set1_ps(kEmptyAabb.lo[0]), hi = _mm_set1_ps(kEmptyAabb.hi[0]);
-  for(uint32_t k = 0; k < count; ++k)
+  // Two accumulators, so that consecutive boxes do not wait for each other's
+  // min and max; both are exact, so the union is the same in any order. The
+  // prefetching part is a loop of its own, without a bound check per item.
+  const __m128 emptyLo = _mm_set1_ps(kEmptyAabb.lo[0]), emptyHi = _mm_set1_ps(kEmptyAabb.hi[0]);
+  __m128       lo0 = emptyLo, hi0 = emptyHi, lo1 = emptyLo, hi1 = emptyHi;
+  uint32_t     k      = 0;
+  const auto   addTwo = [&](uint32_t j) {
+    const Box4 a = loadUserBox(boxes[items[j]]);
+    const Box4 b = loadUserBox(boxes[items[j + 1]]);
+    lo0          = _mm_min_ps(a.lo, lo0);
+    hi0          = _mm_max_ps(a.hi, hi0);
+    lo1          = _mm_min_ps(b.lo, lo1);
+    hi1          = _mm_max_ps(b.hi, hi1);
+  };
+  for(; k + kPrefetchDistance + 2 <= count; k += 2)
   {
-    if(k + kPrefetchDistance < count)
-      _mm_prefetch(reinterpret_cast<const char*>(&boxes[items[k + kPrefetchDistance]]), _MM_HINT_T0);
-    const Box4 b = loadUserBox(boxes[items[k]]);
-    lo           = _mm_min_ps(b.lo, lo);
-    hi           = _mm_max_ps(b.hi, hi);
+    _mm_prefetch(reinterpret_cast<const char*>(&boxes[items[k + kPrefetchDistance]]), _MM_HINT_T0);
+    _mm_prefetch(reinterpret_cast<const char*>(&boxes[items[k + kPrefetchDistance + 1]]), _MM_HINT_T0);
+    addTwo(k);
+  }
+  for(; k + 2 <= count; k += 2)
+    addTwo(k);
+  if(k < count)
+  {
+    const Box4 a = loadUserBox(boxes[items[k]]);
+    lo0          = _mm_min_ps(a.lo, lo0);
+    hi0          = _mm_max_ps(a.hi, hi0);
   }
   float l[4], h[4];
-  _mm_storeu_ps(l, lo);
-  _mm_storeu_ps(h, hi);
+  _mm_storeu_ps(l, _mm_min_ps(lo0, lo1));
+  _mm_storeu_ps(h, _mm_max_ps(hi0, hi1));
   return Aabb{{l[0], l[1], l[2]}, {h[0], h[1], h[2]}};
 }
 

@@ -19,18 +19,22 @@ uint32_t stablePartition(bool parallel, std::span<uint32_t> itemSpan, const uint
   if(!parallel)
   {
     // Branch-free: which side an item goes to is data, not a branch to predict.
-    uint32_t left = 0, right = 0;
-    for(uint32_t k = 0; k < n; ++k)
-    {
-      if(k + 64 < n)
-        __builtin_prefetch(&sides[items[k + 64]]);
-      const uint32_t item = items[k];
+    // The prefetching part is a loop of its own, without a bound check per item.
+    uint32_t   left = 0, right = 0, k = 0;
+    const auto place = [&](uint32_t item) {
       const uint32_t side = sides[item];
       items[left]         = item;
       temp[right]         = item;
       left += side;
       right += 1 - side;
+    };
+    for(; k + 64 < n; ++k)
+    {
+      __builtin_prefetch(&sides[items[k + 64]]);
+      place(items[k]);
     }
+    for(; k < n; ++k)
+      place(items[k]);
     NVCLUSTER_ASSERT(left + right == n);
     std::memcpy(items + left, temp, right * sizeof(uint32_t));
     return left;
