@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 find_package(TBB REQUIRED)
 
 # Helpers shared by the two test programs: generated inputs and the checks.
-add_library(clusterlib_test_util STATIC test_util.cpp)
+add_library(clusterlib_test_util STATIC test_util.cpp tie_order.cpp)
 target_link_libraries(clusterlib_test_util PUBLIC clusterlib GTest::gtest TBB::tbb)
 clusterlab_set_warnings(clusterlib_test_util)
 
@@ -15,6 +15,7 @@ add_executable(clusterlib_tests
   test_fuzz.cpp
   ../fuzz/fuzz_api.cpp
   test_reference_model.cpp
+  test_tie_order.cpp
 )
 target_link_libraries(clusterlib_tests PRIVATE clusterlib_test_util GTest::gtest_main)
 clusterlab_set_warnings(clusterlib_tests)

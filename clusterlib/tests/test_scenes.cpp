@@ -4,6 +4,9 @@
 // loading glTF needs the harness's scene loader; each test skips when the
 // scenes are absent.
 #include "scene_meshes.hpp"
+#include "tie_order.hpp"
+
+#include <cstdio>
 
 using namespace test;
 
@@ -59,4 +62,31 @@ TEST(VertexLimit, PropertiesOnSharedScenes)
   }
   if(loaded == 0)
     GTEST_SKIP() << "no scenes in ../shared/scenes: real-mesh vertex limits not checked";
+}
+
+// q3_oacmpctf3 stores most of its triangles twice (125,465 of 168,273 share
+// their centroid with another). Under a 64-vertex limit the order of those
+// twins decides where cuts fall between them, and with it the clustering: in
+// index order 3201 clusters (SA ratio 3.741), with every group of twins
+// reversed 3209 (3.573); nv_cluster_builder, whose std::sort leaves twins in
+// an unspecified order, gives 3207 (3.615) and 3212 (3.738) on the same two
+// inputs. Any renumbering that keeps the twins' order gives the same clusters.
+TEST(TieOrder, DecidesTheVertexLimitedClusteringOfQ3)
+{
+  Mesh mesh;
+  if(!loadSharedScene("q3_oacmpctf3", mesh))
+    GTEST_SKIP() << "q3_oacmpctf3 not in ../shared/scenes: the tie-order effect not checked";
+  nvcluster_Config config      = makeConfig(32, 128);
+  config.maxClusterVertices    = 64;
+  config.costUnderfillVertices = 0.5f;
+  EXPECT_GT(tiedTriangleCount(mesh), mesh.triangles.size() / 2);
+  Renumbering identity(mesh.triangles.size());
+  for(uint32_t t = 0; t < identity.size(); ++t)
+    identity[t] = t;
+  const auto clusters = renumberedClusters(mesh, identity, config);
+  EXPECT_EQ(renumberedClusters(mesh, shuffleKeepingTies(mesh, 7), config), clusters);
+  const auto reversed = renumberedClusters(mesh, reverseTies(mesh), config);
+  std::printf("q3_oacmpctf3 [32,128] 64 vertices: %zu clusters in index order, %zu with the twins reversed\n",
+              clusters.size(), reversed.size());
+  EXPECT_NE(reversed.size(), clusters.size());
 }
