@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <bit>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace nvcluster {
 
 ConnectionCosts::ConnectionCosts(const Connections& connections, size_t itemCount, uint32_t itemVertexCount,
@@ -116,6 +120,34 @@ void ConnectionCosts::addVertexUnderfill(const Node& node, uint32_t axis, const 
                 nodeHalfArea * sideUnderfillCost(n - i, rightUnique[i], averageCut, c);
 }
 
+namespace {
+
+// values[k] = ratioCutCost(values[k], k, n) for k in [1, n), values[0] = 0.
+// Four positions at a time where SSE2 is there: the same IEEE divisions,
+// additions and products lane for lane, so the same bits (k < 2^31, so its
+// signed conversion is exact as the unsigned one).
+void ratioCutCosts(float* values, uint32_t n)
+{
+  uint32_t k = 1;
+#if defined(__SSE2__)
+  const __m128  scale = _mm_set1_ps(float(n) * float(n));
+  const __m128i nn = _mm_set1_epi32(int32_t(n)), lanes = _mm_setr_epi32(0, 1, 2, 3);
+  for(; k + 4 <= n && n < 0x80000000u; k += 4)
+  {
+    const __m128i i   = _mm_add_epi32(_mm_set1_epi32(int32_t(k)), lanes);
+    const __m128  cut = _mm_loadu_ps(values + k);
+    const __m128  sum =
+        _mm_add_ps(_mm_div_ps(cut, _mm_cvtepi32_ps(i)), _mm_div_ps(cut, _mm_cvtepi32_ps(_mm_sub_epi32(nn, i))));
+    _mm_storeu_ps(values + k, _mm_mul_ps(sum, scale));
+  }
+#endif
+  for(; k < n; ++k)
+    values[k] = ratioCutCost(values[k], k, n);
+  values[0] = 0.0f;
+}
+
+}  // namespace
+
 // The ratio cut of all three axes: one pass over the node's connections gives
 // each item's delta (+w to neighbours after it, -w to those before, in each
 // axis's order), stored at its position in each list; then per axis the
@@ -166,9 +198,7 @@ void ConnectionCosts::computeRatioCut(bool parallel, const Node& node, const uin
       values[k]         = cut;
       cut += delta;
     }
-    for(uint32_t k = 1; k < n; ++k)
-      values[k] = ratioCutCost(values[k], k, n);
-    values[0] = 0.0f;
+    ratioCutCosts(values, n);
   });
 }
 
