@@ -1,5 +1,6 @@
 // A clustering of a mesh's triangles, as every method makes it and every
-// consumer (metrics, structures, .clu files) reads it.
+// consumer (metrics, structures, .clu files) reads it, and the check that
+// every clustering passes before it is used.
 #pragma once
 
 #include <nvcluster/nvcluster.h>
@@ -17,5 +18,9 @@ struct Clustering
   std::vector<nvcluster_Range> ranges;
   std::vector<uint32_t>        items;
 };
+
+// Each triangle in exactly one cluster, no empty cluster, and (when
+// maxSize != 0) no cluster above maxSize. Throws std::runtime_error.
+void validateClustering(const Clustering& clustering, uint32_t triangleCount, uint32_t maxSize);
 
 }  // namespace clusterlab

@@ -1,10 +1,11 @@
 // Clustering methods as one table: clusterlib with every knob, the
 // baselines, a clustering read from a .clu file and flat (no clusters, the
 // reference). Every method gives the same output (ranges over a permutation
-// of triangle ids). Also the .clu file format, and the validation every
-// clustering passes before it is used.
+// of triangle ids). The .clu format is clu_file.hpp's, the validation every
+// clustering passes clustering.hpp's.
 #pragma once
 
+#include "clu_file.hpp"
 #include "clustering.hpp"
 #include "clusterlib_input.hpp"
 #include "mesh.hpp"
@@ -94,17 +95,5 @@ Clustering makeClustering(const ClusteringMethod& method, const MethodInput& inp
 // The same by name, in parallel, for methods that read no file.
 Clustering makeClustering(const std::string& method, const TriangleMesh& mesh, const ClusterItems& items,
                           const ClusterSettings& settings, bool parallel, double& seconds);
-
-// Each triangle in exactly one cluster, no empty cluster, and (when
-// maxSize != 0) no cluster above maxSize. Throws std::runtime_error.
-void validateClustering(const Clustering& clustering, uint32_t triangleCount, uint32_t maxSize);
-
-// The .clu format (little-endian): "CLU1", uint32 clusterCount, uint32
-// itemCount, clusterCount (offset, count) pairs, itemCount triangle ids.
-void writeClu(const std::string& path, const Clustering& clustering);
-// Checks that `path` is a readable .clu file whose size matches its header,
-// without reading the clustering; throws std::runtime_error.
-void       checkCluFile(const std::string& path);
-Clustering readClu(const std::string& path, uint32_t triangleCount);
 
 }  // namespace clusterlab
