@@ -1,6 +1,7 @@
 #include "gltf_file.hpp"
 
 #include "gltf_limits.hpp"
+#include "gltf_references.hpp"
 #include "json_depth.hpp"
 
 #include <cstdint>
@@ -24,10 +25,13 @@ uint32_t readU32(const std::vector<unsigned char>& bytes, size_t offset)
          uint32_t(bytes[offset + 3]) << 24;
 }
 
-void checkJsonDepth(std::string_view json)
+// What tinygltf's parser cannot be trusted with: its depth, then (parsed
+// once more, which the depth bound makes safe) its index and offset fields.
+void checkJson(std::string_view json)
 {
   if(jsonNestedDeeperThan(json, kMaxJsonDepth))
     fail("its JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels (the loader's limit)");
+  checkGltfReferences(json);
 }
 
 // The GLB header and chunk layout (glTF 2.0, "Binary glTF Layout"): version 2,
@@ -55,7 +59,7 @@ void checkGlb(const std::vector<unsigned char>& bytes)
     if(jsonEnd + 8 > length || jsonEnd + 8 + readU32(bytes, size_t(jsonEnd)) > length)
       fail("the GLB BIN chunk reaches past the declared length");
   }
-  checkJsonDepth(std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, size_t(jsonLength)));
+  checkJson(std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, size_t(jsonLength)));
 }
 
 }  // namespace
@@ -104,7 +108,7 @@ GltfBytes readGltfFile(const std::filesystem::path& path)
   if(file.binary)
     checkGlb(file.bytes);
   else
-    checkJsonDepth(std::string_view(reinterpret_cast<const char*>(file.bytes.data()), file.bytes.size()));
+    checkJson(std::string_view(reinterpret_cast<const char*>(file.bytes.data()), file.bytes.size()));
   return file;
 }
 

@@ -1,6 +1,7 @@
 // glTF loading: every layout, node transforms, and one clear error for each
 // kind of broken file.
 #include "gltf_limits.hpp"
+#include "gltf_references.hpp"
 #include "json_depth.hpp"
 #include "mesh.hpp"
 #include "test_scratch.hpp"
@@ -300,24 +301,31 @@ TEST(GltfHostile, AccessorSizesThatWrapAreRefused)
   // (count - 1) * 12 + 12 too, and the copy read far past the buffer.
   GltfWriter w = twoTriangles();
   w.patch      = [](nlohmann::json& j) { j["accessors"][0]["count"] = uint64_t(1) << 62; };
-  expectRefused(w.writeGlb("wrap_count"), "accessor 0 reaches outside its buffer view");
+  expectRefused(w.writeGlb("wrap_count"), "accessors[0].count is 4611686018427387904, not in 0 to 4294967295");
   // A byteOffset of 2^64 - 36 with 3 positions: the end wraps to 0 and the
   // data pointer to 36 bytes before the buffer.
   w.patch = [](nlohmann::json& j) {
     j["accessors"][0]["count"]      = 3;
     j["accessors"][0]["byteOffset"] = ~uint64_t(0) - 35;
   };
-  expectRefused(w.writeGlb("wrap_offset"), "accessor 0 reaches outside its buffer view");
+  expectRefused(w.writeGlb("wrap_offset"), "accessors[0].byteOffset is 18446744073709551580, not in 0 to 4294967295");
   // An index accessor of 2^63 + 2 u16 elements: (count - 1) * 2 wraps to 2.
   w.patch = [](nlohmann::json& j) { j["accessors"][1]["count"] = (uint64_t(1) << 63) + 3; };
-  expectRefused(w.writeGlb("wrap_index_count"), "accessor 1 reaches outside its buffer view");
+  expectRefused(w.writeGlb("wrap_index_count"), "accessors[1].count is 9223372036854775811, not in 0 to 4294967295");
   w.patch = [](nlohmann::json& j) { j["accessors"][1]["byteOffset"] = ~uint64_t(0) - 3; };
-  expectRefused(w.writeGlb("wrap_index_offset"), "accessor 1 reaches outside its buffer view");
+  expectRefused(w.writeGlb("wrap_index_offset"), "accessors[1].byteOffset is 18446744073709551612, not in 0 to");
   // A buffer view past its buffer, by offset and by a length that wraps.
   w.patch = [](nlohmann::json& j) { j["bufferViews"][0]["byteOffset"] = ~uint64_t(0) - 7; };
-  expectRefused(w.writeGlb("wrap_view_offset"), "buffer view 0 reaches outside its buffer");
+  expectRefused(w.writeGlb("wrap_view_offset"), "bufferViews[0].byteOffset is 18446744073709551608, not in 0 to");
+  // Within the 4 GiB that any offset can have, the loader's own check refuses it.
+  w.patch = [](nlohmann::json& j) { j["bufferViews"][0]["byteOffset"] = 4294967295u; };
+  expectRefused(w.writeGlb("far_view_offset"), "buffer view 0 reaches outside its buffer");
+  w.patch = [](nlohmann::json& j) { j["accessors"][1]["byteOffset"] = 4294967295u; };
+  expectRefused(w.writeGlb("far_index_offset"), "accessor 1 reaches outside its buffer view");
   w.patch = [](nlohmann::json& j) { j["bufferViews"][1]["byteLength"] = ~uint64_t(0); };
-  expectRefused(w.writeGlb("wrap_view_length"), "buffer view 1 reaches outside its buffer");
+  expectRefused(w.writeGlb("wrap_view_length"), "bufferViews[1].byteLength is 18446744073709551615, not in 0 to");
+  w.patch = [](nlohmann::json& j) { j["bufferViews"][1]["byteLength"] = 4294967295u; };
+  expectRefused(w.writeGlb("long_view_length"), "buffer view 1 reaches outside its buffer");
   // Exactly up to the end still loads: the last position ends the view.
   w.patch = [](nlohmann::json& j) { j["accessors"][0]["count"] = 9; };
   std::string error;
@@ -413,7 +421,7 @@ TEST(GltfHostile, NodeHierarchyIsATreeOfAnyDepth)
   w.patch = [](nlohmann::json& j) { j["scenes"][0]["nodes"] = {0, 0}; };
   expectRefused(w.writeGlb("root_twice"), "node 0 of scene 0 is listed twice");
   w.patch = [](nlohmann::json& j) { j["nodes"][0]["children"] = {7}; };
-  expectRefused(w.writeGlb("child_range"), "node 0 has a child 7 out of range");
+  expectRefused(w.writeGlb("child_range"), "nodes[0].children[0] is 7, not an index of nodes (there are 1)");
   // Valid chains of 300 and 5000 nodes, the mesh at every level: a 2-triangle
   // mesh per node, each moved by one more unit in x.
   for(int depth : {300, 5000})
@@ -474,27 +482,29 @@ TEST(GltfHostile, NonConformingFilesAreRefused)
     expectRefused(path, "GLB version 1 is not supported");
   }
   w.patch = [](nlohmann::json& j) { j["scene"] = 5; };
-  expectRefused(w.writeGlb("scene_range"), "the default scene 5 is out of range (there are 1)");
+  expectRefused(w.writeGlb("scene_range"), "scene is 5, not an index of scenes (there are 1)");
   w.patch = [](nlohmann::json& j) { j["scene"] = -2; };
-  expectRefused(w.writeGlb("scene_negative"), "the default scene -2 is out of range");
+  expectRefused(w.writeGlb("scene_negative"), "scene is -2, not an index of scenes (there are 1)");
   w.patch = [](nlohmann::json& j) { j["nodes"][0]["mesh"] = -3; };
-  expectRefused(w.writeGlb("mesh_negative"), "node 0: mesh -3 is out of range (there are 1)");
+  expectRefused(w.writeGlb("mesh_negative"), "nodes[0].mesh is -3, not an index of meshes (there are 1)");
   w.patch = [](nlohmann::json& j) { j["nodes"][0]["mesh"] = 1; };
-  expectRefused(w.writeGlb("mesh_range"), "node 0: mesh 1 is out of range (there are 1)");
+  expectRefused(w.writeGlb("mesh_range"), "nodes[0].mesh is 1, not an index of meshes (there are 1)");
   w.patch = [](nlohmann::json& j) { j["nodes"][0]["camera"] = 0; };
-  expectRefused(w.writeGlb("camera_range"), "node 0: camera 0 is out of range (there are 0)");
+  expectRefused(w.writeGlb("camera_range"), "nodes[0].camera is 0, not an index of cameras (there are 0)");
   w.patch = [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["indices"] = -4; };
-  expectRefused(w.writeGlb("indices_negative"), "index accessor -4 is out of range");
+  expectRefused(w.writeGlb("indices_negative"),
+                "meshes[0].primitives[0].indices is -4, not an index of accessors (there are 2)");
   w.patch = [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["indices"] = 9; };
-  expectRefused(w.writeGlb("indices_range"), "indices accessor out of bounds");  // tinygltf's own check
+  expectRefused(w.writeGlb("indices_range"), "meshes[0].primitives[0].indices is 9, not an index of accessors");
   w.patch = [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = -7; };
-  expectRefused(w.writeGlb("position_negative"), "accessor index -7 is out of range");
+  expectRefused(w.writeGlb("position_negative"), "meshes[0].primitives[0].attributes.POSITION is -7, not an index");
   w.patch = [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["material"] = 2; };
-  expectRefused(w.writeGlb("material_range"), "material 2 is out of range (there are 0)");
+  expectRefused(w.writeGlb("material_range"),
+                "meshes[0].primitives[0].material is 2, not an index of materials (there are 0)");
   w.patch = [](nlohmann::json& j) { j["scenes"][0]["nodes"] = {-1}; };
-  expectRefused(w.writeGlb("root_negative"), "node -1 of scene 0 is out of range");
+  expectRefused(w.writeGlb("root_negative"), "scenes[0].nodes[0] is -1, not an index of nodes (there are 1)");
   w.patch = [](nlohmann::json& j) { j["nodes"][0]["children"] = {-5}; };
-  expectRefused(w.writeGlb("child_negative"), "node 0 has a child -5 out of range");
+  expectRefused(w.writeGlb("child_negative"), "nodes[0].children[0] is -5, not an index of nodes (there are 1)");
   // Four indices (or, unindexed, four vertices) of TRIANGLES.
   w.patch = nullptr;
   w.setIndices<uint16_t>({0, 1, 4, 0}, 5123);
@@ -508,6 +518,91 @@ TEST(GltfHostile, NonConformingFilesAreRefused)
   expectRefused(w.writeGlb("stride_small"), "buffer view 0 has a byteStride of 4, smaller than the 12-byte elements");
   w.patch = [](nlohmann::json& j) { j["bufferViews"][0]["byteStride"] = 12; };
   EXPECT_EQ(loadTriangles(w.writeGlb("stride_exact"), error), 2u) << error;
+}
+
+// Issue 10, tinygltf's gaps: an explicit -1 reference read as "absent", an
+// index of 2^32 wrapped to 0 and a negative byteOffset read as 0 made hostile
+// files load as other files. The raw JSON is checked first (gltf_references.hpp).
+TEST(GltfHostile, RawIndexAndOffsetFieldsAreChecked)
+{
+  GltfWriter w       = twoTriangles();
+  const auto refused = [&w](const std::string& name, std::function<void(nlohmann::json&)> patch,
+                            const std::string& what) {
+    w.patch = std::move(patch);
+    expectRefused(w.writeGlb(name), what);
+    expectRefused(w.writeGltf(name), what);  // the same check on a .gltf text
+  };
+  // An explicit -1: tinygltf made the mesh absent, the indices absent (an unindexed mesh).
+  refused(
+      "mesh_minus_one", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = -1; },
+      "nodes[0].mesh is -1, not an index of meshes (there are 1)");
+  refused(
+      "indices_minus_one", [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["indices"] = -1; },
+      "meshes[0].primitives[0].indices is -1, not an index of accessors (there are 2)");
+  refused(
+      "scene_minus_one", [](nlohmann::json& j) { j["scene"] = -1; },
+      "scene is -1, not an index of scenes (there are 1)");
+  // 2^32 and 2^32 + 1: tinygltf wrapped them to 0 and 1.
+  refused(
+      "mesh_2_32", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = uint64_t(1) << 32; },
+      "nodes[0].mesh is 4294967296, not an index of meshes (there are 1)");
+  refused(
+      "position_2_32",
+      [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = (uint64_t(1) << 32) + 1; },
+      "meshes[0].primitives[0].attributes.POSITION is 4294967297, not an index of accessors (there are 2)");
+  refused(
+      "view_2_32", [](nlohmann::json& j) { j["accessors"][0]["bufferView"] = uint64_t(1) << 32; },
+      "accessors[0].bufferView is 4294967296, not an index of bufferViews (there are 2)");
+  refused(
+      "buffer_2_32", [](nlohmann::json& j) { j["bufferViews"][0]["buffer"] = uint64_t(1) << 32; },
+      "bufferViews[0].buffer is 4294967296, not an index of buffers (there are 1)");
+  refused(
+      "child_2_32", [](nlohmann::json& j) { j["nodes"][0]["children"] = {uint64_t(1) << 32}; },
+      "nodes[0].children[0] is 4294967296, not an index of nodes (there are 1)");
+  // Negative offsets and lengths: tinygltf read them as 0.
+  refused(
+      "view_offset_negative", [](nlohmann::json& j) { j["bufferViews"][0]["byteOffset"] = -4; },
+      "bufferViews[0].byteOffset is -4, not in 0 to 4294967295 (4 GiB)");
+  refused(
+      "accessor_offset_negative", [](nlohmann::json& j) { j["accessors"][1]["byteOffset"] = -2; },
+      "accessors[1].byteOffset is -2, not in 0 to 4294967295 (4 GiB)");
+  refused(
+      "count_negative", [](nlohmann::json& j) { j["accessors"][0]["count"] = -9; },
+      "accessors[0].count is -9, not in 0 to 4294967295 (4 GiB)");
+  refused(
+      "length_negative", [](nlohmann::json& j) { j["buffers"][0]["byteLength"] = -1; },
+      "buffers[0].byteLength is -1, not in 0 to 4294967295 (4 GiB)");
+  refused(
+      "stride_large", [](nlohmann::json& j) { j["bufferViews"][0]["byteStride"] = 256; },
+      "bufferViews[0].byteStride is 256, not in 4 to 252");
+  refused(
+      "mode_range", [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["mode"] = 7; },
+      "meshes[0].primitives[0].mode is 7, not in 0 to 6");
+  // Not integers: a fraction, a number too large for 64 bits, a string, null.
+  refused(
+      "mesh_fraction", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = 0.5; }, "nodes[0].mesh is 0.5, not an integer");
+  refused(
+      "offset_huge", [](nlohmann::json& j) { j["bufferViews"][0]["byteOffset"] = 1e300; },
+      "bufferViews[0].byteOffset is 1e+300, not an integer");
+  refused(
+      "mesh_string", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = "0"; }, "nodes[0].mesh is \"0\", not an integer");
+  refused(
+      "mesh_null", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = nullptr; }, "nodes[0].mesh is null, not an integer");
+  // Arrays and objects of the wrong kind.
+  refused(
+      "nodes_object", [](nlohmann::json& j) { j["nodes"] = nlohmann::json::object(); }, "nodes is not an array");
+  refused(
+      "node_number", [](nlohmann::json& j) { j["nodes"][0] = 3; }, "nodes[0] is not an object");
+  refused(
+      "children_number", [](nlohmann::json& j) { j["nodes"][0]["children"] = 1; }, "nodes[0].children is not an array");
+  // The valid file still loads, and large valid values pass the check.
+  std::string error;
+  w.patch = nullptr;
+  EXPECT_EQ(loadTriangles(w.writeGlb("references_valid"), error), 2u) << error;
+  EXPECT_EQ(loadTriangles(w.writeGltf("references_valid"), error), 2u) << error;
+  EXPECT_NO_THROW(checkGltfReferences(R"({"bufferViews": [{"byteOffset": 4294967295, "byteStride": 252}]})"));
+  // Not JSON at all is left to tinygltf's parser, which names the problem.
+  EXPECT_NO_THROW(checkGltfReferences("{\"nodes\": ["));
 }
 
 // Defect 9: the file's kind comes from its bytes and its type, never from its
