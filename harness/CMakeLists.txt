@@ -1,14 +1,16 @@
 # The clusterlab command and the modules it is made of.
 find_package(TBB REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # clusterlab_scene: meshes (procedural, glTF, the shared scenes), clusterlib's
 # input for them and cluster statistics; no Embree. Linked by the command,
 # the benchmarks and clusterlib's scene tests. The root CMakeLists.txt adds
 # this folder for any of them; the rest needs the harness.
 add_library(clusterlab_scene STATIC src/mesh.cpp src/procedural.cpp src/gltf_loader.cpp src/gltf_file.cpp
-                                    src/json_depth.cpp src/cluster_stats.cpp src/clusterlib_input.cpp src/shared_scenes.cpp)
+                                    src/json_depth.cpp src/gltf_references.cpp src/cluster_stats.cpp
+                                    src/clusterlib_input.cpp src/shared_scenes.cpp src/clustering.cpp src/clu_file.cpp)
 target_include_directories(clusterlab_scene PUBLIC src)
-target_link_libraries(clusterlab_scene PUBLIC clusterlib)
+target_link_libraries(clusterlab_scene PUBLIC clusterlib PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(clusterlab_scene PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(clusterlab_scene)
 # tinygltf's header is not clean under our warnings; only its one file is relaxed.
@@ -24,6 +26,24 @@ if(CLUSTERLAB_BUILD_TESTS)
   clusterlab_set_warnings(gltf_loader_tests)
   include(GoogleTest)
   gtest_discover_tests(gltf_loader_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
+
+# The fuzz targets of the scene readers: the glTF loader and the .clu reader,
+# no Embree (scripts/fuzz.sh runs them; the seeds are in fuzz/corpus/).
+if(CLUSTERLAB_LIBFUZZER)
+  add_library(clusterlab_fuzz_support STATIC fuzz/fuzz_files.cpp fuzz/scene_guarantees.cpp)
+  target_link_libraries(clusterlab_fuzz_support PUBLIC clusterlab_scene)
+  clusterlab_set_warnings(clusterlab_fuzz_support)
+  foreach(reader gltf_glb gltf_text clu)
+    add_executable(${reader}_fuzz fuzz/fuzz_${reader}.cpp)
+    target_link_libraries(${reader}_fuzz PRIVATE clusterlab_fuzz_support)
+    target_link_options(${reader}_fuzz PRIVATE -fsanitize=fuzzer)
+    clusterlab_set_warnings(${reader}_fuzz)
+  endforeach()
+  # Writes the seed corpus of every fuzz target (fuzz/corpus/, committed).
+  add_executable(make_fuzz_seeds fuzz/make_fuzz_seeds.cpp)
+  target_link_libraries(make_fuzz_seeds PRIVATE clusterlab_scene nlohmann_json::nlohmann_json)
+  clusterlab_set_warnings(make_fuzz_seeds)
 endif()
 
 if(CLUSTERLAB_BUILD_HARNESS)
