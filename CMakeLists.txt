@@ -13,7 +13,11 @@ option(CLUSTERLAB_BUILD_SCENE_TESTS
        ${CLUSTERLAB_BUILD_HARNESS})
 option(NVCLUSTER_BUILDER_SHARED "Build clusterlib as a shared library" OFF)
 option(CLUSTERLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CLUSTERLAB_TSAN "Build with ThreadSanitizer" OFF)
 option(CLUSTERLAB_WERROR "Treat compiler warnings as errors" OFF)
+# The libFuzzer targets (clang only; scripts/build.sh fuzz, scripts/fuzz.sh):
+# clusterlib_fuzz, and the harness's readers gltf_glb_fuzz, gltf_text_fuzz, clu_fuzz.
+option(CLUSTERLAB_LIBFUZZER "Build the libFuzzer targets (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES AND PROJECT_IS_TOP_LEVEL)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -30,7 +34,8 @@ endif()
 add_subdirectory(clusterlib)
 # harness/ also holds the scene modules (clusterlab_scene) that the benchmarks
 # and clusterlib's scene tests link.
-if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_BUILD_BENCH OR (CLUSTERLAB_BUILD_TESTS AND CLUSTERLAB_BUILD_SCENE_TESTS))
+if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_BUILD_BENCH OR (CLUSTERLAB_BUILD_TESTS AND CLUSTERLAB_BUILD_SCENE_TESTS)
+   OR CLUSTERLAB_LIBFUZZER)
   add_subdirectory(harness)
 endif()
 if(CLUSTERLAB_BUILD_BENCH)

@@ -62,8 +62,7 @@ if(CLUSTERLAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# A libFuzzer binary (needs clang): cmake -DCMAKE_CXX_COMPILER=clang++ -DCLUSTERLAB_LIBFUZZER=ON
-option(CLUSTERLAB_LIBFUZZER "Build the libFuzzer target clusterlib_fuzz (clang only)" OFF)
+# The libFuzzer target of the C API (CLUSTERLAB_LIBFUZZER, in the root CMakeLists.txt).
 if(CLUSTERLAB_LIBFUZZER)
   add_executable(clusterlib_fuzz fuzz/libfuzzer_main.cpp fuzz/fuzz_api.cpp)
   target_compile_options(clusterlib_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

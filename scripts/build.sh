@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Configures and builds one of the project's builds:
 #   scripts/build.sh release   Release, everything (library, harness, bench, tests) -> build/release
-#   scripts/build.sh sanitize  ASan+UBSan, library and its tests (the scene tests too) -> build/sanitize
+#   scripts/build.sh sanitize  ASan+UBSan, library, harness and every test but the benchmarks -> build/sanitize
+#   scripts/build.sh tsan      ThreadSanitizer: clusterlib's tests and the clusterlab command -> build/tsan
+#   scripts/build.sh fuzz      clang, libFuzzer + ASan+UBSan: the fuzz targets alone -> build/fuzz
 #   scripts/build.sh library   Release, clusterlib and its tests alone, as a user of the library
 #                              builds it: no harness, benchmarks or scene tests -> build/library
 # Warnings are errors in all.
@@ -11,13 +13,21 @@ kind=${1:-release}
 case "$kind" in
   release)  flags=(-DCMAKE_BUILD_TYPE=Release) ;;
   sanitize) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLUSTERLAB_SANITIZE=ON
-                   -DCLUSTERLAB_BUILD_HARNESS=OFF -DCLUSTERLAB_BUILD_BENCH=OFF -DCLUSTERLAB_BUILD_SCENE_TESTS=ON) ;;
+                   -DCLUSTERLAB_BUILD_HARNESS=ON -DCLUSTERLAB_BUILD_BENCH=OFF -DCLUSTERLAB_BUILD_SCENE_TESTS=ON) ;;
+  tsan)     flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLUSTERLAB_TSAN=ON
+                   -DCLUSTERLAB_BUILD_HARNESS=ON -DCLUSTERLAB_BUILD_BENCH=OFF -DCLUSTERLAB_BUILD_SCENE_TESTS=OFF) ;;
+  fuzz)     flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14
+                   -DCLUSTERLAB_SANITIZE=ON -DCLUSTERLAB_LIBFUZZER=ON -DCLUSTERLAB_BUILD_TESTS=OFF
+                   -DCLUSTERLAB_BUILD_HARNESS=OFF -DCLUSTERLAB_BUILD_BENCH=OFF) ;;
   library)  flags=(-DCMAKE_BUILD_TYPE=Release -DCLUSTERLAB_BUILD_HARNESS=OFF -DCLUSTERLAB_BUILD_BENCH=OFF) ;;
-  *) echo "usage: scripts/build.sh release|sanitize|library" >&2; exit 2 ;;
+  *) echo "usage: scripts/build.sh release|sanitize|tsan|fuzz|library" >&2; exit 2 ;;
 esac
 cmake -S . -B "build/$kind" -G Ninja -DCLUSTERLAB_WERROR=ON "${flags[@]}" > "build-$kind.log" 2>&1 \
   || { cat "build-$kind.log"; exit 1; }
-cmake --build "build/$kind" >> "build-$kind.log" 2>&1 || { tail -50 "build-$kind.log"; exit 1; }
+# The TSan build makes only what scripts/tsan-tests.sh runs.
+targets=()
+[ "$kind" = tsan ] && targets=(--target clusterlib_tests clusterlab)
+cmake --build "build/$kind" "${targets[@]}" >> "build-$kind.log" 2>&1 || { tail -50 "build-$kind.log"; exit 1; }
 rm -f "build-$kind.log"
 # The library alone must not need the harness's dependencies.
 if [ "$kind" = library ] && grep -qiE 'embree|openimageio|tinygltf|gltf_loader' "build/$kind/build.ninja"; then

@@ -20,6 +20,8 @@ packages=(
   clang-format          # the format check of CI (scripts/check-format.sh)
   parallel              # tests: a sharded sweep through GNU parallel (harness/tests/sweep_shards.sh)
   jq                    # tests: sweep records compared field by field
+  clang-14              # the libFuzzer targets (scripts/build.sh fuzz)
+  libclang-rt-14-dev    # libFuzzer and the sanitizer runtimes for clang-14
 )
 
 missing=()
