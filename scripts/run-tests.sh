@@ -11,7 +11,7 @@ ctest --test-dir build/release --output-on-failure --timeout 900
 echo "== clusterlib alone (no harness dependencies) and its tests"
 bash scripts/build.sh library
 ctest --test-dir build/library --output-on-failure --timeout 900
-echo "== ASan+UBSan build and library tests"
+echo "== ASan+UBSan build and every test (library, scenes, harness, the command)"
 bash scripts/build.sh sanitize
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure --timeout 1800

@@ -41,7 +41,7 @@ add_test(NAME clusterlib.c_api COMMAND clusterlib_c_test)
 # Packaging: install, then build a consumer with find_package(clusterlib CONFIG),
 # and another that uses add_subdirectory. (Not in sanitizer builds: the
 # consumers are built without the sanitizer runtime.)
-if(NOT CLUSTERLAB_SANITIZE)
+if(NOT CLUSTERLAB_SANITIZE AND NOT CLUSTERLAB_TSAN)
 add_test(NAME clusterlib.package_consumer
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}

@@ -50,3 +50,23 @@ add_test(NAME sweep.bad_grid_point_reason COMMAND clusterlab sweep --min-size 64
                                                   --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
 set_tests_properties(sweep.bad_grid_point_reason PROPERTIES PASS_REGULAR_EXPRESSION
                      "grid point 0 \\(terrain clusterlib .*\\): --min-size must not exceed --max-size" TIMEOUT 20)
+
+# Every built-in scene and every shared scene present, small (in the sanitizer
+# build: the command under ASan+UBSan, scripts/build.sh sanitize).
+add_test(NAME harness.every_scene_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/every_scene_small.sh
+                                                $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/every_scene
+                                                ${PROJECT_SOURCE_DIR}/../shared/scenes)
+set_tests_properties(harness.every_scene_small PROPERTIES TIMEOUT 1200)
+# The catalogue of bad inputs (scripts/hostile-inputs.sh): each is refused with
+# its exit code and one line, none ends by a signal.
+add_test(NAME harness.hostile_inputs COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/hostile-inputs.sh
+                                             $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/hostile)
+set_tests_properties(harness.hostile_inputs PROPERTIES TIMEOUT 900)
+# Scale: the harness on a 4-million-triangle built-in scene, kept quick (tiny
+# image, one AO ray, one method); release only (ASan makes it minutes).
+if(NOT CLUSTERLAB_SANITIZE AND NOT CLUSTERLAB_TSAN)
+  add_test(NAME harness.scale_4m
+           COMMAND clusterlab run --scene terrain --triangles 4000000 --method clusterlib --width 16 --height 12
+                   --ao-samples 1 --views 1 --no-images --out ${CMAKE_CURRENT_BINARY_DIR}/scale_4m)
+  set_tests_properties(harness.scale_4m PROPERTIES TIMEOUT 600)
+endif()
