@@ -38,7 +38,9 @@ int main(int argc, char** argv)
   }
   catch(const CLI::ParseError& e)
   {
-    return app.exit(e);
+    // CLI11 prints the message (or the help); its own exit codes (105 to 114)
+    // would read as crashes to a script, so a usage error is 2, as is usual.
+    return app.exit(e) == 0 ? 0 : 2;
   }
 
   if(const int code = compare.runIfChosen(); code >= 0)
