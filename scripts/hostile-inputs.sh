@@ -1,0 +1,237 @@
+#!/usr/bin/env bash
+# The catalogue of bad inputs of issue 10: hostile glTF files of every defect
+# class, bad .clu files, bad option values and paths that are not files. Each
+# runs through `clusterlab run` (small images, so a case that is accepted is
+# quick) and the script prints a Markdown table: input | exit code | message
+# (the first line the command printed on stderr that is not a warning, or
+# "(runs)" for accepted ones).
+#   scripts/hostile-inputs.sh [CLUSTERLAB] [WORK_FOLDER]
+# defaults: build/release/harness/clusterlab, a temporary folder (removed).
+# Exits 1 if any case ends by a signal (a crash or an abort) or by an exit
+# code other than the one its row expects, so it is a test too (ctest
+# harness.hostile_inputs, in the release and the sanitizer builds).
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+exe=$(realpath "${1:-$root/build/release/harness/clusterlab}")
+[ -x "$exe" ] || { echo "hostile-inputs.sh: no clusterlab at $exe" >&2; exit 2; }
+if [ -n "${2:-}" ]; then work=$2; rm -rf "$work"; mkdir -p "$work"; else work=$(mktemp -d); trap 'rm -rf "$work"' EXIT; fi
+cd "$work" || exit 2
+
+# --- the files -------------------------------------------------------------
+# Four vertices (x, y in {0, 1}, z = 0) and two u16 triangles: 48 + 12 bytes.
+le32() { printf "$(printf '\\%03o\\%03o\\%03o\\%03o' $(($1 & 255)) $(($1 >> 8 & 255)) $(($1 >> 16 & 255)) $(($1 >> 24 & 255)))"; }
+f0='\x00\x00\x00\x00' f1='\x00\x00\x80\x3f'
+printf "$f0$f0$f0$f1$f0$f0$f0$f1$f0$f1$f1$f0"'\x00\x00\x01\x00\x02\x00\x01\x00\x03\x00\x02\x00' > quad.bin
+b64=$(base64 -w0 quad.bin)
+BASE='{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":4}]}],
+"buffers":[{"byteLength":60,"uri":"data:application/octet-stream;base64,'$b64'"}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":12}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3"},
+{"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"}]}'
+BASE=$(tr -d '\n' <<< "$BASE")
+# gltf NAME SED: the base file edited by a sed expression, as NAME.gltf.
+gltf() { sed -e "$2" <<< "$BASE" > "$1.gltf"; }
+# glb NAME JSON_FILE BIN_FILE [VERSION] [DECLARED_EXTRA]: a GLB container.
+glb() {
+  local json bin pad
+  json=$(cat "$2"); bin=$3
+  while [ $(( ${#json} % 4 )) -ne 0 ]; do json+=" "; done
+  local total=$((12 + 8 + ${#json} + 8 + $(stat -c %s "$bin") + ${5:-0}))
+  { printf glTF; le32 "${4:-2}"; le32 $total; le32 ${#json}; printf JSON; printf %s "$json"
+    le32 "$(stat -c %s "$bin")"; printf 'BIN\x00'; cat "$bin"; } > "$1.glb"
+}
+# The GLB's JSON names the BIN chunk (a buffer without uri).
+sed -e 's|,"uri":"[^"]*"||' <<< "$BASE" > glb.json
+glb good glb.json quad.bin
+glb glb_v1 glb.json quad.bin 1
+glb glb_long glb.json quad.bin 2 4096
+head -c 14 good.glb > glb_short.glb
+{ head -c 16 good.glb; printf 'BIN\x00'; tail -c +21 good.glb; } > glb_not_json.glb
+cp good.glb GOOD.GLB
+deep=$(printf '[%.0s' $(seq 300))$(printf ']%.0s' $(seq 300))
+gltf deep_json "s|\"asset\":{|\"extras\":$deep,\"asset\":{|"
+gltf ext_required 's|"asset":{|"extensionsRequired":["EXT_unknown"],"asset":{|'
+gltf scene_range 's|"scene":0|"scene":3|'
+gltf scene_minus_one 's|"scene":0|"scene":-1|'
+gltf mesh_minus_one 's|"nodes":\[{"mesh":0}\]|"nodes":[{"mesh":-1}]|'
+gltf mesh_2_32 's|"nodes":\[{"mesh":0}\]|"nodes":[{"mesh":4294967296}]|'
+gltf mesh_fraction 's|"nodes":\[{"mesh":0}\]|"nodes":[{"mesh":0.5}]|'
+gltf mesh_string 's|"nodes":\[{"mesh":0}\]|"nodes":[{"mesh":"0"}]|'
+gltf view_offset_negative 's|"byteOffset":48|"byteOffset":-4|'
+gltf count_huge 's|"count":4,|"count":4611686018427387904,|'
+gltf count_past_view 's|"count":4,|"count":5,|'
+gltf view_past_buffer 's|"byteOffset":48,"byteLength":12|"byteOffset":48,"byteLength":16|'
+gltf index_count_4 's|"count":6,|"count":4,|; s|"byteLength":12}|"byteLength":8}|'
+gltf stride_small 's|"byteLength":48}|"byteLength":48,"byteStride":4}|'
+gltf stride_large 's|"byteLength":48}|"byteLength":48,"byteStride":256}|'
+gltf positions_u16 's|"componentType":5126|"componentType":5123|'
+gltf sparse 's|"type":"VEC3"}|"type":"VEC3","sparse":{"count":1,"indices":{"bufferView":1,"componentType":5123},"values":{"bufferView":0}}}|'
+gltf draco 's|"mode":4}|"mode":4,"extensions":{"KHR_draco_mesh_compression":{"bufferView":0,"attributes":{"POSITION":0}}}}|'
+gltf points_only 's|"mode":4|"mode":0|'
+gltf root_twice 's|"scenes":\[{"nodes":\[0\]}\]|"scenes":[{"nodes":[0,0]}]|'
+gltf two_parents 's|"nodes":\[{"mesh":0}\]|"nodes":[{"children":[1,1]},{"mesh":0}]|'
+gltf cycle 's|"nodes":\[{"mesh":0}\]|"nodes":[{"children":[1]},{"children":[0],"mesh":0}]|'
+gltf child_range 's|"nodes":\[{"mesh":0}\]|"nodes":[{"mesh":0,"children":[9]}]|'
+gltf camera_far 's|"nodes":\[{"mesh":0}\]|"nodes":[{"children":[1]},{"mesh":0},{"camera":0,"translation":[1e30,0,0]}]|; s|"scenes":\[{"nodes":\[0\]}\]|"scenes":[{"nodes":[0,2]}],"cameras":[{"type":"perspective","perspective":{"yfov":0.8,"znear":0.1}}]|'
+gltf far_scale 's|"nodes":\[{"mesh":0}\]|"nodes":[{"mesh":0,"scale":[1e30,1e30,1e30]}]|'
+gltf huge_scale 's|"nodes":\[{"mesh":0}\]|"nodes":[{"mesh":0,"scale":[1e39,1,1]}]|'
+gltf flat_point 's|"nodes":\[{"mesh":0}\]|"nodes":[{"mesh":0,"scale":[0,0,0]}]|'
+mkdir -p sub
+gltf sub/uri_outside 's|"uri":"[^"]*"|"uri":"../quad.bin"|'  # quad.bin exists, one folder up
+gltf uri_missing 's|"uri":"[^"]*"|"uri":"missing.bin"|'
+mkdir -p dir.bin
+gltf uri_directory 's|"uri":"[^"]*"|"uri":"dir.bin"|'
+mkfifo fifo.bin
+gltf uri_fifo 's|"uri":"[^"]*"|"uri":"fifo.bin"|'
+gltf uri_bad_base64 's|base64,[^"]*"|base64,@@@@"|'
+printf '{"asset":{"version":"2.0"},"meshes":[' > truncated.gltf
+printf 'hello' > not_json.gltf
+: > empty.gltf
+mkdir -p a_directory.glb
+mkfifo fifo.glb
+# The buffer stays in the base file, and a unreferenced far vertex: accepted.
+printf "$f0$f0$f0$f1$f0$f0$f0$f1$f0$f1$f1$f0"'\x00\x00\x00\x7f\x00\x00\x00\x00\x00\x00\x00\x00''\x00\x00\x01\x00\x02\x00\x01\x00\x03\x00\x02\x00' > far.bin
+gltf far_unreferenced 's|"byteLength":60|"byteLength":72|; s|base64,[^"]*"|base64,'"$(base64 -w0 far.bin)"'"|; s|"byteOffset":0,"byteLength":48|"byteOffset":0,"byteLength":60|; s|"byteOffset":48,"byteLength":12|"byteOffset":60,"byteLength":12|; s|"count":4,|"count":5,|'
+
+# .clu files for the quad (2 triangles).
+clu() { { printf CLU1; for v in "$@"; do le32 "$v"; done; } ; }
+clu 1 2 0 2 0 1 > good.clu
+clu 1 2 0 2 0 0 > clu_duplicate.clu
+clu 2 2 0 0 0 2 0 1 > clu_empty_cluster.clu
+clu 1 3 0 3 0 1 2 > clu_three_items.clu
+clu 1 2 0 2 0 > clu_short.clu
+clu 1 2 0 2 0 7 > clu_out_of_range.clu
+printf 'CLU2' > clu_no_header.clu
+mkdir -p clu_directory.clu
+echo x > a_file
+mkdir -p not_results && echo x > not_results/keep
+
+# --- the catalogue ---------------------------------------------------------
+# case EXPECTED_EXIT LABEL ARGS...: runs `clusterlab run ARGS` and prints a row.
+small=(--width 16 --height 12 --ao-samples 1 --no-images)
+status=0 n=0
+echo "| # | input | exit | message |"
+echo "|---|---|---|---|"
+case_() {
+  local expected=$1 label=$2
+  shift 2
+  n=$((n + 1))
+  rm -rf "out$n"
+  local out=(--out "out$n")
+  [[ " $* " == *" --out "* ]] && out=()
+  timeout 120 "$exe" run "$@" "${out[@]}" > stdout.txt 2> stderr.txt < /dev/null
+  local code=$?
+  local message
+  # The first line that is not a warning (a warning alone when nothing else).
+  message=$(grep -v '^$' stderr.txt | grep -v '^clusterlab: warning:' | head -1)
+  [ -z "$message" ] && message=$(grep -v '^$' stderr.txt | head -1)
+  [ -z "$message" ] && message="(runs; $(grep -c . stdout.txt) lines of output)"
+  [ "$code" -eq 0 ] && [ -z "$(grep -v '^$' stderr.txt)" ] && message="(runs)"
+  message=${message//$work\//}
+  message=${message//|/\\|}
+  local mark=""
+  if [ "$code" -ge 124 ] || [ "$code" -ne "$expected" ]; then
+    mark=" **(expected exit $expected)**"
+    status=1
+  fi
+  echo "| $n | $label | $code$mark | ${message:0:300} |"
+}
+g() { case_ 1 "$1" --scene "$2" --method morton "${small[@]}"; }
+g "missing scene file" missing.glb
+g "a directory as --scene" a_directory.glb
+g "a FIFO as --scene (must not block)" fifo.glb
+g "a character device as --scene" /dev/null
+g "an empty file" empty.gltf
+g "not JSON" not_json.gltf
+g "truncated JSON" truncated.gltf
+g "JSON nested 300 deep (extras)" deep_json.gltf
+g "GLB version 1" glb_v1.glb
+g "GLB shorter than its header" glb_short.glb
+g "GLB declaring more bytes than it has" glb_long.glb
+g "GLB whose first chunk is BIN" glb_not_json.glb
+g "unknown extensionsRequired" ext_required.gltf
+g "default scene out of range" scene_range.gltf
+g "scene -1" scene_minus_one.gltf
+g "mesh -1 (tinygltf: absent)" mesh_minus_one.gltf
+g "mesh 2^32 (tinygltf: wraps to 0)" mesh_2_32.gltf
+g "mesh 0.5" mesh_fraction.gltf
+g "mesh \"0\" (a string)" mesh_string.gltf
+g "negative bufferView byteOffset (tinygltf: 0)" view_offset_negative.gltf
+g "accessor count 2^62 (wrapped the bounds check)" count_huge.gltf
+g "accessor past its buffer view" count_past_view.gltf
+g "buffer view past its buffer" view_past_buffer.gltf
+g "4 indices for TRIANGLES" index_count_4.gltf
+g "byteStride 4 for 12-byte positions" stride_small.gltf
+g "byteStride 256" stride_large.gltf
+g "u16 positions" positions_u16.gltf
+g "sparse accessor" sparse.gltf
+g "Draco-compressed primitive" draco.gltf
+g "points only (no triangles)" points_only.gltf
+g "root node listed twice" root_twice.gltf
+g "node with two parents (the same child twice)" two_parents.gltf
+g "node cycle" cycle.gltf
+g "child index out of range" child_range.gltf
+g "glTF camera at 1e30 (--views uses cameras)" camera_far.gltf
+g "scene scaled to 1e30" far_scale.gltf
+g "scale 1e39 (positions overflow float)" huge_scale.gltf
+g "zero extent (scale 0)" flat_point.gltf
+g "buffer URI outside the folder (../quad.bin exists)" sub/uri_outside.gltf
+g "buffer URI missing" uri_missing.gltf
+g "buffer URI a directory" uri_directory.gltf
+g "buffer URI a FIFO (must not block)" uri_fifo.gltf
+g "bad base64 in a data: URI" uri_bad_base64.gltf
+case_ 0 "an unreferenced vertex at 1.7e38 (accepted: bounds are referenced vertices)" \
+  --scene far_unreferenced.gltf --method morton "${small[@]}"
+case_ 0 "GLB named in upper case (accepted: magic bytes)" --scene GOOD.GLB --method morton "${small[@]}"
+c() { case_ 1 "$1" --scene good.glb --clusters "$2" "${small[@]}"; }
+c "missing .clu" missing.clu
+c ".clu without CLU1 header" clu_no_header.clu
+c ".clu shorter than its header says" clu_short.clu
+c ".clu with a triangle twice" clu_duplicate.clu
+c ".clu with an empty cluster" clu_empty_cluster.clu
+c ".clu with a triangle id out of range" clu_out_of_range.clu
+c ".clu with 3 items for 2 triangles" clu_three_items.clu
+c "a directory as --clusters" clu_directory.clu
+case_ 0 "a good .clu (accepted)" --scene good.glb --clusters good.clu "${small[@]}"
+case_ 1 "--clusters with --method" --scene good.glb --clusters good.clu --method morton "${small[@]}"
+# o EXPECTED LABEL OPTIONS...: a small built-in run with OPTIONS, which replace the small defaults.
+o() {
+  local expected=$1 label=$2 args=(--triangles 2000 --method morton "${small[@]}") kept=() k
+  shift 2
+  for ((k = 0; k < ${#args[@]}; k++)); do
+    if [[ " $* " == *" ${args[k]} "* ]]; then
+      [[ ${args[k + 1]:-} == --* ]] || k=$((k + 1))  # the replaced option's value
+    else
+      kept+=("${args[k]}")
+    fi
+  done
+  case_ "$expected" "$label" "${kept[@]}" "$@"
+}
+o 1 "--width 0" --width 0
+o 1 "--height 100000" --height 100000
+o 2 "--ao-samples -1 (not an unsigned integer)" --ao-samples -1
+o 1 "--ao-distance nan" --ao-distance nan
+o 1 "--ao-distance inf" --ao-distance inf
+o 1 "--underfill nan" --underfill nan
+o 1 "--overlap -1" --overlap -1
+o 1 "--underfill-vertices 1e30" --underfill-vertices 1e30
+o 1 "--max-size 0" --max-size 0
+o 1 "--min-size 200 above --max-size 128" --min-size 200 --max-size 128
+o 1 "--triangles 0" --triangles 0
+o 1 "--triangles 1000000000" --triangles 1000000000
+o 2 "--triangles 1e12 (not an integer)" --triangles 1e12
+o 1 "--views 9" --views 9
+o 1 "--threads 100000" --threads 100000
+o 1 "--method bogus" --method bogus
+o 1 "--method morton,morton" --method morton,morton
+o 1 "--method meshopt --max-size 3" --method meshopt --min-size 1 --max-size 3
+o 1 "--adjacency bogus" --adjacency bogus
+case_ 1 "--scene bogus (no such built-in or file)" --scene bogus "${small[@]}"
+o 1 "--width 16384 --height 16384 (memory estimate)" --width 16384 --height 16384 --ao-samples 1024
+o 2 "--no-such-option" --no-such-option
+o 1 "--export-clusters is a file" --export-clusters a_file
+case_ 1 "--out is a file" --triangles 2000 --method morton "${small[@]}" --out a_file
+case_ 1 "--out a non-empty folder, not a results folder" --triangles 2000 --method morton "${small[@]}" --out not_results
+case_ 0 "--triangles with a glTF scene (a warning)" --scene good.glb --triangles 5 --method morton "${small[@]}"
+exit $status
