@@ -200,7 +200,7 @@ o() {
   local expected=$1 label=$2 args=(--triangles 2000 --method morton "${small[@]}") kept=() k
   shift 2
   for ((k = 0; k < ${#args[@]}; k++)); do
-    if [[ " $* " == *" ${args[k]} "* ]]; then
+    if [[ ${args[k]} == --* && " $* " == *" ${args[k]} "* ]]; then
       [[ ${args[k + 1]:-} == --* ]] || k=$((k + 1))  # the replaced option's value
     else
       kept+=("${args[k]}")
