@@ -211,17 +211,10 @@ inline RTCRayHit makeRayHit(const float origin[3], const float direction[3], flo
   return rh;
 }
 
-// Closest hit of one ray; for the counting structure `visits` receives the
-// cluster boxes entered. Inline: it is the inner loop of every trace.
-inline void intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar, Hit& hit,
-                      uint32_t* visits = nullptr)
+// A closest-hit query's answer as a Hit: the mesh triangle through the
+// structure's mapping.
+inline void toHit(const TraceTarget& target, const RTCRayHit& rh, Hit& hit)
 {
-  RTCRayHit       rh = makeRayHit(origin, direction, 0.0f, tfar);
-  CountingContext ctx;
-  rtcInitIntersectContext(&ctx.context);
-  rtcIntersect1(target.scene, &ctx.context, &rh);
-  if(visits)
-    *visits = ctx.visits;
   if(rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
   {
     hit.triangle = kNoHit;
@@ -242,6 +235,38 @@ inline void intersect(const TraceTarget& target, const float origin[3], const fl
     break;
   }
 }
+
+// Closest hit of one ray; for the counting structure `visits` receives the
+// cluster boxes entered. Inline: it is the inner loop of every trace.
+inline void intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar, Hit& hit,
+                      uint32_t* visits = nullptr)
+{
+  RTCRayHit       rh = makeRayHit(origin, direction, 0.0f, tfar);
+  CountingContext ctx;
+  rtcInitIntersectContext(&ctx.context);
+  rtcIntersect1(target.scene, &ctx.context, &rh);
+  if(visits)
+    *visits = ctx.visits;
+  toHit(target, rh, hit);
+}
+
+// One intersect context for many single rays of one thread, as a renderer
+// keeps it: for flat and two-level, whose rays carry nothing of their own
+// (the counting structure's context carries each ray's visits).
+class RayContext
+{
+public:
+  RayContext() { rtcInitIntersectContext(&m_context); }
+  void intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar, Hit& hit)
+  {
+    RTCRayHit rh = makeRayHit(origin, direction, 0.0f, tfar);
+    rtcIntersect1(target.scene, &m_context, &rh);
+    toHit(target, rh, hit);
+  }
+
+private:
+  RTCIntersectContext m_context;
+};
 
 inline Hit intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar,
                      uint32_t* visits = nullptr)

@@ -40,17 +40,18 @@ uint32_t hash(uint32_t x)
   return x;
 }
 
-// Runs body(tile) over the image's tiles in parallel, in an arena of the
-// requested thread count.
-template <class Body> void forEachTile(uint32_t width, uint32_t height, int threads, const Body& body)
+// Runs body(y, x0, x1) over the rows of the image's tiles (pixels x0 to
+// x1 - 1 of row y), the tiles in parallel, in an arena of the requested
+// thread count.
+template <class Body> void forEachTileRow(uint32_t width, uint32_t height, int threads, const Body& body)
 {
   const uint32_t tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
   auto           tiles = [&] {
     tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
       const uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-      for(uint32_t y = y0; y < std::min(height, y0 + kTile); ++y)
-        for(uint32_t x = x0; x < std::min(width, x0 + kTile); ++x)
-          body(x, y);
+      const uint32_t x1 = std::min(width, x0 + kTile), y1 = std::min(height, y0 + kTile);
+      for(uint32_t y = y0; y < y1; ++y)
+        body(y, x0, x1);
     });
   };
   if(threads > 0)
@@ -60,6 +61,15 @@ template <class Body> void forEachTile(uint32_t width, uint32_t height, int thre
   }
   else
     tiles();
+}
+
+// Runs body(x, y) for every pixel, tile by tile.
+template <class Body> void forEachTile(uint32_t width, uint32_t height, int threads, const Body& body)
+{
+  forEachTileRow(width, height, threads, [&](uint32_t y, uint32_t x0, uint32_t x1) {
+    for(uint32_t x = x0; x < x1; ++x)
+      body(x, y);
+  });
 }
 
 // The hit point and the normal facing the viewer.
@@ -227,14 +237,32 @@ void tracePrimary(const TraceTarget& target, const CameraRays& rays, const Trace
   default:
     break;
   }
-  const bool timed = s.pixelTimes;
-  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-    float          d[3];
-    const uint64_t c0 = timed ? cycleCounter() : 0;
-    rays.direction(x, y, d);
-    intersect(target, rays.origin(), d, kHuge, out.primary.hits[size_t(y) * s.width + x]);
-    if(timed)
-      out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
+  if(s.pixelTimes || target.kind == Structure::counting)
+  {
+    // The counting structure's callbacks need a context per ray.
+    const bool timed = s.pixelTimes;
+    forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+      float          d[3];
+      const uint64_t c0 = timed ? cycleCounter() : 0;
+      rays.direction(x, y, d);
+      intersect(target, rays.origin(), d, kHuge, out.primary.hits[size_t(y) * s.width + x]);
+      if(timed)
+        out.cycles[size_t(y) * s.width + x] = float(cycleCounter() - c0);
+    });
+    return;
+  }
+  // The loop that measures rays per second holds nothing but the ray: one
+  // context per tile row, as a renderer would keep it.
+  const uint32_t width = s.width;
+  Hit* const     hits  = out.primary.hits.data();
+  forEachTileRow(s.width, s.height, s.threads, [&](uint32_t y, uint32_t x0, uint32_t x1) {
+    RayContext context;
+    for(uint32_t x = x0; x < x1; ++x)
+    {
+      float d[3];
+      rays.direction(x, y, d);
+      context.intersect(target, rays.origin(), d, kHuge, hits[size_t(y) * width + x]);
+    }
   });
 }
 
