@@ -18,6 +18,7 @@ packages=(
   libmeshoptimizer-dev  # harness: the meshopt baseline
   valgrind              # instruction-count benchmarks
   clang-format          # the format check of CI (scripts/check-format.sh)
+  python3-matplotlib    # sweep and tune pictures (scripts/plot_sweep.py, with /usr/bin/python3)
 )
 
 missing=()

@@ -35,3 +35,8 @@ add_test(NAME harness.export_inside_out
 add_test(NAME harness.memory_estimate COMMAND clusterlab run --width 16384 --height 16384 --ao-samples 1024
                                               --out ${CMAKE_CURRENT_BINARY_DIR}/run_memory)
 set_tests_properties(harness.memory_estimate PROPERTIES PASS_REGULAR_EXPRESSION "the run needs about [0-9.]+ GB .*--ignore-memory-estimate runs it anyway" TIMEOUT 20)
+
+# The sweep pictures (scripts/plot_sweep.py) on synthetic points whose best point is known; skipped without matplotlib.
+add_test(NAME plots.sweep_pictures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep.py
+                                           ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plots)
+set_tests_properties(plots.sweep_pictures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
