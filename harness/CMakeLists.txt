@@ -47,16 +47,19 @@ if(CLUSTERLAB_BUILD_HARNESS)
   add_library(clusterlab_harness STATIC
     src/compare.cpp src/compare_input.cpp src/compare_metrics.cpp src/compare_report.cpp
     src/embree_layer.cpp src/environment.cpp src/images.cpp src/methods.cpp src/metrics.cpp src/pictures.cpp
-    src/interrupt.cpp src/pierce.cpp src/report.cpp src/results_folder.cpp src/run.cpp src/traceable_scene.cpp src/tracing.cpp)
+    src/interrupt.cpp src/pierce.cpp src/report.cpp src/results_folder.cpp src/run.cpp src/traceable_scene.cpp src/tracing.cpp
+    src/sweep_plots.cpp src/tune.cpp src/tune_objective.cpp src/tune_report.cpp)
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
                                                   ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
   target_compile_definitions(clusterlab_harness PRIVATE CLUSTERLAB_GIT_COMMIT="${CLUSTERLAB_GIT_COMMIT}"
                                                         CLUSTERLAB_VERSION="${PROJECT_VERSION}")
   clusterlab_set_warnings(clusterlab_harness)
+  # plot_sweep.py is found in the source tree when no copy sits next to the executable.
+  set_source_files_properties(src/sweep_plots.cpp PROPERTIES COMPILE_DEFINITIONS CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # OpenImageIO's headers are not clean under -Wconversion.
   set_source_files_properties(src/images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-sign-conversion")
 
-  add_executable(clusterlab src/main.cpp src/compare_command.cpp)
+  add_executable(clusterlab src/main.cpp src/compare_command.cpp src/tune_command.cpp)
   target_link_libraries(clusterlab PRIVATE clusterlab_harness CLI11::CLI11)
   clusterlab_set_warnings(clusterlab)
 

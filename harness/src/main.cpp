@@ -4,6 +4,7 @@
 #include "interrupt.hpp"
 #include "methods.hpp"
 #include "run.hpp"
+#include "tune_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -115,6 +116,7 @@ int main(int argc, char** argv)
   addRunCommand(app, options, text);
   app.add_subcommand("scenes", "List the built-in scenes");
   const CompareCommand compare(app);
+  const TuneCommand    tune(app);
 
   try
   {
@@ -126,6 +128,8 @@ int main(int argc, char** argv)
   }
 
   if(const int code = compare.runIfChosen(); code >= 0)
+    return code;
+  if(const int code = tune.runIfChosen(argc, argv); code >= 0)
     return code;
   if(app.got_subcommand("scenes"))
   {

@@ -56,11 +56,17 @@ void removeQuietly(const fs::path& folder)
 
 bool isResultsFolder(const fs::path& folder)
 {
-  std::ifstream file(folder / "run.json");
-  if(!file)
-    return false;
-  const nlohmann::json run = nlohmann::json::parse(file, nullptr, false);
-  return run.is_object() && run.contains("tool") && run["tool"] == "clusterlab";
+  // A run's folder has run.json, a tune's tune.json.
+  for(const char* name : {"run.json", "tune.json"})
+  {
+    std::ifstream file(folder / name);
+    if(!file)
+      continue;
+    const nlohmann::json run = nlohmann::json::parse(file, nullptr, false);
+    if(run.is_object() && run.contains("tool") && run["tool"] == "clusterlab")
+      return true;
+  }
+  return false;
 }
 
 fs::path makeSiblingFolder(const fs::path& path, const std::string& what)

@@ -4,7 +4,7 @@
 // the destructor removes the temporary folder.
 //
 // The destination is checked before any work: a folder that does not exist
-// or is empty is taken; a previous results folder (its run.json says "tool":
+// or is empty is taken; a previous results folder (its run.json or tune.json says "tool":
 // "clusterlab") is replaced whole at commit (renamed aside, the new one
 // renamed in, the old one deleted); any other folder or a file is refused.
 // Without --out the folder is results/runs/SCENE-TIME, or SCENE-TIME-2, -3,
@@ -42,7 +42,7 @@ private:
   bool                  m_default = false, m_committed = false;
 };
 
-// Whether `folder` holds a run.json written by clusterlab.
+// Whether `folder` holds a run.json or tune.json written by clusterlab.
 bool isResultsFolder(const std::filesystem::path& folder);
 
 // A folder of `path`'s name made beside it: ".NAME.WHAT-XXXXXX" (mkdtemp).

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_pierce.cpp
-                             test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp)
+                             test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp test_tune.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(harness_tests)
@@ -40,3 +40,6 @@ set_tests_properties(harness.memory_estimate PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME plots.sweep_pictures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep.py
                                            ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plots)
 set_tests_properties(plots.sweep_pictures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# clusterlab tune end to end on a small built-in scene: its folder, points and (with matplotlib) pictures.
+add_test(NAME harness.tune_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_small.sh $<TARGET_FILE:clusterlab>
+                                         ${CMAKE_CURRENT_BINARY_DIR}/tune_small)

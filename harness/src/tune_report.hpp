@@ -1,0 +1,30 @@
+// What `clusterlab tune` prints and writes: the summary (the best settings,
+// the gains against the default config and the baselines, a ready-to-paste
+// `clusterlab run` and `nvcluster_Config`) and tune.json.
+#pragma once
+
+#include "tune.hpp"
+
+#include <string>
+
+namespace clusterlab::tune {
+
+// A ready-to-paste `clusterlab run` for `scene` at `settings`, with the
+// trace options of `options` that differ from run's defaults.
+std::string runCommandFor(const std::string& scene, const ClusterSettings& settings, const TuneOptions& options);
+// `nvcluster_Config config{...};` at `settings`: designated initialisers in
+// the struct's order, fields at nvcluster's defaults left out.
+std::string nvclusterInitializer(const ClusterSettings& settings);
+
+// The summary as printed and written to summary.txt.
+std::string tuneSummary(const TuneOptions& options, const TuneOutcome& outcome);
+// tune.json's text: "tool", "kind": "tune", "metric" (the objective, which
+// the pictures take), the knobs, every point with its per-scene figures,
+// the default, the best, the coarse grid's best and the baselines.
+std::string tuneJson(const TuneOptions& options, const TuneOutcome& outcome);
+
+// Writes tune.json and summary.txt into `folder` and prints the summary.
+// Throws std::runtime_error when a file cannot be written.
+void writeTuneReport(const std::string& folder, const TuneOptions& options, const TuneOutcome& outcome);
+
+}  // namespace clusterlab::tune

@@ -1,0 +1,236 @@
+// clusterlab tune: the search on synthetic objectives with known optima, and
+// a real tune of a small built-in scene.
+#include "methods.hpp"
+#include "run.hpp"
+#include "tune.hpp"
+#include "tune_report.hpp"
+#include "tune_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+using namespace clusterlab;
+using namespace clusterlab::tune;
+
+namespace {
+
+const std::vector<Knob> kCostKnobs = tuneKnobs(ClusterSettings{}, false);
+
+// A bowl with its minimum 0 at (u, o), with a cross term so that the axes
+// are not separable.
+std::function<Evaluation(const Point&)> bowl(double u, double o)
+{
+  return [u, o](const Point& p) {
+    const double du = p[0] - u, dv = p[1] - o;
+    return Evaluation{du * du + 2 * dv * dv + 0.1 * du * dv, true};
+  };
+}
+
+const Point& bestPoint(const SearchResult& r)
+{
+  return r.trials.at(r.best).point;
+}
+
+}  // namespace
+
+TEST(TuneSearch, StartsAtTheDefaultThenTheCoarseGrid)
+{
+  const SearchResult r = search(kCostKnobs, 40, bowl(0.4, 0.65));
+  ASSERT_GE(r.trials.size(), 16u);
+  EXPECT_EQ(r.trials[0].point, (Point{0.1, 0.1}));
+  std::set<Point> coarse;
+  for(const Trial& t : r.trials)
+    if(t.round == 0)
+      coarse.insert(t.point);
+  EXPECT_EQ(coarse.size(), 16u);  // {0, 0.1, 0.3, 1} squared, the default among them
+  for(double u : {0.0, 0.1, 0.3, 1.0})
+    for(double o : {0.0, 0.1, 0.3, 1.0})
+      EXPECT_TRUE(coarse.count(Point{u, o})) << u << ", " << o;
+  EXPECT_LE(r.trials.size(), 40u);
+}
+
+TEST(TuneSearch, FindsTheKnownOptimumOfASyntheticObjective)
+{
+  // Within the default budget, an optimum off the coarse grid, on the 0.005 lattice.
+  SearchResult r = search(kCostKnobs, 40, bowl(0.035, 0.005));
+  EXPECT_EQ(bestPoint(r), (Point{0.035, 0.005}));
+  EXPECT_EQ(r.trials[r.best].evaluation.value, 0.0);
+  // With room, an optimum inside a coarse cell is reached exactly.
+  r = search(kCostKnobs, 500, bowl(0.255, 0.8));
+  EXPECT_NEAR(bestPoint(r)[0], 0.255, 1e-12);
+  EXPECT_NEAR(bestPoint(r)[1], 0.8, 1e-12);
+  // Beyond the coarse grid's largest value the search extends by doubling.
+  r = search(kCostKnobs, 500, bowl(2.5, 0.05));
+  EXPECT_NEAR(bestPoint(r)[0], 2.5, 0.011);
+  EXPECT_NEAR(bestPoint(r)[1], 0.05, 0.011);
+  // At the default the search stops after rounds that improve nothing.
+  r = search(kCostKnobs, 500, bowl(0.1, 0.1));
+  EXPECT_EQ(r.best, 0u);
+  EXPECT_EQ(r.stopped, "no improvement");
+}
+
+TEST(TuneSearch, NeverWorseThanTheCoarseGridAndDeterministic)
+{
+  for(const auto& [u, o] : std::vector<std::pair<double, double>>{{0.4, 0.65}, {0.7, 0.0}, {5.0, 5.0}})
+  {
+    const SearchResult a = search(kCostKnobs, 40, bowl(u, o)), b = search(kCostKnobs, 40, bowl(u, o));
+    ASSERT_EQ(a.trials.size(), b.trials.size());
+    for(size_t i = 0; i < a.trials.size(); ++i)
+      EXPECT_EQ(a.trials[i].point, b.trials[i].point);
+    for(const Trial& t : a.trials)
+      EXPECT_LE(a.trials[a.best].evaluation.value, t.evaluation.value);
+    EXPECT_LE(a.trials[a.best].evaluation.value, a.trials[a.coarseBest].evaluation.value);
+    EXPECT_LT(a.trials[a.best].evaluation.value, a.trials[a.coarseBest].evaluation.value) << u << ", " << o;
+  }
+}
+
+TEST(TuneSearch, InfeasiblePointsAreNeverBestAndTheBudgetHolds)
+{
+  // The unconstrained optimum (0.3, 0.3) is forbidden: anything with u > 0.2 is.
+  auto constrained = [](const Point& p) {
+    Evaluation e = bowl(0.3, 0.3)(p);
+    e.feasible   = p[0] <= 0.2;
+    return e;
+  };
+  const SearchResult r = search(kCostKnobs, 30, constrained);
+  EXPECT_EQ(r.trials.size(), 30u);
+  EXPECT_EQ(r.stopped, "budget");
+  EXPECT_TRUE(r.trials[r.best].evaluation.feasible);
+  EXPECT_NEAR(bestPoint(r)[0], 0.2, 1e-12);
+  for(size_t budget : {1u, 5u})
+    EXPECT_EQ(search(kCostKnobs, budget, constrained).trials.size(), budget);
+}
+
+TEST(TuneSearch, SizesAreWholeNumbersWithinTheirRange)
+{
+  const std::vector<Knob> knobs = tuneKnobs(ClusterSettings{}, true);
+  ASSERT_EQ(knobs.size(), 3u);
+  const SearchResult r = search(knobs, 80, [](const Point& p) {
+    const double d = p[2] - 200;
+    return Evaluation{d * d + p[0] + p[1], true};
+  });
+  for(const Trial& t : r.trials)
+  {
+    EXPECT_EQ(t.point[2], std::round(t.point[2]));
+    EXPECT_GE(t.point[2], 8);
+    EXPECT_LE(t.point[2], 1024);
+  }
+  EXPECT_NEAR(bestPoint(r)[2], 200, 8);
+  const ClusterSettings s = settingsAt(ClusterSettings{}, knobs, Point{0.2, 0.3, 64});
+  EXPECT_EQ(s.maxSize, 64u);
+  EXPECT_EQ(s.minSize, 16u);  // 32 of 128: a quarter
+  EXPECT_FLOAT_EQ(s.underfill, 0.2f);
+  EXPECT_FLOAT_EQ(s.overlap, 0.3f);
+}
+
+TEST(Tune, GeometricMeanOfRatios)
+{
+  EXPECT_DOUBLE_EQ(geometricMeanRatio({2.0}, {4.0}), 0.5);
+  EXPECT_NEAR(geometricMeanRatio({1.0, 4.0}, {1.0, 1.0}), 2.0, 1e-12);
+  EXPECT_NEAR(geometricMeanRatio({0.5, 2.0}, {1.0, 1.0}), 1.0, 1e-12);
+  EXPECT_THROW(geometricMeanRatio({1.0}, {0.0}), std::runtime_error);
+  EXPECT_THROW(geometricMeanRatio({NAN}, {1.0}), std::runtime_error);
+}
+
+TEST(Tune, PasteableOutputs)
+{
+  ClusterSettings s;
+  s.underfill = 0.25f;
+  s.overlap   = 0.175f;
+  TuneOptions options;
+  options.run.trace.width = 320;
+  EXPECT_EQ(runCommandFor("../shared/scenes/bunny.glb", s, options),
+            "clusterlab run --scene ../shared/scenes/bunny.glb --min-size 32 --max-size 128 --underfill 0.25 "
+            "--overlap 0.175 --width 320");
+  EXPECT_EQ(runCommandFor("my scene.glb", s, options).substr(0, 38), "clusterlab run --scene 'my scene.glb' ");
+  EXPECT_EQ(nvclusterInitializer(s), "nvcluster_Config config{.minClusterSize = 32u, .maxClusterSize = 128u, "
+                                     ".costUnderfill = 0.25f, .costOverlap = 0.175f};");
+  s.underfill = 0.0f;
+  EXPECT_NE(nvclusterInitializer(s).find(".costUnderfill = 0.0f,"), std::string::npos);
+  s.maxVertices = 64;
+  EXPECT_NE(nvclusterInitializer(s).find(".maxClusterSize = 128u, .maxClusterVertices = 64u, .costUnderfill"),
+            std::string::npos);
+}
+
+TEST(Tune, RefusesBadOptions)
+{
+  const std::vector<std::pair<std::string, void (*)(TuneOptions&)>> cases{
+      {"--scene lists no scene", [](TuneOptions& o) { o.scenes.clear(); }},
+      {"--scene lists 'city' twice",
+       [](TuneOptions& o) {
+         o.scenes = {"city", "terrain", "city"};
+       }},
+      {"unknown --objective 'ao_ratio'", [](TuneOptions& o) { o.objective = "ao_ratio"; }},
+      {"--budget must be 1 to 10000 (got 0)", [](TuneOptions& o) { o.budget = 0; }},
+      {"--max-clusters-ratio must be", [](TuneOptions& o) { o.maxClustersRatio = NAN; }},
+      {"--width must be 1 to 16384 (got 0)", [](TuneOptions& o) { o.run.trace.width = 0; }},
+  };
+  for(const auto& [message, change] : cases)
+  {
+    TuneOptions o;
+    o.run.triangles = 2000;
+    change(o);
+    try
+    {
+      validateTuneOptions(o);
+      ADD_FAILURE() << "accepted: " << message;
+    }
+    catch(const std::runtime_error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A real tune: a small built-in scene at a tiny image. The best is never
+// worse than any coarse point, the default is the first point with score 1,
+// every point reached the sink, and the best settings measured again give
+// the same objective.
+TEST(Tune, RealSceneNeverWorseThanItsCoarseGrid)
+{
+  TuneOptions options;
+  options.scenes         = {"city"};
+  options.run.triangles  = 3000;
+  options.run.trace      = {48, 36, 2, 0.1f, 2, false, false};
+  options.budget         = 24;
+  size_t            sunk = 0;
+  std::string       lastMethod;
+  const TuneOutcome outcome =
+      tuneScenes(options, [&](const std::string& scene, const MethodResult& r, const FlatFigures&) {
+        EXPECT_EQ(scene, "city");
+        ++sunk;
+        lastMethod = r.method;
+      });
+  ASSERT_FALSE(outcome.points.empty());
+  EXPECT_LE(outcome.points.size(), 24u);
+  EXPECT_EQ(sunk, outcome.points.size() + 2);  // and morton and index
+  EXPECT_EQ(lastMethod, "index");
+  EXPECT_DOUBLE_EQ(outcome.points[0].evaluation.value, 1.0);
+  EXPECT_FLOAT_EQ(outcome.points[0].settings.underfill, 0.1f);
+  EXPECT_FLOAT_EQ(outcome.points[0].settings.overlap, 0.1f);
+  ASSERT_NE(outcome.best, kNone);
+  const TunePoint& best = outcome.points[outcome.best];
+  for(const TunePoint& p : outcome.points)
+  {
+    if(p.round == 0)
+    {
+      EXPECT_LE(best.evaluation.value, p.evaluation.value);
+    }
+  }
+  EXPECT_LE(best.evaluation.value, outcome.points[outcome.coarseBest].evaluation.value);
+  EXPECT_NEAR(best.evaluation.value, best.scenes[0].objective / outcome.points[0].scenes[0].objective, 1e-12);
+
+  RunOptions run = options.run;
+  run.scene      = "city";
+  run.images     = false;
+  run.cluster    = best.settings;
+  const ThreadLimit   limit(2);
+  const PreparedScene scene = prepareScene(run);
+  EmbreeDevice        device(2, "");
+  const FlatReference flat  = measureFlat(device, scene, run.trace, false);
+  const MethodResult  again = measureMethod(device, scene, flat, *findMethod("clusterlib"), run);
+  EXPECT_DOUBLE_EQ(objectiveValue(again, options.objective), best.scenes[0].objective);
+}
