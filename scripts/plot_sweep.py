@@ -272,9 +272,15 @@ def draw_line(plt, folder, scene, method, points, knob, metric, fixed, all_point
     axes.plot([positions[best]], [ys[best]], "*", color="red", markersize=14, label=f"best {format_value(ys[best])}")
     baselines = baseline_values(all_points, scene, fixed, metric) if method not in BASELINES else []
     styles = ("--", ":", "-.", (0, (5, 1)))
+    # A baseline more than 4 times off the curve (index on a scanned mesh:
+    # hundreds of boxes per ray) would flatten it: the legend names it.
+    low, high = min(ys), max(ys)
     for i, line in enumerate(baselines):
-        axes.axhline(line["value"], linestyle=styles[i % len(styles)], color=f"C{(i + 1) % 10}",
-                     label=f"{line['label']} {format_value(line['value'])}")
+        text = f"{line['label']} {format_value(line['value'])}"
+        if low <= 0 or low / 4 <= line["value"] <= high * 4:
+            axes.axhline(line["value"], linestyle=styles[i % len(styles)], color=f"C{(i + 1) % 10}", label=text)
+        else:
+            axes.plot([], [], " ", label=text + " (off the scale)")
     if not numeric:
         axes.set_xticks(positions, [format_knob(x) for x in xs])
     axes.set_xlabel(knob)
@@ -323,10 +329,16 @@ def draw_pareto(plt, folder, scene, points, metric):
         if mine:
             axes.scatter([pairs[i][0] for i in mine], [pairs[i][1] for i in mine], marker=markers[method], s=50,
                          edgecolors="black", label=method, zorder=3)
+    values = [y for _, y in pairs]
+    # A baseline far off (index on a scanned mesh: hundreds of boxes per ray)
+    # would flatten every other point onto one line.
+    logarithmic = min(values) > 0 and max(values) > 20 * min(values)
+    if logarithmic:
+        axes.set_yscale("log")
     axes.set_xlabel("cluster count [clusters]")
     axes.set_ylabel(axis_label(metric))
-    axes.set_title(title(scene, "every method", metric) + f"\n{len(chosen)} points, {len(front)} on the front",
-                   fontsize=9)
+    axes.set_title(title(scene, "every method", metric) + f"\n{len(chosen)} points, {len(front)} on the front" +
+                   (", log scale" if logarithmic else ""), fontsize=9)
     axes.legend(fontsize=7)
     axes.grid(alpha=0.3)
     name = f"pareto-{slug(scene)}-{slug(metric)}.png"
@@ -334,6 +346,7 @@ def draw_pareto(plt, folder, scene, points, metric):
     figure.savefig(os.path.join(folder, name), dpi=90)
     plt.close(figure)
     return {"kind": "pareto", "file": name, "scene": scene, "metric": metric, "points": len(chosen),
+            "log_scale": logarithmic,
             "front": [{"method": chosen[i]["method"], "config": chosen[i]["config"], "cluster_count": pairs[i][0],
                        "value": pairs[i][1]} for i in front]}
 
