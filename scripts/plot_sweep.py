@@ -142,9 +142,25 @@ def sort_values(values):
     return sorted(values, key=str)
 
 
+def determines(points, a, b):
+    """Whether knob a's value fixes knob b's across the points."""
+    seen = {}
+    for p in points:
+        key, value = json.dumps(p["config"].get(a)), json.dumps(p["config"].get(b))
+        if seen.setdefault(key, value) != value:
+            return False
+    return True
+
+
 def varying_knobs(points):
+    """The config keys with more than one value, in KNOB_ORDER; of two that
+    move together (tune --tune-sizes keeps min_size a fixed fraction of
+    max_size) only the later one, which would otherwise give heatmaps of a
+    diagonal."""
     knobs = sorted({k for p in points for k in p["config"]}, key=knob_key)
-    return [k for k in knobs if len({json.dumps(p["config"].get(k)) for p in points}) > 1]
+    knobs = [k for k in knobs if len({json.dumps(p["config"].get(k)) for p in points}) > 1]
+    return [k for i, k in enumerate(knobs)
+            if not any(determines(points, k, j) and determines(points, j, k) for j in knobs[i + 1:])]
 
 
 def best_point(points, metric, direction):

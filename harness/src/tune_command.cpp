@@ -100,7 +100,8 @@ TuneCommand::TuneCommand(CLI::App& app)
                    "(0: no bound)")
       ->capture_default_str();
   command_->add_flag("--tune-sizes", o.tuneSizes,
-                     "Also tune max_size (coarse: half, given, twice; min_size keeps its ratio to it)");
+                     "Also tune max_size (coarse: half, given, twice; min_size keeps its ratio to it). The objectives "
+                     "count cluster boxes only, so smaller clusters look better: bound with --max-clusters-ratio");
   addRunOptions(*command_, o.run, text_->adjacency);
   command_->add_option("--out", text_->out,
                        "Results folder (default: results/runs/tune-SCENE-TIME); if it exists, empty or a previous "

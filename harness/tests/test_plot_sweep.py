@@ -135,6 +135,16 @@ class PlotSweep(unittest.TestCase):
         morton = [p for p in plots["plots"] if p["kind"] == "line" and p["method"] == "morton"]
         self.assertEqual([(m["knob"], m["x"], m["y"]) for m in morton], [("max_size", [64, 128], [0.6, 0.75])])
 
+    def test_knobs_that_move_together_are_one_knob(self):
+        # min_size a quarter of max_size, as tune --tune-sizes makes them: one line over max_size, no heatmap.
+        folder = os.path.join(WORKDIR, "tied")
+        write_points(folder, [point("tied", "clusterlib", {"min_size": m // 4, "max_size": m, "cost_underfill": 0.1},
+                                    float(m), 10 * m) for m in (32, 64, 128, 256)])
+        self.assertEqual(run(folder).returncode, 0)
+        with open(os.path.join(folder, "plots.json"), encoding="utf-8") as file:
+            plots = json.load(file)["plots"]
+        self.assertEqual([(p["kind"], p.get("knob")) for p in plots], [("line", "max_size"), ("pareto", None)])
+
     def test_metric_of_sweep_json_is_the_default(self):
         folder = os.path.join(WORKDIR, "sweep_metric")
         write_points(folder, line_points())
