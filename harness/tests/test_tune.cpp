@@ -2,6 +2,7 @@
 // a real tune of a small built-in scene.
 #include "methods.hpp"
 #include "run.hpp"
+#include "sweep_plots.hpp"
 #include "tune.hpp"
 #include "tune_report.hpp"
 #include "tune_search.hpp"
@@ -233,4 +234,15 @@ TEST(Tune, RealSceneNeverWorseThanItsCoarseGrid)
   const FlatReference flat  = measureFlat(device, scene, run.trace, false);
   const MethodResult  again = measureMethod(device, scene, flat, *findMethod("clusterlib"), run);
   EXPECT_DOUBLE_EQ(objectiveValue(again, options.objective), best.scenes[0].objective);
+}
+
+// The pictures' runner finds the script and reports a failure as false with a line saying so, no throw.
+TEST(SweepPlots, FindsTheScriptAndFailsSoftly)
+{
+  EXPECT_NE(plotScriptPath().find("plot_sweep.py"), std::string::npos);
+  testing::internal::CaptureStderr();
+  EXPECT_FALSE(drawSweepPlots("/no/such/folder", "pierced_per_ao_ray"));
+  const std::string said = testing::internal::GetCapturedStderr();
+  EXPECT_NE(said.find("clusterlab: pictures skipped: "), std::string::npos) << said;
+  EXPECT_EQ(said.back(), '\n');
 }
