@@ -167,6 +167,8 @@ std::string nvclusterInitializer(const ClusterSettings& s)
   text += "};";
   if(s.adjacency != none.adjacency || s.maxVertices != 0)
     text += "  // with connections from nvcluster::makeTriangleConnections (" + adjacencyName(s.adjacency) + ")";
+  else
+    text += "  // C++20; in C, start from nvcluster_defaultConfig() and set these fields";
   return text;
 }
 

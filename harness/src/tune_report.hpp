@@ -13,7 +13,8 @@ namespace clusterlab::tune {
 // trace options of `options` that differ from run's defaults.
 std::string runCommandFor(const std::string& scene, const ClusterSettings& settings, const TuneOptions& options);
 // `nvcluster_Config config{...};` at `settings`: designated initialisers in
-// the struct's order, fields at nvcluster's defaults left out.
+// the struct's order (C++20), fields at nvcluster's defaults left out, and a
+// comment for C users, whose omitted fields would be zero instead.
 std::string nvclusterInitializer(const ClusterSettings& settings);
 
 // The summary as printed and written to summary.txt.

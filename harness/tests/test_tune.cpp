@@ -8,6 +8,7 @@
 #include "tune_search.hpp"
 
 #include <gtest/gtest.h>
+#include <nvcluster/nvcluster.h>
 
 #include <cmath>
 #include <set>
@@ -147,8 +148,21 @@ TEST(Tune, PasteableOutputs)
             "clusterlab run --scene ../shared/scenes/bunny.glb --min-size 32 --max-size 128 --underfill 0.25 "
             "--overlap 0.175 --width 320");
   EXPECT_EQ(runCommandFor("my scene.glb", s, options).substr(0, 38), "clusterlab run --scene 'my scene.glb' ");
-  EXPECT_EQ(nvclusterInitializer(s), "nvcluster_Config config{.minClusterSize = 32u, .maxClusterSize = 128u, "
-                                     ".costUnderfill = 0.25f, .costOverlap = 0.175f};");
+  const std::string initializer = nvclusterInitializer(s);
+  EXPECT_EQ(initializer.substr(0, initializer.find("};") + 2),
+            "nvcluster_Config config{.minClusterSize = 32u, .maxClusterSize = 128u, .costUnderfill = 0.25f, "
+            ".costOverlap = 0.175f};");
+  EXPECT_NE(initializer.find("// C++20; in C, start from nvcluster_defaultConfig()"), std::string::npos);
+  {
+    // The same text as code: it compiles, and the fields left out keep nvcluster's defaults.
+    nvcluster_Config config{
+        .minClusterSize = 32u, .maxClusterSize = 128u, .costUnderfill = 0.25f, .costOverlap = 0.175f};
+    const nvcluster_Config byDefault = nvcluster_defaultConfig();
+    EXPECT_EQ(config.maxClusterVertices, byDefault.maxClusterVertices);
+    EXPECT_EQ(config.itemVertexCount, byDefault.itemVertexCount);
+    EXPECT_EQ(config.preSplitThreshold, byDefault.preSplitThreshold);
+    EXPECT_EQ(config.costUnderfill, 0.25f);
+  }
   s.underfill = 0.0f;
   EXPECT_NE(nvclusterInitializer(s).find(".costUnderfill = 0.0f,"), std::string::npos);
   s.maxVertices = 64;
