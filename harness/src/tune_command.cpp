@@ -2,6 +2,7 @@
 
 #include "interrupt.hpp"
 #include "tune.hpp"
+#include "views.hpp"
 
 #include <cstdio>
 #include <optional>
@@ -11,9 +12,10 @@ namespace clusterlab {
 
 struct TuneCommand::Text
 {
-  tune::TuneOptions options;
-  std::string       adjacency;
-  std::string       out;
+  tune::TuneOptions        options;
+  std::string              adjacency;
+  std::vector<std::string> cameras;
+  std::string              out;
 };
 
 namespace {
@@ -36,7 +38,7 @@ std::string adjacencyList()
 
 // The run options a tune shares with `clusterlab run`: the sizes and knobs
 // of the default config, the image and rays of every point, Embree.
-void addRunOptions(CLI::App& c, RunOptions& o, std::string& adjacency)
+void addRunOptions(CLI::App& c, RunOptions& o, std::string& adjacency, std::vector<std::string>& cameras)
 {
   using namespace limits;
   c.add_option("--triangles", o.triangles, "Triangle budget of a built-in scene" + range(kMinTriangles, kMaxTriangles))
@@ -53,8 +55,12 @@ void addRunOptions(CLI::App& c, RunOptions& o, std::string& adjacency)
   c.add_option("--adjacency", adjacency, "Connection weights: " + adjacencyList())->capture_default_str();
   c.add_option("--width", o.trace.width, "Image width" + range(1u, kMaxImageSide))->capture_default_str();
   c.add_option("--height", o.trace.height, "Image height" + range(1u, kMaxImageSide))->capture_default_str();
-  c.add_option("--views", o.views, "Automatic views" + range(1u, kMaxViews) + " (glTF cameras when the file has them)")
+  c.add_option("--views", o.views,
+               "Automatic views" + range(1u, kMaxViews) +
+                   ": 1 oblique, 2 + front, 3 + top; without it a glTF file's own cameras are used when it has any")
       ->capture_default_str();
+  c.add_option("--camera", cameras,
+               "A view to trace instead, as run.json records it: ex,ey,ez,tx,ty,tz,ux,uy,uz,fovy_deg; repeatable");
   c.add_option("--ao-samples", o.trace.aoSamples, "AO rays per primary hit" + range(0u, kMaxAoSamples))
       ->capture_default_str();
   c.add_option("--ao-distance", o.trace.aoDistance,
@@ -102,7 +108,7 @@ TuneCommand::TuneCommand(CLI::App& app)
   command_->add_flag("--tune-sizes", o.tuneSizes,
                      "Also tune max_size (coarse: half, given, twice; min_size keeps its ratio to it). The objectives "
                      "count cluster boxes only, so smaller clusters look better: bound with --max-clusters-ratio");
-  addRunOptions(*command_, o.run, text_->adjacency);
+  addRunOptions(*command_, o.run, text_->adjacency, text_->cameras);
   command_->add_option("--out", text_->out,
                        "Results folder (default: results/runs/tune-SCENE-TIME); if it exists, empty or a previous "
                        "results folder, which is replaced");
@@ -116,7 +122,10 @@ int TuneCommand::runIfChosen(int argc, char** argv) const
   tune::TuneOptions options = text_->options;
   try
   {
-    options.run.trianglesGiven               = command_->count("--triangles") > 0;
+    options.run.trianglesGiven = command_->count("--triangles") > 0;
+    options.run.viewsGiven     = command_->count("--views") > 0;
+    for(const std::string& camera : text_->cameras)
+      options.run.cameras.push_back(parseCamera(camera));
     const std::optional<Adjacency> adjacency = parseAdjacency(text_->adjacency);
     if(!adjacency)
       throw std::runtime_error("unknown --adjacency '" + text_->adjacency + "' (" + adjacencyList() + ")");

@@ -1,6 +1,7 @@
 #include "tune_report.hpp"
 
 #include "environment.hpp"
+#include "views.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -141,7 +142,10 @@ std::string runCommandFor(const std::string& scene, const ClusterSettings& s, co
     command += " --triangles " + std::to_string(run.triangles);
   command += optionIfChanged("width", run.trace.width, byDefault.trace.width);
   command += optionIfChanged("height", run.trace.height, byDefault.trace.height);
-  command += optionIfChanged("views", run.views, byDefault.views);
+  if(run.viewsGiven)
+    command += " --views " + std::to_string(run.views);
+  for(const Camera& camera : run.cameras)
+    command += " --camera " + cameraText(camera);
   command += optionIfChanged("ao-samples", run.trace.aoSamples, byDefault.trace.aoSamples);
   command += optionIfChanged("ao-distance", run.trace.aoDistance, byDefault.trace.aoDistance);
   command += optionIfChanged("threads", run.trace.threads, byDefault.trace.threads);

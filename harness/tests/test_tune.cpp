@@ -148,6 +148,9 @@ TEST(Tune, PasteableOutputs)
             "clusterlab run --scene ../shared/scenes/bunny.glb --min-size 32 --max-size 128 --underfill 0.25 "
             "--overlap 0.175 --width 320");
   EXPECT_EQ(runCommandFor("my scene.glb", s, options).substr(0, 38), "clusterlab run --scene 'my scene.glb' ");
+  options.run.viewsGiven = true;
+  options.run.views      = 2;
+  EXPECT_NE(runCommandFor("city", s, options).find(" --width 320 --views 2"), std::string::npos);
   const std::string initializer = nvclusterInitializer(s);
   EXPECT_EQ(initializer.substr(0, initializer.find("};") + 2),
             "nvcluster_Config config{.minClusterSize = 32u, .maxClusterSize = 128u, .costUnderfill = 0.25f, "
