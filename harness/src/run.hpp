@@ -53,6 +53,10 @@ struct RunOptions
 // std::runtime_error with a one-line reason.
 std::string runClusterlab(const RunOptions& options);
 
+// Text shown before the stages' progress messages on a terminal (a sweep's
+// points done and time left); empty: none.
+void setProgressPrefix(const std::string& prefix);
+
 // Limits every parallel step (clustering, builds, tracing) to `threads`
 // while it lives; 0: no limit. runClusterlab holds one; a caller of the
 // stages holds its own.
@@ -224,7 +228,7 @@ struct RunRecord
   TraceSettings             trace;
   int                       threads = 0;  // what the run's parallel steps could use (usedThreads)
   std::string               sceneName, sceneSource, cameraSource;  // PreparedScene's
-  uint32_t                  triangles = 0;
+  uint32_t                  triangles = 0, triangleBudget = 0;     // the budget: built-in scenes only, else 0
   size_t                    vertices = 0, views = 0;
   std::vector<Camera>       cameras;       // every view's, in order
   std::vector<double>       hitFractions;  // per view: the primary rays that hit (flat)

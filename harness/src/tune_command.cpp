@@ -66,7 +66,8 @@ void addRunOptions(CLI::App& c, RunOptions& o, std::string& adjacency, std::vect
   c.add_option("--ao-distance", o.trace.aoDistance,
                "AO ray length, fraction of the diagonal" + range(0.0f, kMaxAoDistance))
       ->capture_default_str();
-  c.add_flag("--packets", o.trace.packets, "Trace in packets of 4 rays (changes only the timing)");
+  c.add_option("--packets", o.trace.packets, "Rays traced together: 1, 4, 8 or 16 (changes only the timing)")
+      ->capture_default_str();
   c.add_option("--threads", o.trace.threads, "Threads, 0: all" + range(0, kMaxThreads))->capture_default_str();
   c.add_option("--embree-config", o.embreeConfig, "Appended to Embree's device configuration, e.g. isa=sse4.2");
   c.add_flag("--ignore-memory-estimate", o.ignoreMemoryEstimate, "Run even when the estimate exceeds the memory");

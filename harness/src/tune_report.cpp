@@ -149,8 +149,7 @@ std::string runCommandFor(const std::string& scene, const ClusterSettings& s, co
   command += optionIfChanged("ao-samples", run.trace.aoSamples, byDefault.trace.aoSamples);
   command += optionIfChanged("ao-distance", run.trace.aoDistance, byDefault.trace.aoDistance);
   command += optionIfChanged("threads", run.trace.threads, byDefault.trace.threads);
-  if(run.trace.packets)
-    command += " --packets";
+  command += optionIfChanged("packets", run.trace.packets, byDefault.trace.packets);
   if(!run.embreeConfig.empty())
     command += " --embree-config " + shellQuote(run.embreeConfig);
   return command;

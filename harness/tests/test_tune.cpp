@@ -210,11 +210,14 @@ TEST(Tune, RefusesBadOptions)
 TEST(Tune, RealSceneNeverWorseThanItsCoarseGrid)
 {
   TuneOptions options;
-  options.scenes         = {"city"};
-  options.run.triangles  = 3000;
-  options.run.trace      = {48, 36, 2, 0.1f, 2, false, false};
-  options.budget         = 24;
-  size_t            sunk = 0;
+  options.scenes              = {"city"};
+  options.run.triangles       = 3000;
+  options.run.trace.width     = 48;
+  options.run.trace.height    = 36;
+  options.run.trace.aoSamples = 2;
+  options.run.trace.threads   = 2;
+  options.budget              = 24;
+  size_t            sunk      = 0;
   std::string       lastMethod;
   const TuneOutcome outcome =
       tuneScenes(options, [&](const std::string& scene, const MethodResult& r, const FlatFigures&) {
