@@ -22,6 +22,7 @@ packages=(
   jq                    # tests: sweep records compared field by field
   clang-14              # the libFuzzer targets (scripts/build.sh fuzz)
   libclang-rt-14-dev    # libFuzzer and the sanitizer runtimes for clang-14
+  python3-matplotlib    # sweep and tune pictures (scripts/plot_sweep.py, with /usr/bin/python3)
 )
 
 missing=()

@@ -6,6 +6,7 @@
 #include "run.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
+#include "tune_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -31,6 +32,7 @@ int main(int argc, char** argv)
   const MergeCommand merge(app);
   app.add_subcommand("scenes", "List the built-in scenes");
   const CompareCommand compare(app);
+  const TuneCommand    tune(app);
 
   try
   {
@@ -48,6 +50,8 @@ int main(int argc, char** argv)
   if(const int code = sweep.runIfChosen(argc, argv); code >= 0)
     return code;
   if(const int code = merge.runIfChosen(argc, argv); code >= 0)
+    return code;
+  if(const int code = tune.runIfChosen(argc, argv); code >= 0)
     return code;
   if(app.got_subcommand("scenes"))
   {

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(harness_tests test_structures.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp
                              test_pierce.cpp test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp
-                             test_sweep.cpp)
+                             test_sweep.cpp test_tune.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(harness_tests)
@@ -70,3 +70,10 @@ if(NOT CLUSTERLAB_SANITIZE AND NOT CLUSTERLAB_TSAN)
                    --ao-samples 1 --views 1 --no-images --out ${CMAKE_CURRENT_BINARY_DIR}/scale_4m)
   set_tests_properties(harness.scale_4m PROPERTIES TIMEOUT 600)
 endif()
+# The sweep pictures (scripts/plot_sweep.py) on synthetic points whose best point is known; skipped without matplotlib.
+add_test(NAME plots.sweep_pictures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep.py
+                                           ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plots)
+set_tests_properties(plots.sweep_pictures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# clusterlab tune end to end on a small built-in scene: its folder, points and (with matplotlib) pictures.
+add_test(NAME harness.tune_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_small.sh $<TARGET_FILE:clusterlab>
+                                         ${CMAKE_CURRENT_BINARY_DIR}/tune_small)
