@@ -37,6 +37,10 @@ json conditionsOf(const json& run)
 {
   json conditions = run.contains("settings") ? run["settings"] : json::object();
   conditions.erase("embree_config");  // changes Embree's visits only
+  if(conditions.contains("cameras") && conditions["cameras"].is_array())
+    for(json& camera : conditions["cameras"])
+      if(camera.is_object())
+        camera.erase("hit_fraction");  // measured, not a condition of the measurement
   if(run.contains("scene") && run["scene"].is_object() && run["scene"].contains("triangles"))
     conditions["triangles"] = run["scene"]["triangles"];
   return conditions;

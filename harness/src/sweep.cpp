@@ -3,6 +3,7 @@
 #include "interrupt.hpp"
 #include "report.hpp"
 #include "sweep_folder.hpp"
+#include "sweep_plots.hpp"
 #include "sweep_points.hpp"
 #include "sweep_sheet.hpp"
 #include "sweep_summary.hpp"
@@ -308,7 +309,10 @@ std::string runSweep(const SweepOptions& o)
     throw;
   }
   finishSweep(o, state, sweep, secondsSince(start));
-  // plots: drawSweepPlots(o.base.out, o.metric);
+  // The plots of the whole grid (plot_sweep.py): unsharded sweeps, as the
+  // sheets; a merged folder gets them from `sweep --resume` on it.
+  if(o.base.images && o.shard.count == 1)
+    drawSweepPlots(o.base.out, o.metric);
   return o.base.out;
 }
 

@@ -17,6 +17,10 @@ grid=(--scene terrain,city --triangles 3000 --width 32 --height 24 --ao-samples 
 "$clusterlab" sweep "${grid[@]}" --out whole > whole.txt || fail "the unsharded sweep failed"
 [ "$(wc -l < whole/points.jsonl)" -eq 10 ] || fail "expected 10 points (2 scenes x (4 clusterlib + 1 morton))"
 test -s whole/sheet_terrain_clusterlib.png || fail "no comparison sheet"
+# The grid's plots (scripts/plot_sweep.py) when Debian's python3 has matplotlib.
+if /usr/bin/python3 -c 'import matplotlib' 2> /dev/null; then
+  [ "$(jq '[.plots[]?] | length' whole/plots.json)" -gt 0 ] || fail "the sweep drew no plots"
+fi
 [ "$(jq -r .status whole/sweep.json)" = complete ] || fail "sweep.json is not complete"
 parallel -j 2 "$clusterlab" sweep "${grid[@]}" --no-images --shard {}/3 --out shards/{} '>' shards-{}.txt ::: 0 1 2 \
   || fail "a shard failed under GNU parallel"
@@ -53,5 +57,8 @@ refuse "damaged record" shards/0 damaged shards/2
 "$clusterlab" sweep "${grid[@]}" --resume --out merged > resumed.txt || fail "sweep --resume on the merged folder failed"
 grep -q "points measured" resumed.txt && fail "--resume on a complete folder measured points again"
 test -s merged/sheet_city_clusterlib.png || fail "--resume made no sheet"
+if /usr/bin/python3 -c 'import matplotlib' 2> /dev/null; then
+  test -s merged/plots.json || fail "--resume on the merged folder drew no plots"
+fi
 jq -cS "$strip" merged/points.jsonl | diff - merged.records > /dev/null || fail "--resume changed the records"
 echo "sweep_shards: 3 shards under GNU parallel merge into the unsharded sweep; merge refuses bad sets"
