@@ -172,7 +172,7 @@ g "root node listed twice" root_twice.gltf
 g "node with two parents (the same child twice)" two_parents.gltf
 g "node cycle" cycle.gltf
 g "child index out of range" child_range.gltf
-g "glTF camera at 1e30 (--views uses cameras)" camera_far.gltf
+g "glTF camera at 1e30 (every camera of the file is used)" camera_far.gltf
 g "scene scaled to 1e30" far_scale.gltf
 g "scale 1e39 (positions overflow float)" huge_scale.gltf
 g "zero extent (scale 0)" flat_point.gltf
