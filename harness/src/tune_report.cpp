@@ -1,6 +1,8 @@
 #include "tune_report.hpp"
 
 #include "environment.hpp"
+#include "methods.hpp"
+#include "report.hpp"
 #include "views.hpp"
 
 #include <nlohmann/json.hpp>
@@ -57,16 +59,10 @@ std::string settingsText(const ClusterSettings& s)
          std::to_string(s.minSize) + ", max_size " + std::to_string(s.maxSize) + ")";
 }
 
+// A point's settings as clusterlib's config in run.json and points.jsonl.
 json settingsJson(const ClusterSettings& s)
 {
-  return {{"min_size", s.minSize},
-          {"max_size", s.maxSize},
-          {"cost_underfill", s.underfill},
-          {"cost_overlap", s.overlap},
-          {"presplit_threshold", s.presplit},
-          {"max_vertices", s.maxVertices},
-          {"cost_underfill_vertices", s.underfillVertices},
-          {"adjacency", adjacencyName(s.adjacency)}};
+  return configJson(findMethod("clusterlib")->config(s));
 }
 
 json figuresJson(const std::vector<std::string>& names, const std::vector<SceneFigures>& figures)
