@@ -36,7 +36,7 @@ struct MergeCommand::Text
 
 SweepCommand::SweepCommand(CLI::App& app)
     : m_command(app.add_subcommand("sweep", "Measure the cross product of comma-separated knob lists: points.jsonl, "
-                                            "points.csv, sweep.json, comparison sheets")),
+                                            "points.csv, sweep.json, comparison sheets, plots")),
       m_text(std::make_shared<Text>())
 {
   Text& t = *m_text;
