@@ -122,11 +122,14 @@ float sideUnderfillCost(uint32_t m, uint32_t uniqueVertices, float averageCutVer
       guessVertexClusters(float(uniqueVertices), averageCutVertices, float(c.maxClusterVertices));
   if(requiredByItems > requiredByVertices)
     return float(underfillItems(m, c.maxClusterSize)) * c.costUnderfill;
-  const float    k          = std::ceil(requiredByVertices - 1e-6f);
-  const float    perCluster = verticesPerCluster(float(uniqueVertices), averageCutVertices, k);
-  const float    missing    = k * float(c.maxClusterVertices) - perCluster * k + 0.5f;
-  const uint32_t underfill  = missing > 0.0f ? uint32_t(missing) : 0u;
-  return float(underfill) * c.costUnderfillVertices;
+  const float k          = std::ceil(requiredByVertices - 1e-6f);
+  const float perCluster = verticesPerCluster(float(uniqueVertices), averageCutVertices, k);
+  const float missing    = k * float(c.maxClusterVertices) - perCluster * k + 0.5f;
+  // Whole vertices, rounded down as a conversion to an integer would, but in
+  // float: with a limit near 2^32 the count does not fit in 32 bits (the
+  // fuzzer found it: undefined behaviour, 0 in practice).
+  const float underfill = missing > 0.0f ? std::floor(missing) : 0.0f;
+  return underfill * c.costUnderfillVertices;
 }
 
 }  // namespace nvcluster

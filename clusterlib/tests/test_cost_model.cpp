@@ -199,3 +199,16 @@ TEST(CostModel, SideUnderfill)
   // The same side with costUnderfillVertices 0 costs nothing.
   EXPECT_EQ(sideUnderfillCost(100, 289, 17.0f, VertexUnderfillConfig{128, 64, 0.5f, 0.0f}), 0.0f);
 }
+
+TEST(CostModel, SideUnderfillBeyondA32BitCount)
+{
+  // Found by clusterlib_fuzz under UBSan (its reproducer is the seed
+  // harness/fuzz/corpus/clusterlib/crash_vertex_underfill_2_32): a side of 3
+  // vertices whose cuts average 1.7e9 vertices at a limit of 10 misses 2^37
+  // vertices by the closed form, beyond a 32-bit count; converting that to
+  // uint32_t was undefined (0 on x86). Whole vertices in float: 2^37 at 0.5.
+  const VertexUnderfillConfig c{0xffffffffu, 10u, 0.75f, 0.5f};
+  const float                 cost = sideUnderfillCost(1, 3, 1.71798694e9f, c);
+  EXPECT_TRUE(std::isfinite(cost));
+  EXPECT_FLOAT_EQ(cost, 68719476736.0f);
+}
