@@ -31,6 +31,8 @@ set_target_properties(clusterlib PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPEND
 target_include_directories(clusterlib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# common/: headers the library and the harness share privately (tsan_sync.hpp).
+target_include_directories(clusterlib PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 target_compile_definitions(clusterlib PRIVATE NVCLUSTER_BUILDER_COMPILING)
 # The invariant checks of src/debug_assert.hpp: on in the sanitizer build even
 # though it defines NDEBUG (RelWithDebInfo), off in release.

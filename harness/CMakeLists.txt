@@ -73,6 +73,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
     src/tune_report.cpp)
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
                                                   ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
+  target_include_directories(clusterlab_harness PRIVATE ${PROJECT_SOURCE_DIR}/common)
   target_compile_definitions(clusterlab_harness PRIVATE CLUSTERLAB_GIT_COMMIT="${CLUSTERLAB_GIT_COMMIT}"
                                                         CLUSTERLAB_VERSION="${PROJECT_VERSION}")
   clusterlab_set_warnings(clusterlab_harness)

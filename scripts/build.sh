@@ -26,7 +26,7 @@ cmake -S . -B "build/$kind" -G Ninja -DCLUSTERLAB_WERROR=ON "${flags[@]}" > "bui
   || { cat "build-$kind.log"; exit 1; }
 # The TSan build makes only what scripts/tsan-tests.sh runs.
 targets=()
-[ "$kind" = tsan ] && targets=(--target clusterlib_tests clusterlab)
+[ "$kind" = tsan ] && targets=(--target clusterlib_tests tsan_canary clusterlab)
 cmake --build "build/$kind" "${targets[@]}" >> "build-$kind.log" 2>&1 || { tail -50 "build-$kind.log"; exit 1; }
 rm -f "build-$kind.log"
 # The library alone must not need the harness's dependencies.

@@ -2,8 +2,12 @@
 //
 // Every helper takes `parallel`: false runs the work on the calling thread, in
 // order. Callers combine per-chunk results in chunk order, so the output never
-// depends on the thread count or on scheduling.
+// depends on the thread count or on scheduling. The tsan:: calls tell
+// ThreadSanitizer about TBB's hand-offs (common/tsan_sync.hpp); they are empty
+// in other builds.
 #pragma once
+
+#include "tsan_sync.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -25,13 +29,16 @@ template <class Body> void forEachChunk(bool parallel, size_t chunkCount, const 
       body(c);
     return;
   }
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, chunkCount, 1),
-      [&](const tbb::blocked_range<size_t>& r) {
-        for(size_t c = r.begin(); c != r.end(); ++c)
-          body(c);
-      },
-      tbb::simple_partitioner());
+  char join = 0;  // only its address matters
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, chunkCount, 1),
+                    clusterlab::tsan::HandedOff(
+                        [&](const tbb::blocked_range<size_t>& r) {
+                          for(size_t c = r.begin(); c != r.end(); ++c)
+                            body(c);
+                        },
+                        &join),
+                    tbb::simple_partitioner());
+  clusterlab::tsan::acquire(&join);
 }
 
 // One chunk of [0, count) in forEachRange(): [begin, end), the index-th.
@@ -87,19 +94,25 @@ public:
 
   template <class F> void run(F&& f)
   {
-    if(m_parallel)
-      m_group.run(std::forward<F>(f));
-    else
+    if(!m_parallel)
+    {
       f();
+      return;
+    }
+    m_group.run(clusterlab::tsan::HandedOff(std::forward<F>(f), &m_join));
   }
   void wait()
   {
     if(m_parallel)
+    {
       m_group.wait();
+      clusterlab::tsan::acquire(&m_join);
+    }
   }
 
 private:
   bool            m_parallel;
+  char            m_join = 0;  // only its address matters (tsan_sync.hpp)
   tbb::task_group m_group;
 };
 

@@ -31,6 +31,15 @@ if(CLUSTERLAB_BUILD_SCENE_TESTS)
   gtest_discover_tests(clusterlib_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()
 
+# ThreadSanitizer's canary (scripts/tsan-tests.sh): races in our own code
+# must still be reported through the TSan build's edges and suppressions.
+if(CLUSTERLAB_TSAN)
+  add_executable(tsan_canary tsan_canary.cpp)
+  target_include_directories(tsan_canary PRIVATE ${PROJECT_SOURCE_DIR}/common)
+  target_link_libraries(tsan_canary PRIVATE TBB::tbb)
+  clusterlab_set_warnings(tsan_canary)
+endif()
+
 # The header is C: this file is compiled as C99 and builds clusters.
 add_executable(clusterlib_c_test test_c_api.c)
 set_target_properties(clusterlib_c_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF LINKER_LANGUAGE CXX)

@@ -1,8 +1,7 @@
 #include "embree_layer.hpp"
 
+#include "parallel_for.hpp"
 #include "timing.hpp"
-
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cctype>
@@ -313,7 +312,7 @@ ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMes
       m_userData[c] = ClusterUserData{scene, bounds};
     };
     if(parallel)
-      tbb::parallel_for(size_t(0), clusterCount, buildOne);
+      parallelFor(clusterCount, buildOne);
     else
       for(size_t c = 0; c < clusterCount; ++c)
         buildOne(c);

@@ -1,10 +1,8 @@
 #include "tracing.hpp"
 
+#include "parallel_for.hpp"
 #include "timing.hpp"
 #include "vec3.hpp"
-
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -47,7 +45,7 @@ template <class Body> void forEachTileRow(uint32_t width, uint32_t height, int t
 {
   const uint32_t tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
   auto           tiles = [&] {
-    tbb::parallel_for(uint32_t(0), tilesX * tilesY, [&](uint32_t tile) {
+    parallelFor(tilesX * tilesY, [&](uint32_t tile) {
       const uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       const uint32_t x1 = std::min(width, x0 + kTile), y1 = std::min(height, y0 + kTile);
       for(uint32_t y = y0; y < y1; ++y)
@@ -55,10 +53,7 @@ template <class Body> void forEachTileRow(uint32_t width, uint32_t height, int t
     });
   };
   if(threads > 0)
-  {
-    tbb::task_arena arena(threads);
-    arena.execute(tiles);
-  }
+    runInArena(threads, tiles);
   else
     tiles();
 }
