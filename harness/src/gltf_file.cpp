@@ -99,6 +99,8 @@ GltfBytes readGltfFile(const std::filesystem::path& path)
     fail("cannot be read (" + ec.message() + ")");
   if(size > kMaxGltfFileBytes)
     fail("is larger than 4 GiB, the most a glTF file can hold here");
+  if(size == 0)
+    fail("is empty, not a glTF file");
   GltfBytes     file;
   std::ifstream in(path, std::ios::binary);
   file.bytes.resize(size_t(size));

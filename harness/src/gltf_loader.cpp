@@ -96,7 +96,7 @@ bool readFileInsideFolder(std::vector<unsigned char>* out, std::string* err, con
   if(ec || mismatch.first != folder.end())
   {
     if(err)
-      *err = "external file '" + path + "' is outside the glTF file's folder";
+      *err = "is outside the glTF file's folder";  // tinygltf puts the path before it
     return false;
   }
   // Checked before opening: a FIFO would block the open, a directory or a
@@ -442,12 +442,18 @@ struct Loader
   }
 };
 
-// tinygltf's first line of error, without nlohmann's "[json.exception...] " tag.
+// tinygltf's first line of error, without nlohmann's "[json.exception...] "
+// tag, and with tinygltf's "File read error : PATH : REASON" (a file the
+// glTF names) said as "cannot read PATH: REASON".
 std::string firstLine(const std::string& loadError)
 {
   std::string line = loadError.substr(0, loadError.find('\n'));
   if(line.rfind("[json.exception.", 0) == 0 && line.find("] ") != std::string::npos)
     line = line.substr(line.find("] ") + 2);
+  const std::string readError = "File read error : ";
+  if(const size_t reason = line.find(" : ", readError.size());
+     line.rfind(readError, 0) == 0 && reason != std::string::npos)
+    line = "cannot read " + line.substr(readError.size(), reason - readError.size()) + ": " + line.substr(reason + 3);
   return line.empty() ? "not a valid glTF file" : line;
 }
 

@@ -630,7 +630,7 @@ TEST(GltfHostile, FileKindsAreRecognised)
   GltfWriter d = w;
   d.uri        = "buffer_dir";
   fs::create_directories(scratch("buffer_dir"));
-  expectRefused(d.writeGltf("buffer_dir_scene"), "buffer_dir : is a directory");
+  expectRefused(d.writeGltf("buffer_dir_scene"), "buffer_dir: is a directory");
   GltfWriter f = w;
   f.uri        = "buffer_fifo.bin";
   fs::remove(scratch("buffer_fifo.bin"));
@@ -651,6 +651,12 @@ TEST(GltfHostile, FileKindsAreRecognised)
   EXPECT_EQ(loadTriangles(fifoScene, error), size_t(-1));
   done = true;
   unblock.join();
-  EXPECT_EQ(error.rfind(fifoScene + ": ", 0), 0u) << error;
-  EXPECT_NE(error.find("buffer_fifo.bin : is a FIFO"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind(fifoScene + ": cannot read ", 0), 0u) << error;
+  EXPECT_NE(error.find("buffer_fifo.bin: is a FIFO"), std::string::npos) << error;
+  EXPECT_EQ(error.find("File read error"), std::string::npos) << "tinygltf's wording: " << error;
+  // An empty file says so, in our words rather than the JSON parser's.
+  {
+    std::ofstream(scratch("empty.gltf"));
+  }
+  expectRefused(scratch("empty.gltf").string(), "is empty, not a glTF file");
 }
