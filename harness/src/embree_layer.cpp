@@ -275,7 +275,7 @@ bool EmbreeDevice::memoryCallback(void* user, ssize_t bytes, bool)
   return true;
 }
 
-FlatStructure::FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh)
+FlatStructure::FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh) : m_mesh(&mesh)
 {
   m_stats = timedBuild(device, "building the flat structure", [&] {
     m_scene = newScene(device);
@@ -289,7 +289,7 @@ FlatStructure::FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh)
 
 ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMesh& mesh,
                                          std::shared_ptr<const Clustering> clustering, bool parallel)
-    : m_clustering(std::move(clustering))
+    : m_mesh(&mesh), m_clustering(std::move(clustering))
 {
   const Clustering& source       = *m_clustering;
   const size_t      clusterCount = source.ranges.size();

@@ -116,12 +116,14 @@ enum class Structure
 class ClusteredStructures;
 
 // What a ray is traced against: a scene, which of the three structures it is,
-// and for the clustered ones the structures that map a hit back to its mesh
-// triangle (null for flat).
+// the mesh it was built from (hits name its triangles; AO rays start from
+// them), and for the clustered ones the structures that map a hit back to its
+// mesh triangle (null for flat).
 struct TraceTarget
 {
   RTCScene                   scene    = nullptr;
   Structure                  kind     = Structure::flat;
+  const TriangleMesh*        mesh     = nullptr;
   const ClusteredStructures* clusters = nullptr;
 };
 
@@ -130,12 +132,13 @@ class FlatStructure
 public:
   FlatStructure(EmbreeDevice& device, const TriangleMesh& mesh);
   RTCScene          scene() const { return m_scene.handle(); }
-  TraceTarget       target() const { return {scene(), Structure::flat, nullptr}; }
+  TraceTarget       target() const { return {scene(), Structure::flat, m_mesh, nullptr}; }
   const BuildStats& stats() const { return m_stats; }
 
 private:
-  EmbreeScene m_scene;
-  BuildStats  m_stats;
+  const TriangleMesh* m_mesh;  // the caller's; it outlives the structure
+  EmbreeScene         m_scene;
+  BuildStats          m_stats;
 };
 
 // Per-ray data of the counting structure, carried in the intersect context.
@@ -157,8 +160,8 @@ public:
 
   RTCScene          twoLevel() const { return m_twoLevel.handle(); }
   RTCScene          counting() const { return m_counting.handle(); }
-  TraceTarget       twoLevelTarget() const { return {twoLevel(), Structure::twoLevel, this}; }
-  TraceTarget       countingTarget() const { return {counting(), Structure::counting, this}; }
+  TraceTarget       twoLevelTarget() const { return {twoLevel(), Structure::twoLevel, m_mesh, this}; }
+  TraceTarget       countingTarget() const { return {counting(), Structure::counting, m_mesh, this}; }
   const Clustering& clustering() const { return *m_clustering; }
   const BuildStats& bottomStats() const { return m_bottom; }
   const BuildStats& topStats() const { return m_top; }
@@ -177,6 +180,7 @@ public:
   };
 
 private:
+  const TriangleMesh*               m_mesh;  // the caller's; it outlives the structures
   std::shared_ptr<const Clustering> m_clustering;
   std::vector<EmbreeScene>          m_bottomScenes;
   std::vector<ClusterUserData>      m_userData;
@@ -185,13 +189,14 @@ private:
   BuildStats                        m_bottom, m_top, m_countingTop;
 };
 
-// A primary-ray result: distance and mesh triangle (kNoHit for a miss), and
-// the geometric normal (not normalised).
+// A primary-ray result: distance and mesh triangle (kNoHit for a miss); two
+// structures agree on a pixel when their distances do. No normal: the AO
+// rays start from the exact hit frame of the triangle (tracing.cpp), so the
+// loop that times primary rays stores 8 bytes a ray, not 20.
 struct Hit
 {
   float    t        = 0.0f;
   uint32_t triangle = kNoHit;
-  float    normal[3]{0, 0, 0};
 };
 
 // The ray setup every single-ray query shares.
@@ -220,8 +225,7 @@ inline void toHit(const TraceTarget& target, const RTCRayHit& rh, Hit& hit)
     hit.triangle = kNoHit;
     return;
   }
-  hit.t         = rh.ray.tfar;
-  hit.normal[0] = rh.hit.Ng_x, hit.normal[1] = rh.hit.Ng_y, hit.normal[2] = rh.hit.Ng_z;
+  hit.t = rh.ray.tfar;
   switch(target.kind)
   {
   case Structure::flat:
@@ -372,8 +376,7 @@ void intersectPacket(const TraceTarget& target, const bool active[N], const floa
     hits[i] = Hit{};
     if(!active[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
       continue;
-    hits[i].t         = rh.ray.tfar[i];
-    hits[i].normal[0] = rh.hit.Ng_x[i], hits[i].normal[1] = rh.hit.Ng_y[i], hits[i].normal[2] = rh.hit.Ng_z[i];
+    hits[i].t        = rh.ray.tfar[i];
     hits[i].triangle = target.kind == Structure::twoLevel
                            ? target.clusters->triangle(rh.hit.instID[0][i], rh.hit.primID[i])
                            : rh.hit.primID[i];

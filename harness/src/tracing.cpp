@@ -67,19 +67,6 @@ template <class Body> void forEachTile(uint32_t width, uint32_t height, int thre
   });
 }
 
-// The hit point and the normal facing the viewer.
-void hitFrame(const float origin[3], const float direction[3], const Hit& hit, float point[3], float normal[3])
-{
-  Vec3 n = normalize({hit.normal[0], hit.normal[1], hit.normal[2]});
-  if(n[0] * direction[0] + n[1] * direction[1] + n[2] * direction[2] > 0)
-    n = {-n[0], -n[1], -n[2]};
-  for(int a = 0; a < 3; ++a)
-  {
-    point[a]  = origin[a] + hit.t * direction[a];
-    normal[a] = n[size_t(a)];
-  }
-}
-
 // The AO rays of one hit pixel from its hit point and its normal facing the
 // viewer: body(sample, origin, direction, tnear, tfar) for each sample.
 template <class Body>
@@ -95,11 +82,12 @@ void forEachAoRay(const float point[3], const float normal[3], uint32_t viewInde
   }
 }
 
-// The exact metric's own hit frame on mesh triangle `triangle`: the ray's
-// distance to the triangle's plane, the point there and the plane's normal
-// facing the viewer, in double from the vertices. Unlike Embree's distance
-// and normal, whose last bits change with the ISA's kernels, these are the
-// same on every machine, and with them the AO rays the exact metric counts.
+// The hit frame every AO ray starts from, timed, counted by Embree or
+// counted exactly alike, on mesh triangle `triangle`: the ray's distance to
+// the triangle's plane, the point there and the plane's normal facing the
+// viewer, in double from the vertices. Unlike Embree's distance and normal,
+// whose last bits change with the ISA's kernels, these are the same on every
+// machine, and with them the AO rays.
 float exactHitFrame(const TriangleMesh& mesh, uint32_t triangle, const float origin[3], const float direction[3],
                     float point[3], float normal[3])
 {
@@ -328,7 +316,7 @@ uint64_t traceAo(const TraceTarget& target, const CameraRays& rays, uint32_t vie
     const uint64_t c0 = timed ? cycleCounter() : 0;
     float          d[3], p[3], n[3];
     rays.direction(x, y, d);
-    hitFrame(rays.origin(), d, hit, p, n);
+    exactHitFrame(*target.mesh, hit.triangle, rays.origin(), d, p, n);
     const uint32_t open = openAoRays(target, width, p, n, viewIndex, pixel, s.aoSamples, epsilon, aoDistance);
     out.ao[pixel]       = float(open) / float(s.aoSamples);
     if(timed)
@@ -391,7 +379,7 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
     if(hit.triangle == kNoHit)
       return;
     float p[3], n[3];
-    hitFrame(rays.origin(), d, hit, p, n);
+    exactHitFrame(*counting.mesh, hit.triangle, rays.origin(), d, p, n);
     forEachAoRay(p, n, viewIndex, pixel, bounds, s,
                  [&](uint32_t, const float o[3], const float a[3], float tnear, float tfar) {
                    uint32_t visits = 0;

@@ -397,3 +397,39 @@ TEST(Pierce, EmbreeProbeNamesTheIsaAndSurvivesARefusedConfiguration)
   EXPECT_EQ(before.st_ino, after.st_ino);
   EXPECT_EQ(before.st_dev, after.st_dev);
 }
+
+// The timed AO rays are the exact metric's rays: both start from the exact
+// hit frame of the flat hit's triangle, so a pixel's timed AO fraction is the
+// fraction of its aoEnds that reach the end of the segment unblocked. (With
+// frames from Embree's distance and normal, as before, pixels differ.)
+TEST(Pierce, TimedAoRaysAreTheExactRays)
+{
+  for(const char* sceneName : {"city", "foliage"})
+  {
+    RunOptions o;
+    o.scene                   = sceneName;
+    o.triangles               = 20000;
+    o.trace                   = smallTrace(64);
+    o.views                   = 3;
+    const PreparedScene scene = prepareScene(o);
+    EmbreeDevice        device(0);
+    const FlatReference flat      = measureFlat(device, scene, o.trace, false);
+    const uint32_t      samples   = o.trace.aoSamples;
+    uint64_t            hitPixels = 0, differing = 0;
+    for(uint32_t v = 0; v < scene.views.size(); ++v)
+      for(size_t p = 0; p < flat.views[v].primary.hits.size(); ++p)
+      {
+        if(flat.views[v].primary.hits[p].triangle == kNoHit)
+          continue;
+        ++hitPixels;
+        uint32_t open = 0;
+        for(uint32_t k = 0; k < samples; ++k)
+          open += flat.aoEnds[v][p * samples + k].triangle == kNoHit ? 1 : 0;
+        if(flat.views[v].ao[p] != float(open) / float(samples) && ++differing <= 5)
+          ADD_FAILURE() << sceneName << " view " << v << " pixel " << p << ": timed AO " << flat.views[v].ao[p]
+                        << ", exact rays " << open << "/" << samples;
+      }
+    EXPECT_GT(hitPixels, 1000u) << sceneName;
+    EXPECT_EQ(differing, 0u) << sceneName << ": of " << hitPixels << " hit pixels";
+  }
+}
