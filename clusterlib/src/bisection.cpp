@@ -71,7 +71,7 @@ private:
   void             processNode(Node node);
   Split            findBestSplit(const Node& node);
   Split            sweep(const Node& node, bool relaxed);
-  std::vector<SweepRun> sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed) const;
+  std::vector<SweepRun> sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed);
   Aabb                  unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
   void                  applySplit(const Node& node, uint32_t axis, uint32_t position);
   void                  markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint32_t position);
@@ -90,6 +90,10 @@ private:
   std::vector<uint32_t>            m_temp;
   std::vector<int32_t>             m_underfill;  // per position, indexed like the lists (see kNotAdmissible)
   ConnectionCosts                  m_connectionCosts;
+  // Per axis, the union of the boxes of every block of kPlanBlock positions
+  // (sweep_plan.hpp), written by the plan of the node the block starts in.
+  // Allocated after the presort, whose scratch is the peak of the working set.
+  std::array<std::vector<Aabb>, 3> m_blockUnions;
   ThreadLocal<SweepScratch>        m_sweepScratch;
   ThreadLocal<std::vector<Node>>   m_emitted;
 };
@@ -168,6 +172,8 @@ void Bisection::collectRoots(Node node, std::vector<Node>& roots)
 nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clustering& clustering)
 {
   presortSegments(m_parallel, m_lists, m_centroids, segments);
+  for(std::vector<Aabb>& blocks : m_blockUnions)
+    blocks.resize((m_sides.size() + kPlanBlock - 1) / kPlanBlock);
 
   std::vector<Node>     roots;
   std::vector<uint32_t> rootsPerSegment(segments.size(), 0);
@@ -239,8 +245,12 @@ void Bisection::processNode(Node node)
   {
     const Split split = findBestSplit(node);
     applySplit(node, split.axis, split.position);
-    Node       left{node.begin, split.position, node.segment, split.left};
-    Node       right{node.begin + split.position, node.count - split.position, node.segment, split.right};
+    // Children of a planned node inherit its block unions along the cut axis.
+    const uint32_t parentAxis = node.count >= kPlanMinItems ? split.axis : kInvalid;
+    const uint32_t parentEnd  = node.begin + node.count;
+    Node           left{node.begin, split.position, node.segment, split.left, parentAxis, parentEnd};
+    Node           right{
+        node.begin + split.position, node.count - split.position, node.segment, split.right, parentAxis, parentEnd};
     const bool leftIsSmaller = left.count < right.count;
     Node&      smaller       = leftIsSmaller ? left : right;
     node                     = leftIsSmaller ? right : left;
@@ -305,7 +315,7 @@ Aabb Bisection::unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end)
 // The runs of a node's sweep: every position of every axis for a small node;
 // for a larger one, the positions its plan (sweep_plan.hpp) could not rule out,
 // and the plan's seed, the cheapest block boundary.
-std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed) const
+std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed)
 {
   const uint32_t n = node.count;
   NVCLUSTER_ASSERT(n >= 2);  // complete nodes are never split
@@ -317,10 +327,32 @@ std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, floa
       runs.push_back(SweepRun{axis, 0, n, kEmptyAabb, kEmptyAabb});
     return runs;
   }
+  // Blocks are aligned in the whole list; the first one stored is the first
+  // that starts inside the node. Along the parent's cut axis every stored
+  // block is the parent's but the last when the node ends inside it (the cut).
+  const uint32_t          firstBlockSize = kPlanBlock - node.begin % kPlanBlock;
+  const uint32_t          blockCount     = planBlockCount(n, firstBlockSize);
+  const uint32_t          end            = node.begin + n;
+  const uint32_t          firstStored    = (node.begin + kPlanBlock - 1) / kPlanBlock;
+  std::array<Aabb*, 3>    stored{};
+  std::array<uint32_t, 3> validBegin{}, validEnd{};
+  for(uint32_t axis = 0; axis < 3; ++axis)
+  {
+    stored[axis] = m_blockUnions[axis].data() + firstStored;
+    if(axis == node.parentAxis)
+    {
+      validBegin[axis] = firstBlockSize == kPlanBlock ? 0 : 1;
+      validEnd[axis]   = blockCount - (end % kPlanBlock != 0 && end != node.parentEnd ? 1 : 0);
+    }
+  }
   const bool           extraCosts = m_connectionCosts.addsCosts();
   const SweepPlanInput input{m_boxes.data(),
                              {m_lists[0] + node.begin, m_lists[1] + node.begin, m_lists[2] + node.begin},
                              n,
+                             firstBlockSize,
+                             stored,
+                             validBegin,
+                             validEnd,
                              halfArea(node.box),
                              m_underfill.data() + node.begin,
                              costUnderfill,

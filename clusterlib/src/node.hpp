@@ -27,6 +27,11 @@ struct Node
   uint32_t count   = 0;
   uint32_t segment = 0;
   Aabb     box     = kEmptyAabb;  // union of the node's item boxes
+  // The axis the node's parent was cut on when the parent's sweep was planned
+  // (its block unions along that axis are stored, see sweep_plan.hpp), else
+  // kInvalid; and where the parent ended.
+  uint32_t parentAxis = std::numeric_limits<uint32_t>::max();
+  uint32_t parentEnd  = 0;
 };
 
 // Cut along `axis` before `position`: [0, position) left, the rest right.

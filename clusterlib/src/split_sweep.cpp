@@ -329,6 +329,39 @@ Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32
   return Aabb{{l[0], l[1], l[2]}, {h[0], h[1], h[2]}};
 }
 
+void unionsOfItemBlocks(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count, uint32_t firstBlockSize,
+                        uint32_t blockSize, Aabb* out)
+{
+  // The high row is kept as loaded (min z, max xyz) and shuffled once per
+  // block: lane 0 then holds max(min z), which is never read.
+  const __m128 emptyLo = _mm_set1_ps(kEmptyAabb.lo[0]), emptyHi = _mm_set1_ps(kEmptyAabb.hi[0]);
+  uint32_t     k = 0, blockEnd = std::min(firstBlockSize, count);
+  while(k < count)
+  {
+    __m128 lo = emptyLo, hi = emptyHi;
+    // The prefetching part is a loop of its own, without a bound check per item.
+    const uint32_t prefetchEnd = std::min(blockEnd, count > kPrefetchDistance ? count - kPrefetchDistance : 0u);
+    for(; k < prefetchEnd; ++k)
+    {
+      _mm_prefetch(reinterpret_cast<const char*>(&boxes[items[k + kPrefetchDistance]]), _MM_HINT_T0);
+      const nvcluster_AABB& b = boxes[items[k]];
+      lo                      = _mm_min_ps(_mm_loadu_ps(&b.bboxMin[0]), lo);
+      hi                      = _mm_max_ps(_mm_loadu_ps(&b.bboxMin[2]), hi);
+    }
+    for(; k < blockEnd; ++k)
+    {
+      const nvcluster_AABB& b = boxes[items[k]];
+      lo                      = _mm_min_ps(_mm_loadu_ps(&b.bboxMin[0]), lo);
+      hi                      = _mm_max_ps(_mm_loadu_ps(&b.bboxMin[2]), hi);
+    }
+    float l[4], h[4];
+    _mm_storeu_ps(l, lo);
+    _mm_storeu_ps(h, hi);
+    *out++   = Aabb{{l[0], l[1], l[2]}, {h[1], h[2], h[3]}};
+    blockEnd = std::min(count, blockEnd + blockSize);
+  }
+}
+
 SweepResult sweepChunk(const SweepInput& input, SweepScratch& scratch)
 {
   return input.costOverlap != 0.0f ? sweepSse<true>(input, scratch) : sweepSse<false>(input, scratch);
@@ -345,6 +378,13 @@ Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32
     u = unite(u, Aabb{{b.bboxMin[0], b.bboxMin[1], b.bboxMin[2]}, {b.bboxMax[0], b.bboxMax[1], b.bboxMax[2]}});
   }
   return u;
+}
+
+void unionsOfItemBlocks(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count, uint32_t firstBlockSize,
+                        uint32_t blockSize, Aabb* out)
+{
+  for(uint32_t begin = 0, size = firstBlockSize; begin < count; begin += size, size = blockSize)
+    *out++ = unionOfItemBoxes(boxes, items + begin, std::min(size, count - begin));
 }
 
 SweepResult sweepChunk(const SweepInput& input, SweepScratch& scratch)

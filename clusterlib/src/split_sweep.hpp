@@ -54,6 +54,12 @@ struct SweepScratch
 // The union of the boxes of `count` items.
 Aabb unionOfItemBoxes(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count);
 
+// The unions of consecutive blocks of `count` items: out[0] of the first
+// firstBlockSize, then one per blockSize (the last may be shorter). One pass,
+// so that prefetches run ahead across block boundaries.
+void unionsOfItemBlocks(const nvcluster_AABB* boxes, const uint32_t* items, uint32_t count, uint32_t firstBlockSize,
+                        uint32_t blockSize, Aabb* out);
+
 // The cheapest admissible position cheaper than input.bound (the first of
 // equal costs), or none. Uses SSE where
 // available; both paths compute splitCost()'s operations in its order and give

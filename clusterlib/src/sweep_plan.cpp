@@ -9,10 +9,10 @@
 namespace nvcluster {
 namespace {
 
-constexpr size_t kBlocksPerTask = 64;
+constexpr uint32_t kBlocksPerTask = 64;
 
 // Per axis, with m blocks: prefix[k] is the union of blocks [0, k) (the left
-// box at position k * kPlanBlock), suffix[k] that of blocks [k, m) (the right
+// box at the start of block k), suffix[k] that of blocks [k, m) (the right
 // box there); prefix[0] and suffix[m] are empty.
 struct BlockBoxes
 {
@@ -21,24 +21,50 @@ struct BlockBoxes
   std::vector<Aabb> suffix[3];
 };
 
+// Blocks [begin, end) of one axis to gather.
+struct GatherPiece
+{
+  uint32_t axis, begin, end;
+};
+
 BlockBoxes blockBoxes(bool parallel, const SweepPlanInput& in)
 {
-  const uint32_t n = in.nodeCount, m = (n + kPlanBlock - 1) / kPlanBlock;
+  const uint32_t n = in.nodeCount, first = in.firstBlockSize, m = planBlockCount(n, first);
+  const uint32_t owned0 = first == kPlanBlock ? 0 : 1;  // the first block stored
   BlockBoxes     b{m, {}, {}};
+  // The block unions go into suffix[k] first: the stored ones, then the
+  // gathered ones, in pieces of consecutive blocks so that a gather streams
+  // through a piece with its prefetches running ahead.
+  std::vector<GatherPiece> pieces;
   for(uint32_t axis = 0; axis < 3; ++axis)
   {
     b.prefix[axis].resize(m + 1);
     b.suffix[axis].resize(m + 1);
-  }
-  // The block unions go into suffix[k] first; min and max are exact, so any
-  // order of the unions gives the same boxes.
-  forEachRange(parallel, size_t(m) * 3, kBlocksPerTask, [&](ChunkRange chunk) {
-    for(size_t c = chunk.begin; c < chunk.end; ++c)
+    const uint32_t validBegin = std::max(in.validBegin[axis], owned0), validEnd = std::min(in.validEnd[axis], m);
+    auto           addPieces = [&](uint32_t begin, uint32_t end) {
+      for(uint32_t k = begin; k < end; k += kBlocksPerTask)
+        pieces.push_back(GatherPiece{axis, k, std::min(end, k + kBlocksPerTask)});
+    };
+    if(validBegin < validEnd)
     {
-      const uint32_t axis = uint32_t(c / m), k = uint32_t(c % m);
-      const uint32_t begin = k * kPlanBlock, end = std::min(n, begin + kPlanBlock);
-      b.suffix[axis][k] = unionOfItemBoxes(in.boxes, in.lists[axis] + begin, end - begin);
+      std::copy(in.storedBlocks[axis] + (validBegin - owned0), in.storedBlocks[axis] + (validEnd - owned0),
+                b.suffix[axis].begin() + validBegin);
+      addPieces(0, validBegin);
+      addPieces(validEnd, m);
     }
+    else
+      addPieces(0, m);
+  }
+  // min and max are exact, so any order of the unions gives the same boxes.
+  forEachChunk(parallel, pieces.size(), [&](size_t c) {
+    const GatherPiece& piece     = pieces[c];
+    const uint32_t     begin     = planBlockStart(piece.begin, first);
+    const uint32_t     end       = std::min(n, planBlockStart(piece.end, first));
+    const uint32_t     firstSize = piece.begin == 0 ? std::min(first, n) : kPlanBlock;
+    Aabb*              out       = b.suffix[piece.axis].data() + piece.begin;
+    unionsOfItemBlocks(in.boxes, in.lists[piece.axis] + begin, end - begin, firstSize, kPlanBlock, out);
+    for(uint32_t k = std::max(piece.begin, owned0); k < piece.end; ++k)
+      in.storedBlocks[piece.axis][k - owned0] = b.suffix[piece.axis][k];
   });
   for(uint32_t axis = 0; axis < 3; ++axis)
   {
@@ -76,7 +102,7 @@ Split seedSplit(const SweepPlanInput& in, const BlockBoxes& b)
   for(uint32_t axis = 0; axis < 3; ++axis)
     for(uint32_t k = 1; k < b.blockCount; ++k)
     {
-      const uint32_t i = k * kPlanBlock;
+      const uint32_t i = planBlockStart(k, in.firstBlockSize);
       if(in.underfill[i] == kNotAdmissible)
         continue;
       const float cost = boundaryCost(in, axis, i, b.prefix[axis][k], b.suffix[axis][k]);
@@ -97,9 +123,9 @@ std::vector<uint32_t> blockMinUnderfill(const SweepPlanInput& in, uint32_t block
   const uint32_t        n = in.nodeCount;
   for(uint32_t k = 0; k < blockCount; ++k)
   {
-    const uint32_t end = std::min(n, (k + 1) * kPlanBlock);
+    const uint32_t end = std::min(n, planBlockStart(k + 1, in.firstBlockSize));
     uint32_t       low = kNoneAdmissible;
-    for(uint32_t i = std::max(k * kPlanBlock, 1u); i < end; ++i)
+    for(uint32_t i = std::max(planBlockStart(k, in.firstBlockSize), 1u); i < end; ++i)
       low = std::min(low, uint32_t(in.underfill[i]));
     result[k] = low;
   }
@@ -114,7 +140,8 @@ std::vector<uint32_t> blockMinUnderfill(const SweepPlanInput& in, uint32_t block
 // and the extra costs at least their minimum over the block.
 float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t axis, uint32_t k, uint32_t minUnderfill)
 {
-  const uint32_t n = in.nodeCount, a = k * kPlanBlock, end = std::min(n, a + kPlanBlock);
+  const uint32_t n = in.nodeCount, a = planBlockStart(k, in.firstBlockSize);
+  const uint32_t end   = std::min(n, planBlockStart(k + 1, in.firstBlockSize));
   const float    left  = a == 0 ? 0.0f : halfArea(b.prefix[axis][k]) * float(a);
   const float    right = end == n ? 0.0f : halfArea(b.suffix[axis][k + 1]) * float(n - (end - 1));
   float          bound = left + right;
@@ -139,8 +166,9 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
     auto     closeRun = [&](uint32_t endBlock) {
       if(runBegin == kInvalid)
         return;
-      plan.runs.push_back(SweepRun{axis, runBegin * kPlanBlock, std::min(n, endBlock * kPlanBlock),
-                                   b.prefix[axis][runBegin], b.suffix[axis][endBlock]});
+      plan.runs.push_back(SweepRun{axis, planBlockStart(runBegin, in.firstBlockSize),
+                                   std::min(n, planBlockStart(endBlock, in.firstBlockSize)), b.prefix[axis][runBegin],
+                                   b.suffix[axis][endBlock]});
       runBegin = kInvalid;
     };
     for(uint32_t k = 0; k < b.blockCount; ++k)
@@ -152,7 +180,8 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
         closeRun(k);
       else
       {
-        if(runBegin != kInvalid && (k - runBegin) * kPlanBlock >= kSweepChunk)
+        if(runBegin != kInvalid &&
+           planBlockStart(k, in.firstBlockSize) - planBlockStart(runBegin, in.firstBlockSize) >= kSweepChunk)
           closeRun(k);
         if(runBegin == kInvalid)
           runBegin = k;

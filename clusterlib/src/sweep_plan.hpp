@@ -1,13 +1,23 @@
 // Which positions of a node's split sweep need sweeping at all.
 //
-// The positions of each axis are cut into blocks of kPlanBlock. One pass over
-// the node's boxes gives the union of every block, and from those the exact
-// left and right boxes at every block boundary: the cost at each boundary is
-// known without a sweep (the seed), and every block gets a lower bound of the
-// cost of its positions. Blocks whose bound exceeds the seed cannot hold the
-// cheapest position and are not swept; the rest are swept in runs. Pruning
-// only drops positions strictly worse than a real candidate, so the cheapest
-// position (first in axis then position order) is the one a full sweep finds.
+// The positions of each axis are cut into blocks of kPlanBlock, aligned to
+// positions of the whole list (not of the node), so that the first and the
+// last block of a node may be shorter. One pass over the node's boxes gives
+// the union of every block, and from those the exact left and right boxes at
+// every block boundary: the cost at each boundary is known without a sweep
+// (the seed), and every block gets a lower bound of the cost of its positions.
+// Blocks whose bound exceeds the seed cannot hold the cheapest position and
+// are not swept; the rest are swept in runs. Pruning only drops positions
+// strictly worse than a real candidate, so the cheapest position (first in
+// axis then position order) is the one a full sweep finds.
+//
+// Block unions are kept between nodes: a block that starts inside a node is
+// stored at its index in the whole list. A child's list along the axis its
+// parent was cut on is a piece of the parent's list, so every block of it but
+// the one at the cut has the union the parent stored; only the other two axes
+// (partitioned, so in a new order) and the blocks at its ends are gathered
+// again. That saves a third of the plan's box gathers, which are random reads
+// of the caller's boxes and the most expensive part of a large node's plan.
 #pragma once
 
 #include "cost_model.hpp"
@@ -35,16 +45,40 @@ struct SweepRun
   Aabb     rightAfter;  // union of boxes [end, n)
 };
 
+// Where block k of a node of n items starts: the first block has
+// firstBlockSize positions (1 to kPlanBlock), every other kPlanBlock.
+inline uint32_t planBlockStart(uint32_t k, uint32_t firstBlockSize)
+{
+  return k == 0 ? 0 : firstBlockSize + (k - 1) * kPlanBlock;
+}
+
+// The blocks of a node whose first block has firstBlockSize positions.
+inline uint32_t planBlockCount(uint32_t n, uint32_t firstBlockSize)
+{
+  return firstBlockSize >= n ? 1 : 1 + (n - firstBlockSize + kPlanBlock - 1) / kPlanBlock;
+}
+
 struct SweepPlanInput
 {
   const nvcluster_AABB*          boxes;      // the caller's boxes, by item index
   std::array<const uint32_t*, 3> lists;      // the node's list of each axis, from its first position
   uint32_t                       nodeCount;  // n
-  float                          nodeHalfArea;
-  const int32_t*                 underfill;  // per position; see kNotAdmissible
-  float                          costUnderfill;
-  float                          costOverlap;
-  std::array<const float*, 3>    extra;  // per-position costs added last, per axis, or null
+  // Positions in the first block: kPlanBlock - (the node's first position mod
+  // kPlanBlock), so that blocks are aligned in the whole list.
+  uint32_t firstBlockSize;
+  // Per axis, the stored block unions from the node's first block that starts
+  // inside it (block 0 when firstBlockSize == kPlanBlock, else block 1): the
+  // plan reads the valid ones and writes the others.
+  std::array<Aabb*, 3> storedBlocks;
+  // Per axis, the blocks [validBegin, validEnd) whose stored unions are the
+  // node's (an empty range for none).
+  std::array<uint32_t, 3>     validBegin;
+  std::array<uint32_t, 3>     validEnd;
+  float                       nodeHalfArea;
+  const int32_t*              underfill;  // per position; see kNotAdmissible
+  float                       costUnderfill;
+  float                       costOverlap;
+  std::array<const float*, 3> extra;  // per-position costs added last, per axis, or null
 };
 
 struct SweepPlan
