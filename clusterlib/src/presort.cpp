@@ -15,7 +15,11 @@
 namespace nvcluster {
 namespace {
 
+// 11-bit digits: three scatter passes. 8-bit digits (four passes, 256
+// places written per array instead of 2048) were tried and were slower on the
+// 4M terrain (1382 ms against 1362 ms for the build).
 constexpr uint32_t kDigitBits     = 11;
+constexpr uint32_t kDigits        = (32 + kDigitBits - 1) / kDigitBits;
 constexpr uint32_t kBuckets       = 1u << kDigitBits;
 constexpr size_t   kRadixMinItems = 1024;   // below this, a comparison sort is faster
 constexpr size_t   kChunkItems    = 65536;  // items per parallel chunk
@@ -63,25 +67,35 @@ struct CentroidLess
   }
 };
 
-// Sorts (keys, items) by keys, stably. The passes ping-pong between the
-// caller's arrays and the scratch arrays; the result ends in the caller's.
-void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> keys, SortScratch& scratch)
-{
-  const size_t                                n          = items.size();
-  const size_t                                chunkSize  = sortChunkSize(parallel, n);
-  const size_t                                chunkCount = chunkCountOf(n, chunkSize);
-  uint32_t *                                  keysIn = keys.data(), *itemsIn = items.data();
-  uint32_t *                                  keysOut = scratch.keysTemp.data(), *itemsOut = scratch.itemsTemp.data();
-  std::vector<std::array<uint32_t, kBuckets>> histograms(chunkCount);
+using Histograms = std::array<std::array<uint32_t, kBuckets>, kDigits>;
 
-  for(uint32_t shift = 0; shift < 32; shift += kDigitBits)
+// Sorts (keys, items) by keys, stably. The passes ping-pong between the
+// caller's arrays and the scratch arrays; the result ends in the caller's
+// items, and in the caller's keys when copyKeys is set. With one chunk the
+// histograms of every digit come with the keys (`counted`); with several,
+// each pass counts its chunks in the order that pass reads them.
+void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> keys, SortScratch& scratch,
+               const Histograms* counted, bool copyKeys)
+{
+  const size_t            n          = items.size();
+  const size_t            chunkSize  = sortChunkSize(parallel, n);
+  const size_t            chunkCount = chunkCountOf(n, chunkSize);
+  uint32_t *              keysIn = keys.data(), *itemsIn = items.data();
+  uint32_t *              keysOut = scratch.keysTemp.data(), *itemsOut = scratch.itemsTemp.data();
+  std::vector<Histograms> histograms(chunkCount);
+
+  for(uint32_t digit = 0; digit < kDigits; ++digit)
   {
-    forEachRange(parallel, n, chunkSize, [&](ChunkRange chunk) {
-      auto& h = histograms[chunk.index];
-      h.fill(0);
-      for(size_t k = chunk.begin; k < chunk.end; ++k)
-        ++h[(keysIn[k] >> shift) & (kBuckets - 1)];
-    });
+    const uint32_t shift = digit * kDigitBits;
+    if(counted != nullptr && chunkCount == 1)
+      histograms[0][digit] = (*counted)[digit];
+    else
+      forEachRange(parallel, n, chunkSize, [&](ChunkRange chunk) {
+        auto& h = histograms[chunk.index][digit];
+        h.fill(0);
+        for(size_t k = chunk.begin; k < chunk.end; ++k)
+          ++h[(keysIn[k] >> shift) & (kBuckets - 1)];
+      });
     // Exclusive offsets, bucket-major then chunk order: a stable scatter.
     uint32_t running       = 0;
     bool     onlyOneBucket = false;
@@ -90,8 +104,8 @@ void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> key
       uint32_t bucketTotal = 0;
       for(size_t c = 0; c < chunkCount; ++c)
       {
-        const uint32_t count = histograms[c][d];
-        histograms[c][d]     = running;
+        const uint32_t count    = histograms[c][digit][d];
+        histograms[c][digit][d] = running;
         running += count;
         bucketTotal += count;
       }
@@ -101,7 +115,7 @@ void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> key
     if(onlyOneBucket)
       continue;  // every key has this digit: the pass would not move anything
     forEachRange(parallel, n, chunkSize, [&](ChunkRange chunk) {
-      auto& offsets = histograms[chunk.index];
+      auto& offsets = histograms[chunk.index][digit];
       for(size_t k = chunk.begin; k < chunk.end; ++k)
       {
         const uint32_t slot = offsets[(keysIn[k] >> shift) & (kBuckets - 1)]++;
@@ -112,11 +126,12 @@ void radixSort(bool parallel, std::span<uint32_t> items, std::span<uint32_t> key
     std::swap(keysIn, keysOut);
     std::swap(itemsIn, itemsOut);
   }
-  if(keysIn != keys.data())
+  if(itemsIn != items.data())
   {
     forEachRange(parallel, n, chunkSize, [&](ChunkRange chunk) {
       const size_t size = chunk.end - chunk.begin;
-      std::memcpy(keys.data() + chunk.begin, keysIn + chunk.begin, size * sizeof(uint32_t));
+      if(copyKeys)
+        std::memcpy(keys.data() + chunk.begin, keysIn + chunk.begin, size * sizeof(uint32_t));
       std::memcpy(items.data() + chunk.begin, itemsIn + chunk.begin, size * sizeof(uint32_t));
     });
   }
@@ -152,11 +167,11 @@ void sortRuns(std::span<uint32_t> items, std::span<const uint32_t> keys, std::sp
   }
 }
 
-// Radix-sorts `items` by their coordinate along `axis`, stably; returns the
-// keys (in scratch.keys) for the caller's tie handling. Small inputs are left
-// to the caller (false).
+// Radix-sorts `items` by their coordinate along `axis`, stably; with
+// keepKeys, leaves the sorted keys in scratch.keys for the caller's tie
+// handling. Small inputs are left to the caller (false).
 bool radixSortByCoordinate(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
-                           uint32_t axis, SortScratch& scratch)
+                           uint32_t axis, SortScratch& scratch, bool keepKeys)
 {
   const size_t n = items.size();
   if(n < kRadixMinItems)
@@ -168,16 +183,40 @@ bool radixSortByCoordinate(bool parallel, std::span<uint32_t> items, std::span<c
     scratch.itemsTemp.resize(n);
   }
   std::span<uint32_t> keys(scratch.keys.data(), n);
-  forEachRange(parallel, n, sortChunkSize(parallel, n), [&](ChunkRange chunk) {
+  const size_t        chunkSize = sortChunkSize(parallel, n);
+  // With one chunk, the histograms of every digit are counted here, while the
+  // keys are in registers, rather than in a pass of their own per digit.
+  Histograms counted{};
+  forEachRange(parallel, n, chunkSize, [&](ChunkRange chunk) {
     const size_t end = chunk.end;
-    for(size_t k = chunk.begin; k < end; ++k)
+    size_t       k   = chunk.begin;
+    if(chunkSize < n)
     {
-      if(k + 32 < end)
-        __builtin_prefetch(&centroids[items[k + 32]]);
-      keys[k] = sortableKey(coordinate(centroids, items[k], axis));
+      for(; k < end; ++k)
+      {
+        if(k + 32 < end)
+          __builtin_prefetch(&centroids[items[k + 32]]);
+        keys[k] = sortableKey(coordinate(centroids, items[k], axis));
+      }
+      return;
+    }
+    for(; k + 32 < end; ++k)
+    {
+      __builtin_prefetch(&centroids[items[k + 32]]);
+      const uint32_t key = sortableKey(coordinate(centroids, items[k], axis));
+      keys[k]            = key;
+      for(uint32_t digit = 0; digit < kDigits; ++digit)
+        ++counted[digit][(key >> (digit * kDigitBits)) & (kBuckets - 1)];
+    }
+    for(; k < end; ++k)
+    {
+      const uint32_t key = sortableKey(coordinate(centroids, items[k], axis));
+      keys[k]            = key;
+      for(uint32_t digit = 0; digit < kDigits; ++digit)
+        ++counted[digit][(key >> (digit * kDigitBits)) & (kBuckets - 1)];
     }
   });
-  radixSort(parallel, items, keys, scratch);
+  radixSort(parallel, items, keys, scratch, chunkSize < n ? nullptr : &counted, keepKeys);
   return true;
 }
 
@@ -189,7 +228,7 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
   const size_t n = items.size();
   // The radix sort is stable: items come in ascending, so equal keys stay in
   // index order.
-  if(!radixSortByCoordinate(parallel, items, centroids, axis, scratch))
+  if(!radixSortByCoordinate(parallel, items, centroids, axis, scratch, true))
   {
     std::sort(items.begin(), items.end(), CentroidLess{centroids, axis});
     return;
@@ -211,7 +250,7 @@ void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nv
 void resortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids,
                       uint32_t axis, SortScratch& scratch)
 {
-  if(!radixSortByCoordinate(parallel, items, centroids, axis, scratch))
+  if(!radixSortByCoordinate(parallel, items, centroids, axis, scratch, false))
   {
     // Small: the input order is the tie order, so a stable sort on the
     // coordinate alone (-0 equal to +0) does the same.
