@@ -54,9 +54,9 @@ class Bisection
 public:
   Bisection(bool parallel, const BisectionConfig& config, const BisectionInput& input, std::span<uint32_t> items)
       : m_parallel(parallel), m_config(config), m_boxes(input.boxes), m_centroids(input.centroids),
-        m_listY(items.size()), m_listZ(items.size()), m_sides(items.size()), m_temp(items.size()),
-        m_underfill(items.size()), m_connectionCosts(input.connections, items.size(), config.itemVertexCount,
-                                                     vertexUnderfillOf(config, input.connections))
+        m_listY(items.size()), m_listZ(items.size()), m_sides(items.size()),
+        m_connectionCosts(input.connections, items.size(), config.itemVertexCount,
+                          vertexUnderfillOf(config, input.connections))
   {
     m_lists = {items.data(), m_listY.data(), m_listZ.data()};
   }
@@ -92,7 +92,6 @@ private:
   ConnectionCosts                  m_connectionCosts;
   // Per axis, the union of the boxes of every block of kPlanBlock positions
   // (sweep_plan.hpp), written by the plan of the node the block starts in.
-  // Allocated after the presort, whose scratch is the peak of the working set.
   std::array<std::vector<Aabb>, 3> m_blockUnions;
   ThreadLocal<SweepScratch>        m_sweepScratch;
   ThreadLocal<std::vector<Node>>   m_emitted;
@@ -172,6 +171,11 @@ void Bisection::collectRoots(Node node, std::vector<Node>& roots)
 nvcluster_Result Bisection::build(std::span<const nvcluster_Range> segments, Clustering& clustering)
 {
   presortSegments(m_parallel, m_lists, m_centroids, segments);
+  // The presort's scratch (12 bytes per item) is the peak of the working set:
+  // what only the bisection needs (16 bytes per item with the block unions)
+  // is allocated once it is freed.
+  m_temp.resize(m_sides.size());
+  m_underfill.resize(m_sides.size());
   for(std::vector<Aabb>& blocks : m_blockUnions)
     blocks.resize((m_sides.size() + kPlanBlock - 1) / kPlanBlock);
 
