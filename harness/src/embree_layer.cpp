@@ -75,9 +75,21 @@ EmbreeScene newScene(EmbreeDevice& device)
   return scene;
 }
 
+// Sets the data a user geometry's callbacks read. Embree calls the bounds
+// callback from its own build threads, whose start TSan cannot see inside
+// libembree3.so: what was written to `data` so far happens before those
+// calls, and each bounds callback acquires there first (tsan_sync.hpp; both
+// are empty outside a TSan build).
+void setCallbackData(RTCGeometry geometry, void* data)
+{
+  rtcSetGeometryUserData(geometry, data);
+  tsan::release(data);
+}
+
 // Counting structure callbacks (N = 1: single rays only).
 void clusterBounds(const RTCBoundsFunctionArguments* args)
 {
+  tsan::acquire(args->geometryUserPtr);
   *args->bounds_o = static_cast<const ClusteredStructures::ClusterUserData*>(args->geometryUserPtr)->bounds;
 }
 
@@ -128,6 +140,7 @@ struct PierceContext
 
 void pierceBounds(const RTCBoundsFunctionArguments* args)
 {
+  tsan::acquire(args->geometryUserPtr);
   const auto&           boxes = *static_cast<const std::vector<nvcluster_AABB>*>(args->geometryUserPtr);
   const nvcluster_AABB& b     = boxes[args->primID];
   // Padded by a little more than float rounding, so that Embree's own box
@@ -341,7 +354,7 @@ ClusteredStructures::ClusteredStructures(EmbreeDevice& device, const TriangleMes
     {
       RTCGeometry user = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_USER);
       rtcSetGeometryUserPrimitiveCount(user, 1);
-      rtcSetGeometryUserData(user, &m_userData[c]);
+      setCallbackData(user, &m_userData[c]);
       rtcSetGeometryBoundsFunction(user, &clusterBounds, nullptr);
       rtcSetGeometryIntersectFunction(user, &clusterIntersect);
       rtcSetGeometryOccludedFunction(user, &clusterOccluded);
@@ -372,7 +385,7 @@ PierceStructure::PierceStructure(EmbreeDevice& device, std::vector<nvcluster_AAB
     m_scene          = EmbreeScene(rtcNewScene(device.handle()));
     RTCGeometry user = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(user, unsigned(m_boxes.size()));
-    rtcSetGeometryUserData(user, &m_boxes);
+    setCallbackData(user, &m_boxes);
     rtcSetGeometryBoundsFunction(user, &pierceBounds, nullptr);
     rtcSetGeometryIntersectFunction(user, &pierceIntersect);
     rtcSetGeometryOccludedFunction(user, [](const RTCOccludedFunctionNArguments*) {});
