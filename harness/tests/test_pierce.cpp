@@ -184,17 +184,25 @@ std::vector<std::string> supportedIsas();
 // Every primary ray of every view: the exact count is at most Embree's visit
 // count (a correct closest-hit traversal enters every box the segment up to
 // the hit pierces). Returns the per-ray means of both, primary and AO.
+// A built-in or shared scene at 20,000 triangles (built-ins), three views at
+// 64x48 with 4 AO rays: small enough to check every ray.
+RunOptions smallPierceRun(const std::string& sceneName)
+{
+  RunOptions o;
+  o.scene     = sceneName;
+  o.triangles = 20000;
+  o.trace     = smallTrace(64);
+  o.views     = 3;
+  return o;
+}
+
 struct MeanCounts
 {
   double visitsPrimary = 0, piercedPrimary = 0, visitsAo = 0, piercedAo = 0;
 };
 MeanCounts checkLowerBound(const std::string& sceneName, const std::string& method, const std::string& isa)
 {
-  RunOptions o;
-  o.scene                   = sceneName;
-  o.triangles               = 20000;
-  o.trace                   = smallTrace(64);
-  o.views                   = 3;
+  const RunOptions    o     = smallPierceRun(sceneName);
   const PreparedScene scene = prepareScene(o);
   EmbreeDevice        device(0, "isa=" + isa);
   const FlatReference flat       = measureFlat(device, scene, o.trace, false);
@@ -406,11 +414,7 @@ TEST(Pierce, TimedAoRaysAreTheExactRays)
 {
   for(const char* sceneName : {"city", "foliage"})
   {
-    RunOptions o;
-    o.scene                   = sceneName;
-    o.triangles               = 20000;
-    o.trace                   = smallTrace(64);
-    o.views                   = 3;
+    const RunOptions    o     = smallPierceRun(sceneName);
     const PreparedScene scene = prepareScene(o);
     EmbreeDevice        device(0);
     const FlatReference flat      = measureFlat(device, scene, o.trace, false);
