@@ -17,11 +17,12 @@
 // over the item count); with a vertex limit, vertex_fill (mean unique vertices
 // per cluster / maxClusterVertices, counted from the index buffer).
 #include "bench_flags.hpp"
-#include "cluster_stats.hpp"
-#include "clusterlib_input.hpp"
+#include "cluster/cluster_stats.hpp"
+#include "cluster/clusterlib_input.hpp"
 #include "heap_counter.hpp"
-#include "mesh.hpp"
-#include "shared_scenes.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/mesh.hpp"
+#include "scene/shared_scenes.hpp"
 
 #include <nvcluster/nvcluster.h>
 #include <nvcluster/nvcluster_storage.hpp>

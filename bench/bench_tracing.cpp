@@ -13,12 +13,12 @@
 //     two-level, Embree's cluster visits per primary and per AO ray
 //     (visits_per_primary_ray, visits_per_ao_ray; counted once, untimed).
 // Arguments: --triangles=N (default 1000000), --size=W (image width, 4:3).
+#include "base/timing.hpp"
 #include "bench_flags.hpp"
-#include "embree_layer.hpp"
-#include "methods.hpp"
-#include "timing.hpp"
-#include "tracing.hpp"
-#include "views.hpp"
+#include "cluster/methods.hpp"
+#include "trace/ray_queries.hpp"
+#include "trace/tracing.hpp"
+#include "trace/views.hpp"
 
 #include <benchmark/benchmark.h>
 #include <tbb/parallel_for.h>

@@ -6,15 +6,20 @@ find_package(nlohmann_json REQUIRED)
 # input for them and cluster statistics; no Embree. Linked by the command,
 # the benchmarks and clusterlib's scene tests. The root CMakeLists.txt adds
 # this folder for any of them; the rest needs the harness.
-add_library(clusterlab_scene STATIC src/mesh.cpp src/procedural.cpp src/gltf_loader.cpp src/gltf_file.cpp
-                                    src/json_depth.cpp src/gltf_references.cpp src/cluster_stats.cpp
-                                    src/clusterlib_input.cpp src/shared_scenes.cpp src/clustering.cpp src/clu_file.cpp)
+add_library(clusterlab_scene STATIC
+  # base/: JSON nesting limits
+  src/base/json_depth.cpp
+  # scene/: built-in scenes, glTF files, the shared scenes
+  src/scene/mesh.cpp src/scene/procedural.cpp src/scene/gltf_loader.cpp src/scene/gltf_file.cpp
+  src/scene/gltf_references.cpp src/scene/shared_scenes.cpp src/scene/scene_lookup.cpp
+  # cluster/: clusterings and what needs no Embree
+  src/cluster/cluster_stats.cpp src/cluster/clusterlib_input.cpp src/cluster/clustering.cpp src/cluster/clu_file.cpp)
 target_include_directories(clusterlab_scene PUBLIC src)
 target_link_libraries(clusterlab_scene PUBLIC clusterlib PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(clusterlab_scene PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(clusterlab_scene)
 # tinygltf's header is not clean under our warnings; only its one file is relaxed.
-set_source_files_properties(src/gltf_loader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-pedantic;-Wno-unused-parameter")
+set_source_files_properties(src/scene/gltf_loader.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-pedantic;-Wno-unused-parameter")
 
 # The glTF loader's tests need only the scene modules, so the sanitizer build
 # (no harness, no Embree) runs them too.
@@ -64,13 +69,27 @@ if(CLUSTERLAB_BUILD_HARNESS)
 
   # Everything of the command but main(), so tests and benchmarks link the
   # same code.
-  add_library(clusterlab_harness STATIC
-    src/compare.cpp src/compare_input.cpp src/json_file.cpp src/replay.cpp src/compare_metrics.cpp src/compare_report.cpp
-    src/embree_layer.cpp src/environment.cpp src/images.cpp src/methods.cpp src/metrics.cpp src/pictures.cpp
-    src/interrupt.cpp src/pierce.cpp src/report.cpp src/results_folder.cpp src/run.cpp src/traceable_scene.cpp src/tracing.cpp
-    src/views.cpp src/merge.cpp src/rank_correlation.cpp src/sweep.cpp src/sweep_folder.cpp src/sweep_grid.cpp
-    src/sweep_points.cpp src/sweep_sheet.cpp src/sweep_summary.cpp src/sweep_plots.cpp src/tune.cpp src/tune_objective.cpp
-    src/tune_report.cpp)
+  set(CLUSTERLAB_HARNESS_SOURCES
+    # base/: no harness dependencies
+    src/base/interrupt.cpp src/base/json_file.cpp src/base/progress.cpp src/base/rank_correlation.cpp
+    src/base/results_folder.cpp src/base/thread_limit.cpp
+    # cluster/: the method table and the metrics that need the whole clustering
+    src/cluster/methods.cpp src/cluster/cluster_metrics.cpp
+    # trace/: Embree and the rays
+    src/trace/embree_device.cpp src/trace/structures.cpp src/trace/environment.cpp src/trace/pierce.cpp src/trace/traceable_scene.cpp
+    src/trace/tracing.cpp src/trace/views.cpp
+    # measure/: the stages of a run
+    src/measure/options_check.cpp src/measure/run_record.cpp src/measure/stages.cpp
+    # run/: the run command's work
+    src/run/run.cpp
+    # report/: what a run writes and reads back
+    src/report/run_report.cpp src/report/pictures.cpp src/report/images.cpp src/report/replay.cpp src/report/plots.cpp
+    # sweep/, tune/, compare/: the commands' work, without the command line
+    src/sweep/sweep.cpp src/sweep/sweep_folder.cpp src/sweep/sweep_grid.cpp src/sweep/sweep_points.cpp
+    src/sweep/sweep_sheet.cpp src/sweep/sweep_summary.cpp src/sweep/merge.cpp
+    src/tune/tune.cpp src/tune/tune_objective.cpp src/tune/tune_report.cpp
+    src/compare/compare.cpp src/compare/comparison.cpp src/compare/compare_input.cpp src/compare/compare_metrics.cpp src/compare/compare_report.cpp)
+  add_library(clusterlab_harness STATIC ${CLUSTERLAB_HARNESS_SOURCES})
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
                                                   ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
   target_include_directories(clusterlab_harness PRIVATE ${PROJECT_SOURCE_DIR}/common)
@@ -78,12 +97,13 @@ if(CLUSTERLAB_BUILD_HARNESS)
                                                         CLUSTERLAB_VERSION="${PROJECT_VERSION}")
   clusterlab_set_warnings(clusterlab_harness)
   # plot_sweep.py is found in the source tree when no copy sits next to the executable.
-  set_source_files_properties(src/sweep_plots.cpp PROPERTIES COMPILE_DEFINITIONS CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_source_files_properties(src/report/plots.cpp PROPERTIES COMPILE_DEFINITIONS CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # OpenImageIO's headers are not clean under -Wconversion.
-  set_source_files_properties(src/images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-sign-conversion")
+  set_source_files_properties(src/report/images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-sign-conversion")
 
-  add_executable(clusterlab src/main.cpp src/compare_command.cpp src/run_command.cpp src/sweep_command.cpp
-                            src/tune_command.cpp)
+  # cli/: the command line, the only layer that includes CLI11 and prints.
+  add_executable(clusterlab src/cli/main.cpp src/cli/terminal.cpp src/cli/compare_command.cpp src/cli/run_command.cpp
+                            src/cli/sweep_command.cpp src/cli/tune_command.cpp)
   target_link_libraries(clusterlab PRIVATE clusterlab_harness CLI11::CLI11)
   clusterlab_set_warnings(clusterlab)
 

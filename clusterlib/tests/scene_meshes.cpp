@@ -1,7 +1,8 @@
 #include "scene_meshes.hpp"
 
-#include "mesh.hpp"
-#include "shared_scenes.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/mesh.hpp"
+#include "scene/shared_scenes.hpp"
 
 namespace test {
 

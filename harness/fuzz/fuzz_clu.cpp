@@ -1,7 +1,7 @@
 // libFuzzer target: the bytes as a .clu file, checked up front
 // (checkCluFile, as a run does before any work) and read (readClu) for a
 // scene with as many triangles as the header's item count, and one more.
-#include "clu_file.hpp"
+#include "cluster/clu_file.hpp"
 #include "fuzz_files.hpp"
 
 #include <stdexcept>

@@ -1,7 +1,8 @@
 // libFuzzer target: the bytes as a scene file (a GLB when they start with
 // "glTF", a .gltf JSON text otherwise, as the loader tells them apart).
 #include "fuzz_files.hpp"
-#include "mesh.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/mesh.hpp"
 #include "scene_guarantees.hpp"
 
 #include <stdexcept>

@@ -3,7 +3,8 @@
 // that a buffer URI "buffer.bin" reads the second part (data: URIs in the
 // JSON are exercised too). Without a NUL the whole input is the JSON.
 #include "fuzz_files.hpp"
-#include "mesh.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/mesh.hpp"
 #include "scene_guarantees.hpp"
 
 #include <algorithm>

@@ -2,8 +2,9 @@
 // layout the readers accept, from which libFuzzer mutates. Run by
 // scripts/make-fuzz-seeds.sh; its output is committed in harness/fuzz/corpus/.
 // Each seed is checked to load before it is written.
-#include "clu_file.hpp"
-#include "mesh.hpp"
+#include "cluster/clu_file.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/mesh.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,8 @@
 #include "scene_guarantees.hpp"
 
 #include "fuzz_files.hpp"
-#include "gltf_limits.hpp"
+#include "scene/gltf_limits.hpp"
+#include "scene/gltf_loader.hpp"
 
 #include <cmath>
 

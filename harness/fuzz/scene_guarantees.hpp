@@ -2,7 +2,8 @@
 // by the fuzz targets on every input that loads.
 #pragma once
 
-#include "mesh.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/mesh.hpp"
 
 namespace clusterlab::fuzz {
 

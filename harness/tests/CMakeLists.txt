@@ -77,3 +77,6 @@ set_tests_properties(plots.sweep_pictures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT
 # clusterlab tune end to end on a small built-in scene: its folder, points and (with matplotlib) pictures.
 add_test(NAME harness.tune_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_small.sh $<TARGET_FILE:clusterlab>
                                          ${CMAKE_CURRENT_BINARY_DIR}/tune_small)
+# The floor plan of harness/src (CONTRIBUTING.md, "Harness layout"): the tree
+# follows it, and each rule broken on purpose in a scratch copy is caught.
+add_test(NAME floorplan.include_rules COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-includes.py --self-test)

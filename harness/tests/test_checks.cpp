@@ -1,7 +1,8 @@
-// Issue 10's checks before any expensive work: paths first (defect 7), a
-// memory estimate, and options that conflict (defect 11).
-#include "methods.hpp"
-#include "run.hpp"
+// The checks before any expensive work: paths first (the --clusters file,
+// --out and --export-clusters before the scene is loaded), a memory
+// estimate, and options that conflict.
+#include "cluster/methods.hpp"
+#include "measure/stages.hpp"
 #include "test_support.hpp"
 
 #include <nlohmann/json.hpp>
@@ -83,7 +84,8 @@ TEST(MemoryEstimate, GrowsWithTrianglesPixelsAndSamples)
   RunOptions o;
   o.trace.width = 100, o.trace.height = 10, o.trace.aoSamples = 4, o.views = 2;
   EXPECT_EQ(estimatedRunBytes(1000, o),
-            1000 * memory::kBytesPerTriangle + 1000 * (memory::kBytesPerPixel + 8 * memory::kBytesPerAoSample));
+            1000 * memory::kBytesPerTriangle +
+                1000 * (memory::kBytesPerPixel + 2 * memory::kBytesPerPixelView + 8 * memory::kBytesPerAoSample));
 }
 
 TEST(MemoryEstimate, RefusesWhatCannotFitUnlessTold)
@@ -142,14 +144,10 @@ TEST(Conflicts, TrianglesWithAFileSceneIsWarnedAbout)
   RunOptions o;
   o.scene          = "some/scene.glb";
   o.trianglesGiven = true;
-  testing::internal::CaptureStderr();
-  validateOptions(o);
-  EXPECT_EQ(testing::internal::GetCapturedStderr(),
-            "clusterlab: warning: --triangles applies to built-in scenes only; some/scene.glb has its own\n");
+  EXPECT_EQ(validateOptions(o).warnings,
+            std::vector<std::string>{"--triangles applies to built-in scenes only; some/scene.glb has its own"});
   o.scene = "terrain";  // a built-in: no warning
-  testing::internal::CaptureStderr();
-  validateOptions(o);
-  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_TRUE(validateOptions(o).warnings.empty());
 }
 
 TEST(Threads, TheRecordHasTheThreadsUsed)

@@ -1,5 +1,5 @@
 // .clu files: a round trip, and the files readClu refuses.
-#include "methods.hpp"
+#include "cluster/methods.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

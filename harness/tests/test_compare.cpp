@@ -1,9 +1,9 @@
 // clusterlab compare: result sets built as run.json-like files in scratch
 // folders, judged through runCompare (the command without its command line).
-#include "compare.hpp"
-#include "compare_input.hpp"
-#include "compare_metrics.hpp"
-#include "report.hpp"
+#include "compare/compare.hpp"
+#include "compare/compare_input.hpp"
+#include "compare/compare_metrics.hpp"
+#include "report/run_report.hpp"
 #include "test_scratch.hpp"
 
 #include <gtest/gtest.h>
@@ -254,7 +254,7 @@ TEST(Compare, ToleranceOverrideWorks)
 
 TEST(Compare, DefaultPiercedToleranceAllowsAnIsaPixel)
 {
-  // README: the exact counts move by ~4e-5 relative between ISAs.
+  // doc/run.md: the exact counts move by ~4e-5 relative between ISAs.
   json moved                       = methodEntry("clusterlib");
   moved["pierced_per_primary_ray"] = 2.5 * (1.0 + 4e-5);
   const Outcome r                  = compare(writeRun("base", runWith("terrain", {methodEntry("clusterlib")})),
@@ -326,7 +326,7 @@ TEST(Compare, TheTableGatesTheExactCountsNotEmbreesVisits)
 
 }  // namespace
 
-// A sweep's line (report.cpp's pointJson) is a point compare reads back:
+// A sweep's line (run_report.cpp's pointJson) is a point compare reads back:
 // its scene, method, config and figures.
 TEST(Compare, PointJsonIsReadAsAPoint)
 {

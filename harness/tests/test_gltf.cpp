@@ -1,9 +1,10 @@
 // glTF loading: every layout, node transforms, and one clear error for each
 // kind of broken file.
-#include "gltf_limits.hpp"
-#include "gltf_references.hpp"
-#include "json_depth.hpp"
-#include "mesh.hpp"
+#include "base/json_depth.hpp"
+#include "scene/gltf_limits.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/gltf_references.hpp"
+#include "scene/mesh.hpp"
 #include "test_scratch.hpp"
 
 #include <nlohmann/json.hpp>
@@ -294,7 +295,7 @@ void expectRefused(const std::string& path, const std::string& what)
 
 }  // namespace
 
-// Defect 1 of issue 10: sizes that wrap 64 bits once passed the bounds check.
+// Sizes that wrap 64 bits (count times stride) once passed the bounds check.
 TEST(GltfHostile, AccessorSizesThatWrapAreRefused)
 {
   // 2^62 positions of 12 bytes: count * stride wraps to 0, the old end
@@ -345,7 +346,7 @@ TEST(GltfHostile, JsonDepthIsMeasuredWithoutCountingStrings)
   EXPECT_FALSE(jsonNestedDeeperThan("[]]]][]", 1));                  // stray closers do not go below zero
 }
 
-// Defect 3: tinygltf recursed once per level and overflowed the stack.
+// Deep nesting: tinygltf recursed once per level and overflowed the stack.
 TEST(GltfHostile, DeeplyNestedJsonIsRefused)
 {
   const GltfWriter w      = twoTriangles();
@@ -397,7 +398,7 @@ std::vector<std::vector<int>> chain(int count, bool twice)
 
 }  // namespace
 
-// Defect 4: a node listed twice as a child doubled its subtree per level, and
+// The node graph must be a tree: a node listed twice as a child doubled its subtree per level, and
 // the walk recursed with a depth limit of 256.
 TEST(GltfHostile, NodeHierarchyIsATreeOfAnyDepth)
 {
@@ -438,7 +439,7 @@ TEST(GltfHostile, NodeHierarchyIsATreeOfAnyDepth)
   }
 }
 
-// Defect 4: the instanced triangle count is bounded before anything is allocated.
+// Instancing: the instanced triangle count is bounded before anything is allocated.
 TEST(GltfHostile, InstancedTriangleCountIsBounded)
 {
   // A strip of 1,000,002 u8 indices (1,000,000 triangles) instanced by
@@ -461,7 +462,7 @@ TEST(GltfHostile, InstancedTriangleCountIsBounded)
   EXPECT_EQ(loadTriangles(instanced(3), error), 3'000'000u) << error;
 }
 
-// Defect 10: what glTF 2.0 says a loader must refuse.
+// Conformance: what glTF 2.0 says a loader must refuse.
 TEST(GltfHostile, NonConformingFilesAreRefused)
 {
   GltfWriter w = twoTriangles();
@@ -520,7 +521,7 @@ TEST(GltfHostile, NonConformingFilesAreRefused)
   EXPECT_EQ(loadTriangles(w.writeGlb("stride_exact"), error), 2u) << error;
 }
 
-// Issue 10, tinygltf's gaps: an explicit -1 reference read as "absent", an
+// tinygltf's gaps: an explicit -1 reference read as "absent", an
 // index of 2^32 wrapped to 0 and a negative byteOffset read as 0 made hostile
 // files load as other files. The raw JSON is checked first (gltf_references.hpp).
 TEST(GltfHostile, RawIndexAndOffsetFieldsAreChecked)
@@ -605,7 +606,7 @@ TEST(GltfHostile, RawIndexAndOffsetFieldsAreChecked)
   EXPECT_NO_THROW(checkGltfReferences("{\"nodes\": ["));
 }
 
-// Defect 9: the file's kind comes from its bytes and its type, never from its
+// The file's kind comes from its bytes and its type, never from its
 // name, and nothing blocks on a FIFO.
 TEST(GltfHostile, FileKindsAreRecognised)
 {

@@ -4,10 +4,10 @@
 //
 // A half area is sx * (sy + sz) + sy * sz: 3 for a unit cube, 1 for a unit
 // square in the z = 0 plane, 2 for a 2 x 1 rectangle in it.
-#include "cluster_stats.hpp"
-#include "metrics.hpp"
+#include "cluster/cluster_metrics.hpp"
+#include "cluster/cluster_stats.hpp"
 #include "test_support.hpp"
-#include "tracing.hpp"
+#include "trace/tracing.hpp"
 
 #include <gtest/gtest.h>
 

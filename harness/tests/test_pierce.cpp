@@ -2,12 +2,12 @@
 // the accelerated count against testing every box, the lower bound of
 // Embree's visits ray by ray, and the same fields at every ISA Embree can
 // be forced to.
-#include "embree_layer.hpp"
-#include "metrics.hpp"
-#include "pierce.hpp"
-#include "run.hpp"
+#include "cluster/cluster_metrics.hpp"
+#include "measure/stages.hpp"
 #include "test_support.hpp"
-#include "tracing.hpp"
+#include "trace/pierce.hpp"
+#include "trace/ray_queries.hpp"
+#include "trace/tracing.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -216,9 +216,9 @@ MeanCounts checkLowerBound(const std::string& sceneName, const std::string& meth
   MeanCounts                  sums;
   for(uint32_t v = 0; v < scene.views.size(); ++v)
   {
-    const VisitView   visits  = countVisits(structures, scene.views[v], v, scene.bounds, o.trace);
-    const PiercedView pierced = countPierced(pierce, scene.loaded.mesh, cluster, scene.views[v], v, scene.bounds,
-                                             o.trace, flat.views[v].primary, flat.aoEnds[v]);
+    const VisitView   visits = countVisits(structures, scene.views[v], v, scene.bounds, o.trace);
+    const PiercedView pierced =
+        countPierced(pierce, cluster, flat.views[v].primary, flat.exact[v], scene.bounds, o.trace);
     for(size_t p = 0; p < pierced.primary.size(); ++p)
     {
       if(pierced.primary[p] > visits.primaryVisits[p] && ++violations <= 5)
@@ -428,7 +428,7 @@ TEST(Pierce, TimedAoRaysAreTheExactRays)
         ++hitPixels;
         uint32_t open = 0;
         for(uint32_t k = 0; k < samples; ++k)
-          open += flat.aoEnds[v][p * samples + k].triangle == kNoHit ? 1 : 0;
+          open += flat.exact[v].aoEnds[p * samples + k].triangle == kNoHit ? 1 : 0;
         if(flat.views[v].ao[p] != float(open) / float(samples) && ++differing <= 5)
           ADD_FAILURE() << sceneName << " view " << v << " pixel " << p << ": timed AO " << flat.views[v].ao[p]
                         << ", exact rays " << open << "/" << samples;

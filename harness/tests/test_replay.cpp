@@ -1,11 +1,11 @@
 // Packets of every width trace what single rays trace, and a run replayed
 // from its run.json (or given its recorded cameras) measures the same.
-#include "embree_layer.hpp"
-#include "methods.hpp"
-#include "replay.hpp"
-#include "run.hpp"
+#include "cluster/methods.hpp"
+#include "measure/stages.hpp"
+#include "report/replay.hpp"
 #include "test_support.hpp"
-#include "views.hpp"
+#include "trace/ray_queries.hpp"
+#include "trace/views.hpp"
 
 #include <nlohmann/json.hpp>
 

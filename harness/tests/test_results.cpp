@@ -1,10 +1,10 @@
 // The results folder is complete or absent (results_folder.hpp), a run
 // stops at the next safe point after a signal (interrupt.hpp), and an
 // exported .clu is never half-written.
-#include "interrupt.hpp"
-#include "methods.hpp"
-#include "results_folder.hpp"
-#include "run.hpp"
+#include "base/interrupt.hpp"
+#include "base/results_folder.hpp"
+#include "cluster/methods.hpp"
+#include "measure/stages.hpp"
 #include "test_scratch.hpp"
 
 #include <gtest/gtest.h>

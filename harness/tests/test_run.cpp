@@ -1,9 +1,9 @@
 // A run end to end through runClusterlab, and its clear errors.
-#include "embree_layer.hpp"
-#include "images.hpp"
-#include "methods.hpp"
-#include "run.hpp"
+#include "cluster/methods.hpp"
+#include "measure/stages.hpp"
+#include "report/images.hpp"
 #include "test_support.hpp"
+#include "trace/ray_queries.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -167,7 +167,7 @@ TEST(Stages, OneFlatReferenceServesManyMethods)
   std::ifstream in(fs::path(o.out) / "run.json");
   const auto    run = nlohmann::json::parse(in);
 
-  const std::vector<const ClusteringMethod*> methods = validateOptions(o);
+  const std::vector<const ClusteringMethod*> methods = validateOptions(o).methods;
   const ThreadLimit                          limit(o.trace.threads);
   const PreparedScene                        scene = prepareScene(o);
   EmbreeDevice                               device(o.trace.threads);

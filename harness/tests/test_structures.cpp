@@ -1,11 +1,11 @@
 // The three structures: hit agreement of flat, two-level and counting on
 // every scene and method, deterministic visit counts, known answers.
-#include "embree_layer.hpp"
-#include "methods.hpp"
-#include "run.hpp"
+#include "cluster/methods.hpp"
+#include "measure/stages.hpp"
 #include "test_support.hpp"
-#include "tracing.hpp"
-#include "views.hpp"
+#include "trace/ray_queries.hpp"
+#include "trace/tracing.hpp"
+#include "trace/views.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -2,16 +2,27 @@
 // small trace and a mesh whose answers can be worked out by hand.
 #pragma once
 
-#include "mesh.hpp"
-#include "run.hpp"
-#include "shared_scenes.hpp"
+#include "base/thread_limit.hpp"
+#include "measure/options_check.hpp"
+#include "measure/stages.hpp"
+#include "run/run.hpp"
+#include "scene/mesh.hpp"
+#include "scene/shared_scenes.hpp"
 #include "test_scratch.hpp"
-#include "tracing.hpp"
+#include "trace/embree_device.hpp"
+#include "trace/tracing.hpp"
 
+#include <iostream>
 #include <stdexcept>
 #include <string>
 
 namespace clusterlab::test {
+
+// A run as the command makes it: the summary on stdout, warnings on stderr.
+inline std::string runClusterlab(const RunOptions& o)
+{
+  return clusterlab::runClusterlab(o, std::cout, std::cerr);
+}
 
 // The one-line error runClusterlab gives for these options, or "" if none.
 inline std::string runError(const RunOptions& o)

@@ -2,11 +2,11 @@
 // points.csv, the rank correlation, the sheet's rows. The sweep itself
 // (measuring, shards through GNU parallel, merge, kill and resume) is tested
 // by sweep_shards.sh and sweep_resume.sh.
-#include "rank_correlation.hpp"
-#include "sweep_grid.hpp"
-#include "sweep_points.hpp"
-#include "sweep_sheet.hpp"
-#include "sweep_summary.hpp"
+#include "base/rank_correlation.hpp"
+#include "sweep/sweep_grid.hpp"
+#include "sweep/sweep_points.hpp"
+#include "sweep/sweep_sheet.hpp"
+#include "sweep/sweep_summary.hpp"
 #include "test_scratch.hpp"
 
 #include <gtest/gtest.h>

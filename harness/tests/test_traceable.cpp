@@ -1,8 +1,9 @@
-// Scenes Embree cannot trace are refused before anything is built (issue 10,
-// defect 2), and the bounds come from the vertices the triangles use.
-#include "run.hpp"
+// Scenes Embree cannot trace (coordinates beyond its range, no extent, no
+// area) are refused before anything is built, and the bounds come from the
+// vertices the triangles use.
+#include "measure/stages.hpp"
 #include "test_support.hpp"
-#include "traceable_scene.hpp"
+#include "trace/traceable_scene.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -34,7 +35,7 @@ std::string refusal(const LoadedScene& scene, RunOptions options = {})
 {
   try
   {
-    traceableScene(scene, options);
+    traceableScene(scene, options.viewRequest());
     return "";
   }
   catch(const std::runtime_error& e)

@@ -1,11 +1,13 @@
 // clusterlab tune: the search on synthetic objectives with known optima, and
 // a real tune of a small built-in scene.
-#include "methods.hpp"
-#include "run.hpp"
-#include "sweep_plots.hpp"
-#include "tune.hpp"
-#include "tune_report.hpp"
-#include "tune_search.hpp"
+#include "base/thread_limit.hpp"
+#include "cluster/methods.hpp"
+#include "measure/stages.hpp"
+#include "report/plots.hpp"
+#include "trace/embree_device.hpp"
+#include "tune/tune.hpp"
+#include "tune/tune_report.hpp"
+#include "tune/tune_search.hpp"
 
 #include <gtest/gtest.h>
 #include <nvcluster/nvcluster.h>
@@ -256,13 +258,11 @@ TEST(Tune, RealSceneNeverWorseThanItsCoarseGrid)
   EXPECT_DOUBLE_EQ(objectiveValue(again, options.objective), best.scenes[0].objective);
 }
 
-// The pictures' runner finds the script and reports a failure as false with a line saying so, no throw.
+// The pictures' runner finds the script and reports a failure as one line saying why, no throw.
 TEST(SweepPlots, FindsTheScriptAndFailsSoftly)
 {
   EXPECT_NE(plotScriptPath().find("plot_sweep.py"), std::string::npos);
-  testing::internal::CaptureStderr();
-  EXPECT_FALSE(drawSweepPlots("/no/such/folder", "pierced_per_ao_ray"));
-  const std::string said = testing::internal::GetCapturedStderr();
-  EXPECT_NE(said.find("clusterlab: pictures skipped: "), std::string::npos) << said;
-  EXPECT_EQ(said.back(), '\n');
+  const std::string said = drawSweepPlots("/no/such/folder", "pierced_per_ao_ray");
+  EXPECT_EQ(said.rfind("pictures skipped: ", 0), 0u) << said;
+  EXPECT_EQ(said.find('\n'), std::string::npos) << said;
 }

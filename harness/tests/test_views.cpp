@@ -1,6 +1,6 @@
 // The automatic views (framed on the vertices) and the cameras as --camera
 // and run.json give them.
-#include "views.hpp"
+#include "trace/views.hpp"
 
 #include <gtest/gtest.h>
 

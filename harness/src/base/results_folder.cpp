@@ -1,0 +1,175 @@
+#include "base/results_folder.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fcntl.h>
+#include <fstream>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <vector>
+
+namespace clusterlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string timestamp()
+{
+  const std::time_t now = std::time(nullptr);
+  char              s[32];
+  std::strftime(s, sizeof(s), "%Y%m%d-%H%M%S", std::localtime(&now));
+  return s;
+}
+
+bool isEmptyFolder(const fs::path& folder)
+{
+  std::error_code ec;
+  return fs::is_directory(folder, ec) && fs::is_empty(folder, ec) && !ec;
+}
+
+// Refuses a destination the run must not replace.
+void checkDestination(const fs::path& out)
+{
+  std::error_code       ec;
+  const fs::file_status status = fs::symlink_status(out, ec);
+  if(!fs::exists(status))
+    return;
+  if(!fs::is_directory(status))
+    throw std::runtime_error("--out " + out.string() + ": exists and is not a folder");
+  if(!isEmptyFolder(out) && !isResultsFolder(out))
+    throw std::runtime_error("--out " + out.string() +
+                             ": a folder that is neither empty nor a clusterlab results folder (no run.json of "
+                             "clusterlab); refusing to mix results into it");
+}
+
+void removeQuietly(const fs::path& folder)
+{
+  std::error_code ec;
+  fs::remove_all(folder, ec);
+}
+
+}  // namespace
+
+bool isResultsFolder(const fs::path& folder)
+{
+  // A run's folder has run.json, a tune's tune.json.
+  for(const char* name : {"run.json", "tune.json"})
+  {
+    std::ifstream file(folder / name);
+    if(!file)
+      continue;
+    const nlohmann::json run = nlohmann::json::parse(file, nullptr, false);
+    if(run.is_object() && run.contains("tool") && run["tool"] == "clusterlab")
+      return true;
+  }
+  return false;
+}
+
+fs::path makeSiblingFolder(const fs::path& path, const std::string& what)
+{
+  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::string    name   = ".";  // not "." + ...: GCC 12 warns wrongly (-Wrestrict)
+  name += path.filename().string();
+  name += "." + what + "-XXXXXX";
+  name = (parent / name).string();
+  std::vector<char> buffer(name.begin(), name.end());
+  buffer.push_back('\0');
+  if(::mkdtemp(buffer.data()) == nullptr)
+    throw std::runtime_error(parent.string() + ": cannot create a folder in it: " + std::strerror(errno));
+  // mkdtemp makes it private (0700); a results folder gets the usual mode.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  std::error_code ec;
+  fs::permissions(buffer.data(), fs::perms::all & ~fs::perms(mask), ec);
+  return fs::path(buffer.data());
+}
+
+ResultsFolder::ResultsFolder(const std::string& out, const std::string& sceneName)
+    : m_destination(out.empty() ? fs::path("results/runs") / (sceneName + "-" + timestamp()) : fs::path(out)),
+      m_default(out.empty())
+{
+  if(m_destination.filename().empty())  // "dir/": the folder's own name
+    m_destination = m_destination.parent_path();
+  if(!m_default)
+    checkDestination(m_destination);
+  std::error_code ec;
+  if(const fs::path parent = m_destination.parent_path(); !parent.empty())
+  {
+    fs::create_directories(parent, ec);
+    if(ec)
+      throw std::runtime_error(parent.string() + ": cannot create the results folder's parent: " + ec.message());
+  }
+  m_temporary = makeSiblingFolder(m_destination, "tmp");
+}
+
+ResultsFolder::~ResultsFolder()
+{
+  if(!m_committed)
+    removeQuietly(m_temporary);
+}
+
+std::string ResultsFolder::inside(const std::string& path) const
+{
+  if(path.empty())
+    return path;
+  const fs::path destination = fs::absolute(m_destination).lexically_normal();
+  const fs::path relative    = fs::absolute(path).lexically_normal().lexically_relative(destination);
+  if(relative.empty() || *relative.begin() == "..")
+    return path;
+  return (m_temporary / relative).lexically_normal().string();
+}
+
+fs::path ResultsFolder::commit()
+{
+  m_committed = true;  // from here on the results are kept, in place or in the temporary folder
+  return m_default ? commitDefault() : commitReplacing();
+}
+
+// The first free name of SCENE-TIME, SCENE-TIME-2, ...: renameat2 with
+// RENAME_NOREPLACE fails instead of replacing a folder another run made.
+fs::path ResultsFolder::commitDefault()
+{
+  for(int k = 1; k <= 1000; ++k)
+  {
+    const fs::path name = k == 1 ? m_destination : fs::path(m_destination.string() + "-" + std::to_string(k));
+    if(::renameat2(AT_FDCWD, m_temporary.c_str(), AT_FDCWD, name.c_str(), RENAME_NOREPLACE) == 0)
+      return name;
+    if(errno != EEXIST && errno != ENOTEMPTY)
+      throw std::runtime_error(name.string() + ": cannot move the results in place (" + std::strerror(errno) +
+                               "); they are in " + m_temporary.string());
+  }
+  throw std::runtime_error(m_destination.string() + ": no free name; the results are in " + m_temporary.string());
+}
+
+// An absent or empty destination is replaced by one rename; a previous
+// results folder is renamed aside first and deleted after.
+fs::path ResultsFolder::commitReplacing()
+{
+  const std::string kept = "; the results are in " + m_temporary.string();
+  fs::path          aside;
+  if(fs::exists(fs::symlink_status(m_destination)) && !isEmptyFolder(m_destination))
+  {
+    if(!fs::is_directory(fs::symlink_status(m_destination)) || !isResultsFolder(m_destination))
+      throw std::runtime_error(m_destination.string() + " changed during the run and is no results folder" + kept);
+    aside = makeSiblingFolder(m_destination, "old");
+    if(std::rename(m_destination.c_str(), aside.c_str()) != 0)
+      throw std::runtime_error(m_destination.string() + ": cannot move the previous results aside (" +
+                               std::strerror(errno) + ")" + kept);
+  }
+  if(std::rename(m_temporary.c_str(), m_destination.c_str()) != 0)
+  {
+    const std::string reason = std::strerror(errno);
+    if(!aside.empty())
+      std::rename(aside.c_str(), m_destination.c_str());
+    throw std::runtime_error(m_destination.string() + ": cannot move the results in place (" + reason + ")" + kept);
+  }
+  if(!aside.empty())
+    removeQuietly(aside);
+  return m_destination;
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,62 @@
+#include "cli/compare_command.hpp"
+
+#include "compare/compare.hpp"
+#include "compare/compare_metrics.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace clusterlab {
+
+struct CompareCommand::Text
+{
+  CompareOptions options;
+};
+
+namespace {
+
+std::string metricTable()
+{
+  std::string table = "\nMetrics (relative tolerance in the worse direction; reported ones never fail):\n";
+  for(const MetricRule& rule : compareMetrics())
+  {
+    char        line[256];
+    const char* worse = rule.worse == Worse::higher ? "higher worse" : rule.worse == Worse::lower ? "lower worse" : "-";
+    if(rule.gated)
+      std::snprintf(line, sizeof(line), "  %-24s gated    %-13s %-7g %s\n", rule.name, worse, rule.tolerance, rule.why);
+    else
+      std::snprintf(line, sizeof(line), "  %-24s reported %-13s %-7s %s\n", rule.name, "", "", rule.why);
+    table += line;
+  }
+  return table;
+}
+
+}  // namespace
+
+CompareCommand::CompareCommand(CLI::App& app)
+    : command_(app.add_subcommand("compare", "Compare two result sets point by point; exit 1 when a gated metric "
+                                             "got worse, 2 for unusable input")),
+      text_(std::make_shared<Text>())
+{
+  CompareOptions& o = text_->options;
+  command_->add_option("BASE", o.base, "A run folder, a points.jsonl sweep, or a folder of them (the reference)")
+      ->required();
+  command_->add_option("NEW", o.fresh, "The same kinds of input, the results to judge")->required();
+  command_->add_option("--tolerance", o.tolerances, "METRIC=VALUE: a gated metric's relative tolerance")
+      ->expected(1)
+      ->take_all();
+  command_->add_option("--markdown", o.markdownFile, "Also write the summary as Markdown to this file");
+  command_->add_option("--json", o.jsonFile, "Where compare.json goes (default: into NEW when it is a folder)");
+  command_->add_flag("--ignore-config", o.ignoreConfig,
+                     "Match points by scene and method alone, e.g. to compare two knob settings");
+  command_->footer(metricTable());
+}
+
+int CompareCommand::runIfChosen() const
+{
+  if(!command_->parsed())
+    return -1;
+  return runCompare(text_->options, std::cout, std::cerr);
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,70 @@
+// clusterlab: measure what clusterings cost a ray tracer. The command line
+// only: it fills RunOptions; measure/options_check.cpp checks them and
+// run/run.cpp runs.
+#include "cli/compare_command.hpp"
+#include "cli/run_command.hpp"
+#include "cli/sweep_command.hpp"
+#include "cli/terminal.hpp"
+#include "cli/tune_command.hpp"
+#include "run/run.hpp"
+#include "scene/mesh.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+int main(int argc, char** argv)
+{
+  using namespace clusterlab;
+  CLI::App app{
+      "clusterlab: groups triangles into clusters for ray tracing and measures, with Embree, what the clusters "
+      "cost a ray tracer against no clustering (flat) and naive clusterings."};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help for every subcommand");
+
+  RunOptions options;
+  RunText    text;
+  CLI::App*  run =
+      app.add_subcommand("run", "Cluster a scene, trace it, write a results folder (run.json, images, summary)");
+  addRunOptions(*run, options, text, KnobArity::single);
+  const SweepCommand sweep(app);
+  const MergeCommand merge(app);
+  app.add_subcommand("scenes", "List the built-in scenes");
+  const CompareCommand compare(app);
+  const TuneCommand    tune(app);
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    // CLI11 prints the message (or the help); its own exit codes (105 to 114)
+    // would read as crashes to a script, so a usage error is 2, as is usual.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  showProgressOnTerminal();
+  if(const int code = compare.runIfChosen(); code >= 0)
+    return code;
+  if(const int code = sweep.runIfChosen(argc, argv); code >= 0)
+    return code;
+  if(const int code = merge.runIfChosen(argc, argv); code >= 0)
+    return code;
+  if(const int code = tune.runIfChosen(argc, argv); code >= 0)
+    return code;
+  if(app.got_subcommand("scenes"))
+  {
+    for(const BuiltinScene& s : builtinScenes())
+      std::printf("%-10s %s\n", s.name, s.description);
+    return 0;
+  }
+
+  return exitCodeOf([&] {
+    finishRunOptions(*run, options, text, argc, argv);
+    return runClusterlab(options, std::cout, std::cerr);
+  });
+}

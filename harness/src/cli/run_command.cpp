@@ -1,0 +1,185 @@
+#include "cli/run_command.hpp"
+
+#include "cli/terminal.hpp"
+
+#include "cluster/methods.hpp"
+#include "report/replay.hpp"
+#include "trace/views.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+// " (LO to HI)": an option's accepted range (measure/run_options.hpp), for its help text.
+template <class T> std::string range(T lo, T hi)
+{
+  std::ostringstream text;
+  text << " (" << lo << " to " << hi << ")";
+  return text.str();
+}
+
+// One knob: bound to `value` for a run, to `list` (starting as the run's
+// default) for a sweep.
+template <class T>
+void addKnob(CLI::App& command, const std::string& name, T& value, std::vector<T>& list, const std::string& help,
+             KnobArity arity)
+{
+  if(arity == KnobArity::single)
+  {
+    command.add_option(name, value, help)->capture_default_str();
+    return;
+  }
+  list = {value};
+  std::ostringstream shown;
+  shown << value;
+  command.add_option(name, list, help + "; a comma-separated list")->delimiter(',')->default_str(shown.str());
+}
+
+std::vector<std::string> split(const std::string& text)
+{
+  std::vector<std::string> parts;
+  std::stringstream        list(text);
+  for(std::string part; std::getline(list, part, ',');)
+    parts.push_back(part);
+  return parts;
+}
+
+// The options --replay may be given with: where the results go and how
+// fast, never what is measured.
+bool replayMayAdd(const std::string& option)
+{
+  for(const char* name :
+      {"--replay", "--out", "--no-images", "--threads", "--export-clusters", "--ignore-memory-estimate", "--help"})
+    if(option == name)
+      return true;
+  return false;
+}
+
+// The run --replay FILE asks for: FILE's options, with the few additions.
+RunOptions replayedOptions(const CLI::App& run, const RunOptions& given, const RunText& text)
+{
+  for(const CLI::Option* option : run.get_options())
+    if(option->count() > 0 && !replayMayAdd(option->get_name()))
+      throw std::runtime_error("--replay reruns what " + text.replay + " records; " + option->get_name() +
+                               " cannot be given with it");
+  RunOptions o           = replayOptions(text.replay);
+  o.out                  = given.out;
+  o.exportClusters       = given.exportClusters;
+  o.ignoreMemoryEstimate = given.ignoreMemoryEstimate;
+  o.images               = o.images && given.images;
+  if(run.count("--threads") > 0)
+    o.trace.threads = given.trace.threads;
+  return o;
+}
+
+}  // namespace
+
+std::string adjacencyList()
+{
+  std::string list;
+  for(const std::string& name : adjacencyNames())
+    list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, KnobArity arity)
+{
+  using namespace limits;
+  text.adjacency     = adjacencyName(options.cluster.adjacency);
+  KnobLists&       l = text.lists;
+  ClusterSettings& c = options.cluster;
+  addKnob(command, "--scene", options.scene, l.scenes, "A built-in scene (clusterlab scenes) or a .gltf/.glb file",
+          arity);
+  command
+      .add_option("--triangles", options.triangles,
+                  "Triangle budget of a built-in scene" + range(kMinTriangles, kMaxTriangles))
+      ->capture_default_str();
+  command.add_option("--method", text.methods, "Comma-separated methods: " + listedMethodNames())
+      ->capture_default_str();
+  addKnob(command, "--min-size", c.minSize, l.minSize, "clusterlib minClusterSize (at least 1)", arity);
+  addKnob(command, "--max-size", c.maxSize, l.maxSize, "Triangles per cluster at most (all methods; at least 1)",
+          arity);
+  addKnob(command, "--underfill", c.underfill, l.underfill, "clusterlib costUnderfill" + range(0.0f, kMaxCostWeight),
+          arity);
+  addKnob(command, "--overlap", c.overlap, l.overlap, "clusterlib costOverlap" + range(0.0f, kMaxCostWeight), arity);
+  addKnob(command, "--presplit", c.presplit, l.presplit, "clusterlib preSplitThreshold (0: off)", arity);
+  addKnob(command, "--max-vertices", c.maxVertices, l.maxVertices,
+          "Unique vertices per cluster at most (0: no limit; clusterlib, meshopt)", arity);
+  addKnob(command, "--underfill-vertices", c.underfillVertices, l.underfillVertices,
+          "clusterlib costUnderfillVertices" + range(0.0f, kMaxCostWeight), arity);
+  addKnob(command, "--adjacency", text.adjacency, l.adjacency, "clusterlib connection weights: " + adjacencyList(),
+          arity);
+  const std::string runOnly = arity == KnobArity::single ? "" : "Refused by sweep (run only): ";
+  command.add_option("--clusters", options.clustersFile,
+                     runOnly + "Evaluate this .clu clustering instead of making one");
+  command.add_option("--export-clusters", options.exportClusters,
+                     runOnly + "Write METHOD.clu for each method run into this folder");
+  command.add_option("--width", options.trace.width, "Image width" + range(1u, kMaxImageSide))->capture_default_str();
+  command.add_option("--height", options.trace.height, "Image height" + range(1u, kMaxImageSide))
+      ->capture_default_str();
+  command
+      .add_option("--views", options.views,
+                  "Automatic views" + range(1u, kMaxViews) +
+                      ": 1 oblique, 2 + front, 3 + top; without it a glTF file's own cameras are used, all of them, "
+                      "when it has any")
+      ->capture_default_str();
+  command.add_option("--camera", text.cameras,
+                     "A view to trace instead of the automatic or glTF ones, as run.json's cameras record it: "
+                     "ex,ey,ez,tx,ty,tz,ux,uy,uz,fovy_deg (eye, target, up, vertical field of view in degrees); "
+                     "repeatable");
+  command
+      .add_option("--ao-samples", options.trace.aoSamples,
+                  "Ambient-occlusion rays per primary hit" + range(0u, kMaxAoSamples))
+      ->capture_default_str();
+  command
+      .add_option("--ao-distance", options.trace.aoDistance,
+                  "AO ray length, as a fraction of the scene's diagonal" + range(0.0f, kMaxAoDistance))
+      ->capture_default_str();
+  command
+      .add_option("--packets", options.trace.packets,
+                  "Rays per Embree call for flat and two-level: 1 (single rays), 4, 8 or 16 (rtcIntersect4/8/16, "
+                  "rtcOccluded4/8/16); visit counts always use single rays")
+      ->capture_default_str();
+  command
+      .add_option("--threads", options.trace.threads,
+                  "Threads for clustering, builds and tracing, 0: all" + range(0, kMaxThreads))
+      ->capture_default_str();
+  command.add_option("--embree-config", options.embreeConfig,
+                     "Appended to Embree's device configuration, e.g. isa=sse4.2 or verbose=1 (not threads; the ISA "
+                     "Embree chose is in run.json's environment). Changes Embree's visits, never the exact pierced "
+                     "counts");
+  command.add_option("--out", options.out,
+                     arity == KnobArity::single
+                         ? "Results folder (default: results/runs/SCENE-TIME); if it exists, empty or a previous "
+                           "results folder, which is replaced"
+                         : "The sweep's folder (required): absent or empty, or with --resume a sweep of the same grid");
+  command.add_flag("!--no-images", options.images, "Skip the images");
+  command.add_flag("--ignore-memory-estimate", options.ignoreMemoryEstimate,
+                   "Run even when the estimated memory exceeds the machine's");
+  if(arity == KnobArity::single)
+    command.add_option("--replay", text.replay,
+                       "Rerun what this run.json recorded (scene, methods, knobs, cameras, rays, threads); only --out, "
+                       "--no-images, --threads, --export-clusters and --ignore-memory-estimate may be added");
+}
+
+void finishRunOptions(const CLI::App& command, RunOptions& options, const RunText& text, int argc, char** argv)
+{
+  options.methodsGiven   = command.count("--method") > 0;
+  options.trianglesGiven = command.count("--triangles") > 0;
+  options.viewsGiven     = command.count("--views") > 0;
+  options.cameras.clear();
+  for(const std::string& camera : text.cameras)
+    options.cameras.push_back(parseCamera(camera));
+  options.methods                          = split(text.methods);
+  const std::optional<Adjacency> adjacency = parseAdjacency(text.adjacency);
+  if(!adjacency)
+    throw std::runtime_error("unknown --adjacency '" + text.adjacency + "' (" + adjacencyList() + ")");
+  options.cluster.adjacency = *adjacency;
+  if(!text.replay.empty())
+    options = replayedOptions(command, options, text);
+  options.commandLine = joinedCommandLine(argc, argv);
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,99 @@
+// Clustering methods as one table: clusterlib with every knob, the
+// baselines, a clustering read from a .clu file and flat (no clusters, the
+// reference). Every method gives the same output (ranges over a permutation
+// of triangle ids). The .clu format is clu_file.hpp's, the validation every
+// clustering passes clustering.hpp's.
+#pragma once
+
+#include "cluster/clu_file.hpp"
+#include "cluster/clustering.hpp"
+#include "cluster/clusterlib_input.hpp"
+#include "scene/mesh.hpp"
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace clusterlab {
+
+struct ClusterSettings
+{
+  uint32_t  minSize           = 32;
+  uint32_t  maxSize           = 128;
+  float     underfill         = 0.1f;
+  float     overlap           = 0.1f;
+  uint32_t  presplit          = 0;
+  uint32_t  maxVertices       = 0;  // 0: no limit
+  float     underfillVertices = 0.0f;
+  Adjacency adjacency         = Adjacency::none;
+};
+
+// The largest cluster a method makes with given settings; 0: no bound.
+struct ClusterLimits
+{
+  uint32_t triangles = 0;
+  uint32_t vertices  = 0;
+};
+
+// One setting of a method as the results record it: its key and its value
+// (as the settings hold it, so a float stays a float).
+struct ConfigValue
+{
+  std::string                                key;
+  std::variant<uint32_t, float, std::string> value;
+};
+
+// What a method is given to make a clustering.
+struct MethodInput
+{
+  const TriangleMesh&    mesh;
+  const ClusterItems&    items;
+  const ClusterSettings& settings;
+  const std::string&     clustersFile;  // the .clu that "file" reads
+  bool                   parallel = true;
+};
+
+struct ClusteringMethod
+{
+  std::string name;
+  const char* description;
+  // "file": the clustering comes from --clusters, so --method does not offer
+  // it, the time to read it is not clustering time, and the run records the
+  // file it came from.
+  bool readsClusters;
+  // Makes the clustering; throws std::runtime_error with a one-line reason.
+  // Null for flat, which has no clusters.
+  Clustering (*make)(const MethodInput& input);
+  ClusterLimits (*limits)(const ClusterSettings& settings);
+  std::vector<ConfigValue> (*config)(const ClusterSettings& settings);
+};
+
+//   clusterlib  nvcluster with the settings
+//   index       consecutive chunks of maxSize triangles in file order
+//   morton      chunks of maxSize after a Morton-code sort of the centroids
+//   random      chunks of maxSize of a shuffled order (fixed seed)
+//   meshopt     meshoptimizer's greedy meshopt_buildMeshlets (maxSize
+//               triangles rounded down to a multiple of 4, at most 512;
+//               maxVertices or 255 vertices, at most 255; run.json records
+//               the sizes used; a maxSize below 4 is refused)
+//   flat        no clusters: the reference
+//   file        the clustering of a .clu file
+const std::vector<ClusteringMethod>& clusteringMethods();
+// The entry of that name, or null.
+const ClusteringMethod* findMethod(const std::string& name);
+// The names --method takes, comma-separated, in the table's order.
+std::string listedMethodNames();
+
+// "" when `method` can keep its clusters within the settings' sizes, else
+// why not (meshopt with a maxSize below 4).
+std::string cannotHonour(const ClusteringMethod& method, const ClusterSettings& settings);
+
+// Makes a clustering with a method of the table (not flat); `seconds`
+// receives the clustering time (0 for a method that is not timed). Throws
+// std::runtime_error with a one-line reason.
+Clustering makeClustering(const ClusteringMethod& method, const MethodInput& input, double& seconds);
+// The same by name, in parallel, for methods that read no file.
+Clustering makeClustering(const std::string& method, const TriangleMesh& mesh, const ClusterItems& items,
+                          const ClusterSettings& settings, bool parallel, double& seconds);
+
+}  // namespace clusterlab

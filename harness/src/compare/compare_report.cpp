@@ -1,0 +1,160 @@
+#include "compare/compare_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace clusterlab {
+namespace {
+
+std::string number(const std::optional<double>& value)
+{
+  if(!value)
+    return "-";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", *value);
+  return text;
+}
+
+std::string percent(const MetricChange& c)
+{
+  if(!c.base || !c.fresh)
+    return c.fresh ? "new" : "missing";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%+.4f%%", 100.0 * c.relative);
+  return text;
+}
+
+const char* verdict(const MetricChange& c)
+{
+  return c.regressed ? "REGRESSED" : c.gated ? "ok (gated)" : "reported";
+}
+
+std::string summaryLine(const Comparison& r)
+{
+  size_t regressions = 0;
+  for(const MetricChange& c : r.changes)
+    regressions += c.regressed ? 1 : 0;
+  return std::to_string(r.matched) + " point(s) matched, " + std::to_string(regressions) + " regression(s), " +
+         std::to_string(r.onlyInBase.size()) + " only in BASE (skipped), " + std::to_string(r.onlyInNew.size()) +
+         " only in NEW";
+}
+
+}  // namespace
+
+namespace {
+
+// Gated changes, one row each: the regressions first, then those within
+// tolerance or better.
+std::string gatedRows(const Comparison& result)
+{
+  std::string text;
+  char        line[1024];
+  for(const MetricChange& c : result.changes)
+  {
+    if(!c.gated)
+      continue;
+    if(text.empty())
+    {
+      std::snprintf(line, sizeof(line), "%-10s %-24s %12s %12s %12s %9s  %s\n", "verdict", "metric", "base", "new",
+                    "change", "tolerance", "point");
+      text += line;
+    }
+    std::snprintf(line, sizeof(line), "%-10s %-24s %12s %12s %12s %9s  %s\n", verdict(c), c.metric.c_str(),
+                  number(c.base).c_str(), number(c.fresh).c_str(), percent(c).c_str(), number(c.tolerance).c_str(),
+                  c.point.c_str());
+    text += line;
+  }
+  return text;
+}
+
+// Reported changes (timing, Embree's visits, cluster count), one line per
+// point: they never fail, so they are kept short.
+std::string reportedLines(const Comparison& result)
+{
+  std::string text, point;
+  for(const MetricChange& c : result.changes)
+  {
+    if(c.gated)
+      continue;
+    if(c.point != point)
+    {
+      if(!point.empty())
+        text.append(1, '\n');
+      text.append("reported   ").append(c.point).append(1, ':');
+    }
+    point = c.point;
+    text.append(1, ' ').append(c.metric).append(1, ' ').append(percent(c));
+  }
+  return text.empty() ? text : text + "\n";
+}
+
+}  // namespace
+
+std::string compareText(const Comparison& result, const std::string& base, const std::string& fresh)
+{
+  std::string text = "clusterlab compare " + base + " " + fresh + "\n" + summaryLine(result) + "\n";
+  text += gatedRows(result) + reportedLines(result);
+  for(const std::string& note : result.notes)
+    text += "note: " + note + "\n";
+  for(const std::string& key : result.onlyInBase)
+    text += "only in BASE (skipped): " + key + "\n";
+  for(const std::string& key : result.onlyInNew)
+    text += "only in NEW: " + key + "\n";
+  return text + (result.regressed() ? "RESULT: regressed\n" : "RESULT: no regression\n");
+}
+
+std::string compareMarkdown(const Comparison& result, const std::string& base, const std::string& fresh)
+{
+  std::string md = "# clusterlab compare\n\n`" + base + "` against `" + fresh + "`: " + summaryLine(result) + ".\n\n" +
+                   (result.regressed() ? "**Regressed.**\n\n" : "**No regression.**\n\n");
+  if(!result.changes.empty())
+    md += "| verdict | metric | base | new | change | tolerance | point |\n|---|---|---|---|---|---|---|\n";
+  for(const MetricChange& c : result.changes)
+    md += "| " + std::string(verdict(c)) + " | " + c.metric + " | " + number(c.base) + " | " + number(c.fresh) + " | " +
+          percent(c) + " | " + (c.gated ? number(c.tolerance) : "-") + " | `" + c.point + "` |\n";
+  for(const std::string& note : result.notes)
+    md += "\nNote: `" + note + "`\n";
+  if(!result.onlyInBase.empty() || !result.onlyInNew.empty())
+    md += "\n## Unmatched points\n\n";
+  for(const std::string& key : result.onlyInBase)
+    md += "- only in BASE (skipped): `" + key + "`\n";
+  for(const std::string& key : result.onlyInNew)
+    md += "- only in NEW: `" + key + "`\n";
+  return md;
+}
+
+std::string compareJson(const Comparison& result, const std::string& base, const std::string& fresh,
+                        const std::map<std::string, double>& tolerances)
+{
+  using nlohmann::json;
+  json changes = json::array();
+  for(const MetricChange& c : result.changes)
+  {
+    json entry{{"point", c.point}, {"metric", c.metric}, {"gated", c.gated},          {"regressed", c.regressed},
+               {"base", nullptr},  {"new", nullptr},     {"relative_change", nullptr}};
+    if(c.base)
+      entry["base"] = *c.base;
+    if(c.fresh)
+      entry["new"] = *c.fresh;
+    if(c.base && c.fresh && std::isfinite(c.relative))
+      entry["relative_change"] = c.relative;
+    if(c.gated)
+      entry["tolerance"] = c.tolerance;
+    changes.push_back(entry);
+  }
+  const json out{{"schema_version", 1},
+                 {"base", base},
+                 {"new", fresh},
+                 {"matched", result.matched},
+                 {"regressed", result.regressed()},
+                 {"tolerances", tolerances},
+                 {"changes", changes},
+                 {"only_in_base", result.onlyInBase},
+                 {"only_in_new", result.onlyInNew},
+                 {"notes", result.notes}};
+  return out.dump(2) + "\n";
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,133 @@
+// The result types of a run's stages (stages.hpp), which the writers and
+// readers of run.json (report/), a sweep and a tune consume. Plain structs:
+// no stage is declared here.
+#pragma once
+
+#include "cluster/cluster_metrics.hpp"
+#include "cluster/methods.hpp"
+#include "scene/scene_lookup.hpp"
+#include "trace/environment.hpp"
+#include "trace/pierce.hpp"
+#include "trace/trace_results.hpp"
+#include "trace/tracing.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace clusterlab {
+
+// The scene as every later stage uses it.
+struct PreparedScene
+{
+  LoadedScene         loaded;
+  ClusterItems        items;
+  Bounds              bounds;
+  std::vector<Camera> views;         // traceable_scene.hpp: --camera's, the file's or automatic
+  std::string         cameraSource;  // "command line", "gltf" or "automatic"
+
+  uint32_t triangleCount() const { return uint32_t(loaded.mesh.triangles.size()); }
+};
+
+// Rays, their wall time and the mean AO of the hits, summed over views.
+struct RayTotals
+{
+  double   primarySeconds = 0, aoSeconds = 0;
+  uint64_t primaryRays = 0, aoRays = 0;
+  double   aoSum    = 0;
+  uint64_t aoPixels = 0;
+
+  void   add(const TracedView& view);
+  double primaryMrays() const;
+  double aoMrays() const;
+  double meanAo() const;
+};
+// Two-level over flat throughput; 0 when flat measured none.
+double throughputRatio(double twoLevelMrays, double flatMrays);
+
+// The flat reference's figures, as the report gives them.
+struct FlatFigures
+{
+  BuildStats build;
+  double     sahCost = 0.0;
+  RayTotals  totals;
+};
+
+// The flat reference: its figures, every view's traced hits (the agreement
+// check of each method compares against them) and every view's exact
+// frames and AO ray ends (exact, trace/tracing.hpp's FlatView: what every
+// method's exact counts read, made once). View 0 has per-pixel times when
+// the run makes pictures.
+struct FlatReference
+{
+  FlatFigures             figures;
+  std::vector<TracedView> views;
+  std::vector<FlatView>   exact;
+};
+// What view 0 of a method looks like, kept until every method ran so that
+// the heatmaps share one scale.
+struct MethodPictures
+{
+  std::vector<uint32_t> clusterOfPixel;  // ~0u for a miss
+  std::vector<float>    ao;
+  std::vector<float>    visits;   // primary visits per pixel
+  std::vector<float>    pierced;  // cluster boxes each primary ray pierces
+  std::vector<float>    cycles;
+};
+
+// The figures only a clustering has.
+struct ClusterFigures
+{
+  ClusterMetrics metrics;
+  double         clusteringSeconds = 0.0;
+  // Embree's visits on this CPU (the counting structure), and the exact
+  // boxes pierced (pierce.hpp), the same on every machine.
+  double     visitsPerPrimaryRay  = 0.0;
+  double     visitsPerAoRay       = 0.0;
+  double     piercedPerPrimaryRay = 0.0;
+  double     piercedPerAoRay      = 0.0;
+  Agreement  agreement;  // two-level against flat, primary rays
+  BuildStats bottom, top, countingTop;
+};
+
+struct MethodResult
+{
+  std::string                   method;
+  std::vector<ConfigValue>      config;
+  std::string                   source;    // the .clu a clustering was read from
+  RayTotals                     twoLevel;  // for flat: the flat reference's
+  std::optional<ClusterFigures> clusters;  // none for flat
+  std::optional<MethodPictures> pictures;  // when the run makes pictures
+};
+// The image files a run wrote, relative to its folder; empty without images.
+struct MethodPictureFiles
+{
+  std::string method, clusters, visits, pierced, time, visitsExr, piercedExr, timeExr;
+};
+struct PictureFiles
+{
+  std::string                     ao, comparison;
+  std::vector<MethodPictureFiles> methods;
+};
+
+// Everything the report writes.
+struct RunRecord
+{
+  std::string               commandLine;
+  Environment               environment;
+  std::string               embreeConfig;
+  TraceSettings             trace;
+  int                       threads = 0;  // what the run's parallel steps could use (usedThreads)
+  std::string               sceneName, sceneSource, cameraSource;  // PreparedScene's
+  uint32_t                  triangles = 0, triangleBudget = 0;     // the budget: built-in scenes only, else 0
+  size_t                    vertices = 0, views = 0;
+  std::vector<Camera>       cameras;       // every view's, in order
+  std::vector<double>       hitFractions;  // per view: the primary rays that hit (flat)
+  Bounds                    bounds;
+  FlatFigures               flat;
+  std::vector<MethodResult> methods;
+  PictureFiles              images;
+  double                    totalSeconds = 0.0;
+};
+}  // namespace clusterlab

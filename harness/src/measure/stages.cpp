@@ -1,0 +1,224 @@
+#include "measure/stages.hpp"
+
+#include "base/interrupt.hpp"
+#include "base/progress.hpp"
+#include "base/thread_limit.hpp"
+#include "cluster/clu_file.hpp"
+#include "trace/ray_queries.hpp"
+#include "trace/structures.hpp"
+#include "trace/traceable_scene.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A small untimed trace first: thread start-up and Embree's lazy set-up
+// must not land in the first measured view.
+void warmUp(const TraceTarget& target, const PreparedScene& scene, const TraceSettings& trace)
+{
+  TraceSettings small = trace;
+  small.width = std::min(trace.width, 64u), small.height = std::min(trace.height, 48u), small.pixelTimes = false;
+  traceView(target, scene.views[0], 0, scene.bounds, small);
+}
+
+// Per-pixel times in a pass of their own, so the counter does not slow the
+// measured rays.
+std::vector<float> pixelTimes(const TraceTarget& target, const PreparedScene& scene, const TraceSettings& trace)
+{
+  TraceSettings timed = trace;
+  timed.pixelTimes    = true;
+  return traceView(target, scene.views[0], 0, scene.bounds, timed).cycles;
+}
+
+void addAgreement(Agreement& total, const Agreement& a)
+{
+  total.rays += a.rays, total.agreeing += a.agreeing, total.ties += a.ties;
+}
+
+// Every view of a method traced through the two-level structure (timed) and
+// the counting one (visits), with the agreement of both with flat.
+struct MethodTraces
+{
+  RayTotals                     totals;
+  Agreement                     twoLevel, counting;
+  uint64_t                      primaryVisits = 0, aoVisits = 0, primaryRays = 0, aoRays = 0;
+  uint64_t                      primaryPierced = 0, aoPierced = 0;
+  std::optional<MethodPictures> pictures;
+};
+
+uint64_t sum(const std::vector<uint32_t>& values)
+{
+  uint64_t total = 0;
+  for(uint32_t x : values)
+    total += x;
+  return total;
+}
+
+double perRay(uint64_t total, uint64_t rays)
+{
+  return rays ? double(total) / double(rays) : 0.0;
+}
+
+// `cluster`: each triangle's cluster, as traceMethod made it for the pierce counts.
+MethodPictures methodPictures(const ClusteredStructures& structures, const std::vector<uint32_t>& cluster,
+                              const PreparedScene& scene, const TraceSettings& trace, const TracedView& traced,
+                              const VisitView& visits, const PiercedView& pierced)
+{
+  MethodPictures picture;
+  for(const Hit& h : traced.primary.hits)
+    picture.clusterOfPixel.push_back(h.triangle == kNoHit ? ~0u : cluster[h.triangle]);
+  picture.ao     = traced.ao;
+  picture.cycles = pixelTimes(structures.twoLevelTarget(), scene, trace);
+  picture.visits.assign(visits.primaryVisits.begin(), visits.primaryVisits.end());
+  picture.pierced.assign(pierced.primary.begin(), pierced.primary.end());
+  return picture;
+}
+
+MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStructure& pierce,
+                         const PreparedScene& scene, const FlatReference& flat, const std::string& name,
+                         const TraceSettings& trace, bool pictures)
+{
+  warmUp(structures.twoLevelTarget(), scene, trace);
+  MethodTraces                result;
+  const uint32_t              viewCount = uint32_t(scene.views.size());
+  const std::vector<uint32_t> cluster   = clusterOfTriangle(structures.clustering(), scene.triangleCount());
+  for(uint32_t v = 0; v < viewCount; ++v)
+  {
+    checkInterrupt();
+    progress(name + ": tracing view " + std::to_string(v + 1) + "/" + std::to_string(viewCount));
+    const TracedView traced = traceView(structures.twoLevelTarget(), scene.views[v], v, scene.bounds, trace);
+    result.totals.add(traced);
+    progress(name + ": counting cluster visits, view " + std::to_string(v + 1));
+    const VisitView visits = countVisits(structures, scene.views[v], v, scene.bounds, trace);
+    addAgreement(result.twoLevel, compareHits(flat.views[v].primary, traced.primary));
+    addAgreement(result.counting, compareHits(flat.views[v].primary, visits.primary));
+    progress(name + ": counting pierced cluster boxes, view " + std::to_string(v + 1));
+    const PiercedView pierced =
+        countPierced(pierce, cluster, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
+    result.primaryVisits += sum(visits.primaryVisits);
+    result.aoVisits += sum(visits.aoVisits);
+    result.primaryPierced += sum(pierced.primary);
+    result.aoPierced += sum(pierced.ao);
+    result.primaryRays += visits.primaryVisits.size();
+    result.aoRays += visits.aoRays;
+    if(v == 0 && pictures)
+      result.pictures = methodPictures(structures, cluster, scene, trace, traced, visits, pierced);
+  }
+  if(result.twoLevel.agreeing != result.twoLevel.rays || result.counting.agreeing != result.counting.rays)
+    throw std::runtime_error("hit check failed for '" + name + "': two-level agrees with flat on " +
+                             std::to_string(result.twoLevel.agreeing) + " of " + std::to_string(result.twoLevel.rays) +
+                             " primary rays, counting on " + std::to_string(result.counting.agreeing));
+  return result;
+}
+
+}  // namespace
+
+PreparedScene prepareScene(const RunOptions& options)
+{
+  PreparedScene scene;
+  scene.loaded = loadScene(options.scene, options.triangles);
+  checkInterrupt();
+  scene.items              = triangleItems(scene.loaded.mesh);
+  TraceableScene traceable = traceableScene(scene.loaded, options.viewRequest());
+  scene.bounds             = traceable.bounds;
+  scene.views              = std::move(traceable.views);
+  scene.cameraSource       = std::move(traceable.cameraSource);
+  return scene;
+}
+
+FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, const TraceSettings& trace, bool pictures)
+{
+  progress("building the flat structure");
+  const FlatStructure structure(device, scene.loaded.mesh);
+  FlatReference       flat;
+  flat.figures.build = structure.stats();
+  progress("flat SAH cost");
+  flat.figures.sahCost = flatSahCost(scene.items);
+  warmUp(structure.target(), scene, trace);
+  for(uint32_t v = 0; v < scene.views.size(); ++v)
+  {
+    checkInterrupt();
+    progress("tracing view " + std::to_string(v + 1) + "/" + std::to_string(scene.views.size()) + " (flat)");
+    flat.views.push_back(traceView(structure.target(), scene.views[v], v, scene.bounds, trace));
+    flat.figures.totals.add(flat.views.back());
+    progress("exact frames and AO ray ends, view " + std::to_string(v + 1) + " (flat)");
+    flat.exact.push_back(
+        flatView(structure, scene.loaded.mesh, scene.views[v], v, scene.bounds, trace, flat.views[v].primary));
+    if(v == 0 && pictures)
+      flat.views[0].cycles = pixelTimes(structure.target(), scene, trace);
+  }
+  return flat;
+}
+
+MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, const FlatReference& flat,
+                           const ClusteringMethod& method, const RunOptions& options)
+{
+  MethodResult result{method.name, method.config(options.cluster), {}, flat.figures.totals, {}, {}};
+  if(method.make == nullptr)
+    return result;  // flat, the reference itself: no clusters, and so no visits
+  if(method.readsClusters)
+    result.source = options.clustersFile;
+  const TriangleMesh& mesh = scene.loaded.mesh;
+  progress(method.name + ": clustering");
+  ClusterFigures figures;
+  Clustering     clustering = makeClustering(
+          method, MethodInput{mesh, scene.items, options.cluster, options.clustersFile, true}, figures.clusteringSeconds);
+  validateClustering(clustering, scene.triangleCount(), method.limits(options.cluster).triangles);
+  checkInterrupt();  // before the builds, the longest steps without a safe point
+  if(!options.exportClusters.empty())
+    writeClu((fs::path(options.exportClusters) / (method.name + ".clu")).string(), clustering);
+  progress(method.name + ": metrics");
+  figures.metrics = clusterMetrics(mesh, scene.items, clustering, options.cluster.maxSize, flat.figures.sahCost);
+  progress(method.name + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
+  const ClusteredStructures structures(device, mesh, std::make_shared<const Clustering>(std::move(clustering)), true);
+  const PierceStructure     pierce(device, clusterBoxes(scene.items, structures.clustering()));
+  MethodTraces traces = traceMethod(structures, pierce, scene, flat, method.name, options.trace, options.images);
+  figures.visitsPerPrimaryRay  = perRay(traces.primaryVisits, traces.primaryRays);
+  figures.visitsPerAoRay       = perRay(traces.aoVisits, traces.aoRays);
+  figures.piercedPerPrimaryRay = perRay(traces.primaryPierced, traces.primaryRays);
+  figures.piercedPerAoRay      = perRay(traces.aoPierced, traces.aoRays);
+  figures.agreement            = traces.twoLevel;
+  figures.bottom               = structures.bottomStats();
+  figures.top                  = structures.topStats();
+  figures.countingTop          = structures.countingStats();
+  result.twoLevel              = traces.totals;
+  result.clusters              = std::move(figures);
+  result.pictures              = std::move(traces.pictures);
+  return result;
+}
+
+RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, const FlatReference& flat,
+                         std::vector<MethodResult> methods)
+{
+  RunRecord r;
+  r.commandLine    = options.commandLine;
+  r.environment    = currentEnvironment(options.embreeConfig);
+  r.embreeConfig   = options.embreeConfig;
+  r.trace          = options.trace;
+  r.threads        = usedThreads();
+  r.sceneName      = scene.loaded.name;
+  r.sceneSource    = scene.loaded.source;
+  r.cameraSource   = scene.cameraSource;
+  r.triangles      = scene.triangleCount();
+  r.triangleBudget = scene.loaded.source == "built-in" ? options.triangles : 0;
+  r.vertices       = scene.loaded.mesh.positions.size();
+  r.views          = scene.views.size();
+  r.cameras        = scene.views;
+  for(const TracedView& view : flat.views)
+  {
+    const auto hits = std::count_if(view.primary.hits.begin(), view.primary.hits.end(),
+                                    [](const Hit& h) { return h.triangle != kNoHit; });
+    r.hitFractions.push_back(view.primary.hits.empty() ? 0.0 : double(hits) / double(view.primary.hits.size()));
+  }
+  r.bounds  = scene.bounds;
+  r.flat    = flat.figures;
+  r.methods = std::move(methods);
+  return r;
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,20 @@
+// The pictures of a sweep or tune folder (heatmaps, line plots, Pareto
+// plots; scripts/plot_sweep.py draws them with matplotlib from points.jsonl).
+#pragma once
+
+#include <string>
+
+namespace clusterlab {
+
+// Runs scripts/plot_sweep.py on `folder` for `metric` when Debian's
+// /usr/bin/python3 with matplotlib is there. Returns "" when the pictures
+// were drawn, else one line saying why they were skipped (the script or
+// matplotlib missing, the script failed), for the caller to print as a
+// warning. Never throws.
+std::string drawSweepPlots(const std::string& folder, const std::string& metric);
+
+// Where plot_sweep.py is: next to the executable (an installed copy), else
+// the source tree's scripts/ (CLUSTERLAB_SOURCE_DIR); empty when neither.
+std::string plotScriptPath();
+
+}  // namespace clusterlab

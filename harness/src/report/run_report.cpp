@@ -1,0 +1,265 @@
+#include "report/run_report.hpp"
+
+#include "trace/views.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json boundsJson(const Bounds& b)
+{
+  return {{"min", {b.lo[0], b.lo[1], b.lo[2]}}, {"max", {b.hi[0], b.hi[1], b.hi[2]}}};
+}
+
+json imagesJson(const PictureFiles& files)
+{
+  json images = json::object();
+  if(files.ao.empty())
+    return images;
+  images["ao"]         = files.ao;
+  images["comparison"] = files.comparison;
+  for(const MethodPictureFiles& m : files.methods)
+    images[m.method] = {{"clusters", m.clusters}, {"visits", m.visits},        {"pierced", m.pierced},
+                        {"time", m.time},         {"visits_exr", m.visitsExr}, {"pierced_exr", m.piercedExr},
+                        {"time_exr", m.timeExr}};
+  return images;
+}
+
+// The figures only a clustering has; flat gives nulls for most and the
+// reference's own values for the rest.
+void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
+{
+  if(!r.clusters)
+  {
+    for(const char* k : {"cluster_count", "fill", "sa_ratio", "overlap_ratio", "visits_per_primary_ray",
+                         "visits_per_ao_ray", "pierced_per_primary_ray", "pierced_per_ao_ray", "clustering_seconds"})
+      m[k] = nullptr;
+    m["sah_cost_ratio"] = 1.0;
+    m["primary_ratio"]  = 1.0;
+    m["ao_ratio"]       = 1.0;
+    m["hit_agreement"]  = 1.0;
+    return;
+  }
+  const ClusterFigures& c            = *r.clusters;
+  m["cluster_count"]                 = c.metrics.basic.clusterCount;
+  m["clustering_seconds"]            = c.clusteringSeconds;
+  m["size_histogram"]                = c.metrics.sizeHistogram;
+  m["fill"]                          = c.metrics.basic.fill;
+  m["mean_unique_vertices"]          = c.metrics.meanUniqueVertices;
+  m["max_unique_vertices"]           = c.metrics.maxUniqueVertices;
+  m["sa_ratio"]                      = c.metrics.basic.saRatio;
+  m["overlap_ratio"]                 = c.metrics.overlapRatio;
+  m["sah_cost_ratio"]                = c.metrics.sahCostRatio;
+  m["visits_per_primary_ray"]        = c.visitsPerPrimaryRay;
+  m["visits_per_ao_ray"]             = c.visitsPerAoRay;
+  m["pierced_per_primary_ray"]       = c.piercedPerPrimaryRay;
+  m["pierced_per_ao_ray"]            = c.piercedPerAoRay;
+  m["primary_ratio"]                 = throughputRatio(r.twoLevel.primaryMrays(), flat.totals.primaryMrays());
+  m["ao_ratio"]                      = throughputRatio(r.twoLevel.aoMrays(), flat.totals.aoMrays());
+  m["hit_agreement"]                 = c.agreement.fraction();
+  m["hit_ties"]                      = c.agreement.ties;
+  m["build"]["bottom_seconds"]       = c.bottom.seconds;
+  m["build"]["top_seconds"]          = c.top.seconds;
+  m["build"]["two_level_seconds"]    = c.bottom.seconds + c.top.seconds;
+  m["build"]["bottom_bytes"]         = c.bottom.bytes;
+  m["build"]["top_bytes"]            = c.top.bytes;
+  m["build"]["counting_top_seconds"] = c.countingTop.seconds;
+}
+
+json methodJson(const MethodResult& r, const FlatFigures& flat)
+{
+  json m{{"method", r.method}, {"config", configJson(r.config)}};
+  if(!r.source.empty())
+    m["source"] = r.source;
+  m["primary_mrays_flat"]      = flat.totals.primaryMrays();
+  m["ao_mrays_flat"]           = flat.totals.aoMrays();
+  m["build"]                   = {{"flat_seconds", flat.build.seconds}, {"flat_bytes", flat.build.bytes}};
+  m["mean_ao_flat"]            = flat.totals.meanAo();
+  m["primary_mrays_two_level"] = r.twoLevel.primaryMrays();
+  m["ao_mrays_two_level"]      = r.twoLevel.aoMrays();
+  m["mean_ao_two_level"]       = r.twoLevel.meanAo();
+  clusterFields(m, r, flat);
+  return m;
+}
+
+// A table cell: the value in `format`, or "-" for a figure flat has not.
+std::string cell(std::optional<double> value, const char* format)
+{
+  if(!value)
+    return "-";
+  char s[32];
+  std::snprintf(s, sizeof(s), format, *value);
+  return s;
+}
+
+// The summary table's columns: the exact pierced counts (the same on every
+// machine) before Embree's visits on this CPU, then the throughput ratios.
+constexpr const char* kRowFormat = "%-11s %9s %6s %8s %8s %9s %10s %9s %9s %9s %10s\n";
+
+std::string tableRow(const MethodResult& r, const FlatFigures& flat)
+{
+  std::optional<double> clusters, fill, saRatio, piercedPrimary, piercedAo, visitsPrimary, visitsAo;
+  double                sahRatio = 1.0, primaryRatio = 1.0, aoRatio = 1.0;  // flat against itself
+  if(r.clusters)
+  {
+    const ClusterFigures& c = *r.clusters;
+    clusters                = double(c.metrics.basic.clusterCount);
+    fill                    = c.metrics.basic.fill;
+    saRatio                 = c.metrics.basic.saRatio;
+    sahRatio                = c.metrics.sahCostRatio;
+    piercedPrimary          = c.piercedPerPrimaryRay;
+    piercedAo               = c.piercedPerAoRay;
+    visitsPrimary           = c.visitsPerPrimaryRay;
+    visitsAo                = c.visitsPerAoRay;
+    primaryRatio            = throughputRatio(r.twoLevel.primaryMrays(), flat.totals.primaryMrays());
+    aoRatio                 = throughputRatio(r.twoLevel.aoMrays(), flat.totals.aoMrays());
+  }
+  char line[512];
+  std::snprintf(line, sizeof(line), kRowFormat, r.method.c_str(), cell(clusters, "%.0f").c_str(),
+                cell(fill, "%.3f").c_str(), cell(saRatio, "%.3f").c_str(), cell(sahRatio, "%.3f").c_str(),
+                cell(piercedPrimary, "%.3f").c_str(), cell(piercedAo, "%.3f").c_str(),
+                cell(visitsPrimary, "%.3f").c_str(), cell(visitsAo, "%.3f").c_str(), cell(primaryRatio, "%.3f").c_str(),
+                cell(aoRatio, "%.3f").c_str());
+  return line;
+}
+
+// Every camera as --camera takes it, plus its aspect and hit fraction.
+json camerasJson(const RunRecord& r)
+{
+  json        cameras = json::array();
+  const float aspect  = float(r.trace.width) / float(std::max(1u, r.trace.height));
+  for(size_t v = 0; v < r.cameras.size(); ++v)
+  {
+    const Camera& c = r.cameras[v];
+    cameras.push_back({{"eye", c.position},
+                       {"target", c.target},
+                       {"up", c.up},
+                       {"yfov_deg", degrees(c.yfov)},
+                       {"aspect", aspect},
+                       {"hit_fraction", v < r.hitFractions.size() ? r.hitFractions[v] : 0.0},
+                       {"camera", cameraText(c)}});
+  }
+  return cameras;
+}
+
+}  // namespace
+
+json configJson(const std::vector<ConfigValue>& config)
+{
+  json c = json::object();
+  for(const ConfigValue& v : config)
+    std::visit([&](const auto& value) { c[v.key] = value; }, v.value);
+  return c;
+}
+
+json environmentJson(const Environment& env, int threads)
+{
+  return {{"cpu", env.cpu},
+          {"hardware_threads", env.hardwareThreads},
+          {"threads", threads},
+          {"embree_version", env.embree},
+          {"embree_isa", env.embreeIsa},
+          {"embree_kernel", env.embreeKernel},
+          {"compiler", env.compiler},
+          {"git_commit", env.gitCommit}};
+}
+
+std::string runJson(const RunRecord& r)
+{
+  json methods = json::array();
+  for(const MethodResult& m : r.methods)
+    methods.push_back(methodJson(m, r.flat));
+  const Environment& env = r.environment;
+  json               run{{"schema_version", 1},
+           {"tool", "clusterlab"},
+           {"version", env.version},
+           {"command_line", r.commandLine},
+           {"environment", environmentJson(env, r.threads)},
+           {"scene",
+                          {{"name", r.sceneName},
+                           {"source", r.sceneSource},
+                           {"triangles", r.triangles},
+                           {"triangle_budget", r.triangleBudget ? json(r.triangleBudget) : json(nullptr)},
+                           {"vertices", r.vertices},
+                           {"bounds", boundsJson(r.bounds)}}},
+           {"settings",
+                          {{"width", r.trace.width},
+                           {"height", r.trace.height},
+                           {"views", r.views},
+                           {"camera_source", r.cameraSource},
+                           {"cameras", camerasJson(r)},
+                           {"ao_samples", r.trace.aoSamples},
+                           {"ao_distance", r.trace.aoDistance},
+                           {"packets", r.trace.packets},
+                           {"embree_config", r.embreeConfig}}},
+           {"flat",
+                          {{"build_seconds", r.flat.build.seconds},
+                           {"memory_bytes", r.flat.build.bytes},
+                           {"primary_mrays", r.flat.totals.primaryMrays()},
+                           {"ao_mrays", r.flat.totals.aoMrays()},
+                           {"sah_cost", r.flat.sahCost},
+                           {"mean_ao", r.flat.totals.meanAo()}}},
+           {"methods", methods},
+           {"images", imagesJson(r.images)},
+           {"total_seconds", r.totalSeconds}};
+  return run.dump(2) + "\n";
+}
+
+std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat)
+{
+  json point              = methodJson(result, flat);
+  point["scene"]          = sceneName;
+  point["schema_version"] = 1;
+  return point.dump();
+}
+
+std::string summaryTable(const RunRecord& r)
+{
+  std::string table;
+  char        line[512];
+  std::snprintf(line, sizeof(line), "clusterlab: %s (%u triangles), %ux%u, %zu view(s), %u AO rays per hit\n",
+                r.sceneName.c_str(), r.triangles, r.trace.width, r.trace.height, r.views, r.trace.aoSamples);
+  table += line;
+  std::snprintf(line, sizeof(line), kRowFormat, "method", "clusters", "fill", "SA-ratio", "SAH/flat", "pierced/P",
+                "pierced/AO", "visits/P", "visits/AO", "P 2L/flat", "AO 2L/flat");
+  table += line;
+  for(const MethodResult& m : r.methods)
+    table += tableRow(m, r.flat);
+  for(size_t v = 0; v < r.cameras.size(); ++v)
+  {
+    std::snprintf(line, sizeof(line), "view %zu (%s): %.1f%% of primary rays hit; --camera %s\n", v + 1,
+                  r.cameraSource.c_str(), 100.0 * (v < r.hitFractions.size() ? r.hitFractions[v] : 0.0),
+                  cameraText(r.cameras[v]).c_str());
+    table += line;
+  }
+  std::snprintf(line, sizeof(line), "flat: %.2f M primary rays/s, %.2f M AO rays/s; total %.1f s\n",
+                r.flat.totals.primaryMrays(), r.flat.totals.aoMrays(), r.totalSeconds);
+  table += line;
+  return table;
+}
+
+std::string writeReport(const std::string& folder, const RunRecord& record)
+{
+  const fs::path out = folder;
+  {
+    std::ofstream file(out / "run.json");
+    file << runJson(record);
+    if(!file)
+      throw std::runtime_error((out / "run.json").string() + ": cannot write");
+  }
+  const std::string table = summaryTable(record);
+  std::ofstream(out / "summary.txt") << table << "command: " << record.commandLine << "\n";
+  return table;
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,173 @@
+#include "sweep/merge.hpp"
+
+#include "base/results_folder.hpp"
+#include "sweep/sweep_folder.hpp"
+#include "sweep/sweep_grid.hpp"
+#include "sweep/sweep_points.hpp"
+#include "sweep/sweep_summary.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct ShardFolder
+{
+  std::string folder;
+  json        sweep;
+  size_t      index = 0, count = 0;
+  PointLines  lines;
+};
+
+ShardFolder readShard(const std::string& folder)
+{
+  ShardFolder s{folder, readSweepJson(folder), 0, 0, {}};
+  const json& shard = s.sweep["shard"];
+  if(!shard.contains("index") || !shard["index"].is_number_unsigned() || !shard.contains("count") ||
+     !shard["count"].is_number_unsigned() || shard["count"].get<size_t>() == 0 ||
+     shard["index"].get<size_t>() >= shard["count"].get<size_t>())
+    throw std::runtime_error(folder + "/sweep.json: a damaged shard entry");
+  s.index = shard["index"].get<size_t>(), s.count = shard["count"].get<size_t>();
+  s.lines = readPointLines((fs::path(folder) / "points.jsonl").string(), LastLine::mustBeWhole);
+  return s;
+}
+
+std::string shardName(size_t index, size_t count)
+{
+  return std::to_string(index) + "/" + std::to_string(count);
+}
+
+// Every shard once, of one grid and one count.
+void checkShardSet(const std::vector<ShardFolder>& shards)
+{
+  const ShardFolder&                   first = shards.front();
+  std::map<size_t, const ShardFolder*> byIndex;
+  for(const ShardFolder& s : shards)
+  {
+    if(s.sweep["grid"] != first.sweep["grid"])
+      throw std::runtime_error(first.folder + " and " + s.folder + " are shards of different grids");
+    if(s.count != first.count)
+      throw std::runtime_error(first.folder + " is shard " + shardName(first.index, first.count) + " and " + s.folder +
+                               " shard " + shardName(s.index, s.count) + ": different shard counts");
+    if(const auto [it, added] = byIndex.emplace(s.index, &s); !added)
+      throw std::runtime_error("shard " + shardName(s.index, s.count) + " is given twice: " + it->second->folder +
+                               " and " + s.folder);
+  }
+  for(size_t i = 0; i < first.count; ++i)
+    if(!byIndex.count(i))
+      throw std::runtime_error("shard " + shardName(i, first.count) + " is missing");
+}
+
+// The records of every shard by key, each checked against its slice.
+std::map<std::string, json> shardRecords(const std::vector<ShardFolder>& shards, const std::vector<SweepPoint>& grid)
+{
+  std::map<std::string, size_t> indexOf;
+  for(const SweepPoint& p : grid)
+    indexOf[p.key] = p.index;
+  std::map<std::string, json> records;
+  for(const ShardFolder& s : shards)
+  {
+    size_t expected = 0;
+    for(const SweepPoint& p : grid)
+      expected += Shard{s.index, s.count}.holds(p.index) ? 1 : 0;
+    for(const json& r : s.lines.records)
+    {
+      const std::string key = recordKey(r);
+      const auto        it  = indexOf.find(key);
+      if(it == indexOf.end() || !Shard{s.index, s.count}.holds(it->second) || records.count(key))
+        throw std::runtime_error(s.folder +
+                                 "/points.jsonl: a damaged record (not one of the shard's points, or "
+                                 "twice: " +
+                                 key + ")");
+      records[key] = r;
+    }
+    if(s.lines.records.size() != expected)
+      throw std::runtime_error(s.folder + ": shard " + shardName(s.index, s.count) + " is incomplete (" +
+                               std::to_string(s.lines.records.size()) + " of " + std::to_string(expected) +
+                               " points); finish it with the same sweep command and --resume");
+  }
+  return records;
+}
+
+void checkOut(const std::string& out)
+{
+  if(out.empty())
+    throw std::runtime_error("merge needs --out DIR");
+  std::error_code ec;
+  if(fs::exists(out, ec) && (!fs::is_directory(out, ec) || !fs::is_empty(out, ec)))
+    throw std::runtime_error("--out " + out + ": exists and is not an empty folder");
+}
+
+}  // namespace
+
+std::string mergeSweeps(const std::vector<std::string>& folders, const std::string& out, const std::string& commandLine,
+                        std::ostream& text)
+{
+  checkOut(out);
+  if(folders.empty())
+    throw std::runtime_error("merge needs at least one shard folder");
+  std::vector<ShardFolder> shards;
+  for(const std::string& folder : folders)
+    shards.push_back(readShard(folder));
+  checkShardSet(shards);
+  const json&                       gridText = shards.front().sweep["grid"];
+  const std::vector<SweepPoint>     grid     = expandGrid(listsFromGridJson(gridText));
+  const std::map<std::string, json> records  = shardRecords(shards, grid);
+
+  std::vector<json> ordered;
+  for(const SweepPoint& p : grid)
+    ordered.push_back(records.at(p.key));
+  json sweep            = shards.front().sweep;
+  sweep["status"]       = "complete";
+  sweep["command_line"] = commandLine;
+  sweep["shard"]        = {{"index", 0}, {"count", 1}};
+  sweep["shard_points"] = ordered.size();
+  sweep["correlation"]  = correlationSummary(ordered);
+  sweep["sheets"]       = json::array();
+  json from             = json::array();
+  for(const ShardFolder& s : shards)
+    from.push_back({{"folder", s.folder},
+                    {"shard", s.sweep["shard"]},
+                    {"command_line", s.sweep["command_line"]},
+                    {"environment", s.sweep["environment"]},
+                    {"timings", s.sweep.value("timings", json())}});
+  sweep["merged_from"] = from;
+  sweep.erase("timings");
+
+  // Written beside its place, renamed in when whole.
+  fs::path destination = fs::absolute(out).lexically_normal();
+  if(destination.filename().empty())  // "out/"
+    destination = destination.parent_path();
+  fs::create_directories(destination.parent_path());
+  const fs::path temporary = makeSiblingFolder(destination, "merge");
+  try
+  {
+    PointWriter writer((temporary / "points.jsonl").string(), 0);
+    for(const json& r : ordered)
+      writer.append(r.dump());
+    writePointsCsv((temporary / "points.csv").string(), ordered);
+    writeSweepJson(temporary.string(), sweep);
+    std::error_code ec;
+    fs::remove(destination, ec);  // an empty folder, checked above
+    fs::rename(temporary, destination);
+  }
+  catch(...)
+  {
+    std::error_code ec;
+    fs::remove_all(temporary, ec);
+    throw;
+  }
+  text << "merge: " << shards.size() << " shards, " << ordered.size() << " points\n"
+       << correlationTable(sweep["correlation"]);
+  return destination.string();
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,190 @@
+#include "sweep/sweep_grid.hpp"
+
+#include "measure/options_check.hpp"
+#include "report/run_report.hpp"
+#include "scene/scene_lookup.hpp"
+#include "trace/views.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+namespace clusterlab {
+namespace {
+
+using nlohmann::json;
+
+std::string keyOf(const std::string& sceneName, const std::string& method, const json& config)
+{
+  return sceneName + " " + method + " " + config.dump();
+}
+
+template <class T> std::vector<T> listOf(const json& grid, const char* key)
+{
+  if(!grid.contains(key) || !grid[key].is_array() || grid[key].empty())
+    throw std::runtime_error(std::string("the grid has no list '") + key + "'");
+  return grid[key].get<std::vector<T>>();
+}
+
+// Calls `visit` with every combination of the lists' settings.
+template <class Visit> void forEachSettings(const KnobLists& l, Visit&& visit)
+{
+  ClusterSettings s;
+  for(uint32_t maxSize : l.maxSize)
+    for(uint32_t minSize : l.minSize)
+      for(float underfill : l.underfill)
+        for(float overlap : l.overlap)
+          for(uint32_t presplit : l.presplit)
+            for(uint32_t maxVertices : l.maxVertices)
+              for(float underfillVertices : l.underfillVertices)
+                for(const std::string& adjacency : l.adjacency)
+                {
+                  const std::optional<Adjacency> a = parseAdjacency(adjacency);
+                  if(!a)
+                    throw std::runtime_error("unknown --adjacency '" + adjacency + "'");
+                  s = {minSize, maxSize, underfill, overlap, presplit, maxVertices, underfillVertices, *a};
+                  visit(s);
+                }
+}
+
+}  // namespace
+
+std::vector<SweepPoint> expandGrid(const KnobLists& lists)
+{
+  std::vector<SweepPoint> points;
+  std::set<std::string>   keys, sceneNames;
+  for(const std::string& scene : lists.scenes)
+  {
+    const std::string name = sceneNameOf(scene);
+    if(!sceneNames.insert(name).second)
+      throw std::runtime_error("--scene lists two scenes named '" + name + "'");
+    for(const std::string& methodName : lists.methods)
+    {
+      const ClusteringMethod* method = findMethod(methodName);
+      if(method == nullptr || method->readsClusters)
+        throw std::runtime_error("unknown method '" + methodName + "' (" + listedMethodNames() + ")");
+      forEachSettings(lists, [&](const ClusterSettings& settings) {
+        const std::string key = keyOf(name, method->name, configJson(method->config(settings)));
+        if(keys.insert(key).second)
+          points.push_back({points.size(), scene, name, method, settings, key});
+      });
+    }
+  }
+  return points;
+}
+
+std::string recordKey(const json& record)
+{
+  if(!record.is_object() || !record.contains("scene") || !record["scene"].is_string() || !record.contains("method") ||
+     !record["method"].is_string() || !record.contains("config") || !record["config"].is_object())
+    throw std::runtime_error("a record without scene, method or config");
+  return keyOf(record["scene"].get<std::string>(), record["method"].get<std::string>(), record["config"]);
+}
+
+Shard parseShard(const std::string& text)
+{
+  const size_t slash  = text.find('/');
+  const auto   number = [&](const std::string& part) {
+    if(part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos)
+      throw std::runtime_error("--shard must be I/N with 0 <= I < N (got '" + text + "')");
+    return size_t(std::stoul(part));
+  };
+  if(slash == std::string::npos)
+    throw std::runtime_error("--shard must be I/N with 0 <= I < N (got '" + text + "')");
+  const Shard shard{number(text.substr(0, slash)), number(text.substr(slash + 1))};
+  if(shard.count == 0 || shard.index >= shard.count)
+    throw std::runtime_error("--shard must be I/N with 0 <= I < N (got '" + text + "')");
+  return shard;
+}
+
+// --camera's cameras as run.json records them: a grid with other cameras is
+// another grid.
+static std::vector<std::string> cameraTexts(const std::vector<Camera>& cameras)
+{
+  std::vector<std::string> texts;
+  for(const Camera& c : cameras)
+    texts.push_back(cameraText(c));
+  return texts;
+}
+
+json gridJson(const KnobLists& l, const RunOptions& o)
+{
+  return {{"scenes", l.scenes},
+          {"methods", l.methods},
+          {"max_size", l.maxSize},
+          {"min_size", l.minSize},
+          {"cost_underfill", l.underfill},
+          {"cost_overlap", l.overlap},
+          {"presplit_threshold", l.presplit},
+          {"max_vertices", l.maxVertices},
+          {"cost_underfill_vertices", l.underfillVertices},
+          {"adjacency", l.adjacency},
+          {"triangles", o.triangles},
+          {"width", o.trace.width},
+          {"height", o.trace.height},
+          {"views", o.views},
+          {"ao_samples", o.trace.aoSamples},
+          {"ao_distance", o.trace.aoDistance},
+          {"packets", o.trace.packets},
+          {"cameras", cameraTexts(o.cameras)},
+          {"views_given", o.viewsGiven},
+          {"embree_config", o.embreeConfig}};
+}
+
+KnobLists listsFromGridJson(const json& grid)
+{
+  if(!grid.is_object())
+    throw std::runtime_error("the grid is not a JSON object");
+  KnobLists l;
+  l.scenes            = listOf<std::string>(grid, "scenes");
+  l.methods           = listOf<std::string>(grid, "methods");
+  l.maxSize           = listOf<uint32_t>(grid, "max_size");
+  l.minSize           = listOf<uint32_t>(grid, "min_size");
+  l.underfill         = listOf<float>(grid, "cost_underfill");
+  l.overlap           = listOf<float>(grid, "cost_overlap");
+  l.presplit          = listOf<uint32_t>(grid, "presplit_threshold");
+  l.maxVertices       = listOf<uint32_t>(grid, "max_vertices");
+  l.underfillVertices = listOf<float>(grid, "cost_underfill_vertices");
+  l.adjacency         = listOf<std::string>(grid, "adjacency");
+  return l;
+}
+
+RunOptions pointOptions(const RunOptions& base, const SweepPoint& point)
+{
+  RunOptions options   = base;
+  options.scene        = point.scene;
+  options.methods      = {point.method->name};
+  options.cluster      = point.settings;
+  options.methodsGiven = true;
+  return options;
+}
+
+std::vector<std::string> validateGrid(const std::vector<SweepPoint>& points, const RunOptions& base)
+{
+  if(!base.clustersFile.empty())
+    throw std::runtime_error("sweep takes no --clusters: it measures the clusterings it makes (run measures a file)");
+  if(!base.exportClusters.empty())
+    throw std::runtime_error("sweep takes no --export-clusters: its points would overwrite each other's METHOD.clu");
+  if(points.empty())
+    throw std::runtime_error("the grid has no point");
+  std::vector<std::string> warnings;  // each once, however many points give it
+  for(const SweepPoint& point : points)
+  {
+    try
+    {
+      for(std::string& w : validateOptions(pointOptions(base, point)).warnings)
+        if(std::find(warnings.begin(), warnings.end(), w) == warnings.end())
+          warnings.push_back(std::move(w));
+    }
+    catch(const std::runtime_error& e)
+    {
+      throw std::runtime_error("grid point " + std::to_string(point.index) + " (" + point.key + "): " + e.what());
+    }
+  }
+  return warnings;
+}
+
+}  // namespace clusterlab

@@ -1,0 +1,63 @@
+// A sweep's grid: the cross product of the knob lists, scene by scene and
+// method by method, with the points a method cannot tell apart (knobs it
+// ignores) counted once. The order, and so every point's index and shard,
+// depends only on the lists: the same on every machine.
+#pragma once
+
+#include "cluster/methods.hpp"
+#include "measure/run_options.hpp"
+#include "sweep/knob_lists.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+#include <vector>
+
+namespace clusterlab {
+
+struct SweepPoint
+{
+  size_t                  index = 0;  // in the grid's order
+  std::string             scene;      // as given: a built-in name or a path
+  std::string             sceneName;  // as the results name it
+  const ClusteringMethod* method = nullptr;
+  ClusterSettings         settings;
+  std::string             key;  // scene name, method and config: what identifies a point's record
+};
+
+// The grid's order: scenes, methods, max size, min size, underfill, overlap,
+// presplit, max vertices, underfill vertices, adjacency (the last varies
+// fastest). Throws std::runtime_error for an unknown method or adjacency.
+std::vector<SweepPoint> expandGrid(const KnobLists& lists);
+
+// The key of a record read back (points.jsonl): the same text as
+// SweepPoint::key for the point that made it. Throws std::runtime_error when
+// the record has no scene, method or config.
+std::string recordKey(const nlohmann::json& record);
+
+// "i/n" of --shard; throws std::runtime_error unless 0 <= i < n.
+struct Shard
+{
+  size_t index = 0, count = 1;
+  bool   holds(size_t pointIndex) const { return pointIndex % count == index; }
+};
+Shard parseShard(const std::string& text);
+
+// What makes two sweeps the same grid: the lists and every setting that
+// changes a point's deterministic figures (scene size, image, views, AO,
+// packets, Embree's configuration). Not the threads, which change only
+// timing.
+nlohmann::json gridJson(const KnobLists& lists, const RunOptions& options);
+// The lists back from gridJson's text. Throws std::runtime_error.
+KnobLists listsFromGridJson(const nlohmann::json& grid);
+
+// The options of one point: `base` with the point's scene, method and
+// settings.
+RunOptions pointOptions(const RunOptions& base, const SweepPoint& point);
+
+// Checks every point as `clusterlab run` would check it, before any work;
+// throws std::runtime_error naming the first invalid point and why. Returns
+// the points' warnings, each once.
+std::vector<std::string> validateGrid(const std::vector<SweepPoint>& points, const RunOptions& base);
+
+}  // namespace clusterlab

@@ -1,0 +1,176 @@
+#include "sweep/sweep_points.hpp"
+
+#include "sweep/sweep_grid.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace clusterlab {
+namespace {
+
+using nlohmann::json;
+
+// Whether `line` is a record; the reason why not otherwise.
+std::string damage(const std::string& line, json& record)
+{
+  record = json::parse(line, nullptr, false);
+  if(record.is_discarded())
+    return "not JSON";
+  try
+  {
+    recordKey(record);
+  }
+  catch(const std::runtime_error& e)
+  {
+    return e.what();
+  }
+  if(!record.contains("schema_version") || !record["schema_version"].is_number_integer())
+    return "no schema_version";
+  return "";
+}
+
+void flatten(const json& value, const std::string& name, std::vector<std::pair<std::string, std::string>>& cells)
+{
+  if(value.is_object())
+  {
+    for(auto it = value.begin(); it != value.end(); ++it)
+    {
+      std::string inner = name;  // appended, not "a" + "." + "b": GCC 12 warns wrongly (-Wrestrict)
+      if(!inner.empty())
+        inner.append(1, '.');
+      flatten(it.value(), inner.append(it.key()), cells);
+    }
+    return;
+  }
+  std::string text;
+  if(value.is_array())
+    for(const json& item : value)
+    {
+      if(!text.empty())
+        text.append(1, ';');
+      text.append(item.is_string() ? item.get<std::string>() : item.dump());
+    }
+  else if(value.is_string())
+    text = value.get<std::string>();
+  else if(!value.is_null())
+    text = value.dump();
+  cells.emplace_back(name, text);
+}
+
+std::string csvCell(const std::string& text)
+{
+  if(text.find_first_of(",\"\n") == std::string::npos)
+    return text;
+  std::string quoted(1, '"');
+  for(char c : text)
+    quoted.append(c == '"' ? 2 : 1, c);
+  return quoted.append(1, '"');
+}
+
+}  // namespace
+
+PointLines readPointLines(const std::string& path, LastLine lastLine)
+{
+  PointLines    result;
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
+    return result;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t            start = 0, number = 0;
+  while(start < text.size())
+  {
+    const size_t      end   = text.find('\n', start);
+    const bool        whole = end != std::string::npos;
+    const std::string line  = text.substr(start, whole ? end - start : std::string::npos);
+    ++number;
+    json              record;
+    const std::string reason = whole ? damage(line, record) : "no newline at its end";
+    const bool        last   = !whole || end + 1 == text.size();
+    if(!reason.empty() && last && lastLine == LastLine::dropIfTruncated)
+    {
+      result.droppedLast = true;
+      break;
+    }
+    if(!reason.empty())
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": a damaged record (" + reason + ")");
+    result.records.push_back(std::move(record));
+    start             = end + 1;
+    result.wholeBytes = start;
+  }
+  return result;
+}
+
+PointWriter::PointWriter(const std::string& path, size_t keepBytes) : m_path(path)
+{
+  m_fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if(m_fd < 0 || ::ftruncate(m_fd, off_t(keepBytes)) != 0)
+    throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+}
+
+PointWriter::~PointWriter()
+{
+  if(m_fd >= 0)
+    ::close(m_fd);
+}
+
+void PointWriter::append(const std::string& line)
+{
+  const std::string whole = line + "\n";
+  size_t            done  = 0;
+  while(done < whole.size())
+  {
+    const ssize_t n = ::write(m_fd, whole.data() + done, whole.size() - done);
+    if(n < 0 && errno == EINTR)
+      continue;
+    if(n <= 0)
+      throw std::runtime_error(m_path + ": cannot write: " + std::strerror(errno));
+    done += size_t(n);
+  }
+  if(::fdatasync(m_fd) != 0)
+    throw std::runtime_error(m_path + ": cannot flush: " + std::strerror(errno));
+}
+
+std::string pointsCsv(const std::vector<json>& records)
+{
+  std::vector<std::string>                                      columns{"scene", "method"};
+  std::map<std::string, size_t>                                 column{{"scene", 0}, {"method", 1}};
+  std::vector<std::vector<std::pair<std::string, std::string>>> rows;
+  for(const json& record : records)
+  {
+    rows.emplace_back();
+    flatten(record, "", rows.back());
+    for(const auto& [name, text] : rows.back())
+      if(column.emplace(name, columns.size()).second)
+        columns.push_back(name);
+  }
+  std::string csv;
+  for(size_t c = 0; c < columns.size(); ++c)
+    csv.append(c ? "," : "").append(csvCell(columns[c]));
+  csv.append(1, '\n');
+  for(const auto& row : rows)
+  {
+    std::vector<std::string> cells(columns.size());
+    for(const auto& [name, text] : row)
+      cells[column[name]] = text;
+    for(size_t c = 0; c < cells.size(); ++c)
+      csv.append(c ? "," : "").append(csvCell(cells[c]));
+    csv.append(1, '\n');
+  }
+  return csv;
+}
+
+void writePointsCsv(const std::string& path, const std::vector<json>& records)
+{
+  std::ofstream out(path, std::ios::binary);
+  out << pointsCsv(records);
+  if(!out)
+    throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace clusterlab

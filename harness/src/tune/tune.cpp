@@ -1,0 +1,268 @@
+#include "tune/tune.hpp"
+
+#include "base/interrupt.hpp"
+#include "base/messages.hpp"
+#include "base/progress.hpp"
+#include "base/results_folder.hpp"
+#include "base/thread_limit.hpp"
+#include "measure/options_check.hpp"
+#include "measure/stages.hpp"
+#include "report/plots.hpp"
+#include "report/run_report.hpp"
+#include "scene/scene_lookup.hpp"
+#include "trace/embree_device.hpp"
+#include "tune/tune_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace clusterlab::tune {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The run options of one scene: clusterlib and the baselines, at `settings`,
+// without pictures (a tune draws none of a run's images).
+RunOptions sceneRun(const TuneOptions& options, const std::string& scene, const ClusterSettings& settings)
+{
+  RunOptions run = options.run;
+  run.scene      = scene;
+  run.methods    = {"clusterlib", "morton", "index"};
+  run.cluster    = settings;
+  run.images     = false;
+  run.out.clear();
+  run.exportClusters.clear();
+  run.clustersFile.clear();
+  return run;
+}
+
+// A scene with its flat reference, measured once for every point.
+struct MeasuredScene
+{
+  PreparedScene prepared;
+  FlatReference flat;
+};
+
+class Tuner
+{
+public:
+  Tuner(const TuneOptions& options, const PointSink& sink)
+      : m_options(options), m_sink(sink), m_device(options.run.trace.threads, options.run.embreeConfig)
+  {
+    for(size_t s = 0; s < options.scenes.size(); ++s)
+    {
+      checkInterrupt();
+      progress("scene " + std::to_string(s + 1) + "/" + std::to_string(options.scenes.size()) + ": preparing");
+      const RunOptions run = sceneRun(options, options.scenes[s], options.run.cluster);
+      MeasuredScene    scene{prepareScene(run), {}};
+      checkInterrupt();
+      scene.flat = measureFlat(m_device, scene.prepared, run.trace, false);
+      m_scenes.push_back(std::move(scene));
+    }
+  }
+
+  std::vector<std::string> sceneNames() const
+  {
+    std::vector<std::string> names;
+    for(const MeasuredScene& s : m_scenes)
+      names.push_back(s.prepared.loaded.name);
+    return names;
+  }
+
+  // Every scene at `settings` with `method`, each result given to the sink.
+  std::vector<SceneFigures> measure(const ClusterSettings& settings, const std::string& method)
+  {
+    std::vector<SceneFigures> figures;
+    for(size_t s = 0; s < m_scenes.size(); ++s)
+    {
+      checkInterrupt();
+      const RunOptions     run    = sceneRun(m_options, m_options.scenes[s], settings);
+      const MeasuredScene& scene  = m_scenes[s];
+      const MethodResult   result = measureMethod(m_device, scene.prepared, scene.flat, *findMethod(method), run);
+      m_sink(scene.prepared.loaded.name, result, scene.flat.figures);
+      figures.push_back({objectiveValue(result, m_options.objective), result.clusters->metrics.basic.clusterCount,
+                         throughputRatio(result.twoLevel.aoMrays(), scene.flat.figures.totals.aoMrays())});
+    }
+    return figures;
+  }
+
+private:
+  const TuneOptions&         m_options;
+  const PointSink&           m_sink;
+  EmbreeDevice               m_device;
+  std::vector<MeasuredScene> m_scenes;
+};
+
+// The score and feasibility of `figures` against the default config's.
+Evaluation evaluate(const std::vector<SceneFigures>& figures, const std::vector<SceneFigures>& defaults,
+                    double maxClustersRatio)
+{
+  std::vector<double> values, reference;
+  bool                feasible = true;
+  for(size_t s = 0; s < figures.size(); ++s)
+  {
+    values.push_back(figures[s].objective);
+    reference.push_back(defaults[s].objective);
+    if(maxClustersRatio > 0 && double(figures[s].clusters) > maxClustersRatio * double(defaults[s].clusters))
+      feasible = false;
+  }
+  return {geometricMeanRatio(values, reference), feasible};
+}
+
+std::string describePoint(const std::vector<Knob>& knobs, const Point& point)
+{
+  std::string text;
+  for(size_t i = 0; i < knobs.size(); ++i)
+  {
+    char value[64];
+    std::snprintf(value, sizeof(value), "%s %g", knobs[i].name.c_str(), point[i]);
+    text += (i ? ", " : "") + std::string(value);
+  }
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> validateTuneOptions(const TuneOptions& options)
+{
+  if(options.scenes.empty())
+    throw std::runtime_error("--scene lists no scene");
+  if(options.scenes.size() > kMaxScenes)
+    throw std::runtime_error("--scene lists more than " + std::to_string(kMaxScenes) + " scenes");
+  for(size_t s = 0; s < options.scenes.size(); ++s)
+    if(std::find(options.scenes.begin(), options.scenes.begin() + long(s), options.scenes[s]) !=
+       options.scenes.begin() + long(s))
+      throw std::runtime_error("--scene lists '" + options.scenes[s] + "' twice");
+  if(!isObjective(options.objective))
+    throw std::runtime_error("unknown --objective '" + options.objective + "' (" + objectiveNames() + ")");
+  if(options.budget < 1 || options.budget > kMaxBudget)
+    throw std::runtime_error("--budget must be 1 to " + std::to_string(kMaxBudget) + " (got " +
+                             std::to_string(options.budget) + ")");
+  if(!(options.maxClustersRatio >= 0 && options.maxClustersRatio <= kMaxClustersRatio))
+    throw std::runtime_error("--max-clusters-ratio must be 0 (no bound) to " + std::to_string(int(kMaxClustersRatio)));
+  std::vector<std::string> warnings;
+  for(const std::string& scene : options.scenes)
+    for(std::string& w : validateOptions(sceneRun(options, scene, options.run.cluster)).warnings)
+      warnings.push_back(std::move(w));
+  return warnings;
+}
+
+std::vector<Knob> tuneKnobs(const ClusterSettings& d, bool sizes)
+{
+  const double      maxWeight = limits::kMaxCostWeight;
+  std::vector<Knob> knobs{{"cost_underfill", d.underfill, {0.0, 0.1, 0.3, 1.0}, 0.0, maxWeight, 0.005},
+                          {"cost_overlap", d.overlap, {0.0, 0.1, 0.3, 1.0}, 0.0, maxWeight, 0.005}};
+  if(sizes)
+  {
+    const double given = d.maxSize;
+    knobs.push_back({"max_size",
+                     given,
+                     {std::max(1.0, std::floor(given / 2)), given * 2},
+                     std::min(given, 8.0),
+                     std::max(given, 1024.0),
+                     1.0});
+  }
+  return knobs;
+}
+
+ClusterSettings settingsAt(const ClusterSettings& defaults, const std::vector<Knob>& knobs, const Point& point)
+{
+  ClusterSettings s = defaults;
+  for(size_t i = 0; i < knobs.size(); ++i)
+  {
+    if(knobs[i].name == "cost_underfill")
+      s.underfill = float(point[i]);
+    else if(knobs[i].name == "cost_overlap")
+      s.overlap = float(point[i]);
+    else if(knobs[i].name == "max_size")
+    {
+      s.maxSize = uint32_t(point[i]);
+      // min_size keeps its ratio to max_size (32 of 128 stays a quarter).
+      s.minSize = std::clamp(uint32_t(std::lround(double(defaults.minSize) * point[i] / double(defaults.maxSize))), 1u,
+                             s.maxSize);
+    }
+  }
+  return s;
+}
+
+double geometricMeanRatio(const std::vector<double>& values, const std::vector<double>& reference)
+{
+  if(values.empty() || values.size() != reference.size())
+    throw std::runtime_error("tune: no scene to score");
+  double logSum = 0;
+  for(size_t i = 0; i < values.size(); ++i)
+  {
+    if(!(reference[i] > 0) || !std::isfinite(reference[i]) || !(values[i] >= 0) || !std::isfinite(values[i]))
+      throw std::runtime_error("tune: the objective of scene " + std::to_string(i + 1) +
+                               " is zero or not finite at the default config; choose another --objective");
+    logSum += std::log(std::max(values[i], 1e-300) / reference[i]);
+  }
+  return std::exp(logSum / double(values.size()));
+}
+
+TuneOutcome tuneScenes(const TuneOptions& options, const PointSink& sink)
+{
+  Tuner       tuner(options, sink);
+  TuneOutcome outcome;
+  outcome.sceneNames               = tuner.sceneNames();
+  outcome.knobs                    = tuneKnobs(options.run.cluster, options.tuneSizes);
+  const ClusterSettings& defaults  = options.run.cluster;
+  auto                   objective = [&](const Point& point) {
+    TunePoint p{settingsAt(defaults, outcome.knobs, point), {}, {}, 0};
+    progress("point " + std::to_string(outcome.points.size() + 1) + "/" + std::to_string(options.budget) + ": " +
+                               describePoint(outcome.knobs, point));
+    p.scenes = tuner.measure(p.settings, "clusterlib");
+    // The search tries the default config first: the reference of every score.
+    p.evaluation =
+        evaluate(p.scenes, outcome.points.empty() ? p.scenes : outcome.points[0].scenes, options.maxClustersRatio);
+    outcome.points.push_back(p);
+    return p.evaluation;
+  };
+  const SearchResult search = tune::search(outcome.knobs, options.budget, objective);
+  for(size_t i = 0; i < search.trials.size(); ++i)
+    outcome.points[i].round = search.trials[i].round;
+  outcome.best                 = search.best;
+  outcome.coarseBest           = search.coarseBest;
+  outcome.stopped              = search.stopped;
+  const ClusterSettings& sizes = outcome.points[outcome.best == kNone ? 0 : outcome.best].settings;
+  outcome.baselines.resize(outcome.sceneNames.size());
+  for(const char* method : {"morton", "index"})
+  {
+    progress(std::string("baseline ") + method);
+    const std::vector<SceneFigures> figures = tuner.measure(sizes, method);
+    for(size_t s = 0; s < figures.size(); ++s)
+      outcome.baselines[s].emplace_back(method, figures[s]);
+  }
+  progressDone();
+  return outcome;
+}
+
+std::string runTune(const TuneOptions& options, const std::string& out, std::ostream& text, std::ostream& err)
+{
+  const InterruptGuard interrupts;
+  const ProgressLine   progressLine;
+  printWarnings(err, validateTuneOptions(options));
+  ResultsFolder     folder(out, options.scenes.size() == 1 ? "tune-" + sceneNameOf(options.scenes[0]) : "tune");
+  const ThreadLimit threadLimit(options.run.trace.threads);
+  std::ofstream     points(folder.temporary() / "points.jsonl");
+  const PointSink   sink = [&points](const std::string& scene, const MethodResult& result, const FlatFigures& flat) {
+    points << pointJson(scene, result, flat) << "\n" << std::flush;  // a whole line at a time
+    if(!points)
+      throw std::runtime_error("points.jsonl: cannot write");
+  };
+  const TuneOutcome outcome = tuneScenes(options, sink);
+  points.close();
+  text << writeTuneReport(folder.temporary().string(), options, outcome);
+  if(options.pictures)
+    if(const std::string skipped = drawSweepPlots(folder.temporary().string(), options.objective); !skipped.empty())
+      printWarnings(err, {skipped});
+  checkInterrupt();
+  return folder.commit().string();
+}
+
+}  // namespace clusterlab::tune

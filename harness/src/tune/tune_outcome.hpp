@@ -1,0 +1,61 @@
+// What a tune is asked (TuneOptions) and what it found (TuneOutcome): the
+// types tune.cpp makes and tune_report.cpp writes, apart from both.
+#pragma once
+
+#include "measure/run_options.hpp"
+#include "tune/tune_objective.hpp"
+#include "tune/tune_search.hpp"
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace clusterlab::tune {
+
+struct TuneOptions
+{
+  // Image, views, AO, threads, Embree and the sizes and other knobs of the
+  // default config; its scene, methods, underfill and overlap are not used.
+  RunOptions               run;
+  std::vector<std::string> scenes{"terrain"};
+  std::string              objective        = kDefaultObjective;
+  size_t                   budget           = 40;
+  double                   maxClustersRatio = 0.0;  // 0: no bound
+  bool                     tuneSizes        = false;
+  bool                     pictures         = true;
+};
+
+// Accepted ranges of tune's own options.
+constexpr size_t kMaxBudget        = 10'000;
+constexpr double kMaxClustersRatio = 1000.0;
+constexpr size_t kMaxScenes        = 64;
+
+// What one point measured on one scene.
+struct SceneFigures
+{
+  double   objective = 0.0;
+  uint32_t clusters  = 0;
+  double   aoRatio   = 0.0;  // AO rays, two-level over flat throughput (timing: not an objective)
+};
+
+struct TunePoint
+{
+  ClusterSettings           settings;
+  std::vector<SceneFigures> scenes;      // in the order of the scenes
+  Evaluation                evaluation;  // the score (geometric mean of ratios) and feasibility
+  int                       round = 0;
+};
+
+struct TuneOutcome
+{
+  std::vector<std::string> sceneNames;
+  std::vector<Knob>        knobs;
+  std::vector<TunePoint>   points;  // in the order tried; points[0] is the default config
+  size_t                   best = kNone, coarseBest = kNone;
+  std::string              stopped;
+  // Per scene, morton and index at the best point's max size.
+  std::vector<std::vector<std::pair<std::string, SceneFigures>>> baselines;
+};
+
+}  // namespace clusterlab::tune

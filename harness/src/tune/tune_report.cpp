@@ -1,0 +1,270 @@
+#include "tune/tune_report.hpp"
+
+#include "cluster/methods.hpp"
+#include "report/run_report.hpp"
+#include "trace/environment.hpp"
+#include "trace/views.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace clusterlab::tune {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string number(double value)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+// A float for C: 0.1f, 0.0f (never "0f").
+std::string floatLiteral(double value)
+{
+  std::string text = number(value);
+  if(text.find_first_of(".e") == std::string::npos)
+    text += ".0";
+  return text + "f";
+}
+
+// Single quotes around anything a shell would split or expand.
+std::string shellQuote(const std::string& word)
+{
+  if(!word.empty() &&
+     word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") ==
+         std::string::npos)
+    return word;
+  std::string quoted = "'";
+  for(char c : word)
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// " --NAME VALUE" when value differs from the default.
+template <class T> std::string optionIfChanged(const char* name, T value, T byDefault)
+{
+  return value == byDefault ? "" : std::string(" --") + name + " " + number(double(value));
+}
+
+std::string settingsText(const ClusterSettings& s)
+{
+  return "cost_underfill " + number(s.underfill) + ", cost_overlap " + number(s.overlap) + " (min_size " +
+         std::to_string(s.minSize) + ", max_size " + std::to_string(s.maxSize) + ")";
+}
+
+// A point's settings as clusterlib's config in run.json and points.jsonl.
+json settingsJson(const ClusterSettings& s)
+{
+  return configJson(findMethod("clusterlib")->config(s));
+}
+
+json figuresJson(const std::vector<std::string>& names, const std::vector<SceneFigures>& figures)
+{
+  json scenes = json::object();
+  for(size_t s = 0; s < figures.size(); ++s)
+    scenes[names[s]] = {
+        {"objective", figures[s].objective}, {"cluster_count", figures[s].clusters}, {"ao_ratio", figures[s].aoRatio}};
+  return scenes;
+}
+
+json pointJsonOf(const TuneOutcome& outcome, size_t i)
+{
+  if(i == kNone)
+    return nullptr;
+  const TunePoint& p = outcome.points[i];
+  return {{"index", i},
+          {"round", p.round},
+          {"config", settingsJson(p.settings)},
+          {"score", p.evaluation.value},
+          {"feasible", p.evaluation.feasible},
+          {"scenes", figuresJson(outcome.sceneNames, p.scenes)}};
+}
+
+json knobsJson(const std::vector<Knob>& knobs)
+{
+  json list = json::array();
+  for(const Knob& k : knobs)
+    list.push_back(
+        {{"name", k.name}, {"start", k.start}, {"coarse", k.coarse}, {"lo", k.lo}, {"hi", k.hi}, {"step", k.step}});
+  return list;
+}
+
+// The table of the default, the best and the baselines per scene.
+std::string sceneTable(const TuneOutcome& outcome, const TunePoint& best)
+{
+  const TunePoint& start = outcome.points[0];
+  char             line[512];
+  std::snprintf(line, sizeof(line), "%-22s %10s %10s %9s %10s %10s %9s %15s %15s\n", "scene", "default", "best",
+                "best/def", "morton", "index", "best/mort", "clusters", "AO 2L/flat");
+  std::string table = line;
+  for(size_t s = 0; s < outcome.sceneNames.size(); ++s)
+  {
+    const SceneFigures &d = start.scenes[s], &b = best.scenes[s];
+    const SceneFigures &morton = outcome.baselines[s][0].second, &index = outcome.baselines[s][1].second;
+    const std::string   clusters = std::to_string(d.clusters) + "->" + std::to_string(b.clusters);
+    const std::string   ao       = number(d.aoRatio).substr(0, 5) + "->" + number(b.aoRatio).substr(0, 5);
+    std::snprintf(line, sizeof(line), "%-22s %10.4f %10.4f %9.4f %10.4f %10.4f %9.4f %15s %15s\n",
+                  outcome.sceneNames[s].c_str(), d.objective, b.objective, b.objective / d.objective, morton.objective,
+                  index.objective, morton.objective > 0 ? b.objective / morton.objective : 0.0, clusters.c_str(),
+                  ao.c_str());
+    table += line;
+  }
+  return table;
+}
+
+}  // namespace
+
+std::string runCommandFor(const std::string& scene, const ClusterSettings& s, const TuneOptions& options)
+{
+  const RunOptions      byDefault;
+  const RunOptions&     run = options.run;
+  const ClusterSettings none;
+  std::string command = "clusterlab run --scene " + shellQuote(scene) + " --min-size " + std::to_string(s.minSize) +
+                        " --max-size " + std::to_string(s.maxSize) + " --underfill " + number(s.underfill) +
+                        " --overlap " + number(s.overlap);
+  command += optionIfChanged("presplit", s.presplit, none.presplit);
+  command += optionIfChanged("max-vertices", s.maxVertices, none.maxVertices);
+  command += optionIfChanged("underfill-vertices", s.underfillVertices, none.underfillVertices);
+  if(s.adjacency != none.adjacency)
+    command += " --adjacency " + adjacencyName(s.adjacency);
+  if(run.trianglesGiven)
+    command += " --triangles " + std::to_string(run.triangles);
+  command += optionIfChanged("width", run.trace.width, byDefault.trace.width);
+  command += optionIfChanged("height", run.trace.height, byDefault.trace.height);
+  if(run.viewsGiven)
+    command += " --views " + std::to_string(run.views);
+  for(const Camera& camera : run.cameras)
+    command += " --camera " + cameraText(camera);
+  command += optionIfChanged("ao-samples", run.trace.aoSamples, byDefault.trace.aoSamples);
+  command += optionIfChanged("ao-distance", run.trace.aoDistance, byDefault.trace.aoDistance);
+  command += optionIfChanged("threads", run.trace.threads, byDefault.trace.threads);
+  command += optionIfChanged("packets", run.trace.packets, byDefault.trace.packets);
+  if(!run.embreeConfig.empty())
+    command += " --embree-config " + shellQuote(run.embreeConfig);
+  return command;
+}
+
+std::string nvclusterInitializer(const ClusterSettings& s)
+{
+  const ClusterSettings none;
+  std::string           text = "nvcluster_Config config{.minClusterSize = " + std::to_string(s.minSize) +
+                     "u, .maxClusterSize = " + std::to_string(s.maxSize) + "u";
+  if(s.maxVertices != 0)
+    text += ", .maxClusterVertices = " + std::to_string(s.maxVertices) + "u";
+  text += ", .costUnderfill = " + floatLiteral(s.underfill) + ", .costOverlap = " + floatLiteral(s.overlap);
+  if(s.underfillVertices != none.underfillVertices)
+    text += ", .costUnderfillVertices = " + floatLiteral(s.underfillVertices);
+  if(s.presplit != 0)
+    text += ", .preSplitThreshold = " + std::to_string(s.presplit) + "u";
+  text += "};";
+  if(s.adjacency != none.adjacency || s.maxVertices != 0)
+    text += "  // with connections from nvcluster::makeTriangleConnections (" + adjacencyName(s.adjacency) + ")";
+  else
+    text += "  // C++20; in C, start from nvcluster_defaultConfig() and set these fields";
+  return text;
+}
+
+std::string tuneSummary(const TuneOptions& options, const TuneOutcome& outcome)
+{
+  const TraceSettings& t      = options.run.trace;
+  size_t               coarse = 0;
+  for(const TunePoint& p : outcome.points)
+    coarse += p.round == 0;
+  std::string text = "clusterlab tune: " + std::to_string(outcome.sceneNames.size()) + " scene(s), " +
+                     std::to_string(t.width) + "x" + std::to_string(t.height) + ", " +
+                     std::to_string(options.run.views) + " view(s), " + std::to_string(t.aoSamples) +
+                     " AO rays per hit; objective " + options.objective + "\n" + std::to_string(outcome.points.size()) +
+                     " points (" + std::to_string(coarse) + " on the coarse grid), stopped: " + outcome.stopped + "\n";
+  if(outcome.best == kNone)
+    return text + "no point kept the cluster count within --max-clusters-ratio " + number(options.maxClustersRatio) +
+           " of the default config's\n";
+  const TunePoint& best  = outcome.points[outcome.best];
+  const double     score = best.evaluation.value;
+  text += "best: " + settingsText(best.settings) + "\n";
+  char line[256];
+  std::snprintf(line, sizeof(line), "score (geometric mean over the scenes of best/default): %.4f, %.2f%% lower than ",
+                score, 100.0 * (1.0 - score));
+  text += line + std::string("the default config ") + settingsText(options.run.cluster) + "\n";
+  if(outcome.coarseBest != kNone)
+    text += "coarse grid's best: " + settingsText(outcome.points[outcome.coarseBest].settings) + ", score " +
+            number(outcome.points[outcome.coarseBest].evaluation.value) + "\n";
+  text += sceneTable(outcome, best);
+  text += "(objective per scene; morton and index at the best point's max size; AO 2L/flat: measured throughput "
+          "ratio, timing)\n";
+  for(const std::string& scene : options.scenes)
+    text += runCommandFor(scene, best.settings, options) + "\n";
+  text += nvclusterInitializer(best.settings) + "\n";
+  return text;
+}
+
+std::string tuneJson(const TuneOptions& options, const TuneOutcome& outcome)
+{
+  const Environment env    = currentEnvironment(options.run.embreeConfig);
+  json              points = json::array();
+  for(size_t i = 0; i < outcome.points.size(); ++i)
+    points.push_back(pointJsonOf(outcome, i));
+  json baselines = json::object();
+  for(size_t s = 0; s < outcome.sceneNames.size(); ++s)
+    for(const auto& [method, figures] : outcome.baselines[s])
+      baselines[outcome.sceneNames[s]][method] = {
+          {"objective", figures.objective}, {"cluster_count", figures.clusters}, {"ao_ratio", figures.aoRatio}};
+  const TraceSettings& t = options.run.trace;
+  json                 tune{{"schema_version", 1},
+            {"tool", "clusterlab"},
+            {"kind", "tune"},
+            {"version", env.version},
+            {"command_line", options.run.commandLine},
+            {"environment", {{"cpu", env.cpu}, {"embree_isa", env.embreeIsa}, {"git_commit", env.gitCommit}}},
+            {"metric", options.objective},
+            {"scenes", options.scenes},
+            {"scene_names", outcome.sceneNames},
+            {"settings",
+                             {{"width", t.width},
+                              {"height", t.height},
+                              {"views", options.run.views},
+                              {"ao_samples", t.aoSamples},
+                              {"ao_distance", t.aoDistance},
+                              {"packets", t.packets},
+                              {"embree_config", options.run.embreeConfig}}},
+            {"budget", options.budget},
+            {"max_clusters_ratio", options.maxClustersRatio},
+            {"knobs", knobsJson(outcome.knobs)},
+            {"stopped", outcome.stopped},
+            {"default", pointJsonOf(outcome, 0)},
+            {"best", pointJsonOf(outcome, outcome.best)},
+            {"coarse_best", pointJsonOf(outcome, outcome.coarseBest)},
+            {"baselines", baselines},
+            {"points", points}};
+  if(outcome.best != kNone)
+  {
+    json commands = json::array();
+    for(const std::string& scene : options.scenes)
+      commands.push_back(runCommandFor(scene, outcome.points[outcome.best].settings, options));
+    tune["run_commands"]     = commands;
+    tune["nvcluster_config"] = nvclusterInitializer(outcome.points[outcome.best].settings);
+  }
+  return tune.dump(2) + "\n";
+}
+
+std::string writeTuneReport(const std::string& folder, const TuneOptions& options, const TuneOutcome& outcome)
+{
+  const std::string summary = tuneSummary(options, outcome);
+  for(const auto& [name, text] :
+      {std::pair{"tune.json", tuneJson(options, outcome)}, std::pair{"summary.txt", summary}})
+  {
+    std::ofstream file(fs::path(folder) / name);
+    file << text;
+    if(!file.flush())
+      throw std::runtime_error(std::string(name) + ": cannot write into " + folder);
+  }
+  return summary;
+}
+
+}  // namespace clusterlab::tune
