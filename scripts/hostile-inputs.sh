@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# The catalogue of bad inputs of issue 10: hostile glTF files of every defect
-# class, bad .clu files, bad option values and paths that are not files. Each
+# The catalogue of bad inputs: hostile glTF files of every class (sizes that
+# wrap, deep nesting, node graphs that are not trees, references tinygltf
+# misreads, data outside its buffers, coordinates Embree cannot trace, bad
+# URIs and GLB headers), bad .clu files, bad option values, options that
+# conflict and paths that are not regular files. Each
 # runs through `clusterlab run` (small images, so a case that is accepted is
 # quick) and the script prints a Markdown table: input | exit code | message
 # (the first line the command printed on stderr that is not a warning, or

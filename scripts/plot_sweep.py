@@ -3,7 +3,7 @@
 
     /usr/bin/python3 scripts/plot_sweep.py FOLDER [--metric NAME]
 
-Each line of FOLDER/points.jsonl is one point (harness/src/report.hpp,
+Each line of FOLDER/points.jsonl is one point (harness/src/report/run_report.hpp,
 pointJson): a run.json `methods` entry plus "scene". Per scene and method the
 script finds which config keys vary across the points and draws, into FOLDER:
   heatmap-*.png  two varying knobs: the metric over the grid, the value in

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Opt-in (not in CI): starts a single-node Slurm on this machine (Debian's slurm-wlm and munge, for
-# localhost, as root), runs README's job-array example end to end (scripts/sweep-array.sbatch: 4
+# localhost, as root), runs doc/sweep.md's job-array example end to end (scripts/sweep-array.sbatch: 4
 # shards of a sweep, then a merge job that depends on them), checks that the merged sweep equals an
 # unsharded one, and stops the daemons it started.
 #   sudo bash scripts/slurm-local.sh [WORKDIR]      (default: build/slurm-local)
@@ -82,7 +82,7 @@ for _ in $(seq 1 60); do
 done
 echo "slurm-local: $(sinfo -h -o '%P %D node(s) %T, %c CPUs' )"
 
-# README's example: the job array, then the merge as a job that depends on it.
+# doc/sweep.md's example: the job array, then the merge as a job that depends on it.
 grid=(--scene terrain --triangles 20000 --width 64 --height 48 --ao-samples 2 --method clusterlib,morton
       --underfill 0,0.25,1 --overlap 0,1 --no-images)
 cd "$work/sweep"

@@ -1,5 +1,5 @@
 #!/bin/bash
-# One shard of a clusterlab sweep per Slurm array task (README, "clusterlab sweep"):
+# One shard of a clusterlab sweep per Slurm array task (doc/sweep.md, "Shards and merge"):
 #   sbatch --array=0-3 scripts/sweep-array.sbatch OUT SWEEP-OPTIONS...
 # Task I of N runs `clusterlab sweep SWEEP-OPTIONS --shard I/N --resume --out OUT/shard-I`; --resume
 # lets a requeued or restarted task continue where it stopped. Then merge the shards:

@@ -401,7 +401,8 @@ TEST(ResultCodes, InvalidConnectionWeight)
 
 TEST(ResultCodes, InvalidCost)
 {
-  // Each of the three costs, NaN, negative or infinite, refused (issue 10, defect 8).
+  // Each of the three costs, NaN, negative or infinite, is refused: a cost is a
+  // finite weight of at least 0.
   for(float nvcluster_Config::*cost :
       {&nvcluster_Config::costUnderfill, &nvcluster_Config::costOverlap, &nvcluster_Config::costUnderfillVertices})
   {

@@ -302,8 +302,9 @@ TEST(Connectivity, TriangleConnectionsHelper)
 }
 
 // A vertex limit on a triangle soup: connection ranges of zero connections and
-// null vertex bits are valid (issue 10, defect 5; deliberate difference 2 of
-// the API contract), as in nv_cluster_builder.
+// null vertex bits are valid (deliberate difference 2 of the API contract,
+// doc/algorithm.md "The C boundary": only a limit with no way to count
+// vertices is refused), as in nv_cluster_builder.
 TEST(VertexLimit, NoConnectionsNeedNoBits)
 {
   Items items;
