@@ -68,7 +68,8 @@ if(NOT CLUSTERLAB_SANITIZE AND NOT CLUSTERLAB_TSAN)
   add_test(NAME harness.scale_4m
            COMMAND clusterlab run --scene terrain --triangles 4000000 --method clusterlib --width 16 --height 12
                    --ao-samples 1 --views 1 --no-images --out ${CMAKE_CURRENT_BINARY_DIR}/scale_4m)
-  set_tests_properties(harness.scale_4m PROPERTIES TIMEOUT 600)
+  # Alone: it holds about 2 GB and its time doubles beside another heavy test.
+  set_tests_properties(harness.scale_4m PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 # The sweep pictures (scripts/plot_sweep.py) on synthetic points whose best point is known; skipped without matplotlib.
 add_test(NAME plots.sweep_pictures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep.py
