@@ -13,7 +13,8 @@ add_library(clusterlab_scene STATIC
   src/scene/mesh.cpp src/scene/procedural.cpp src/scene/gltf_loader.cpp src/scene/gltf_file.cpp
   src/scene/gltf_references.cpp src/scene/shared_scenes.cpp src/scene/scene_lookup.cpp
   # cluster/: clusterings and what needs no Embree
-  src/cluster/cluster_stats.cpp src/cluster/clusterlib_input.cpp src/cluster/clustering.cpp src/cluster/clu_file.cpp)
+  src/cluster/cluster_stats.cpp src/cluster/clusterlib_input.cpp src/cluster/clustering.cpp src/cluster/clu_file.cpp
+  src/cluster/knobs.cpp)
 target_include_directories(clusterlab_scene PUBLIC src)
 target_link_libraries(clusterlab_scene PUBLIC clusterlib PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(clusterlab_scene PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -79,7 +80,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
     src/trace/embree_device.cpp src/trace/structures.cpp src/trace/environment.cpp src/trace/pierce.cpp src/trace/traceable_scene.cpp
     src/trace/tracing.cpp src/trace/views.cpp
     # measure/: the stages of a run
-    src/measure/options_check.cpp src/measure/run_record.cpp src/measure/stages.cpp
+    src/measure/options_check.cpp src/measure/run_arguments.cpp src/measure/run_record.cpp src/measure/stages.cpp
     # run/: the run command's work
     src/run/run.cpp
     # report/: what a run writes and reads back

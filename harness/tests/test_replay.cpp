@@ -1,6 +1,8 @@
 // Packets of every width trace what single rays trace, and a run replayed
 // from its run.json (or given its recorded cameras) measures the same.
+#include "cluster/knobs.hpp"
 #include "cluster/methods.hpp"
+#include "measure/run_arguments.hpp"
 #include "measure/stages.hpp"
 #include "report/replay.hpp"
 #include "test_support.hpp"
@@ -211,4 +213,65 @@ TEST(Replay, WhatCannotBeReplayedIsAClearError)
   const std::string old = R"({"tool": "clusterlab", "schema_version": 1,
     "scene": {"name": "city", "source": "built-in", "triangles": 100}, "methods": []})";
   EXPECT_EQ(refusal("old.json", old).substr(0, 42), ": no usable scene.triangle_budget to repla");
+}
+
+// Options printed back as `clusterlab run` arguments: every knob and ray
+// setting that differs from the defaults appears once with its value, under
+// the option name the command line registers (the knob table's).
+TEST(RunArguments, EveryChangedOptionOnceWithItsValue)
+{
+  RunOptions o;
+  EXPECT_EQ(runArguments(o), "--scene terrain --min-size 32 --max-size 128 --underfill 0.1 --overlap 0.1");
+  o.scene                     = "my scene.glb";
+  o.cluster.presplit          = 4096;
+  o.cluster.maxVertices       = 64;
+  o.cluster.underfillVertices = 0.015f;
+  o.cluster.adjacency         = Adjacency::edges;
+  o.methods                   = {"clusterlib", "meshopt"};
+  o.trace.width               = 320;
+  o.trace.aoDistance          = 0.3f;
+  o.trace.packets             = 8;
+  o.embreeConfig              = "isa=sse4.2";
+  const std::string text      = runArguments(o);
+  for(const char* expected : {"--scene 'my scene.glb' ", " --presplit 4096", " --max-vertices 64",
+                              " --underfill-vertices 0.015", " --adjacency edges", " --method clusterlib,meshopt",
+                              " --width 320", " --ao-distance 0.3", " --packets 8", " --embree-config isa=sse4.2"})
+    EXPECT_NE(text.find(expected), std::string::npos) << expected << " in " << text;
+  for(const KnobName& k : knobNames())
+  {
+    const size_t at = text.find(std::string(" ") + k.option + " ");
+    EXPECT_EQ(text.find(std::string(" ") + k.option + " ", at + 1), std::string::npos) << k.option << " twice";
+  }
+  EXPECT_EQ(text.find("--height"), std::string::npos);     // unchanged
+  EXPECT_EQ(text.find("--triangles"), std::string::npos);  // not given
+}
+
+// The method table reads its own configs back: clusterlib's holds every
+// knob; a size baseline's only the size; meshopt's (the sizes it used) only
+// when nothing else recorded the settings; a config short of a knob is refused.
+TEST(RunArguments, SettingsComeBackFromTheConfigs)
+{
+  ClusterSettings s;
+  s.minSize = 16, s.maxSize = 64, s.underfill = 0.25f, s.overlap = 1.75f, s.maxVertices = 96;
+  s.adjacency                        = Adjacency::vertices;
+  const ClusteringMethod* clusterlib = findMethod("clusterlib");
+  const ClusteringMethod* morton     = findMethod("morton");
+  const ClusteringMethod* meshopt    = findMethod("meshopt");
+  const ClusterSettings   fromAll    = settingsFromConfigs(
+           {meshopt, morton, clusterlib}, {meshopt->config(s), morton->config(s), clusterlib->config(s)}, {});
+  EXPECT_EQ(clusterlib->config(fromAll).size(), clusterlib->config(s).size());
+  for(size_t k = 0; k < clusterlib->config(s).size(); ++k)
+    EXPECT_TRUE(clusterlib->config(fromAll)[k].value == clusterlib->config(s)[k].value) << clusterlib->config(s)[k].key;
+  const ClusterSettings fromMorton =
+      settingsFromConfigs({meshopt, morton}, {meshopt->config(s), morton->config(s)}, {});
+  EXPECT_EQ(fromMorton.maxSize, 64u);
+  EXPECT_EQ(fromMorton.maxVertices, 0u);  // morton records none, and meshopt's are what it used
+  EXPECT_EQ(settingsFromConfigs({meshopt}, {meshopt->config(s)}, {}).maxVertices, 96u);
+  std::vector<ConfigValue> short_ = clusterlib->config(s);
+  short_.erase(short_.begin() + 1);
+  EXPECT_THROW(settingsFromConfigs({clusterlib}, {short_}, {}), std::runtime_error);
+  ClusterSettings t;
+  EXPECT_THROW(setKnob(t, {"max_size", std::string("big")}), std::runtime_error);
+  EXPECT_THROW(setKnob(t, {"no_such_knob", 1u}), std::runtime_error);
+  EXPECT_THROW(setKnob(t, {"adjacency", std::string("diagonal")}), std::runtime_error);
 }

@@ -34,29 +34,29 @@ std::string metricTable()
 }  // namespace
 
 CompareCommand::CompareCommand(CLI::App& app)
-    : command_(app.add_subcommand("compare", "Compare two result sets point by point; exit 1 when a gated metric "
-                                             "got worse, 2 for unusable input")),
-      text_(std::make_shared<Text>())
+    : m_command(app.add_subcommand("compare", "Compare two result sets point by point; exit 1 when a gated metric "
+                                              "got worse, 2 for unusable input")),
+      m_text(std::make_shared<Text>())
 {
-  CompareOptions& o = text_->options;
-  command_->add_option("BASE", o.base, "A run folder, a points.jsonl sweep, or a folder of them (the reference)")
+  CompareOptions& o = m_text->options;
+  m_command->add_option("BASE", o.base, "A run folder, a points.jsonl sweep, or a folder of them (the reference)")
       ->required();
-  command_->add_option("NEW", o.fresh, "The same kinds of input, the results to judge")->required();
-  command_->add_option("--tolerance", o.tolerances, "METRIC=VALUE: a gated metric's relative tolerance")
+  m_command->add_option("NEW", o.fresh, "The same kinds of input, the results to judge")->required();
+  m_command->add_option("--tolerance", o.tolerances, "METRIC=VALUE: a gated metric's relative tolerance")
       ->expected(1)
       ->take_all();
-  command_->add_option("--markdown", o.markdownFile, "Also write the summary as Markdown to this file");
-  command_->add_option("--json", o.jsonFile, "Where compare.json goes (default: into NEW when it is a folder)");
-  command_->add_flag("--ignore-config", o.ignoreConfig,
-                     "Match points by scene and method alone, e.g. to compare two knob settings");
-  command_->footer(metricTable());
+  m_command->add_option("--markdown", o.markdownFile, "Also write the summary as Markdown to this file");
+  m_command->add_option("--json", o.jsonFile, "Where compare.json goes (default: into NEW when it is a folder)");
+  m_command->add_flag("--ignore-config", o.ignoreConfig,
+                      "Match points by scene and method alone, e.g. to compare two knob settings");
+  m_command->footer(metricTable());
 }
 
 int CompareCommand::runIfChosen() const
 {
-  if(!command_->parsed())
+  if(!m_command->parsed())
     return -1;
-  return runCompare(text_->options, std::cout, std::cerr);
+  return runCompare(m_text->options, std::cout, std::cerr);
 }
 
 }  // namespace clusterlab

@@ -29,7 +29,7 @@ int main(int argc, char** argv)
   RunText    text;
   CLI::App*  run =
       app.add_subcommand("run", "Cluster a scene, trace it, write a results folder (run.json, images, summary)");
-  addRunOptions(*run, options, text, KnobArity::single);
+  addRunOptions(*run, options, text, OptionSet::run);
   const SweepCommand sweep(app);
   const MergeCommand merge(app);
   app.add_subcommand("scenes", "List the built-in scenes");

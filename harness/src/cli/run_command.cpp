@@ -3,6 +3,7 @@
 #include "cli/terminal.hpp"
 
 #include "cluster/methods.hpp"
+#include "measure/run_arguments.hpp"
 #include "report/replay.hpp"
 #include "trace/views.hpp"
 
@@ -24,9 +25,9 @@ template <class T> std::string range(T lo, T hi)
 // default) for a sweep.
 template <class T>
 void addKnob(CLI::App& command, const std::string& name, T& value, std::vector<T>& list, const std::string& help,
-             KnobArity arity)
+             OptionSet set)
 {
-  if(arity == KnobArity::single)
+  if(set != OptionSet::sweep)
   {
     command.add_option(name, value, help)->capture_default_str();
     return;
@@ -84,81 +85,95 @@ std::string adjacencyList()
   return list;
 }
 
-void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, KnobArity arity)
+void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, OptionSet set)
 {
   using namespace limits;
-  text.adjacency     = adjacencyName(options.cluster.adjacency);
-  KnobLists&       l = text.lists;
-  ClusterSettings& c = options.cluster;
-  addKnob(command, "--scene", options.scene, l.scenes, "A built-in scene (clusterlab scenes) or a .gltf/.glb file",
-          arity);
+  text.adjacency        = adjacencyName(options.cluster.adjacency);
+  KnobLists&       l    = text.lists;
+  ClusterSettings& c    = options.cluster;
+  const bool       tune = set == OptionSet::tune, run = set == OptionSet::run;
+  if(!tune)
+    addKnob(command, option::kScene, options.scene, l.scenes,
+            "A built-in scene (clusterlab scenes) or a .gltf/.glb file", set);
   command
-      .add_option("--triangles", options.triangles,
+      .add_option(option::kTriangles, options.triangles,
                   "Triangle budget of a built-in scene" + range(kMinTriangles, kMaxTriangles))
       ->capture_default_str();
-  command.add_option("--method", text.methods, "Comma-separated methods: " + listedMethodNames())
+  if(!tune)
+    command.add_option(option::kMethod, text.methods, "Comma-separated methods: " + listedMethodNames())
+        ->capture_default_str();
+  addKnob(command, knob::kMinSize.option, c.minSize, l.minSize, "clusterlib minClusterSize (at least 1)", set);
+  addKnob(command, knob::kMaxSize.option, c.maxSize, l.maxSize,
+          std::string("Triangles per cluster at most (all methods; at least 1)") +
+              (tune ? "; with --tune-sizes, where the search starts" : ""),
+          set);
+  if(!tune)
+  {
+    addKnob(command, knob::kUnderfill.option, c.underfill, l.underfill,
+            "clusterlib costUnderfill" + range(0.0f, kMaxCostWeight), set);
+    addKnob(command, knob::kOverlap.option, c.overlap, l.overlap,
+            "clusterlib costOverlap" + range(0.0f, kMaxCostWeight), set);
+  }
+  addKnob(command, knob::kPresplit.option, c.presplit, l.presplit, "clusterlib preSplitThreshold (0: off)", set);
+  addKnob(command, knob::kMaxVertices.option, c.maxVertices, l.maxVertices,
+          "Unique vertices per cluster at most (0: no limit; clusterlib, meshopt)", set);
+  addKnob(command, knob::kUnderfillVertices.option, c.underfillVertices, l.underfillVertices,
+          "clusterlib costUnderfillVertices" + range(0.0f, kMaxCostWeight), set);
+  addKnob(command, knob::kAdjacency.option, text.adjacency, l.adjacency,
+          "clusterlib connection weights: " + adjacencyList(), set);
+  if(!tune)
+  {
+    const std::string runOnly = run ? "" : "Refused by sweep (run only): ";
+    command.add_option(option::kClusters, options.clustersFile,
+                       runOnly + "Evaluate this .clu clustering instead of making one");
+    command.add_option("--export-clusters", options.exportClusters,
+                       runOnly + "Write METHOD.clu for each method run into this folder");
+  }
+  command.add_option(option::kWidth, options.trace.width, "Image width" + range(1u, kMaxImageSide))
       ->capture_default_str();
-  addKnob(command, "--min-size", c.minSize, l.minSize, "clusterlib minClusterSize (at least 1)", arity);
-  addKnob(command, "--max-size", c.maxSize, l.maxSize, "Triangles per cluster at most (all methods; at least 1)",
-          arity);
-  addKnob(command, "--underfill", c.underfill, l.underfill, "clusterlib costUnderfill" + range(0.0f, kMaxCostWeight),
-          arity);
-  addKnob(command, "--overlap", c.overlap, l.overlap, "clusterlib costOverlap" + range(0.0f, kMaxCostWeight), arity);
-  addKnob(command, "--presplit", c.presplit, l.presplit, "clusterlib preSplitThreshold (0: off)", arity);
-  addKnob(command, "--max-vertices", c.maxVertices, l.maxVertices,
-          "Unique vertices per cluster at most (0: no limit; clusterlib, meshopt)", arity);
-  addKnob(command, "--underfill-vertices", c.underfillVertices, l.underfillVertices,
-          "clusterlib costUnderfillVertices" + range(0.0f, kMaxCostWeight), arity);
-  addKnob(command, "--adjacency", text.adjacency, l.adjacency, "clusterlib connection weights: " + adjacencyList(),
-          arity);
-  const std::string runOnly = arity == KnobArity::single ? "" : "Refused by sweep (run only): ";
-  command.add_option("--clusters", options.clustersFile,
-                     runOnly + "Evaluate this .clu clustering instead of making one");
-  command.add_option("--export-clusters", options.exportClusters,
-                     runOnly + "Write METHOD.clu for each method run into this folder");
-  command.add_option("--width", options.trace.width, "Image width" + range(1u, kMaxImageSide))->capture_default_str();
-  command.add_option("--height", options.trace.height, "Image height" + range(1u, kMaxImageSide))
+  command.add_option(option::kHeight, options.trace.height, "Image height" + range(1u, kMaxImageSide))
       ->capture_default_str();
   command
-      .add_option("--views", options.views,
+      .add_option(option::kViews, options.views,
                   "Automatic views" + range(1u, kMaxViews) +
                       ": 1 oblique, 2 + front, 3 + top; without it a glTF file's own cameras are used, all of them, "
                       "when it has any")
       ->capture_default_str();
-  command.add_option("--camera", text.cameras,
+  command.add_option(option::kCamera, text.cameras,
                      "A view to trace instead of the automatic or glTF ones, as run.json's cameras record it: "
                      "ex,ey,ez,tx,ty,tz,ux,uy,uz,fovy_deg (eye, target, up, vertical field of view in degrees); "
                      "repeatable");
   command
-      .add_option("--ao-samples", options.trace.aoSamples,
+      .add_option(option::kAoSamples, options.trace.aoSamples,
                   "Ambient-occlusion rays per primary hit" + range(0u, kMaxAoSamples))
       ->capture_default_str();
   command
-      .add_option("--ao-distance", options.trace.aoDistance,
+      .add_option(option::kAoDistance, options.trace.aoDistance,
                   "AO ray length, as a fraction of the scene's diagonal" + range(0.0f, kMaxAoDistance))
       ->capture_default_str();
   command
-      .add_option("--packets", options.trace.packets,
+      .add_option(option::kPackets, options.trace.packets,
                   "Rays per Embree call for flat and two-level: 1 (single rays), 4, 8 or 16 (rtcIntersect4/8/16, "
-                  "rtcOccluded4/8/16); visit counts always use single rays")
+                  "rtcOccluded4/8/16); changes only the timing: visit counts always use single rays")
       ->capture_default_str();
   command
-      .add_option("--threads", options.trace.threads,
+      .add_option(option::kThreads, options.trace.threads,
                   "Threads for clustering, builds and tracing, 0: all" + range(0, kMaxThreads))
       ->capture_default_str();
-  command.add_option("--embree-config", options.embreeConfig,
+  command.add_option(option::kEmbreeConfig, options.embreeConfig,
                      "Appended to Embree's device configuration, e.g. isa=sse4.2 or verbose=1 (not threads; the ISA "
                      "Embree chose is in run.json's environment). Changes Embree's visits, never the exact pierced "
                      "counts");
+  command.add_flag("--ignore-memory-estimate", options.ignoreMemoryEstimate,
+                   "Run even when the estimated memory exceeds the machine's");
+  if(tune)
+    return;
   command.add_option("--out", options.out,
-                     arity == KnobArity::single
-                         ? "Results folder (default: results/runs/SCENE-TIME); if it exists, empty or a previous "
+                     run ? "Results folder (default: results/runs/SCENE-TIME); if it exists, empty or a previous "
                            "results folder, which is replaced"
                          : "The sweep's folder (required): absent or empty, or with --resume a sweep of the same grid");
   command.add_flag("!--no-images", options.images, "Skip the images");
-  command.add_flag("--ignore-memory-estimate", options.ignoreMemoryEstimate,
-                   "Run even when the estimated memory exceeds the machine's");
-  if(arity == KnobArity::single)
+  if(run)
     command.add_option("--replay", text.replay,
                        "Rerun what this run.json recorded (scene, methods, knobs, cameras, rays, threads); only --out, "
                        "--no-images, --threads, --export-clusters and --ignore-memory-estimate may be added");
@@ -166,16 +181,22 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, KnobAr
 
 void finishRunOptions(const CLI::App& command, RunOptions& options, const RunText& text, int argc, char** argv)
 {
-  options.methodsGiven   = command.count("--method") > 0;
-  options.trianglesGiven = command.count("--triangles") > 0;
-  options.viewsGiven     = command.count("--views") > 0;
+  // Not every command has every option (tune has no --method).
+  const auto given = [&](const char* name) {
+    const CLI::Option* o = command.get_option_no_throw(name);
+    return o != nullptr && o->count() > 0;
+  };
+  options.methodsGiven   = given(option::kMethod);
+  options.trianglesGiven = given(option::kTriangles);
+  options.viewsGiven     = given(option::kViews);
   options.cameras.clear();
   for(const std::string& camera : text.cameras)
     options.cameras.push_back(parseCamera(camera));
   options.methods                          = split(text.methods);
   const std::optional<Adjacency> adjacency = parseAdjacency(text.adjacency);
   if(!adjacency)
-    throw std::runtime_error("unknown --adjacency '" + text.adjacency + "' (" + adjacencyList() + ")");
+    throw std::runtime_error(std::string("unknown ") + knob::kAdjacency.option + " '" + text.adjacency + "' (" +
+                             adjacencyList() + ")");
   options.cluster.adjacency = *adjacency;
   if(!text.replay.empty())
     options = replayedOptions(command, options, text);

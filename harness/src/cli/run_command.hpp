@@ -1,9 +1,13 @@
 // The options of `clusterlab run`, registered once for every subcommand that
 // takes them: `run` binds each knob to one value, `sweep` to a list of
-// values (comma-separated), so the two commands cannot drift apart.
+// values (comma-separated), `tune` takes the subset that describes its
+// points' default config, image and rays (its own --scene, --out and
+// pictures options stand for the rest); so the three cannot drift apart. The
+// names are those of measure/run_arguments.hpp and cluster/knobs.hpp, which
+// print options back.
 #pragma once
 
-#include "measure/stages.hpp"
+#include "measure/run_options.hpp"
 #include "sweep/knob_lists.hpp"
 
 #include <CLI/CLI.hpp>
@@ -23,15 +27,17 @@ struct RunText
   std::string              replay;   // --replay's run.json (run only)
 };
 
-enum class KnobArity
+enum class OptionSet
 {
-  single,  // `run`: one value per knob
-  list,    // `sweep`: a comma-separated list per knob
+  run,    // `run`: one value per knob
+  sweep,  // `sweep`: a comma-separated list per knob
+  tune,   // `tune`: one value per knob, without the scene, methods, the two costs it searches, and the outputs
 };
 
-// Adds every option of `clusterlab run` to `command`. With KnobArity::list
-// the knobs fill text.lists instead of options.
-void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, KnobArity arity);
+// Adds the options of `clusterlab run` that `set` takes to `command`, with
+// the values in `options` as their defaults. With OptionSet::sweep the knobs
+// fill text.lists instead of options.
+void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, OptionSet set);
 
 // After parsing: the methods, the adjacency, the cameras, a --replay's
 // options and the command line into `options`. Throws std::runtime_error with a one-line reason.

@@ -28,7 +28,7 @@ SweepCommand::SweepCommand(CLI::App& app)
       m_text(std::make_shared<Text>())
 {
   Text& t = *m_text;
-  addRunOptions(*m_command, t.sweep.base, t.run, KnobArity::list);
+  addRunOptions(*m_command, t.sweep.base, t.run, OptionSet::sweep);
   m_command
       ->add_option("--shard", t.shard,
                    "I/N: measure only the points whose grid index mod N is I (the same slice on any machine)")

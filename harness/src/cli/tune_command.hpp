@@ -17,8 +17,8 @@ public:
 
 private:
   struct Text;
-  CLI::App*             command_;
-  std::shared_ptr<Text> text_;
+  CLI::App*             m_command;
+  std::shared_ptr<Text> m_text;
 };
 
 }  // namespace clusterlab

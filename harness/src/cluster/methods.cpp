@@ -188,19 +188,16 @@ std::vector<ConfigValue> noConfig(const ClusterSettings&)
 
 std::vector<ConfigValue> sizeConfig(const ClusterSettings& s)
 {
-  return {{"max_size", s.maxSize}};
+  return {knobValue(knob::kMaxSize, s)};
 }
 
+// Every knob: clusterlib honours them all.
 std::vector<ConfigValue> clusterlibConfig(const ClusterSettings& s)
 {
-  return {{"max_size", s.maxSize},
-          {"min_size", s.minSize},
-          {"cost_underfill", s.underfill},
-          {"cost_overlap", s.overlap},
-          {"presplit_threshold", s.presplit},
-          {"max_vertices", s.maxVertices},
-          {"cost_underfill_vertices", s.underfillVertices},
-          {"adjacency", adjacencyName(s.adjacency)}};
+  std::vector<ConfigValue> config;
+  for(const KnobName& k : knobNames())
+    config.push_back(knobValue(k, s));
+  return config;
 }
 
 // The sizes meshoptimizer is given, which may be below the settings'
@@ -209,33 +206,58 @@ std::vector<ConfigValue> clusterlibConfig(const ClusterSettings& s)
 std::vector<ConfigValue> meshoptConfig(const ClusterSettings& s)
 {
   const ClusterLimits used = meshoptLimits(s);
-  return {{"max_size", used.triangles}, {"max_vertices", used.vertices}};
+  return {{knob::kMaxSize.key, used.triangles}, {knob::kMaxVertices.key, used.vertices}};
 }
 
 const std::vector<ClusteringMethod> kMethods{
-    {"clusterlib", "nvcluster with every knob", false, clusterlibClusters,
+    {"clusterlib", "nvcluster with every knob", false, true, clusterlibClusters,
      [](const ClusterSettings& s) {
        return ClusterLimits{s.maxSize, s.maxVertices};
      },
      clusterlibConfig},
-    {"index", "chunks of max-size triangles in file order", false,
+    {"index", "chunks of max-size triangles in file order", false, true,
      [](const MethodInput& in) {
        return chunks("index", inFileOrder(uint32_t(in.mesh.triangles.size())), in.settings.maxSize);
      },
      sizeLimit, sizeConfig},
-    {"morton", "chunks after a Morton sort of the centroids", false,
+    {"morton", "chunks after a Morton sort of the centroids", false, true,
      [](const MethodInput& in) { return mortonChunks(in.items, in.settings.maxSize); }, sizeLimit, sizeConfig},
-    {"random", "chunks of a shuffled order", false,
+    {"random", "chunks of a shuffled order", false, true,
      [](const MethodInput& in) { return randomChunks(uint32_t(in.mesh.triangles.size()), in.settings.maxSize); },
      sizeLimit, sizeConfig},
-    {"meshopt", "meshoptimizer's meshlets", false, meshoptClusters, meshoptLimits, meshoptConfig},
-    {"flat", "no clusters: the reference", false, nullptr, noLimit, noConfig},
-    {"file", "the clustering of a .clu file (--clusters)", true,
+    {"meshopt", "meshoptimizer's meshlets", false, false, meshoptClusters, meshoptLimits, meshoptConfig},
+    {"flat", "no clusters: the reference", false, true, nullptr, noLimit, noConfig},
+    {"file", "the clustering of a .clu file (--clusters)", true, true,
      [](const MethodInput& in) { return readClu(in.clustersFile, uint32_t(in.mesh.triangles.size())); }, noLimit,
      noConfig},
 };
 
 }  // namespace
+
+ClusterSettings settingsFromConfigs(const std::vector<const ClusteringMethod*>&  methods,
+                                    const std::vector<std::vector<ConfigValue>>& configs, ClusterSettings settings)
+{
+  // The rank of a method's config: knobs as given first, then how many.
+  auto rank = [](const ClusteringMethod& m) {
+    return std::pair{m.configIsSettings, m.config(ClusterSettings{}).size()};
+  };
+  size_t best = methods.size();
+  for(size_t i = 0; i < methods.size() && i < configs.size(); ++i)
+    if(!methods[i]->config(ClusterSettings{}).empty() &&
+       (best == methods.size() || rank(*methods[i]) > rank(*methods[best])))
+      best = i;
+  if(best == methods.size())
+    return settings;
+  for(const ConfigValue& expected : methods[best]->config(ClusterSettings{}))
+  {
+    const auto given = std::find_if(configs[best].begin(), configs[best].end(),
+                                    [&](const ConfigValue& v) { return v.key == expected.key; });
+    if(given == configs[best].end())
+      throw std::runtime_error("no " + expected.key + " in " + methods[best]->name + "'s config");
+    setKnob(settings, *given);
+  }
+  return settings;
+}
 
 const std::vector<ClusteringMethod>& clusteringMethods()
 {

@@ -8,6 +8,7 @@
 #include "cluster/clu_file.hpp"
 #include "cluster/clustering.hpp"
 #include "cluster/clusterlib_input.hpp"
+#include "cluster/knobs.hpp"
 #include "scene/mesh.hpp"
 
 #include <string>
@@ -16,31 +17,11 @@
 
 namespace clusterlab {
 
-struct ClusterSettings
-{
-  uint32_t  minSize           = 32;
-  uint32_t  maxSize           = 128;
-  float     underfill         = 0.1f;
-  float     overlap           = 0.1f;
-  uint32_t  presplit          = 0;
-  uint32_t  maxVertices       = 0;  // 0: no limit
-  float     underfillVertices = 0.0f;
-  Adjacency adjacency         = Adjacency::none;
-};
-
 // The largest cluster a method makes with given settings; 0: no bound.
 struct ClusterLimits
 {
   uint32_t triangles = 0;
   uint32_t vertices  = 0;
-};
-
-// One setting of a method as the results record it: its key and its value
-// (as the settings hold it, so a float stays a float).
-struct ConfigValue
-{
-  std::string                                key;
-  std::variant<uint32_t, float, std::string> value;
 };
 
 // What a method is given to make a clustering.
@@ -61,12 +42,26 @@ struct ClusteringMethod
   // it, the time to read it is not clustering time, and the run records the
   // file it came from.
   bool readsClusters;
+  // Whether config() records the settings the method was given, so that
+  // they can be read back from it (setKnob of each value): false for meshopt,
+  // which records the sizes meshoptimizer was given instead (a --max-size of
+  // 130 as 128).
+  bool configIsSettings;
   // Makes the clustering; throws std::runtime_error with a one-line reason.
   // Null for flat, which has no clusters.
   Clustering (*make)(const MethodInput& input);
   ClusterLimits (*limits)(const ClusterSettings& settings);
   std::vector<ConfigValue> (*config)(const ClusterSettings& settings);
 };
+
+// The settings a run was made with, read back from the configs its methods
+// recorded (`configs[i]` of `methods[i]`): those of the method whose config
+// records the most knobs as given (clusterlib records them all), over
+// `settings`; a method that records what it used (meshopt) only when no
+// other one does. Throws std::runtime_error naming the missing key when the
+// chosen config lacks one of the method's own knobs.
+ClusterSettings settingsFromConfigs(const std::vector<const ClusteringMethod*>&  methods,
+                                    const std::vector<std::vector<ConfigValue>>& configs, ClusterSettings settings);
 
 //   clusterlib  nvcluster with the settings
 //   index       consecutive chunks of maxSize triangles in file order

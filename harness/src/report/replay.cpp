@@ -2,8 +2,10 @@
 
 #include "base/json_file.hpp"
 #include "cluster/clusterlib_input.hpp"
+#include "cluster/methods.hpp"
 #include "trace/views.hpp"
 
+#include <cstdint>
 #include <stdexcept>
 
 namespace clusterlab {
@@ -61,35 +63,46 @@ private:
   json        m_run;
 };
 
-// The knobs every method of the run shared: clusterlib's config has all of
-// them; without clusterlib, a size baseline's max_size (meshopt's config
-// records the sizes meshoptimizer was given, which it reproduces too).
+// A recorded config as the method table's values: a count stays a count,
+// any other number is a weight, a text a text.
+std::vector<ConfigValue> configValues(const RecordReader& r, const json& config)
+{
+  std::vector<ConfigValue> values;
+  for(auto it = config.begin(); it != config.end(); ++it)
+  {
+    const json& v = it.value();
+    if(v.is_number_unsigned() && v.get<uint64_t>() <= UINT32_MAX)
+      values.push_back({it.key(), v.get<uint32_t>()});
+    else if(v.is_number())
+      values.push_back({it.key(), float(v.get<double>())});
+    else if(v.is_string())
+      values.push_back({it.key(), v.get<std::string>()});
+    else
+      throw r.bad("config." + it.key() + " is neither a number nor a text");
+  }
+  return values;
+}
+
+// The knobs the run's methods shared, as the method table reads them back
+// from their configs (settingsFromConfigs).
 void readClusterSettings(const RecordReader& r, const json& methods, RunOptions& o)
 {
-  const json* best = nullptr;
-  for(const char* name : {"clusterlib", "index", "morton", "random", "meshopt"})
-    for(const json& m : methods)
-      if(!best && m.value("method", "") == name)
-        best = &m;
-  if(!best)
-    return;
-  const json&      config = r.object(*best, "config", "methods[].");
-  ClusterSettings& c      = o.cluster;
-  c.maxSize               = r.number<uint32_t>(config, "max_size", "config.");
-  if(config.contains("max_vertices"))
-    c.maxVertices = r.number<uint32_t>(config, "max_vertices", "config.");
-  if(best->value("method", "") != "clusterlib")
-    return;
-  c.minSize                   = r.number<uint32_t>(config, "min_size", "config.");
-  c.underfill                 = float(r.number<double>(config, "cost_underfill", "config."));
-  c.overlap                   = float(r.number<double>(config, "cost_overlap", "config."));
-  c.presplit                  = r.number<uint32_t>(config, "presplit_threshold", "config.");
-  c.underfillVertices         = float(r.number<double>(config, "cost_underfill_vertices", "config."));
-  const std::string adjacency = r.text(config, "adjacency", "config.");
-  const auto        parsed    = parseAdjacency(adjacency);
-  if(!parsed)
-    throw r.bad("unknown adjacency '" + adjacency + "'");
-  c.adjacency = *parsed;
+  std::vector<const ClusteringMethod*>  known;
+  std::vector<std::vector<ConfigValue>> configs;
+  for(const json& m : methods)
+    if(const ClusteringMethod* method = findMethod(m.value("method", "")); method && !method->config({}).empty())
+    {
+      known.push_back(method);
+      configs.push_back(configValues(r, r.object(m, "config", "methods[].")));
+    }
+  try
+  {
+    o.cluster = settingsFromConfigs(known, configs, o.cluster);
+  }
+  catch(const std::runtime_error& e)
+  {
+    throw r.bad(std::string(e.what()) + " to replay");
+  }
 }
 
 }  // namespace

@@ -114,14 +114,14 @@ json gridJson(const KnobLists& l, const RunOptions& o)
 {
   return {{"scenes", l.scenes},
           {"methods", l.methods},
-          {"max_size", l.maxSize},
-          {"min_size", l.minSize},
-          {"cost_underfill", l.underfill},
-          {"cost_overlap", l.overlap},
-          {"presplit_threshold", l.presplit},
-          {"max_vertices", l.maxVertices},
-          {"cost_underfill_vertices", l.underfillVertices},
-          {"adjacency", l.adjacency},
+          {knob::kMaxSize.key, l.maxSize},
+          {knob::kMinSize.key, l.minSize},
+          {knob::kUnderfill.key, l.underfill},
+          {knob::kOverlap.key, l.overlap},
+          {knob::kPresplit.key, l.presplit},
+          {knob::kMaxVertices.key, l.maxVertices},
+          {knob::kUnderfillVertices.key, l.underfillVertices},
+          {knob::kAdjacency.key, l.adjacency},
           {"triangles", o.triangles},
           {"width", o.trace.width},
           {"height", o.trace.height},
@@ -141,14 +141,14 @@ KnobLists listsFromGridJson(const json& grid)
   KnobLists l;
   l.scenes            = listOf<std::string>(grid, "scenes");
   l.methods           = listOf<std::string>(grid, "methods");
-  l.maxSize           = listOf<uint32_t>(grid, "max_size");
-  l.minSize           = listOf<uint32_t>(grid, "min_size");
-  l.underfill         = listOf<float>(grid, "cost_underfill");
-  l.overlap           = listOf<float>(grid, "cost_overlap");
-  l.presplit          = listOf<uint32_t>(grid, "presplit_threshold");
-  l.maxVertices       = listOf<uint32_t>(grid, "max_vertices");
-  l.underfillVertices = listOf<float>(grid, "cost_underfill_vertices");
-  l.adjacency         = listOf<std::string>(grid, "adjacency");
+  l.maxSize           = listOf<uint32_t>(grid, knob::kMaxSize.key);
+  l.minSize           = listOf<uint32_t>(grid, knob::kMinSize.key);
+  l.underfill         = listOf<float>(grid, knob::kUnderfill.key);
+  l.overlap           = listOf<float>(grid, knob::kOverlap.key);
+  l.presplit          = listOf<uint32_t>(grid, knob::kPresplit.key);
+  l.maxVertices       = listOf<uint32_t>(grid, knob::kMaxVertices.key);
+  l.underfillVertices = listOf<float>(grid, knob::kUnderfillVertices.key);
+  l.adjacency         = listOf<std::string>(grid, knob::kAdjacency.key);
   return l;
 }
 

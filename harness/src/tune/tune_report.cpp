@@ -1,5 +1,7 @@
 #include "tune/tune_report.hpp"
 
+#include "measure/run_arguments.hpp"
+
 #include "cluster/methods.hpp"
 #include "report/run_report.hpp"
 #include "trace/environment.hpp"
@@ -32,25 +34,6 @@ std::string floatLiteral(double value)
   if(text.find_first_of(".e") == std::string::npos)
     text += ".0";
   return text + "f";
-}
-
-// Single quotes around anything a shell would split or expand.
-std::string shellQuote(const std::string& word)
-{
-  if(!word.empty() &&
-     word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") ==
-         std::string::npos)
-    return word;
-  std::string quoted = "'";
-  for(char c : word)
-    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-// " --NAME VALUE" when value differs from the default.
-template <class T> std::string optionIfChanged(const char* name, T value, T byDefault)
-{
-  return value == byDefault ? "" : std::string(" --") + name + " " + number(double(value));
 }
 
 std::string settingsText(const ClusterSettings& s)
@@ -123,32 +106,10 @@ std::string sceneTable(const TuneOutcome& outcome, const TunePoint& best)
 
 std::string runCommandFor(const std::string& scene, const ClusterSettings& s, const TuneOptions& options)
 {
-  const RunOptions      byDefault;
-  const RunOptions&     run = options.run;
-  const ClusterSettings none;
-  std::string command = "clusterlab run --scene " + shellQuote(scene) + " --min-size " + std::to_string(s.minSize) +
-                        " --max-size " + std::to_string(s.maxSize) + " --underfill " + number(s.underfill) +
-                        " --overlap " + number(s.overlap);
-  command += optionIfChanged("presplit", s.presplit, none.presplit);
-  command += optionIfChanged("max-vertices", s.maxVertices, none.maxVertices);
-  command += optionIfChanged("underfill-vertices", s.underfillVertices, none.underfillVertices);
-  if(s.adjacency != none.adjacency)
-    command += " --adjacency " + adjacencyName(s.adjacency);
-  if(run.trianglesGiven)
-    command += " --triangles " + std::to_string(run.triangles);
-  command += optionIfChanged("width", run.trace.width, byDefault.trace.width);
-  command += optionIfChanged("height", run.trace.height, byDefault.trace.height);
-  if(run.viewsGiven)
-    command += " --views " + std::to_string(run.views);
-  for(const Camera& camera : run.cameras)
-    command += " --camera " + cameraText(camera);
-  command += optionIfChanged("ao-samples", run.trace.aoSamples, byDefault.trace.aoSamples);
-  command += optionIfChanged("ao-distance", run.trace.aoDistance, byDefault.trace.aoDistance);
-  command += optionIfChanged("threads", run.trace.threads, byDefault.trace.threads);
-  command += optionIfChanged("packets", run.trace.packets, byDefault.trace.packets);
-  if(!run.embreeConfig.empty())
-    command += " --embree-config " + shellQuote(run.embreeConfig);
-  return command;
+  RunOptions run = options.run;
+  run.scene      = scene;
+  run.cluster    = s;
+  return "clusterlab run " + runArguments(run);
 }
 
 std::string nvclusterInitializer(const ClusterSettings& s)
