@@ -28,39 +28,10 @@ import sys
 DEFAULT_METRIC = "visits_per_ao_ray"
 
 # What each metric of a run.json `methods` entry is: its label, its unit and
-# which way is better ("min", "max" or None when neither is).
-METRICS = {
-    "visits_per_ao_ray": ("cluster visits per AO ray", "boxes entered by Embree per ray", "min"),
-    "visits_per_primary_ray": ("cluster visits per primary ray", "boxes entered by Embree per ray", "min"),
-    "pierced_per_ao_ray": ("cluster boxes pierced per AO ray", "boxes per ray, exact", "min"),
-    "pierced_per_primary_ray": ("cluster boxes pierced per primary ray", "boxes per ray, exact", "min"),
-    "cluster_count": ("cluster count", "clusters", "min"),
-    "clustering_seconds": ("clustering time", "s", "min"),
-    "fill": ("mean cluster fill", "fraction of max size", "max"),
-    "mean_unique_vertices": ("mean unique vertices per cluster", "vertices", None),
-    "max_unique_vertices": ("largest unique vertex count of a cluster", "vertices", None),
-    "sa_ratio": ("cluster box area over scene box area", "ratio", "min"),
-    "overlap_ratio": ("pairwise cluster box overlap over scene box area", "ratio", "min"),
-    "sah_cost_ratio": ("two-level over flat SAH cost", "ratio", "min"),
-    "primary_ratio": ("primary rays two-level over flat throughput", "ratio", "max"),
-    "ao_ratio": ("AO rays two-level over flat throughput", "ratio", "max"),
-    "primary_mrays_flat": ("flat primary ray throughput", "M rays/s", "max"),
-    "ao_mrays_flat": ("flat AO ray throughput", "M rays/s", "max"),
-    "primary_mrays_two_level": ("two-level primary ray throughput", "M rays/s", "max"),
-    "ao_mrays_two_level": ("two-level AO ray throughput", "M rays/s", "max"),
-    "hit_agreement": ("primary hits agreeing with flat", "fraction", "max"),
-    "hit_ties": ("primary hits at equal distance", "rays", None),
-    "mean_ao_flat": ("mean ambient occlusion, flat", "fraction unoccluded", None),
-    "mean_ao_two_level": ("mean ambient occlusion, two-level", "fraction unoccluded", None),
-    "build.flat_seconds": ("flat build time", "s", "min"),
-    "build.flat_bytes": ("flat structure memory", "bytes", "min"),
-    "build.bottom_seconds": ("bottom-level build time", "s", "min"),
-    "build.top_seconds": ("top-level build time", "s", "min"),
-    "build.two_level_seconds": ("two-level build time", "s", "min"),
-    "build.bottom_bytes": ("bottom-level memory", "bytes", "min"),
-    "build.top_bytes": ("top-level memory", "bytes", "min"),
-    "build.counting_top_seconds": ("counting structure build time", "s", "min"),
-}
+# which way is better ("min", "max" or None when neither is), from the metric
+# catalogue clusterlab writes into every sweep and tune folder (metrics.json;
+# harness/src/base/metric_catalogue.hpp). Filled by read_catalogue.
+METRICS = {}
 
 # Methods drawn as reference marks and lines in the other methods' pictures.
 BASELINES = ("index", "morton", "random", "meshopt")
@@ -96,6 +67,25 @@ def read_points(folder):
     if not points:
         raise InputError(f"{path}: no points")
     return points
+
+
+def read_catalogue(path):
+    """METRICS from clusterlab's metrics.json at `path`."""
+    hint = f"`clusterlab metrics --json > {path}` writes one"
+    try:
+        with open(path, encoding="utf-8") as file:
+            catalogue = json.load(file)
+    except OSError:
+        raise InputError(f"{path}: no metric catalogue ({hint})") from None
+    except ValueError:
+        raise InputError(f"{path}: not JSON ({hint})") from None
+    entries = catalogue.get("metrics") if isinstance(catalogue, dict) else None
+    if not isinstance(entries, list) or not all(isinstance(m, dict) and isinstance(m.get("name"), str)
+                                                for m in entries):
+        raise InputError(f"{path}: not a clusterlab metric catalogue ({hint})")
+    directions = {"lower": "min", "higher": "max"}
+    return {m["name"]: (str(m.get("label", m["name"])), str(m.get("unit", "")), directions.get(m.get("better")))
+            for m in entries}
 
 
 def folder_metric(folder):
@@ -392,10 +382,13 @@ def main():
     parser.add_argument("folder", help="a folder holding points.jsonl; the pictures and plots.json go there")
     parser.add_argument("--quiet", action="store_true", help="no line on success")
     parser.add_argument("--metric", help=f"a metric of points.jsonl (default: sweep.json's or tune.json's "
-                                         f"\"metric\", else {DEFAULT_METRIC}); one of: " + ", ".join(METRICS))
+                                         f"\"metric\", else {DEFAULT_METRIC}); `clusterlab metrics` lists them")
+    parser.add_argument("--metrics", help="the metric catalogue (default: FOLDER/metrics.json, which clusterlab "
+                                          "writes; `clusterlab metrics --json` prints it)")
     arguments = parser.parse_args()
     try:
         points = read_points(arguments.folder)
+        METRICS.update(read_catalogue(arguments.metrics or os.path.join(arguments.folder, "metrics.json")))
         metric = arguments.metric or folder_metric(arguments.folder) or DEFAULT_METRIC
         if not any(metric_value(p, metric) is not None for p in points):
             raise InputError(f"no point of {arguments.folder} has the metric '{metric}'")

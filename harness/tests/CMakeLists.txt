@@ -73,7 +73,8 @@ if(NOT CLUSTERLAB_SANITIZE AND NOT CLUSTERLAB_TSAN)
 endif()
 # The sweep pictures (scripts/plot_sweep.py) on synthetic points whose best point is known; skipped without matplotlib.
 add_test(NAME plots.sweep_pictures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep.py
-                                           ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plots)
+                                           ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plots
+                                           $<TARGET_FILE:clusterlab>)
 set_tests_properties(plots.sweep_pictures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # clusterlab tune end to end on a small built-in scene: its folder, points and (with matplotlib) pictures.
 add_test(NAME harness.tune_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_small.sh $<TARGET_FILE:clusterlab>

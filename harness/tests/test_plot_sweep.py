@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Tests of scripts/plot_sweep.py on synthetic points whose best point is known.
 
-    /usr/bin/python3 harness/tests/test_plot_sweep.py SCRIPT WORKDIR
+    /usr/bin/python3 harness/tests/test_plot_sweep.py SCRIPT WORKDIR CLUSTERLAB
+
+Every synthetic folder gets the metric catalogue of CLUSTERLAB (`clusterlab
+metrics --json`), as a sweep or tune folder has it.
 
 Exits 77 (ctest's skip) when matplotlib is missing.
 """
@@ -13,7 +16,8 @@ import subprocess
 import sys
 import unittest
 
-SCRIPT, WORKDIR = sys.argv[1], sys.argv[2]
+SCRIPT, WORKDIR, CLUSTERLAB = sys.argv[1], sys.argv[2], sys.argv[3]
+CATALOGUE = os.path.join(WORKDIR, "metrics.json")
 UNDERFILL = [0.0, 0.1, 0.25, 0.5, 1.0]
 OVERLAP = [0.0, 0.1, 0.3, 1.0]
 # The synthetic metric's minimum sits at one grid point, away from the grid's edges and from its first cell.
@@ -37,6 +41,7 @@ def write_points(folder, points, extra_lines=()):
             file.write(json.dumps(p) + "\n")
         for line in extra_lines:
             file.write(line + "\n")
+    shutil.copy(CATALOGUE, os.path.join(folder, "metrics.json"))
 
 
 def run(folder, *arguments):
@@ -167,6 +172,20 @@ class PlotSweep(unittest.TestCase):
         self.assertEqual(result.returncode, 2)
         self.assertIn("no point of", result.stderr)
 
+    def test_labels_come_from_the_catalogue(self):
+        folder = os.path.join(WORKDIR, "catalogue")
+        write_points(folder, line_points())
+        self.assertEqual(run(folder, "--metric", "pierced_per_ao_ray").returncode, 0)
+        with open(os.path.join(folder, "plots.json"), encoding="utf-8") as file:
+            plots = json.load(file)
+        with open(CATALOGUE, encoding="utf-8") as file:
+            entry = [m for m in json.load(file)["metrics"] if m["name"] == "pierced_per_ao_ray"][0]
+        self.assertEqual((plots["label"], plots["unit"], plots["better"]), (entry["label"], entry["unit"], "min"))
+        os.remove(os.path.join(folder, "metrics.json"))
+        result = run(folder)
+        self.assertEqual((result.returncode, result.stderr.count("\n")), (2, 1))
+        self.assertIn("no metric catalogue", result.stderr)
+
 
 if __name__ == "__main__":
     try:
@@ -175,4 +194,6 @@ if __name__ == "__main__":
         print("test_plot_sweep: skipped, matplotlib is missing (Debian's python3-matplotlib)")
         sys.exit(77)
     os.makedirs(WORKDIR, exist_ok=True)
+    with open(CATALOGUE, "w", encoding="utf-8") as catalogue:
+        subprocess.run([CLUSTERLAB, "metrics", "--json"], stdout=catalogue, check=True, timeout=60)
     unittest.main(argv=[sys.argv[0]])

@@ -2,18 +2,22 @@
 // stops at the next safe point after a signal (interrupt.hpp), and an
 // exported .clu is never half-written.
 #include "base/interrupt.hpp"
+#include "base/metric_catalogue.hpp"
 #include "base/results_folder.hpp"
 #include "cluster/methods.hpp"
 #include "measure/stages.hpp"
+#include "report/run_report.hpp"
 #include "test_scratch.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <stdexcept>
 
 using namespace clusterlab;
@@ -206,4 +210,38 @@ TEST(ExportClusters, AFailedWriteLeavesNoFile)
   fs::create_directories(folder / "taken.clu" / "inside");  // a folder where the file should go
   EXPECT_THROW(writeClu((folder / "taken.clu").string(), c), std::runtime_error);
   EXPECT_EQ(namesIn(folder), (std::vector<std::string>{"index.clu", "taken.clu"}));
+}
+
+// The metric catalogue and run.json agree: every number a method entry
+// records is a catalogued metric and every catalogued metric is recorded,
+// so a new figure cannot reach run.json without its label, direction and
+// role, nor a catalogue entry name a field that does not exist.
+TEST(MetricCatalogue, NamesExactlyTheFiguresOfAMethodEntry)
+{
+  MethodResult result;
+  result.method                = "clusterlib";
+  result.clusters              = ClusterFigures{};
+  const nlohmann::json  record = methodRecordJson(result, FlatFigures{});
+  std::set<std::string> recorded, catalogued;
+  for(auto it = record.begin(); it != record.end(); ++it)
+  {
+    if(it.key() == "build")
+      for(auto b = it->begin(); b != it->end(); ++b)
+        recorded.insert("build." + b.key());
+    else if(it->is_number())
+      recorded.insert(it.key());
+  }
+  for(const MetricInfo& m : metricCatalogue())
+  {
+    EXPECT_TRUE(catalogued.insert(m.name).second) << m.name << " twice";
+    EXPECT_FALSE(m.gated && !m.compared) << m.name;
+    EXPECT_FALSE(m.objective && m.measured == Measured::timing) << m.name << ": a tune must not chase noise";
+    EXPECT_FALSE(m.gated && m.measured != Measured::exact) << m.name << ": only exact figures gate";
+  }
+  EXPECT_EQ(recorded, catalogued);
+  // metrics.json holds the same names.
+  const nlohmann::json json = nlohmann::json::parse(metricCatalogueJson());
+  ASSERT_EQ(json["metrics"].size(), catalogued.size());
+  for(const nlohmann::json& m : json["metrics"])
+    EXPECT_TRUE(catalogued.count(m["name"].get<std::string>())) << m["name"];
 }

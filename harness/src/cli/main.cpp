@@ -1,6 +1,7 @@
 // clusterlab: measure what clusterings cost a ray tracer. The command line
 // only: it fills RunOptions; measure/options_check.cpp checks them and
 // run/run.cpp runs.
+#include "base/metric_catalogue.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/sweep_command.hpp"
@@ -33,6 +34,11 @@ int main(int argc, char** argv)
   const SweepCommand sweep(app);
   const MergeCommand merge(app);
   app.add_subcommand("scenes", "List the built-in scenes");
+  bool      metricsJson = false;
+  CLI::App* metrics     = app.add_subcommand(
+          "metrics", "List the metrics a run records: which way is better, how each is measured, what compare, sweep and "
+                         "tune do with it");
+  metrics->add_flag("--json", metricsJson, "The catalogue as JSON (the metrics.json of sweep and tune folders)");
   const CompareCommand compare(app);
   const TuneCommand    tune(app);
 
@@ -56,6 +62,11 @@ int main(int argc, char** argv)
     return code;
   if(const int code = tune.runIfChosen(argc, argv); code >= 0)
     return code;
+  if(app.got_subcommand("metrics"))
+  {
+    std::fputs(metricsJson ? metricCatalogueJson().c_str() : metricCatalogueTable().c_str(), stdout);
+    return 0;
+  }
   if(app.got_subcommand("scenes"))
   {
     for(const BuiltinScene& s : builtinScenes())

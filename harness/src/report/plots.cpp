@@ -1,8 +1,11 @@
 #include "report/plots.hpp"
 
+#include "base/metric_catalogue.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -65,6 +68,14 @@ std::string drawSweepPlots(const std::string& folder, const std::string& metric)
   const std::string script = plotScriptPath();
   if(script.empty())
     return "pictures skipped: scripts/plot_sweep.py not found";
+  try
+  {
+    writeMetricCatalogue(folder);  // the labels and directions the script draws with
+  }
+  catch(const std::runtime_error& e)
+  {
+    return std::string("pictures skipped: ") + e.what();
+  }
   if(access(kPython, X_OK) != 0 || runProgram({kPython, "-c", "import matplotlib"}, true) != 0)
     return std::string("pictures skipped: ") + kPython + " with matplotlib is missing (Debian's python3-matplotlib)";
   const int code = runProgram({kPython, script, folder, "--metric", metric, "--quiet"}, false);

@@ -76,7 +76,9 @@ void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
   m["build"]["counting_top_seconds"] = c.countingTop.seconds;
 }
 
-json methodJson(const MethodResult& r, const FlatFigures& flat)
+}  // namespace
+
+json methodRecordJson(const MethodResult& r, const FlatFigures& flat)
 {
   json m{{"method", r.method}, {"config", configJson(r.config)}};
   if(!r.source.empty())
@@ -91,6 +93,8 @@ json methodJson(const MethodResult& r, const FlatFigures& flat)
   clusterFields(m, r, flat);
   return m;
 }
+
+namespace {
 
 // A table cell: the value in `format`, or "-" for a figure flat has not.
 std::string cell(std::optional<double> value, const char* format)
@@ -178,7 +182,7 @@ std::string runJson(const RunRecord& r)
 {
   json methods = json::array();
   for(const MethodResult& m : r.methods)
-    methods.push_back(methodJson(m, r.flat));
+    methods.push_back(methodRecordJson(m, r.flat));
   const Environment& env = r.environment;
   json               run{{"schema_version", 1},
            {"tool", "clusterlab"},
@@ -217,7 +221,7 @@ std::string runJson(const RunRecord& r)
 
 std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat)
 {
-  json point              = methodJson(result, flat);
+  json point              = methodRecordJson(result, flat);
   point["scene"]          = sceneName;
   point["schema_version"] = 1;
   return point.dump();

@@ -14,6 +14,9 @@ namespace clusterlab {
 // run.json's text (schema_version 1).
 std::string runJson(const RunRecord& record);
 
+// The run.json `methods` entry of `result` against the flat figures `flat`.
+nlohmann::json methodRecordJson(const MethodResult& result, const FlatFigures& flat);
+
 // One line of a sweep's points.jsonl (no newline): the run.json `methods`
 // entry of `result` plus "scene" and "schema_version", which is what
 // `clusterlab compare` reads. A sweep and a tune write their points with it.

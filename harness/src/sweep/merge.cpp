@@ -1,5 +1,6 @@
 #include "sweep/merge.hpp"
 
+#include "base/metric_catalogue.hpp"
 #include "base/results_folder.hpp"
 #include "sweep/sweep_folder.hpp"
 #include "sweep/sweep_grid.hpp"
@@ -155,6 +156,7 @@ std::string mergeSweeps(const std::vector<std::string>& folders, const std::stri
       writer.append(r.dump());
     writePointsCsv((temporary / "points.csv").string(), ordered);
     writeSweepJson(temporary.string(), sweep);
+    writeMetricCatalogue(temporary.string());
     std::error_code ec;
     fs::remove(destination, ec);  // an empty folder, checked above
     fs::rename(temporary, destination);

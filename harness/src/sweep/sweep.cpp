@@ -2,6 +2,7 @@
 
 #include "base/interrupt.hpp"
 #include "base/messages.hpp"
+#include "base/metric_catalogue.hpp"
 #include "base/progress.hpp"
 #include "base/thread_limit.hpp"
 #include "base/timing.hpp"
@@ -273,6 +274,7 @@ void finishSweep(std::ostream& out, const SweepOptions& o, const SweepState& sta
                           {"shared_saved_seconds", sharedSaved},
                           {"scenes", sceneTimes}};
   writeSweepJson(o.base.out, sweep);
+  writeMetricCatalogue(o.base.out);
   printSummary(out, state.timings, ordered.size(), sweep["correlation"]);
 }
 

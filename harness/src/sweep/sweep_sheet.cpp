@@ -35,8 +35,8 @@ std::string label(const SheetPoint& point, const std::vector<std::string>& knobs
     text += knob + " " + point.record["config"][knob].dump() + "\n";
   char value[64];
   std::snprintf(value, sizeof(value), "%.3f", metricOf(point.record, metric));
-  const SweepMetric* known = findSweepMetric(metric);
-  return text + metric + " " + value + (known ? std::string("\n(") + known->unit + ")" : "");
+  const MetricInfo* known = findSweepMetric(metric);
+  return text + metric + " " + value + (known ? std::string("\n(") + known->brief + ")" : "");
 }
 
 std::string fileName(const json& record)

@@ -11,18 +11,6 @@ namespace {
 
 using nlohmann::json;
 
-// Units short enough for a sheet's row label.
-const std::vector<SweepMetric> kMetrics{
-    {"visits_per_ao_ray", "boxes entered / AO ray"},
-    {"visits_per_primary_ray", "boxes entered / primary ray"},
-    {"pierced_per_ao_ray", "boxes pierced / AO ray"},
-    {"pierced_per_primary_ray", "boxes pierced / primary ray"},
-    {"sa_ratio", "box area / scene area"},
-    {"overlap_ratio", "overlap area / scene area"},
-    {"sah_cost_ratio", "SAH cost two-level / flat"},
-    {"cluster_count", "clusters"},
-};
-
 // Two-level time per ray over flat's: the inverse of the throughput ratio.
 double timeRatio(const json& record, const char* flatKey, const char* twoLevelKey)
 {
@@ -53,24 +41,31 @@ std::string cell(const json& value)
 
 }  // namespace
 
-const std::vector<SweepMetric>& sweepMetrics()
+const std::vector<const MetricInfo*>& sweepMetrics()
 {
-  return kMetrics;
+  static const std::vector<const MetricInfo*> ranking = [] {
+    std::vector<const MetricInfo*> list;
+    for(const MetricInfo& m : metricCatalogue())
+      if(m.ranks)
+        list.push_back(&m);
+    return list;
+  }();
+  return ranking;
 }
 
-const SweepMetric* findSweepMetric(const std::string& name)
+const MetricInfo* findSweepMetric(const std::string& name)
 {
-  for(const SweepMetric& m : kMetrics)
-    if(name == m.name)
-      return &m;
+  for(const MetricInfo* m : sweepMetrics())
+    if(name == m->name)
+      return m;
   return nullptr;
 }
 
 std::string sweepMetricNames()
 {
   std::string names;
-  for(const SweepMetric& m : kMetrics)
-    names += (names.empty() ? "" : ", ") + std::string(m.name);
+  for(const MetricInfo* m : sweepMetrics())
+    names += (names.empty() ? "" : ", ") + std::string(m->name);
   return names;
 }
 
@@ -101,14 +96,14 @@ json correlationSummary(const std::vector<json>& records)
       ao.push_back(timeRatio(*r, "ao_mrays_flat", "ao_mrays_two_level"));
     }
     json metrics = json::object();
-    for(const SweepMetric& m : kMetrics)
+    for(const MetricInfo* m : sweepMetrics())
     {
-      if(std::string(m.name) == "cluster_count")
-        continue;
+      if(m->better == Better::neither)
+        continue;  // a count with no direction (clusters) is no cost to trust
       std::vector<double> values;
       for(const json* r : points)
-        values.push_back(metricOf(*r, m.name));
-      metrics[m.name] = {{"primary_time_ratio", rho(values, primary)}, {"ao_time_ratio", rho(values, ao)}};
+        values.push_back(metricOf(*r, m->name));
+      metrics[m->name] = {{"primary_time_ratio", rho(values, primary)}, {"ao_time_ratio", rho(values, ao)}};
     }
     summary.push_back({{"scene", scene}, {"points", points.size()}, {"metrics", metrics}});
   }

@@ -4,6 +4,8 @@
 // trust").
 #pragma once
 
+#include "base/metric_catalogue.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -11,16 +13,10 @@
 
 namespace clusterlab {
 
-// A per-point figure of points.jsonl where lower is better.
-struct SweepMetric
-{
-  const char* name;  // the field of a record
-  const char* unit;  // what it counts, for pictures and tables
-};
-// The choices of --metric, and the metrics correlated with time (all but
-// cluster_count).
-const std::vector<SweepMetric>& sweepMetrics();
-const SweepMetric*              findSweepMetric(const std::string& name);
+// The choices of --metric (lower is better): the catalogue's metrics that
+// rank points. Those of them with a direction are correlated with time.
+const std::vector<const MetricInfo*>& sweepMetrics();
+const MetricInfo*                     findSweepMetric(const std::string& name);
 // "visits_per_ao_ray, ...": for the help and the error.
 std::string sweepMetricNames();
 

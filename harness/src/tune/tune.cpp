@@ -2,6 +2,7 @@
 
 #include "base/interrupt.hpp"
 #include "base/messages.hpp"
+#include "base/metric_catalogue.hpp"
 #include "base/progress.hpp"
 #include "base/results_folder.hpp"
 #include "base/thread_limit.hpp"
@@ -258,6 +259,7 @@ std::string runTune(const TuneOptions& options, const std::string& out, std::ost
   const TuneOutcome outcome = tuneScenes(options, sink);
   points.close();
   text << writeTuneReport(folder.temporary().string(), options, outcome);
+  writeMetricCatalogue(folder.temporary().string());
   if(options.pictures)
     if(const std::string skipped = drawSweepPlots(folder.temporary().string(), options.objective); !skipped.empty())
       printWarnings(err, {skipped});
