@@ -27,7 +27,7 @@ set_source_files_properties(src/scene/gltf_loader.cpp PROPERTIES COMPILE_OPTIONS
 if(CLUSTERLAB_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(nlohmann_json REQUIRED)
-  add_executable(gltf_loader_tests tests/test_gltf.cpp)
+  add_executable(gltf_loader_tests tests/test_gltf.cpp tests/test_gltf_hostile.cpp tests/test_gltf_conformance.cpp)
   target_link_libraries(gltf_loader_tests PRIVATE clusterlab_scene nlohmann_json::nlohmann_json GTest::gtest_main)
   clusterlab_set_warnings(gltf_loader_tests)
   include(GoogleTest)

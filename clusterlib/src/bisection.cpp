@@ -349,21 +349,22 @@ std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, floa
       validEnd[axis]   = blockCount - (end % kPlanBlock != 0 && end != node.parentEnd ? 1 : 0);
     }
   }
-  const bool           extraCosts = m_connectionCosts.addsCosts();
-  const SweepPlanInput input{m_boxes.data(),
-                             {m_lists[0] + node.begin, m_lists[1] + node.begin, m_lists[2] + node.begin},
-                             n,
-                             firstBlockSize,
-                             stored,
-                             validBegin,
-                             validEnd,
-                             halfArea(node.box),
-                             m_underfill.data() + node.begin,
-                             costUnderfill,
-                             m_config.costOverlap,
-                             {extraCosts ? m_connectionCosts.costs(0, node) : nullptr,
-                              extraCosts ? m_connectionCosts.costs(1, node) : nullptr,
-                              extraCosts ? m_connectionCosts.costs(2, node) : nullptr}};
+  const bool extraCosts = m_connectionCosts.addsCosts();
+  // Designated: the adjacent float and count pairs cannot swap silently.
+  const SweepPlanInput input{.boxes     = m_boxes.data(),
+                             .lists     = {m_lists[0] + node.begin, m_lists[1] + node.begin, m_lists[2] + node.begin},
+                             .nodeCount = n,
+                             .firstBlockSize = firstBlockSize,
+                             .storedBlocks   = stored,
+                             .validBegin     = validBegin,
+                             .validEnd       = validEnd,
+                             .nodeHalfArea   = halfArea(node.box),
+                             .underfill      = m_underfill.data() + node.begin,
+                             .costUnderfill  = costUnderfill,
+                             .costOverlap    = m_config.costOverlap,
+                             .extra          = {extraCosts ? m_connectionCosts.costs(0, node) : nullptr,
+                                       extraCosts ? m_connectionCosts.costs(1, node) : nullptr,
+                                       extraCosts ? m_connectionCosts.costs(2, node) : nullptr}};
   SweepPlan            plan = planSweep(parallel, input);
   seed                      = plan.seed;
   return std::move(plan.runs);
@@ -397,20 +398,20 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   for(int a = 0; a < 3; ++a)
     maxAbsCoordinate = std::max({maxAbsCoordinate, std::fabs(node.box.lo[a]), std::fabs(node.box.hi[a])});
   auto sweepOne = [&](const SweepRun& run, float bound) {
-    const SweepInput  input{m_boxes.data(),
-                           m_lists[run.axis] + node.begin + run.begin,
-                           run.end - run.begin,
-                           run.begin,
-                           n,
-                           run.leftBefore,
-                           run.rightAfter,
-                           nodeHalfArea,
-                           maxAbsCoordinate,
-                           m_underfill.data() + node.begin + run.begin,
-                           costUnderfill,
-                           m_config.costOverlap,
-                           extraCosts ? m_connectionCosts.costs(run.axis, node) + run.begin : nullptr,
-                           bound};
+    const SweepInput  input{.boxes            = m_boxes.data(),
+                            .items            = m_lists[run.axis] + node.begin + run.begin,
+                            .size             = run.end - run.begin,
+                            .chunkBegin       = run.begin,
+                            .nodeCount        = n,
+                            .leftBefore       = run.leftBefore,
+                            .rightAfter       = run.rightAfter,
+                            .nodeHalfArea     = nodeHalfArea,
+                            .maxAbsCoordinate = maxAbsCoordinate,
+                            .underfill        = m_underfill.data() + node.begin + run.begin,
+                            .costUnderfill    = costUnderfill,
+                            .costOverlap      = m_config.costOverlap,
+                            .extra = extraCosts ? m_connectionCosts.costs(run.axis, node) + run.begin : nullptr,
+                            .bound = bound};
     const SweepResult r = sweepChunk(input, m_sweepScratch.local());
     return r.position == kInvalid ? Split{} : Split{r.cost, run.axis, r.position, r.left, r.right};
   };

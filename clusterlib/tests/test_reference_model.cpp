@@ -238,20 +238,20 @@ TEST(ReferenceModel, SimdSweepEqualsScalarSweep)
     std::vector<float> extra(n);
     for(float& e : extra)
       e = float(rng() % 200) - 20.0f;  // connectivity costs, possibly slightly negative
-    nvcluster::SweepInput        in{items.boxes.data(),
-                             order.data() + begin,
-                             size,
-                             begin,
-                             n,
-                             before,
-                             nvcluster::kEmptyAabb,
-                             float(rng() % 1000),
-                             105.0f,
-                             underfill.data() + begin,
-                             0.1f * float(rng() % 4),
-                             0.1f * float(rng() % 4),
-                             trial % 3 == 0 ? extra.data() + begin : nullptr,
-                             trial % 2 ? std::numeric_limits<float>::max() : float(rng() % 5000)};
+    nvcluster::SweepInput        in{.boxes            = items.boxes.data(),
+                                    .items            = order.data() + begin,
+                                    .size             = size,
+                                    .chunkBegin       = begin,
+                                    .nodeCount        = n,
+                                    .leftBefore       = before,
+                                    .rightAfter       = nvcluster::kEmptyAabb,
+                                    .nodeHalfArea     = float(rng() % 1000),
+                                    .maxAbsCoordinate = 105.0f,
+                                    .underfill        = underfill.data() + begin,
+                                    .costUnderfill    = 0.1f * float(rng() % 4),
+                                    .costOverlap      = 0.1f * float(rng() % 4),
+                                    .extra            = trial % 3 == 0 ? extra.data() + begin : nullptr,
+                                    .bound = trial % 2 ? std::numeric_limits<float>::max() : float(rng() % 5000)};
     nvcluster::SweepScratch      s1, s2;
     const nvcluster::SweepResult a = nvcluster::sweepChunk(in, s1);
     const nvcluster::SweepResult b = nvcluster::sweepChunkScalar(in, s2);

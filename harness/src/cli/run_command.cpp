@@ -13,14 +13,6 @@
 namespace clusterlab {
 namespace {
 
-// " (LO to HI)": an option's accepted range (measure/run_options.hpp), for its help text.
-template <class T> std::string range(T lo, T hi)
-{
-  std::ostringstream text;
-  text << " (" << lo << " to " << hi << ")";
-  return text.str();
-}
-
 // One knob: bound to `value` for a run, to `list` (starting as the run's
 // default) for a sweep.
 template <class T>
@@ -97,7 +89,7 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
             "A built-in scene (clusterlab scenes) or a .gltf/.glb file", set);
   command
       .add_option(option::kTriangles, options.triangles,
-                  "Triangle budget of a built-in scene" + range(kMinTriangles, kMaxTriangles))
+                  "Triangle budget of a built-in scene" + rangeText(kMinTriangles, kMaxTriangles))
       ->capture_default_str();
   if(!tune)
     command.add_option(option::kMethod, text.methods, "Comma-separated methods: " + listedMethodNames())
@@ -110,15 +102,15 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
   if(!tune)
   {
     addKnob(command, knob::kUnderfill.option, c.underfill, l.underfill,
-            "clusterlib costUnderfill" + range(0.0f, kMaxCostWeight), set);
+            "clusterlib costUnderfill" + rangeText(0.0f, kMaxCostWeight), set);
     addKnob(command, knob::kOverlap.option, c.overlap, l.overlap,
-            "clusterlib costOverlap" + range(0.0f, kMaxCostWeight), set);
+            "clusterlib costOverlap" + rangeText(0.0f, kMaxCostWeight), set);
   }
   addKnob(command, knob::kPresplit.option, c.presplit, l.presplit, "clusterlib preSplitThreshold (0: off)", set);
   addKnob(command, knob::kMaxVertices.option, c.maxVertices, l.maxVertices,
           "Unique vertices per cluster at most (0: no limit; clusterlib, meshopt)", set);
   addKnob(command, knob::kUnderfillVertices.option, c.underfillVertices, l.underfillVertices,
-          "clusterlib costUnderfillVertices" + range(0.0f, kMaxCostWeight), set);
+          "clusterlib costUnderfillVertices" + rangeText(0.0f, kMaxCostWeight), set);
   addKnob(command, knob::kAdjacency.option, text.adjacency, l.adjacency,
           "clusterlib connection weights: " + adjacencyList(), set);
   if(!tune)
@@ -129,13 +121,13 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
     command.add_option("--export-clusters", options.exportClusters,
                        runOnly + "Write METHOD.clu for each method run into this folder");
   }
-  command.add_option(option::kWidth, options.trace.width, "Image width" + range(1u, kMaxImageSide))
+  command.add_option(option::kWidth, options.trace.width, "Image width" + rangeText(1u, kMaxImageSide))
       ->capture_default_str();
-  command.add_option(option::kHeight, options.trace.height, "Image height" + range(1u, kMaxImageSide))
+  command.add_option(option::kHeight, options.trace.height, "Image height" + rangeText(1u, kMaxImageSide))
       ->capture_default_str();
   command
       .add_option(option::kViews, options.views,
-                  "Automatic views" + range(1u, kMaxViews) +
+                  "Automatic views" + rangeText(1u, kMaxViews) +
                       ": 1 oblique, 2 + front, 3 + top; without it a glTF file's own cameras are used, all of them, "
                       "when it has any")
       ->capture_default_str();
@@ -145,11 +137,11 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
                      "repeatable");
   command
       .add_option(option::kAoSamples, options.trace.aoSamples,
-                  "Ambient-occlusion rays per primary hit" + range(0u, kMaxAoSamples))
+                  "Ambient-occlusion rays per primary hit" + rangeText(0u, kMaxAoSamples))
       ->capture_default_str();
   command
       .add_option(option::kAoDistance, options.trace.aoDistance,
-                  "AO ray length, as a fraction of the scene's diagonal" + range(0.0f, kMaxAoDistance))
+                  "AO ray length, as a fraction of the scene's diagonal" + rangeText(0.0f, kMaxAoDistance))
       ->capture_default_str();
   command
       .add_option(option::kPackets, options.trace.packets,
@@ -158,7 +150,7 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
       ->capture_default_str();
   command
       .add_option(option::kThreads, options.trace.threads,
-                  "Threads for clustering, builds and tracing, 0: all" + range(0, kMaxThreads))
+                  "Threads for clustering, builds and tracing, 0: all" + rangeText(0, kMaxThreads))
       ->capture_default_str();
   command.add_option(option::kEmbreeConfig, options.embreeConfig,
                      "Appended to Embree's device configuration, e.g. isa=sse4.2 or verbose=1 (not threads; the ISA "

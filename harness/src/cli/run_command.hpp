@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,15 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
 // After parsing: the methods, the adjacency, the cameras, a --replay's
 // options and the command line into `options`. Throws std::runtime_error with a one-line reason.
 void finishRunOptions(const CLI::App& command, RunOptions& options, const RunText& text, int argc, char** argv);
+
+// " (LO to HI)": an option's accepted range (measure/run_options.hpp's
+// limits), for its help text.
+template <class T> std::string rangeText(T lo, T hi)
+{
+  std::ostringstream text;
+  text << " (" << lo << " to " << hi << ")";
+  return text.str();
+}
 
 // "none, edges, vertices", for help texts and errors.
 std::string adjacencyList();

@@ -18,18 +18,6 @@ struct TuneCommand::Text
   std::string       out;
 };
 
-namespace {
-
-// " (LO to HI)" for an option's help.
-template <class T> std::string range(T lo, T hi)
-{
-  std::ostringstream text;
-  text << " (" << lo << " to " << hi << ")";
-  return text.str();
-}
-
-}  // namespace
-
 TuneCommand::TuneCommand(CLI::App& app)
     : m_command(app.add_subcommand(
           "tune", "Find the best costUnderfill and costOverlap (and sizes) for one or several scenes: a coarse grid, "
@@ -53,7 +41,9 @@ TuneCommand::TuneCommand(CLI::App& app)
                        ". The default, the exact pierced count, is the same on every CPU; visits_per_* are "
                        "Embree's visits, which change with its ISA (4- or 8-wide BVHs)")
       ->capture_default_str();
-  m_command->add_option("--budget", o.budget, "Points at most, the default config included" + range(1, 10000))
+  m_command
+      ->add_option("--budget", o.budget,
+                   "Points at most, the default config included" + rangeText(size_t(1), tune::kMaxBudget))
       ->capture_default_str();
   m_command
       ->add_option("--max-clusters-ratio", o.maxClustersRatio,
