@@ -60,9 +60,11 @@ struct Outcome
   std::string out, err;
 };
 
-Outcome compare(const std::string& base, const std::string& fresh, std::vector<std::string> tolerances = {})
+Outcome compare(const std::string& base, const std::string& fresh, std::vector<std::string> tolerances = {},
+                std::vector<std::string> gate = {})
 {
-  CompareOptions     options{base, fresh, std::move(tolerances), "", ""};
+  const CompareOptions options{
+      .base = base, .fresh = fresh, .tolerances = std::move(tolerances), .gate = std::move(gate)};
   std::ostringstream out, err;
   const int          code = runCompare(options, out, err);
   return {code, out.str(), err.str()};
@@ -179,7 +181,7 @@ TEST(Compare, IgnoreConfigComparesTwoKnobSettings)
   const std::string  b        = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
   const std::string  n        = writeRun("new", runWith("terrain", {other}));
   std::ostringstream out, err;
-  CompareOptions     options{b, n, {}, "", ""};
+  CompareOptions     options{.base = b, .fresh = n};
   options.ignoreConfig = true;
   EXPECT_EQ(runCompare(options, out, err), 1) << out.str() << err.str();
   EXPECT_TRUE(listed(out.str(), "REGRESSED", "fill")) << out.str();
@@ -288,16 +290,20 @@ TEST(Compare, SweepPointsJsonlIsAccepted)
   EXPECT_TRUE(listed(r.out, "REGRESSED", "fill")) << r.out;
 }
 
-TEST(Compare, WritesJsonIntoNewAndMarkdownOnRequest)
+TEST(Compare, WritesJsonAndMarkdownOnlyOnRequest)
 {
   json worse              = methodEntry("clusterlib");
   worse["sah_cost_ratio"] = 2.0;
   const std::string  b    = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
   const std::string  n    = writeRun("new", runWith("terrain", {worse}));
-  const fs::path     md   = fs::path(n) / "gate.md";
   std::ostringstream out, err;
-  EXPECT_EQ(runCompare({b, n, {}, md.string(), ""}, out, err), 1);
-  const json written = json::parse(std::ifstream(fs::path(n) / "compare.json"));
+  EXPECT_EQ(runCompare({.base = b, .fresh = n}, out, err), 1);
+  EXPECT_FALSE(fs::exists(fs::path(n) / "compare.json"));  // NEW, a results folder, is left as it was
+  const fs::path md   = test::scratch("compare_md") / "gate.md";
+  const fs::path file = test::scratch("compare_md") / "compare.json";
+  fs::create_directories(md.parent_path());
+  EXPECT_EQ(runCompare({.base = b, .fresh = n, .markdownFile = md.string(), .jsonFile = file.string()}, out, err), 1);
+  const json written = json::parse(std::ifstream(file));
   EXPECT_TRUE(written["regressed"].get<bool>());
   ASSERT_FALSE(written["changes"].empty());
   EXPECT_EQ(written["changes"][0]["metric"], "sah_cost_ratio");
@@ -351,4 +357,54 @@ TEST(Compare, PointJsonIsReadAsAPoint)
   EXPECT_EQ(set.points[0].config["underfill"], 0.25);
   EXPECT_EQ(set.points[0].fields["sa_ratio"], 3.25);
   EXPECT_EQ(set.schemaVersions, std::vector<int>{1});
+}
+
+// --gate chooses the gated metrics that decide: a knob change that worsens
+// fill but lowers the pierced count passes when judged on the pierced count,
+// fails when every gated metric decides, and fill is still reported.
+TEST(Compare, GateChoosesTheDecidingMetrics)
+{
+  json tuned                  = methodEntry("clusterlib");
+  tuned["fill"]               = tuned["fill"].get<double>() * 0.8;
+  tuned["pierced_per_ao_ray"] = tuned["pierced_per_ao_ray"].get<double>() * 0.5;
+  const std::string b         = writeRun("gate_base", runWith("terrain", {methodEntry("clusterlib")}));
+  const std::string n         = writeRun("gate_new", runWith("terrain", {tuned}));
+  const Outcome     all       = compare(b, n);
+  EXPECT_EQ(all.code, 1) << all.out;
+  EXPECT_TRUE(listed(all.out, "REGRESSED", "fill")) << all.out;
+  const Outcome onCost = compare(b, n, {}, {"pierced_per_ao_ray"});
+  EXPECT_EQ(onCost.code, 0) << onCost.out << onCost.err;
+  EXPECT_NE(onCost.out.find("fill"), std::string::npos) << onCost.out;  // reported, not hidden
+  EXPECT_FALSE(listed(onCost.out, "REGRESSED", "fill")) << onCost.out;
+  EXPECT_EQ(compare(b, n, {}, {"pierced_per_ao_ray,fill"}).code, 1);
+  const Outcome bad = compare(b, n, {}, {"ao_ratio"});  // a timing never gates
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--gate 'ao_ratio': not a gated metric"), std::string::npos) << bad.err;
+}
+
+// Comparing two knob settings (--ignore-config) shows both configs as
+// knob=value pairs, floats as the float32 they were; changes have at most
+// two decimals; the Markdown names no absolute path.
+TEST(Compare, TwoSettingsShowTheirConfigsReadably)
+{
+  json a = methodEntry("clusterlib"), b = methodEntry("clusterlib");
+  a["config"]           = {{"cost_overlap", double(0.1f)}, {"max_size", 128}};
+  b["config"]           = {{"cost_overlap", double(0.3f)}, {"max_size", 128}};
+  b["sa_ratio"]         = a["sa_ratio"].get<double>() * 1.123456;
+  const std::string  bp = writeRun("settings_base", runWith("terrain", {a}));
+  const std::string  np = writeRun("settings_new", runWith("terrain", {b}));
+  const fs::path     md = fs::absolute(test::scratch("settings_md") / "gate.md");
+  std::ostringstream out, err;
+  fs::create_directories(md.parent_path());
+  CompareOptions options{.base = fs::absolute(bp).string(), .fresh = fs::absolute(np).string(), .markdownFile = md};
+  options.ignoreConfig = true;
+  EXPECT_EQ(runCompare(options, out, err), 1) << err.str();
+  EXPECT_NE(out.str().find("BASE cost_overlap=0.1 max_size=128; NEW cost_overlap=0.3 max_size=128"), std::string::npos)
+      << out.str();
+  EXPECT_EQ(out.str().find("0.30000001"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("+12.35%"), std::string::npos) << out.str();
+  std::stringstream markdown;
+  markdown << std::ifstream(md).rdbuf();
+  EXPECT_EQ(markdown.str().find(fs::current_path().string()), std::string::npos) << markdown.str();
+  EXPECT_EQ(markdown.str().find("`/"), std::string::npos) << markdown.str();
 }

@@ -46,7 +46,13 @@ CompareCommand::CompareCommand(CLI::App& app)
       ->expected(1)
       ->take_all();
   m_command->add_option("--markdown", o.markdownFile, "Also write the summary as Markdown to this file");
-  m_command->add_option("--json", o.jsonFile, "Where compare.json goes (default: into NEW when it is a folder)");
+  m_command->add_option("--json", o.jsonFile, "Also write the comparison as JSON to this file");
+  m_command
+      ->add_option("--gate", o.gate,
+                   "METRIC[,METRIC...]: only these gated metrics decide the verdict, the others are reported (e.g. "
+                   "judge a knob change on pierced_per_ao_ray without failing on fill)")
+      ->expected(1)
+      ->take_all();
   m_command->add_flag("--ignore-config", o.ignoreConfig,
                       "Match points by scene and method alone, e.g. to compare two knob settings");
   m_command->footer(metricTable());

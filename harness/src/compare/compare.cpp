@@ -22,11 +22,6 @@ void writeFile(const std::string& path, const std::string& text)
     throw std::runtime_error(path + ": cannot be written");
 }
 
-std::string defaultJsonFile(const std::string& fresh)
-{
-  return std::filesystem::is_directory(fresh) ? (std::filesystem::path(fresh) / "compare.json").string() : "";
-}
-
 // Throws for input that cannot be compared: mixed schema versions, no match.
 void checkUsable(const PointSet& base, const PointSet& fresh, const Comparison& result)
 {
@@ -44,15 +39,16 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
 {
   try
   {
-    const std::map<std::string, double> tolerances = tolerancesWith(options.tolerances);
+    const std::map<std::string, double> tolerances = gatedBy(tolerancesWith(options.tolerances), options.gate);
     const PointSet                      base       = loadPoints(options.base);
     const PointSet                      fresh      = loadPoints(options.fresh);
     const Comparison                    result     = compareSets(base, fresh, tolerances, !options.ignoreConfig);
     checkUsable(base, fresh, result);
     out << compareText(result, options.base, options.fresh);
-    const std::string jsonFile = options.jsonFile.empty() ? defaultJsonFile(options.fresh) : options.jsonFile;
-    if(!jsonFile.empty())
-      writeFile(jsonFile, compareJson(result, options.base, options.fresh, tolerances));
+    // Only where asked: NEW may be a complete results folder, which a
+    // comparison must not change.
+    if(!options.jsonFile.empty())
+      writeFile(options.jsonFile, compareJson(result, options.base, options.fresh, tolerances));
     if(!options.markdownFile.empty())
       writeFile(options.markdownFile, compareMarkdown(result, options.base, options.fresh));
     return result.regressed() ? 1 : 0;

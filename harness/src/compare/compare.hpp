@@ -13,10 +13,11 @@ namespace clusterlab {
 
 struct CompareOptions
 {
-  std::string              base, fresh;
-  std::vector<std::string> tolerances;            // METRIC=VALUE
-  std::string              markdownFile;          // empty: none
-  std::string              jsonFile;              // empty: NEW/compare.json if NEW is a folder, else none
+  std::string              base{}, fresh{};
+  std::vector<std::string> tolerances{};          // METRIC=VALUE
+  std::vector<std::string> gate{};                // the gated metrics that decide; empty: all
+  std::string              markdownFile{};        // empty: none
+  std::string              jsonFile{};            // empty: none
   bool                     ignoreConfig = false;  // match by scene and method alone
 };
 

@@ -2,6 +2,7 @@
 
 #include "base/metric_catalogue.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -64,6 +65,25 @@ std::map<std::string, double> tolerancesWith(const std::vector<std::string>& ove
     tolerances[name] = value;
   }
   return tolerances;
+}
+
+std::map<std::string, double> gatedBy(std::map<std::string, double> tolerances, const std::vector<std::string>& gate)
+{
+  if(gate.empty())
+    return tolerances;
+  std::map<std::string, double> chosen;
+  for(const std::string& list : gate)
+    for(size_t start = 0; start <= list.size();)
+    {
+      const size_t      comma = std::min(list.find(',', start), list.size());
+      const std::string name  = list.substr(start, comma - start);
+      start                   = comma + 1;
+      const MetricRule* rule  = findRule(name);
+      if(!rule || !rule->gated)
+        throw std::invalid_argument("--gate '" + name + "': not a gated metric (see --help)");
+      chosen[name] = tolerances.at(name);
+    }
+  return chosen;
 }
 
 }  // namespace clusterlab

@@ -33,4 +33,10 @@ const std::vector<MetricRule>& compareMetrics();
 // std::invalid_argument naming a bad or unknown (or ungated) metric.
 std::map<std::string, double> tolerancesWith(const std::vector<std::string>& overrides);
 
+// `tolerances` kept for the metrics of `gate` alone (each METRIC or a
+// comma-separated list of them), which then decide the verdict while the
+// other gated metrics are reported; all of them when `gate` is empty.
+// Throws std::invalid_argument for a name that is not a gated metric.
+std::map<std::string, double> gatedBy(std::map<std::string, double> tolerances, const std::vector<std::string>& gate);
+
 }  // namespace clusterlab

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace clusterlab {
 namespace {
@@ -22,7 +23,7 @@ std::string percent(const MetricChange& c)
   if(!c.base || !c.fresh)
     return c.fresh ? "new" : "missing";
   char text[32];
-  std::snprintf(text, sizeof(text), "%+.4f%%", 100.0 * c.relative);
+  std::snprintf(text, sizeof(text), "%+.2f%%", 100.0 * c.relative);
   return text;
 }
 
@@ -105,8 +106,26 @@ std::string compareText(const Comparison& result, const std::string& base, const
   return text + (result.regressed() ? "RESULT: regressed\n" : "RESULT: no regression\n");
 }
 
-std::string compareMarkdown(const Comparison& result, const std::string& base, const std::string& fresh)
+// A path for a document others read: relative to the working folder, and
+// never the machine's absolute layout (the last two parts when it lies
+// elsewhere).
+std::string shownPath(const std::string& path)
 {
+  namespace fs = std::filesystem;
+  const fs::path given(path);
+  if(!given.is_absolute())
+    return path;
+  std::error_code ec;
+  const fs::path  relative = given.lexically_relative(fs::current_path(ec));
+  if(!ec && !relative.empty() && *relative.begin() != "..")
+    return relative.string();
+  const fs::path parent = given.parent_path().filename();
+  return (parent.empty() ? given.filename() : parent / given.filename()).string();
+}
+
+std::string compareMarkdown(const Comparison& result, const std::string& baseGiven, const std::string& freshGiven)
+{
+  const std::string base = shownPath(baseGiven), fresh = shownPath(freshGiven);
   std::string md = "# clusterlab compare\n\n`" + base + "` against `" + fresh + "`: " + summaryLine(result) + ".\n\n" +
                    (result.regressed() ? "**Regressed.**\n\n" : "**No regression.**\n\n");
   if(!result.changes.empty())

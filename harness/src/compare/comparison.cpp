@@ -1,5 +1,7 @@
 #include "compare/comparison.hpp"
 
+#include "base/float_text.hpp"
+
 #include "compare/compare_metrics.hpp"
 
 #include <algorithm>
@@ -35,21 +37,22 @@ std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& ba
 {
   MetricChange change{base.key(withConfig), rule.name, numberField(base.fields, rule.name),
                       numberField(fresh.fields, rule.name)};
-  change.gated = rule.gated;
-  if(rule.gated)
+  // A gated metric decides unless --gate chose others: then it is reported.
+  change.gated = rule.gated && tolerances.count(rule.name) > 0;
+  if(change.gated)
     change.tolerance = tolerances.at(rule.name);
   if(!change.base)
     return change.fresh ? std::optional<MetricChange>(change) : std::nullopt;
   if(!change.fresh)  // a gated figure that NEW lost is a regression
   {
-    change.regressed = rule.gated;
+    change.regressed = change.gated;
     return change;
   }
   change.relative = relativeChange(*change.base, *change.fresh);
   if(change.relative == 0.0)
     return std::nullopt;
   const double worse = rule.worse == Worse::higher ? change.relative : -change.relative;
-  change.regressed   = rule.gated && worse > change.tolerance;
+  change.regressed   = change.gated && worse > change.tolerance;
   return change;
 }
 
@@ -65,6 +68,21 @@ void checkUnique(const PointSet& set, bool withConfig)
 int changeRank(const MetricChange& c)
 {
   return c.regressed ? 0 : c.gated ? 1 : 2;
+}
+
+// A config as knob=value pairs, floats as the float32 they were.
+std::string configText(const nlohmann::json& config)
+{
+  std::string text;
+  for(auto it = config.begin(); it != config.end(); ++it)
+  {
+    const nlohmann::json& v     = it.value();
+    const std::string     value = v.is_number_float() ? shortestFloatText(v.get<double>())
+                                  : v.is_string()     ? v.get<std::string>()
+                                                      : v.dump();
+    text += (text.empty() ? "" : " ") + it.key() + "=" + value;
+  }
+  return text.empty() ? "(no config)" : text;
 }
 
 }  // namespace
@@ -85,6 +103,8 @@ Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::m
       continue;
     }
     ++result.matched;
+    if(!withConfig && b.config != match->config)
+      result.notes.push_back(b.key(false) + ": BASE " + configText(b.config) + "; NEW " + configText(match->config));
     if(!b.conditions.is_null() && !match->conditions.is_null() && b.conditions != match->conditions)
       result.notes.push_back(b.key(withConfig) + ": measured differently, BASE " + b.conditions.dump() + ", NEW " +
                              match->conditions.dump());

@@ -1,5 +1,6 @@
 #include "measure/run_arguments.hpp"
 
+#include "base/float_text.hpp"
 #include "cluster/knobs.hpp"
 #include "trace/views.hpp"
 
@@ -11,21 +12,9 @@
 namespace clusterlab {
 namespace {
 
-// The shortest text that reads back as the same float: 0.1f as 0.1, never
-// 0.100000001.
 std::string number(double value)
 {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.9g", value);
-  float back = 0.0f;
-  for(int digits = 1; digits <= 9; ++digits)
-  {
-    char shorter[64];
-    std::snprintf(shorter, sizeof(shorter), "%.*g", digits, value);
-    if(std::sscanf(shorter, "%f", &back) == 1 && back == float(value))
-      return shorter;
-  }
-  return text;
+  return shortestFloatText(value);
 }
 
 std::string valueText(const ConfigValue& v)

@@ -1,0 +1,14 @@
+// Numbers as people read them back: the shortest decimal that reads back as
+// the same float32, so a knob recorded as 0.3f prints as 0.3, never as
+// 0.30000001192092896 (its value as a double).
+#pragma once
+
+#include <string>
+
+namespace clusterlab {
+
+// `value` rounded to float, in the fewest significant digits (at most 9)
+// that read back as that float; "%g" style ("1e-07", "320").
+std::string shortestFloatText(double value);
+
+}  // namespace clusterlab
