@@ -73,7 +73,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
   set(CLUSTERLAB_HARNESS_SOURCES
     # base/: no harness dependencies
     src/base/interrupt.cpp src/base/json_file.cpp src/base/progress.cpp src/base/rank_correlation.cpp
-    src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
+    src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/spread.cpp src/base/machine_load.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
     # cluster/: the method table and the metrics that need the whole clustering
     src/cluster/methods.cpp src/cluster/cluster_metrics.cpp
     # trace/: Embree and the rays
@@ -81,6 +81,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
     src/trace/tracing.cpp src/trace/views.cpp
     # measure/: the stages of a run
     src/measure/options_check.cpp src/measure/run_arguments.cpp src/measure/run_record.cpp src/measure/stages.cpp
+    src/measure/timing_protocol.cpp
     # run/: the run command's work
     src/run/run.cpp
     # report/: what a run writes and reads back

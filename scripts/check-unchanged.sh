@@ -33,13 +33,15 @@ for glb in ../shared/scenes/*.glb; do
   cases+=("$name-edges --scene $glb --method clusterlib --max-vertices 64 --adjacency edges --max-size 128")
 done
 
-# What may change from run to run: times, throughput, memory, the machine.
+# What may change from run to run: times, throughput, memory, the machine
+# (and the timing protocol's repeat count, which older builds do not record).
 filter='import json,sys
 def strip(v):
     if isinstance(v, dict):
         return {k: strip(x) for k, x in v.items()
                 if not any(t in k for t in ("seconds", "mrays", "bytes", "ratio_time"))
-                and k not in ("environment", "command_line", "version", "primary_ratio", "ao_ratio", "images", "source")}
+                and k not in ("environment", "command_line", "version", "primary_ratio", "ao_ratio", "images", "source",
+                              "spread", "load", "repeats")}
     if isinstance(v, list):
         return [strip(x) for x in v]
     return v

@@ -99,7 +99,7 @@ echo "--- merge.out"; cat "$work/sweep/merge.out"
 # The merged sweep against an unsharded one, timing fields aside.
 "$clusterlab" sweep "${grid[@]}" --out "$work/sweep/whole" > /dev/null
 strip='del(.clustering_seconds, .primary_mrays_flat, .ao_mrays_flat, .primary_mrays_two_level,
-           .ao_mrays_two_level, .primary_ratio, .ao_ratio, .build)'
+           .ao_mrays_two_level, .primary_ratio, .ao_ratio, .build, .spread, .load)'
 if diff <(jq -cS "$strip" "$work/sweep/whole/points.jsonl") <(jq -cS "$strip" "$work/sweep/out/all/points.jsonl") > /dev/null; then
   echo "slurm-local: OK: 4 array tasks merged equal the unsharded sweep ($(wc -l < "$work/sweep/out/all/points.jsonl") points)"
 else

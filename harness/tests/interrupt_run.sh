@@ -20,7 +20,8 @@ rc=$?
 cat "$work/stderr"
 [ "$rc" -eq "$expected" ] || { echo "exit code $rc, expected $expected"; exit 1; }
 grep -q "^clusterlab: interrupted by SIG$signal; no results written$" "$work/stderr" || { echo "no message"; exit 1; }
-[ "$(wc -l < "$work/stderr")" -eq 1 ] || { echo "more than one line on stderr"; exit 1; }
+# Besides warnings (a busy machine is warned about), one line.
+[ "$(grep -vc '^clusterlab: warning: ' "$work/stderr")" -eq 1 ] || { echo "more than one line on stderr"; exit 1; }
 leftover=$(ls -A "$work" | grep -v '^stderr$')
 [ -z "$leftover" ] || { echo "left behind: $leftover"; exit 1; }
 echo "clean stop"

@@ -152,6 +152,14 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
       .add_option(option::kThreads, options.trace.threads,
                   "Threads for clustering, builds and tracing, 0: all" + rangeText(0, kMaxThreads))
       ->capture_default_str();
+  if(!run)
+    options.repeats = 1;
+  command
+      .add_option(option::kRepeat, options.repeats,
+                  std::string("Timed repeats of every method, each tracing flat and the method back to back in "
+                              "alternating order; the figures are their medians, with the spread in the results") +
+                      rangeText(1u, kMaxRepeats) + (run ? "" : "; per point: the many points make the trend"))
+      ->capture_default_str();
   command.add_option(option::kEmbreeConfig, options.embreeConfig,
                      "Appended to Embree's device configuration, e.g. isa=sse4.2 or verbose=1 (not threads; the ISA "
                      "Embree chose is in run.json's environment). Changes Embree's visits, never the exact pierced "

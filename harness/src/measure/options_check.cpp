@@ -172,6 +172,7 @@ CheckedOptions validateOptions(const RunOptions& options)
     throw std::runtime_error("--camera is given " + std::to_string(options.cameras.size()) + " times, at most " +
                              std::to_string(kMaxCameras));
   requireRange("--ao-samples", t.aoSamples, 0u, kMaxAoSamples);
+  requireRange("--repeat", options.repeats, 1u, kMaxRepeats);
   if(t.packets != 1 && t.packets != 4 && t.packets != 8 && t.packets != 16)
     throw std::runtime_error("--packets must be 1, 4, 8 or 16 (got " + std::to_string(t.packets) + ")");
   requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);

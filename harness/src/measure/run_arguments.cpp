@@ -90,6 +90,7 @@ std::string runArguments(const RunOptions& o)
   text += ifChanged(option::kAoDistance, o.trace.aoDistance, byDefault.trace.aoDistance);
   text += ifChanged(option::kThreads, o.trace.threads, byDefault.trace.threads);
   text += ifChanged(option::kPackets, o.trace.packets, byDefault.trace.packets);
+  text += ifChanged(option::kRepeat, o.repeats, byDefault.repeats);
   if(!o.embreeConfig.empty())
     text += std::string(" ") + option::kEmbreeConfig + " " + shellQuote(o.embreeConfig);
   return text;

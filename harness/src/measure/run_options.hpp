@@ -24,7 +24,12 @@ struct RunOptions
   std::string              clustersFile;    // evaluate this .clu instead of making one
   std::string              exportClusters;  // folder for METHOD.clu
   // trace.threads is the run's thread limit: clustering, builds and tracing.
-  TraceSettings       trace;
+  TraceSettings trace;
+  // Timed repeats of every method against flat (measure/timing_protocol.hpp).
+  // A run times 3 by default (a median and a range); a sweep and a tune 1,
+  // since their many points make the trend, and tune verifies its winner
+  // with repeats of its own.
+  uint32_t            repeats    = 3;
   uint32_t            views      = 3;      // automatic views: used when there is no --camera nor a glTF camera
   bool                viewsGiven = false;  // --views given: automatic views even when the file has cameras
   std::vector<Camera> cameras;             // --camera: these views, nothing else
@@ -57,6 +62,7 @@ constexpr size_t   kMaxCameras      = 64;  // --camera
 constexpr uint32_t kMaxAoSamples    = 1024;
 constexpr float    kMaxAoDistance   = 10.0f;  // scene diagonals
 constexpr int      kMaxThreads      = 1024;
+constexpr uint32_t kMaxRepeats      = 1000;
 constexpr size_t   kMaxEmbreeConfig = 256;  // characters of --embree-config
 }  // namespace limits
 

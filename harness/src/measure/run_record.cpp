@@ -28,6 +28,50 @@ double RayTotals::meanAo() const
   return aoPixels ? aoSum / double(aoPixels) : 0.0;
 }
 
+namespace {
+
+double medianOr(const std::vector<double>& samples, double otherwise)
+{
+  return samples.empty() ? otherwise : spreadOf(samples).median;
+}
+
+std::vector<double> pooled(const std::vector<MethodResult>& methods, std::vector<double> TimedSamples::*figure,
+                           double own)
+{
+  std::vector<double> all;
+  for(const MethodResult& m : methods)
+    all.insert(all.end(), (m.timing.*figure).begin(), (m.timing.*figure).end());
+  return all.empty() ? std::vector<double>{own} : all;
+}
+
+}  // namespace
+
+double MethodResult::primaryRatio() const
+{
+  return medianOr(timing.primaryRatio, 1.0);
+}
+double MethodResult::aoRatio() const
+{
+  return medianOr(timing.aoRatio, 1.0);
+}
+double MethodResult::primaryMraysTwoLevel() const
+{
+  return medianOr(timing.primaryMraysTwoLevel, twoLevel.primaryMrays());
+}
+double MethodResult::aoMraysTwoLevel() const
+{
+  return medianOr(timing.aoMraysTwoLevel, twoLevel.aoMrays());
+}
+
+std::vector<double> flatPrimaryMrays(const FlatFigures& flat, const std::vector<MethodResult>& methods)
+{
+  return pooled(methods, &TimedSamples::primaryMraysFlat, flat.totals.primaryMrays());
+}
+std::vector<double> flatAoMrays(const FlatFigures& flat, const std::vector<MethodResult>& methods)
+{
+  return pooled(methods, &TimedSamples::aoMraysFlat, flat.totals.aoMrays());
+}
+
 double throughputRatio(double twoLevelMrays, double flatMrays)
 {
   return flatMrays > 0 ? twoLevelMrays / flatMrays : 0.0;

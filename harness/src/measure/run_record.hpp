@@ -3,6 +3,8 @@
 // no stage is declared here.
 #pragma once
 
+#include "base/machine_load.hpp"
+#include "base/spread.hpp"
 #include "cluster/cluster_metrics.hpp"
 #include "cluster/methods.hpp"
 #include "scene/scene_lookup.hpp"
@@ -12,11 +14,14 @@
 #include "trace/tracing.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace clusterlab {
+
+class FlatStructure;  // trace/structures.hpp
 
 // The scene as every later stage uses it.
 struct PreparedScene
@@ -59,11 +64,15 @@ struct FlatFigures
 // frames and AO ray ends (exact, trace/tracing.hpp's FlatView: what every
 // method's exact counts read, made once). View 0 has per-pixel times when
 // the run makes pictures.
+// `structure` stays built so that every method's timed repeats trace flat
+// back to back with its own structure (timing_protocol.hpp); it reads the
+// PreparedScene's mesh, which must not move while the reference lives.
 struct FlatReference
 {
-  FlatFigures             figures;
-  std::vector<TracedView> views;
-  std::vector<FlatView>   exact;
+  FlatFigures                          figures;
+  std::vector<TracedView>              views;
+  std::vector<FlatView>                exact;
+  std::shared_ptr<const FlatStructure> structure;
 };
 // What view 0 of a method looks like, kept until every method ran so that
 // the heatmaps share one scale.
@@ -91,15 +100,41 @@ struct ClusterFigures
   BuildStats bottom, top, countingTop;
 };
 
+// A method's timed figures, one sample per repeat (measure/timing_protocol.hpp):
+// its clustering, and the flat reference and its two-level structure traced
+// back to back, each over every view; the ratios are two-level over flat
+// within one repeat. Empty for flat itself.
+struct TimedSamples
+{
+  std::vector<double> clusteringSeconds;
+  std::vector<double> primaryMraysFlat, aoMraysFlat, primaryMraysTwoLevel, aoMraysTwoLevel;
+  std::vector<double> primaryRatio, aoRatio;
+  MachineLoad         loadBefore, loadAfter;  // around the timed traces
+};
+
 struct MethodResult
 {
   std::string                   method;
   std::vector<ConfigValue>      config;
   std::string                   source;    // the .clu a clustering was read from
-  RayTotals                     twoLevel;  // for flat: the flat reference's
+  RayTotals                     twoLevel;  // the first repeat's (its mean AO); for flat the flat reference's
+  TimedSamples                  timing;
   std::optional<ClusterFigures> clusters;  // none for flat
   std::optional<MethodPictures> pictures;  // when the run makes pictures
+
+  // The reported figures: the medians of the repeats; flat against itself
+  // is 1, and a flat method reports the flat reference's own pass.
+  double primaryRatio() const;
+  double aoRatio() const;
+  double primaryMraysTwoLevel() const;
+  double aoMraysTwoLevel() const;
 };
+
+// The flat reference's throughput samples as a run reports them: every
+// method's paired flat samples, or its own first pass when no method has
+// any (the figure is their median).
+std::vector<double> flatPrimaryMrays(const FlatFigures& flat, const std::vector<MethodResult>& methods);
+std::vector<double> flatAoMrays(const FlatFigures& flat, const std::vector<MethodResult>& methods);
 // The image files a run wrote, relative to its folder; empty without images.
 struct MethodPictureFiles
 {
@@ -118,6 +153,7 @@ struct RunRecord
   Environment               environment;
   std::string               embreeConfig;
   TraceSettings             trace;
+  uint32_t                  repeats = 1;  // timed repeats of every method (timing_protocol.hpp)
   int                       threads = 0;  // what the run's parallel steps could use (usedThreads)
   std::string               sceneName, sceneSource, cameraSource;  // PreparedScene's
   uint32_t                  triangles = 0, triangleBudget = 0;     // the budget: built-in scenes only, else 0
@@ -129,5 +165,6 @@ struct RunRecord
   std::vector<MethodResult> methods;
   PictureFiles              images;
   double                    totalSeconds = 0.0;
+  MachineLoad               loadAtStart, loadAtEnd;
 };
 }  // namespace clusterlab

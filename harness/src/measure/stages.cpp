@@ -4,6 +4,7 @@
 #include "base/progress.hpp"
 #include "base/thread_limit.hpp"
 #include "cluster/clu_file.hpp"
+#include "measure/timing_protocol.hpp"
 #include "trace/ray_queries.hpp"
 #include "trace/structures.hpp"
 #include "trace/traceable_scene.hpp"
@@ -79,21 +80,67 @@ MethodPictures methodPictures(const ClusteredStructures& structures, const std::
   return picture;
 }
 
+// The timed repeats of one method (timing_protocol.hpp). The two-level
+// structure's first pass over every view is kept: the hit check, the AO
+// mean and the pictures read it.
+struct TimedRepeats
+{
+  TimedSamples            samples;
+  std::vector<TracedView> firstPass;
+  RayTotals               firstTotals;
+};
+
+TimedRepeats timeRepeats(const TraceTarget& flat, const TraceTarget& twoLevel, const PreparedScene& scene,
+                         const std::string& name, const TraceSettings& trace, uint32_t repeats)
+{
+  warmUp(flat, scene, trace);
+  warmUp(twoLevel, scene, trace);
+  TimedRepeats  out;
+  TimedSamples& s = out.samples;
+  s.loadBefore    = currentLoad();
+  out.firstPass.resize(scene.views.size());
+  TracedView scratch;
+  forEachTimedTrace(2, repeats, [&](uint32_t target, uint32_t r) {
+    checkInterrupt();
+    const bool isFlat = target == 0;
+    progress(name + ": timing repeat " + std::to_string(r + 1) + "/" + std::to_string(repeats) +
+             (isFlat ? ", flat" : ", two-level"));
+    RayTotals totals;
+    for(uint32_t v = 0; v < scene.views.size(); ++v)
+    {
+      TracedView& view = !isFlat && r == 0 ? out.firstPass[v] : scratch;
+      traceView(isFlat ? flat : twoLevel, scene.views[v], v, scene.bounds, trace, view);
+      totals.add(view);
+    }
+    (isFlat ? s.primaryMraysFlat : s.primaryMraysTwoLevel).push_back(totals.primaryMrays());
+    (isFlat ? s.aoMraysFlat : s.aoMraysTwoLevel).push_back(totals.aoMrays());
+    if(!isFlat && r == 0)
+      out.firstTotals = totals;
+  });
+  s.loadAfter = currentLoad();
+  for(uint32_t r = 0; r < repeats; ++r)
+  {
+    s.primaryRatio.push_back(throughputRatio(s.primaryMraysTwoLevel[r], s.primaryMraysFlat[r]));
+    s.aoRatio.push_back(throughputRatio(s.aoMraysTwoLevel[r], s.aoMraysFlat[r]));
+  }
+  return out;
+}
+
+// The deterministic counts of every view (visits, pierced boxes) and the hit
+// checks, from the timed repeats' first pass.
 MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStructure& pierce,
                          const PreparedScene& scene, const FlatReference& flat, const std::string& name,
-                         const TraceSettings& trace, bool pictures)
+                         const TraceSettings& trace, bool pictures, const TimedRepeats& timed)
 {
-  warmUp(structures.twoLevelTarget(), scene, trace);
   MethodTraces                result;
   const uint32_t              viewCount = uint32_t(scene.views.size());
   const std::vector<uint32_t> cluster   = clusterOfTriangle(structures.clustering(), scene.triangleCount());
+  result.totals                         = timed.firstTotals;
   for(uint32_t v = 0; v < viewCount; ++v)
   {
     checkInterrupt();
-    progress(name + ": tracing view " + std::to_string(v + 1) + "/" + std::to_string(viewCount));
-    const TracedView traced = traceView(structures.twoLevelTarget(), scene.views[v], v, scene.bounds, trace);
-    result.totals.add(traced);
-    progress(name + ": counting cluster visits, view " + std::to_string(v + 1));
+    const TracedView& traced = timed.firstPass[v];
+    progress(name + ": counting cluster visits, view " + std::to_string(v + 1) + "/" + std::to_string(viewCount));
     const VisitView visits = countVisits(structures, scene.views[v], v, scene.bounds, trace);
     addAgreement(result.twoLevel, compareHits(flat.views[v].primary, traced.primary));
     addAgreement(result.counting, compareHits(flat.views[v].primary, visits.primary));
@@ -134,8 +181,10 @@ PreparedScene prepareScene(const RunOptions& options)
 FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, const TraceSettings& trace, bool pictures)
 {
   progress("building the flat structure");
-  const FlatStructure structure(device, scene.loaded.mesh);
-  FlatReference       flat;
+  const auto    shared    = std::make_shared<const FlatStructure>(device, scene.loaded.mesh);
+  const auto&   structure = *shared;
+  FlatReference flat;
+  flat.structure     = shared;
   flat.figures.build = structure.stats();
   progress("flat SAH cost");
   flat.figures.sahCost = flatSahCost(scene.items);
@@ -158,16 +207,30 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
 MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, const FlatReference& flat,
                            const ClusteringMethod& method, const RunOptions& options)
 {
-  MethodResult result{method.name, method.config(options.cluster), {}, flat.figures.totals, {}, {}};
+  MethodResult result;
+  result.method   = method.name;
+  result.config   = method.config(options.cluster);
+  result.twoLevel = flat.figures.totals;
   if(method.make == nullptr)
     return result;  // flat, the reference itself: no clusters, and so no visits
   if(method.readsClusters)
     result.source = options.clustersFile;
   const TriangleMesh& mesh = scene.loaded.mesh;
   progress(method.name + ": clustering");
-  ClusterFigures figures;
-  Clustering     clustering = makeClustering(
-          method, MethodInput{mesh, scene.items, options.cluster, options.clustersFile, true}, figures.clusteringSeconds);
+  ClusterFigures    figures;
+  const MethodInput input{mesh, scene.items, options.cluster, options.clustersFile, true};
+  Clustering        clustering = makeClustering(method, input, figures.clusteringSeconds);
+  result.timing.clusteringSeconds.push_back(figures.clusteringSeconds);
+  for(uint32_t r = 1; r < options.repeats; ++r)
+  {
+    // Only timed: the clustering is deterministic (test_determinism).
+    checkInterrupt();
+    progress(method.name + ": clustering, repeat " + std::to_string(r + 1) + "/" + std::to_string(options.repeats));
+    double seconds = 0.0;
+    makeClustering(method, input, seconds);
+    result.timing.clusteringSeconds.push_back(seconds);
+  }
+  figures.clusteringSeconds = spreadOf(result.timing.clusteringSeconds).median;
   validateClustering(clustering, scene.triangleCount(), method.limits(options.cluster).triangles);
   checkInterrupt();  // before the builds, the longest steps without a safe point
   if(!options.exportClusters.empty())
@@ -177,18 +240,22 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   progress(method.name + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
   const ClusteredStructures structures(device, mesh, std::make_shared<const Clustering>(std::move(clustering)), true);
   const PierceStructure     pierce(device, clusterBoxes(scene.items, structures.clustering()));
-  MethodTraces traces = traceMethod(structures, pierce, scene, flat, method.name, options.trace, options.images);
-  figures.visitsPerPrimaryRay  = perRay(traces.primaryVisits, traces.primaryRays);
-  figures.visitsPerAoRay       = perRay(traces.aoVisits, traces.aoRays);
-  figures.piercedPerPrimaryRay = perRay(traces.primaryPierced, traces.primaryRays);
-  figures.piercedPerAoRay      = perRay(traces.aoPierced, traces.aoRays);
-  figures.agreement            = traces.twoLevel;
-  figures.bottom               = structures.bottomStats();
-  figures.top                  = structures.topStats();
-  figures.countingTop          = structures.countingStats();
-  result.twoLevel              = traces.totals;
-  result.clusters              = std::move(figures);
-  result.pictures              = std::move(traces.pictures);
+  TimedRepeats timed  = timeRepeats(flat.structure->target(), structures.twoLevelTarget(), scene, method.name,
+                                    options.trace, options.repeats);
+  MethodTraces traces = traceMethod(structures, pierce, scene, flat, method.name, options.trace, options.images, timed);
+  timed.samples.clusteringSeconds = std::move(result.timing.clusteringSeconds);
+  result.timing                   = std::move(timed.samples);
+  figures.visitsPerPrimaryRay     = perRay(traces.primaryVisits, traces.primaryRays);
+  figures.visitsPerAoRay          = perRay(traces.aoVisits, traces.aoRays);
+  figures.piercedPerPrimaryRay    = perRay(traces.primaryPierced, traces.primaryRays);
+  figures.piercedPerAoRay         = perRay(traces.aoPierced, traces.aoRays);
+  figures.agreement               = traces.twoLevel;
+  figures.bottom                  = structures.bottomStats();
+  figures.top                     = structures.topStats();
+  figures.countingTop             = structures.countingStats();
+  result.twoLevel                 = traces.totals;
+  result.clusters                 = std::move(figures);
+  result.pictures                 = std::move(traces.pictures);
   return result;
 }
 
@@ -200,6 +267,7 @@ RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, 
   r.environment    = currentEnvironment(options.embreeConfig);
   r.embreeConfig   = options.embreeConfig;
   r.trace          = options.trace;
+  r.repeats        = options.repeats;
   r.threads        = usedThreads();
   r.sceneName      = scene.loaded.name;
   r.sceneSource    = scene.loaded.source;

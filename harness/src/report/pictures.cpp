@@ -17,7 +17,7 @@ std::vector<float> aoOrOpen(const std::vector<float>& ao, size_t pixels)
   return ao.empty() ? std::vector<float>(pixels, 1.0f) : ao;
 }
 
-std::string caption(const MethodResult& m, const FlatFigures& flat)
+std::string caption(const MethodResult& m)
 {
   const ClusterFigures& c = *m.clusters;
   char                  text[256];
@@ -26,7 +26,7 @@ std::string caption(const MethodResult& m, const FlatFigures& flat)
       "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nvisits/primary %.2f\npierced/primary %.2f\ntwo-level/flat %.2f",
       m.method.c_str(), c.metrics.basic.clusterCount, c.metrics.basic.fill, c.metrics.basic.saRatio,
       c.visitsPerPrimaryRay, c.piercedPerPrimaryRay,
-      throughputRatio(m.twoLevel.primaryMrays(), flat.totals.primaryMrays()));
+      m.primaryRatio());
   return text;
 }
 
@@ -99,7 +99,7 @@ PictureFiles writePictures(const std::string& folder, const FlatReference& flat,
     writeExr((out / names.piercedExr).string(), p.pierced, w, h);
     writeExr((out / names.timeExr).string(), p.cycles, w, h);
     files.methods.push_back(names);
-    rows.push_back({caption(m, flat.figures), {clusters, visits, pierced, cycles}});
+    rows.push_back({caption(m), {clusters, visits, pierced, cycles}});
   }
   files.comparison = "comparison.png";
   writePng((out / files.comparison).string(),

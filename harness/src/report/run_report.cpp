@@ -35,9 +35,26 @@ json imagesJson(const PictureFiles& files)
   return images;
 }
 
+}  // namespace
+
+json loadJson(const MachineLoad& load)
+{
+  const auto known = [](double v) { return v < 0.0 ? json(nullptr) : json(v); };
+  return {{"load_average_1min", known(load.loadAverage1)}, {"cpu_pressure_some_avg10", known(load.cpuPressure10)}};
+}
+
+json spreadJson(const std::vector<double>& samples)
+{
+  const Spread s = spreadOf(samples);
+  return {{"n", s.n},   {"median", s.median}, {"min", s.min},   {"max", s.max},
+          {"q1", s.q1}, {"q3", s.q3},         {"iqr", s.iqr()}, {"samples", samples}};
+}
+
+namespace {
+
 // The figures only a clustering has; flat gives nulls for most and the
 // reference's own values for the rest.
-void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
+void clusterFields(json& m, const MethodResult& r)
 {
   if(!r.clusters)
   {
@@ -64,8 +81,8 @@ void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
   m["visits_per_ao_ray"]             = c.visitsPerAoRay;
   m["pierced_per_primary_ray"]       = c.piercedPerPrimaryRay;
   m["pierced_per_ao_ray"]            = c.piercedPerAoRay;
-  m["primary_ratio"]                 = throughputRatio(r.twoLevel.primaryMrays(), flat.totals.primaryMrays());
-  m["ao_ratio"]                      = throughputRatio(r.twoLevel.aoMrays(), flat.totals.aoMrays());
+  m["primary_ratio"]                 = r.primaryRatio();
+  m["ao_ratio"]                      = r.aoRatio();
   m["hit_agreement"]                 = c.agreement.fraction();
   m["hit_ties"]                      = c.agreement.ties;
   m["build"]["bottom_seconds"]       = c.bottom.seconds;
@@ -83,14 +100,28 @@ json methodRecordJson(const MethodResult& r, const FlatFigures& flat)
   json m{{"method", r.method}, {"config", configJson(r.config)}};
   if(!r.source.empty())
     m["source"] = r.source;
-  m["primary_mrays_flat"]      = flat.totals.primaryMrays();
-  m["ao_mrays_flat"]           = flat.totals.aoMrays();
+  const TimedSamples& t = r.timing;
+  m["primary_mrays_flat"] =
+      t.primaryMraysFlat.empty() ? flat.totals.primaryMrays() : spreadOf(t.primaryMraysFlat).median;
+  m["ao_mrays_flat"]           = t.aoMraysFlat.empty() ? flat.totals.aoMrays() : spreadOf(t.aoMraysFlat).median;
   m["build"]                   = {{"flat_seconds", flat.build.seconds}, {"flat_bytes", flat.build.bytes}};
   m["mean_ao_flat"]            = flat.totals.meanAo();
-  m["primary_mrays_two_level"] = r.twoLevel.primaryMrays();
-  m["ao_mrays_two_level"]      = r.twoLevel.aoMrays();
+  m["primary_mrays_two_level"] = r.primaryMraysTwoLevel();
+  m["ao_mrays_two_level"]      = r.aoMraysTwoLevel();
   m["mean_ao_two_level"]       = r.twoLevel.meanAo();
-  clusterFields(m, r, flat);
+  clusterFields(m, r);
+  if(!t.primaryRatio.empty())
+  {
+    m["repeats"] = t.primaryRatio.size();
+    m["spread"]  = {{"clustering_seconds", spreadJson(t.clusteringSeconds)},
+                    {"primary_mrays_flat", spreadJson(t.primaryMraysFlat)},
+                    {"ao_mrays_flat", spreadJson(t.aoMraysFlat)},
+                    {"primary_mrays_two_level", spreadJson(t.primaryMraysTwoLevel)},
+                    {"ao_mrays_two_level", spreadJson(t.aoMraysTwoLevel)},
+                    {"primary_ratio", spreadJson(t.primaryRatio)},
+                    {"ao_ratio", spreadJson(t.aoRatio)}};
+    m["load"]    = {{"before", loadJson(t.loadBefore)}, {"after", loadJson(t.loadAfter)}};
+  }
   return m;
 }
 
@@ -110,7 +141,7 @@ std::string cell(std::optional<double> value, const char* format)
 // machine) before Embree's visits on this CPU, then the throughput ratios.
 constexpr const char* kRowFormat = "%-11s %9s %6s %8s %8s %9s %10s %9s %9s %9s %10s\n";
 
-std::string tableRow(const MethodResult& r, const FlatFigures& flat)
+std::string tableRow(const MethodResult& r)
 {
   std::optional<double> clusters, fill, saRatio, piercedPrimary, piercedAo, visitsPrimary, visitsAo;
   double                sahRatio = 1.0, primaryRatio = 1.0, aoRatio = 1.0;  // flat against itself
@@ -125,8 +156,8 @@ std::string tableRow(const MethodResult& r, const FlatFigures& flat)
     piercedAo               = c.piercedPerAoRay;
     visitsPrimary           = c.visitsPerPrimaryRay;
     visitsAo                = c.visitsPerAoRay;
-    primaryRatio            = throughputRatio(r.twoLevel.primaryMrays(), flat.totals.primaryMrays());
-    aoRatio                 = throughputRatio(r.twoLevel.aoMrays(), flat.totals.aoMrays());
+    primaryRatio            = r.primaryRatio();
+    aoRatio                 = r.aoRatio();
   }
   char line[512];
   std::snprintf(line, sizeof(line), kRowFormat, r.method.c_str(), cell(clusters, "%.0f").c_str(),
@@ -205,17 +236,22 @@ std::string runJson(const RunRecord& r)
                            {"ao_samples", r.trace.aoSamples},
                            {"ao_distance", r.trace.aoDistance},
                            {"packets", r.trace.packets},
+                           {"repeats", r.repeats},
                            {"embree_config", r.embreeConfig}}},
            {"flat",
                           {{"build_seconds", r.flat.build.seconds},
                            {"memory_bytes", r.flat.build.bytes},
-                           {"primary_mrays", r.flat.totals.primaryMrays()},
-                           {"ao_mrays", r.flat.totals.aoMrays()},
+                           {"primary_mrays", spreadOf(flatPrimaryMrays(r.flat, r.methods)).median},
+                           {"ao_mrays", spreadOf(flatAoMrays(r.flat, r.methods)).median},
+                           {"spread",
+                            {{"primary_mrays", spreadJson(flatPrimaryMrays(r.flat, r.methods))},
+                             {"ao_mrays", spreadJson(flatAoMrays(r.flat, r.methods))}}},
                            {"sah_cost", r.flat.sahCost},
                            {"mean_ao", r.flat.totals.meanAo()}}},
            {"methods", methods},
            {"images", imagesJson(r.images)},
-           {"total_seconds", r.totalSeconds}};
+           {"total_seconds", r.totalSeconds},
+           {"load", {{"start", loadJson(r.loadAtStart)}, {"end", loadJson(r.loadAtEnd)}}}};
   return run.dump(2) + "\n";
 }
 
@@ -226,6 +262,31 @@ std::string pointJson(const std::string& sceneName, const MethodResult& result, 
   point["schema_version"] = 1;
   return point.dump();
 }
+
+namespace {
+
+// How the times were taken, and the range of each method's ratios: what a
+// reader needs to tell a difference from noise.
+std::string timingLine(const RunRecord& r)
+{
+  std::string text = r.repeats > 1 ? "times: medians of " + std::to_string(r.repeats) +
+                                         " repeats, flat and each method back to back in alternating order; ranges"
+                                   : std::string("times: one pass each (--repeat 1), no spread");
+  char        part[160];
+  for(const MethodResult& m : r.methods)
+  {
+    if(m.timing.primaryRatio.empty() || r.repeats <= 1)
+      continue;
+    const Spread p = spreadOf(m.timing.primaryRatio), a = spreadOf(m.timing.aoRatio);
+    std::snprintf(part, sizeof(part), " %s P %.3f-%.3f AO %.3f-%.3f;", m.method.c_str(), p.min, p.max, a.min, a.max);
+    text += part;
+  }
+  if(text.back() == ';')
+    text.pop_back();
+  return text + "\n";
+}
+
+}  // namespace
 
 std::string summaryTable(const RunRecord& r)
 {
@@ -238,7 +299,7 @@ std::string summaryTable(const RunRecord& r)
                 "pierced/AO", "visits/P", "visits/AO", "P 2L/flat", "AO 2L/flat");
   table += line;
   for(const MethodResult& m : r.methods)
-    table += tableRow(m, r.flat);
+    table += tableRow(m);
   for(size_t v = 0; v < r.cameras.size(); ++v)
   {
     std::snprintf(line, sizeof(line), "view %zu (%s): %.1f%% of primary rays hit; --camera %s\n", v + 1,
@@ -247,8 +308,10 @@ std::string summaryTable(const RunRecord& r)
     table += line;
   }
   std::snprintf(line, sizeof(line), "flat: %.2f M primary rays/s, %.2f M AO rays/s; total %.1f s\n",
-                r.flat.totals.primaryMrays(), r.flat.totals.aoMrays(), r.totalSeconds);
+                spreadOf(flatPrimaryMrays(r.flat, r.methods)).median, spreadOf(flatAoMrays(r.flat, r.methods)).median,
+                r.totalSeconds);
   table += line;
+  table += timingLine(r);
   return table;
 }
 

@@ -22,6 +22,12 @@ nlohmann::json methodRecordJson(const MethodResult& result, const FlatFigures& f
 // `clusterlab compare` reads. A sweep and a tune write their points with it.
 std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat);
 
+// A timed figure's spread over the repeats, as run.json gives it next to the
+// figure (its median): n, median, min, max, q1, q3, iqr and the samples.
+nlohmann::json spreadJson(const std::vector<double>& samples);
+// A MachineLoad, null where the system does not say.
+nlohmann::json loadJson(const MachineLoad& load);
+
 // A method's `config` object, as run.json and points.jsonl give it.
 nlohmann::json configJson(const std::vector<ConfigValue>& config);
 // run.json's `environment` object; sweep.json has the same.

@@ -1,6 +1,7 @@
 #include "run/run.hpp"
 
 #include "base/interrupt.hpp"
+#include "base/machine_load.hpp"
 #include "base/messages.hpp"
 #include "base/progress.hpp"
 #include "base/results_folder.hpp"
@@ -46,7 +47,10 @@ std::string runClusterlab(const RunOptions& options, std::ostream& out, std::ost
   RunOptions    run  = options;
   run.exportClusters = folder.inside(options.exportClusters);
   prepareExportFolder(run);
-  const ThreadLimit   threadLimit(options.trace.threads);
+  const ThreadLimit threadLimit(options.trace.threads);
+  const MachineLoad loadAtStart = currentLoad();
+  if(const auto busy = busyMachineWarning(loadAtStart, usedThreads()))
+    printWarnings(err, {*busy});
   const PreparedScene scene = prepareScene(options);
   printWarnings(err, scene.loaded.warnings);
 
@@ -68,6 +72,8 @@ std::string runClusterlab(const RunOptions& options, std::ostream& out, std::ost
   }
   progressDone();
   record.totalSeconds = secondsSince(start);
+  record.loadAtStart  = loadAtStart;
+  record.loadAtEnd    = currentLoad();
   out << writeReport(folder.temporary().string(), record);
   checkInterrupt();
   return folder.commit().string();

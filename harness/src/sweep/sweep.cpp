@@ -1,6 +1,7 @@
 #include "sweep/sweep.hpp"
 
 #include "base/interrupt.hpp"
+#include "base/machine_load.hpp"
 #include "base/messages.hpp"
 #include "base/metric_catalogue.hpp"
 #include "base/progress.hpp"
@@ -304,7 +305,9 @@ std::string runSweep(const SweepOptions& o, std::ostream& out, std::ostream& err
 
   PointWriter       writer((fs::path(o.base.out) / "points.jsonl").string(), existing.wholeBytes);
   const ThreadLimit threadLimit(o.base.trace.threads);
-  EmbreeDevice      device(o.base.trace.threads, o.base.embreeConfig);
+  if(const auto busy = busyMachineWarning(currentLoad(), usedThreads()))
+    printWarnings(err, {*busy});
+  EmbreeDevice device(o.base.trace.threads, o.base.embreeConfig);
   try
   {
     SweepProgress progress(state.mine.size() - state.records.size());

@@ -1,6 +1,7 @@
 #include "tune/tune.hpp"
 
 #include "base/interrupt.hpp"
+#include "base/machine_load.hpp"
 #include "base/messages.hpp"
 #include "base/metric_catalogue.hpp"
 #include "base/progress.hpp"
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -59,11 +61,10 @@ public:
     {
       checkInterrupt();
       progress("scene " + std::to_string(s + 1) + "/" + std::to_string(options.scenes.size()) + ": preparing");
-      const RunOptions run = sceneRun(options, options.scenes[s], options.run.cluster);
-      MeasuredScene    scene{prepareScene(run), {}};
+      const RunOptions run   = sceneRun(options, options.scenes[s], options.run.cluster);
+      MeasuredScene&   scene = m_scenes.emplace_back(MeasuredScene{prepareScene(run), {}});
       checkInterrupt();
       scene.flat = measureFlat(m_device, scene.prepared, run.trace, false);
-      m_scenes.push_back(std::move(scene));
     }
   }
 
@@ -86,17 +87,17 @@ public:
       const MeasuredScene& scene  = m_scenes[s];
       const MethodResult   result = measureMethod(m_device, scene.prepared, scene.flat, *findMethod(method), run);
       m_sink(scene.prepared.loaded.name, result, scene.flat.figures);
-      figures.push_back({objectiveValue(result, m_options.objective), result.clusters->metrics.basic.clusterCount,
-                         throughputRatio(result.twoLevel.aoMrays(), scene.flat.figures.totals.aoMrays())});
+      figures.push_back(
+          {objectiveValue(result, m_options.objective), result.clusters->metrics.basic.clusterCount, result.aoRatio()});
     }
     return figures;
   }
 
 private:
-  const TuneOptions&         m_options;
-  const PointSink&           m_sink;
-  EmbreeDevice               m_device;
-  std::vector<MeasuredScene> m_scenes;
+  const TuneOptions&        m_options;
+  const PointSink&          m_sink;
+  EmbreeDevice              m_device;
+  std::deque<MeasuredScene> m_scenes;  // never moved: each flat structure reads its scene's mesh
 };
 
 // The score and feasibility of `figures` against the default config's.
@@ -250,8 +251,10 @@ std::string runTune(const TuneOptions& options, const std::string& out, std::ost
   printWarnings(err, validateTuneOptions(options));
   ResultsFolder     folder(out, options.scenes.size() == 1 ? "tune-" + sceneNameOf(options.scenes[0]) : "tune");
   const ThreadLimit threadLimit(options.run.trace.threads);
-  std::ofstream     points(folder.temporary() / "points.jsonl");
-  const PointSink   sink = [&points](const std::string& scene, const MethodResult& result, const FlatFigures& flat) {
+  if(const auto busy = busyMachineWarning(currentLoad(), usedThreads()))
+    printWarnings(err, {*busy});
+  std::ofstream   points(folder.temporary() / "points.jsonl");
+  const PointSink sink = [&points](const std::string& scene, const MethodResult& result, const FlatFigures& flat) {
     points << pointJson(scene, result, flat) << "\n" << std::flush;  // a whole line at a time
     if(!points)
       throw std::runtime_error("points.jsonl: cannot write");

@@ -109,6 +109,7 @@ std::string runCommandFor(const std::string& scene, const ClusterSettings& s, co
   RunOptions run = options.run;
   run.scene      = scene;
   run.cluster    = s;
+  run.repeats    = RunOptions{}.repeats;  // the run's own default, not the search's
   return "clusterlab run " + runArguments(run);
 }
 

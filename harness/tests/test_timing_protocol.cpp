@@ -1,0 +1,117 @@
+// The timing protocol (measure/timing_protocol.hpp), the spread its figures
+// are reported with (base/spread.hpp) and the machine-load record
+// (base/machine_load.hpp). No timing is asserted: the order of the traces is
+// recorded, and the statistics are checked on numbers worked out by hand.
+#include "base/machine_load.hpp"
+#include "base/spread.hpp"
+#include "base/thread_limit.hpp"
+#include "measure/stages.hpp"
+#include "measure/timing_protocol.hpp"
+#include "trace/embree_device.hpp"
+
+#include <gtest/gtest.h>
+
+#include <utility>
+#include <vector>
+
+using namespace clusterlab;
+
+TEST(TimingProtocol, FlatAndTheMethodAlternateWhoGoesFirst)
+{
+  EXPECT_EQ(traceOrder(2, 0), (std::vector<uint32_t>{0, 1}));
+  EXPECT_EQ(traceOrder(2, 1), (std::vector<uint32_t>{1, 0}));
+  EXPECT_EQ(traceOrder(2, 2), (std::vector<uint32_t>{0, 1}));
+  EXPECT_EQ(traceOrder(3, 1), (std::vector<uint32_t>{1, 2, 0}));  // a rotation, whatever the count
+  EXPECT_EQ(traceOrder(3, 2), (std::vector<uint32_t>{2, 0, 1}));
+
+  std::vector<std::pair<uint32_t, uint32_t>> traced;  // (target, repeat) in the order traced
+  forEachTimedTrace(2, 3, [&](uint32_t target, uint32_t repeat) { traced.emplace_back(target, repeat); });
+  const std::vector<std::pair<uint32_t, uint32_t>> expected{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 2}, {1, 2}};
+  EXPECT_EQ(traced, expected);
+}
+
+TEST(Spread, QuartilesInterpolateBetweenOrderStatistics)
+{
+  // Sorted 1 2 3 4: positions 0..3; the median at 1.5 (2.5), q1 at 0.75
+  // (1 + 0.75 * 1), q3 at 2.25 (3 + 0.25 * 1).
+  const Spread s = spreadOf({4.0, 1.0, 3.0, 2.0});
+  EXPECT_EQ(s.n, 4u);
+  EXPECT_DOUBLE_EQ(s.median, 2.5);
+  EXPECT_DOUBLE_EQ(s.q1, 1.75);
+  EXPECT_DOUBLE_EQ(s.q3, 3.25);
+  EXPECT_DOUBLE_EQ(s.iqr(), 1.5);
+  EXPECT_DOUBLE_EQ(s.min, 1.0);
+  EXPECT_DOUBLE_EQ(s.max, 4.0);
+  // An odd count: the middle one; 0.7 0.9 10 (an outlier moves the max, not the median).
+  const Spread odd = spreadOf({10.0, 0.7, 0.9});
+  EXPECT_DOUBLE_EQ(odd.median, 0.9);
+  EXPECT_DOUBLE_EQ(odd.q1, 0.8);  // position 0.5
+  const Spread one = spreadOf({5.0});
+  EXPECT_EQ(one.n, 1u);
+  EXPECT_DOUBLE_EQ(one.median, 5.0);
+  EXPECT_DOUBLE_EQ(one.iqr(), 0.0);
+  EXPECT_EQ(spreadOf({}).n, 0u);
+}
+
+TEST(MachineLoad, ReadsTheKernelsFiguresAndWarnsWhenBusy)
+{
+  const MachineLoad load =
+      parseLoad("1.52 0.40 0.30 1/100 123\n", "some avg10=12.50 avg60=3.00 avg300=1.00 total=99\nfull avg10=0.00\n");
+  EXPECT_DOUBLE_EQ(load.loadAverage1, 1.52);
+  EXPECT_DOUBLE_EQ(load.cpuPressure10, 12.5);
+  const MachineLoad none = parseLoad("", "");
+  EXPECT_LT(none.loadAverage1, 0.0);
+  EXPECT_LT(none.cpuPressure10, 0.0);
+
+  // 2 cores: a run of 2 threads beside a load of 1.52 is 1.02 cores short.
+  EXPECT_TRUE(busyMachineWarning(load, 2, 2));
+  EXPECT_FALSE(busyMachineWarning(load, 1, 4));                  // 2.52 <= 4.5
+  EXPECT_FALSE(busyMachineWarning(parseLoad("0.3", ""), 2, 2));  // 2.3 <= 2.5
+  EXPECT_FALSE(busyMachineWarning(none, 2, 2));                  // unknown: no claim
+  EXPECT_NE(busyMachineWarning(load, 2, 2)->find("1.52"), std::string::npos);
+}
+
+TEST(TimingProtocol, EveryRepeatIsTimedAndTheCountsAreMadeOnce)
+{
+  RunOptions o;
+  o.scene           = "city";
+  o.triangles       = 8000;
+  o.trace.width     = 48;
+  o.trace.height    = 36;
+  o.trace.aoSamples = 2;
+  o.trace.threads   = 2;
+  o.views           = 2;
+  o.images          = false;
+  const ThreadLimit   limit(o.trace.threads);
+  const PreparedScene scene = prepareScene(o);
+  EmbreeDevice        device(o.trace.threads);
+  const FlatReference flat = measureFlat(device, scene, o.trace, false);
+
+  o.repeats                = 1;
+  const MethodResult once  = measureMethod(device, scene, flat, *findMethod("clusterlib"), o);
+  o.repeats                = 4;
+  const MethodResult  four = measureMethod(device, scene, flat, *findMethod("clusterlib"), o);
+  const TimedSamples& t    = four.timing;
+  for(const auto* samples : {&t.clusteringSeconds, &t.primaryMraysFlat, &t.aoMraysFlat, &t.primaryMraysTwoLevel,
+                             &t.aoMraysTwoLevel, &t.primaryRatio, &t.aoRatio})
+    EXPECT_EQ(samples->size(), 4u);
+  EXPECT_EQ(once.timing.primaryRatio.size(), 1u);
+  // Each ratio is taken within its repeat, and the reported figure is their median.
+  for(size_t r = 0; r < 4; ++r)
+  {
+    EXPECT_DOUBLE_EQ(t.primaryRatio[r], t.primaryMraysTwoLevel[r] / t.primaryMraysFlat[r]);
+    EXPECT_DOUBLE_EQ(t.aoRatio[r], t.aoMraysTwoLevel[r] / t.aoMraysFlat[r]);
+  }
+  EXPECT_DOUBLE_EQ(four.primaryRatio(), spreadOf(t.primaryRatio).median);
+  EXPECT_DOUBLE_EQ(four.aoRatio(), spreadOf(t.aoRatio).median);
+  EXPECT_DOUBLE_EQ(four.clusters->clusteringSeconds, spreadOf(t.clusteringSeconds).median);
+  // The deterministic counts do not depend on the repeats.
+  EXPECT_EQ(once.clusters->piercedPerPrimaryRay, four.clusters->piercedPerPrimaryRay);
+  EXPECT_EQ(once.clusters->piercedPerAoRay, four.clusters->piercedPerAoRay);
+  EXPECT_EQ(once.clusters->visitsPerAoRay, four.clusters->visitsPerAoRay);
+  EXPECT_EQ(once.twoLevel.meanAo(), four.twoLevel.meanAo());
+  // Flat against itself has no samples and a ratio of 1.
+  const MethodResult flatItself = measureMethod(device, scene, flat, *findMethod("flat"), o);
+  EXPECT_TRUE(flatItself.timing.primaryRatio.empty());
+  EXPECT_EQ(flatItself.primaryRatio(), 1.0);
+}
