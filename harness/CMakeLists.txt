@@ -77,7 +77,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
     # cluster/: the method table and the metrics that need the whole clustering
     src/cluster/methods.cpp src/cluster/cluster_metrics.cpp
     # trace/: Embree and the rays
-    src/trace/embree_device.cpp src/trace/structures.cpp src/trace/environment.cpp src/trace/pierce.cpp src/trace/traceable_scene.cpp
+    src/trace/embree_device.cpp src/trace/structures.cpp src/trace/environment.cpp src/trace/pierce.cpp src/trace/reference_bvh.cpp src/trace/traversal_cost.cpp src/trace/traceable_scene.cpp
     src/trace/tracing.cpp src/trace/views.cpp
     # measure/: the stages of a run
     src/measure/options_check.cpp src/measure/run_arguments.cpp src/measure/run_record.cpp src/measure/stages.cpp

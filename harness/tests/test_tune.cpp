@@ -255,7 +255,7 @@ TEST(Tune, RealSceneNeverWorseThanItsCoarseGrid)
   EmbreeDevice        device(2, "");
   const FlatReference flat  = measureFlat(device, scene, run.trace, false);
   const MethodResult  again = measureMethod(device, scene, flat, *findMethod("clusterlib"), run);
-  EXPECT_DOUBLE_EQ(objectiveValue(again, options.objective), best.scenes[0].objective);
+  EXPECT_DOUBLE_EQ(objectiveValue(again, flat.figures, options.objective), best.scenes[0].objective);
 }
 
 // The pictures' runner finds the script and reports a failure as one line saying why, no throw.

@@ -37,6 +37,7 @@ json conditionsOf(const json& run)
 {
   json conditions = run.contains("settings") ? run["settings"] : json::object();
   conditions.erase("embree_config");  // changes Embree's visits only
+  conditions.erase("repeats");        // changes how timing is summarised, never a count
   if(conditions.contains("cameras") && conditions["cameras"].is_array())
     for(json& camera : conditions["cameras"])
       if(camera.is_object())

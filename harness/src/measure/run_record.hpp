@@ -54,9 +54,10 @@ double throughputRatio(double twoLevelMrays, double flatMrays);
 // The flat reference's figures, as the report gives them.
 struct FlatFigures
 {
-  BuildStats build;
-  double     sahCost = 0.0;
-  RayTotals  totals;
+  BuildStats      build;
+  double          sahCost = 0.0;
+  RayTotals       totals;
+  TraversalCounts primaryCost, aoCost;  // the exact traversal cost of its reference BVH, every view
 };
 
 // The flat reference: its figures, every view's traced hits (the agreement
@@ -96,6 +97,9 @@ struct ClusterFigures
   double     visitsPerAoRay       = 0.0;
   double     piercedPerPrimaryRay = 0.0;
   double     piercedPerAoRay      = 0.0;
+  // The exact traversal cost of the two levels' reference BVHs
+  // (trace/traversal_cost.hpp), summed over every view's rays.
+  TraversalCounts primaryCost, aoCost;
   Agreement  agreement;  // two-level against flat, primary rays
   BuildStats bottom, top, countingTop;
 };

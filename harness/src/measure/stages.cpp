@@ -49,6 +49,7 @@ struct MethodTraces
   Agreement                     twoLevel, counting;
   uint64_t                      primaryVisits = 0, aoVisits = 0, primaryRays = 0, aoRays = 0;
   uint64_t                      primaryPierced = 0, aoPierced = 0;
+  TraversalCounts               primaryCost, aoCost;
   std::optional<MethodPictures> pictures;
 };
 
@@ -129,8 +130,8 @@ TimedRepeats timeRepeats(const TraceTarget& flat, const TraceTarget& twoLevel, c
 // The deterministic counts of every view (visits, pierced boxes) and the hit
 // checks, from the timed repeats' first pass.
 MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStructure& pierce,
-                         const PreparedScene& scene, const FlatReference& flat, const std::string& name,
-                         const TraceSettings& trace, bool pictures, const TimedRepeats& timed)
+                         const TwoLevelReference& costReference, const PreparedScene& scene, const FlatReference& flat,
+                         const std::string& name, const TraceSettings& trace, bool pictures, const TimedRepeats& timed)
 {
   MethodTraces                result;
   const uint32_t              viewCount = uint32_t(scene.views.size());
@@ -147,6 +148,10 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
     progress(name + ": counting pierced cluster boxes, view " + std::to_string(v + 1));
     const PiercedView pierced =
         countPierced(pierce, cluster, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
+    progress(name + ": counting the traversal cost, view " + std::to_string(v + 1));
+    const ViewCost cost = countTwoLevelCost(costReference, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
+    result.primaryCost.add(cost.primary);
+    result.aoCost.add(cost.ao);
     result.primaryVisits += sum(visits.primaryVisits);
     result.aoVisits += sum(visits.aoVisits);
     result.primaryPierced += sum(pierced.primary);
@@ -188,6 +193,8 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
   flat.figures.build = structure.stats();
   progress("flat SAH cost");
   flat.figures.sahCost = flatSahCost(scene.items);
+  progress("flat reference BVH");
+  const ReferenceBvh costBvh = flatReferenceBvh(scene.items.boxes);
   warmUp(structure.target(), scene, trace);
   for(uint32_t v = 0; v < scene.views.size(); ++v)
   {
@@ -198,6 +205,10 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
     progress("exact frames and AO ray ends, view " + std::to_string(v + 1) + " (flat)");
     flat.exact.push_back(
         flatView(structure, scene.loaded.mesh, scene.views[v], v, scene.bounds, trace, flat.views[v].primary));
+    progress("counting the traversal cost, view " + std::to_string(v + 1) + " (flat)");
+    const ViewCost cost = countFlatCost(costBvh, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
+    flat.figures.primaryCost.add(cost.primary);
+    flat.figures.aoCost.add(cost.ao);
     if(v == 0 && pictures)
       flat.views[0].cycles = pixelTimes(structure.target(), scene, trace);
   }
@@ -239,10 +250,17 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   figures.metrics = clusterMetrics(mesh, scene.items, clustering, options.cluster.maxSize, flat.figures.sahCost);
   progress(method.name + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
   const ClusteredStructures structures(device, mesh, std::make_shared<const Clustering>(std::move(clustering)), true);
-  const PierceStructure     pierce(device, clusterBoxes(scene.items, structures.clustering()));
-  TimedRepeats timed  = timeRepeats(flat.structure->target(), structures.twoLevelTarget(), scene, method.name,
-                                    options.trace, options.repeats);
-  MethodTraces traces = traceMethod(structures, pierce, scene, flat, method.name, options.trace, options.images, timed);
+  const std::vector<nvcluster_AABB> boxes = clusterBoxes(scene.items, structures.clustering());
+  const PierceStructure             pierce(device, boxes);
+  progress(method.name + ": reference BVHs of the two levels");
+  const TwoLevelReference costReference =
+      twoLevelReference(scene.items.boxes, boxes, structures.clustering().ranges, structures.clustering().items);
+  TimedRepeats timed = timeRepeats(flat.structure->target(), structures.twoLevelTarget(), scene, method.name,
+                                   options.trace, options.repeats);
+  MethodTraces traces =
+      traceMethod(structures, pierce, costReference, scene, flat, method.name, options.trace, options.images, timed);
+  figures.primaryCost             = traces.primaryCost;
+  figures.aoCost                  = traces.aoCost;
   timed.samples.clusteringSeconds = std::move(result.timing.clusteringSeconds);
   result.timing                   = std::move(timed.samples);
   figures.visitsPerPrimaryRay     = perRay(traces.primaryVisits, traces.primaryRays);

@@ -54,36 +54,58 @@ namespace {
 
 // The figures only a clustering has; flat gives nulls for most and the
 // reference's own values for the rest.
-void clusterFields(json& m, const MethodResult& r)
+double perRayOf(uint64_t total, const TraversalCounts& of)
+{
+  return of.rays ? double(total) / double(of.rays) : 0.0;
+}
+
+void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
 {
   if(!r.clusters)
   {
     for(const char* k : {"cluster_count", "fill", "sa_ratio", "overlap_ratio", "visits_per_primary_ray",
                          "visits_per_ao_ray", "pierced_per_primary_ray", "pierced_per_ao_ray", "clustering_seconds"})
       m[k] = nullptr;
-    m["sah_cost_ratio"] = 1.0;
-    m["primary_ratio"]  = 1.0;
-    m["ao_ratio"]       = 1.0;
-    m["hit_agreement"]  = 1.0;
+    m["sah_cost_ratio"]     = 1.0;
+    m["primary_ratio"]      = 1.0;
+    m["ao_ratio"]           = 1.0;
+    m["hit_agreement"]      = 1.0;
+    m["cost_ratio_primary"] = 1.0;
+    m["cost_ratio_ao"]      = 1.0;
+    for(const char* k :
+        {"two_level_top_nodes_per_primary_ray", "two_level_instances_per_primary_ray",
+         "two_level_nodes_per_primary_ray", "two_level_triangles_per_primary_ray", "two_level_top_nodes_per_ao_ray",
+         "two_level_instances_per_ao_ray", "two_level_nodes_per_ao_ray", "two_level_triangles_per_ao_ray"})
+      m[k] = nullptr;
     return;
   }
-  const ClusterFigures& c            = *r.clusters;
-  m["cluster_count"]                 = c.metrics.basic.clusterCount;
-  m["clustering_seconds"]            = c.clusteringSeconds;
-  m["size_histogram"]                = c.metrics.sizeHistogram;
-  m["fill"]                          = c.metrics.basic.fill;
-  m["mean_unique_vertices"]          = c.metrics.meanUniqueVertices;
-  m["max_unique_vertices"]           = c.metrics.maxUniqueVertices;
-  m["sa_ratio"]                      = c.metrics.basic.saRatio;
-  m["overlap_ratio"]                 = c.metrics.overlapRatio;
-  m["sah_cost_ratio"]                = c.metrics.sahCostRatio;
-  m["visits_per_primary_ray"]        = c.visitsPerPrimaryRay;
-  m["visits_per_ao_ray"]             = c.visitsPerAoRay;
-  m["pierced_per_primary_ray"]       = c.piercedPerPrimaryRay;
-  m["pierced_per_ao_ray"]            = c.piercedPerAoRay;
-  m["primary_ratio"]                 = r.primaryRatio();
-  m["ao_ratio"]                      = r.aoRatio();
-  m["hit_agreement"]                 = c.agreement.fraction();
+  const ClusterFigures& c      = *r.clusters;
+  m["cluster_count"]           = c.metrics.basic.clusterCount;
+  m["clustering_seconds"]      = c.clusteringSeconds;
+  m["size_histogram"]          = c.metrics.sizeHistogram;
+  m["fill"]                    = c.metrics.basic.fill;
+  m["mean_unique_vertices"]    = c.metrics.meanUniqueVertices;
+  m["max_unique_vertices"]     = c.metrics.maxUniqueVertices;
+  m["sa_ratio"]                = c.metrics.basic.saRatio;
+  m["overlap_ratio"]           = c.metrics.overlapRatio;
+  m["sah_cost_ratio"]          = c.metrics.sahCostRatio;
+  m["visits_per_primary_ray"]  = c.visitsPerPrimaryRay;
+  m["visits_per_ao_ray"]       = c.visitsPerAoRay;
+  m["pierced_per_primary_ray"] = c.piercedPerPrimaryRay;
+  m["pierced_per_ao_ray"]      = c.piercedPerAoRay;
+  m["primary_ratio"]           = r.primaryRatio();
+  m["ao_ratio"]                = r.aoRatio();
+  m["hit_agreement"]           = c.agreement.fraction();
+  for(const auto& [kind, cost] : {std::pair{"primary", &c.primaryCost}, std::pair{"ao", &c.aoCost}})
+  {
+    const std::string per          = std::string("_per_") + kind + "_ray";
+    m["two_level_top_nodes" + per] = perRayOf(cost->topNodes, *cost);
+    m["two_level_instances" + per] = perRayOf(cost->instances, *cost);
+    m["two_level_nodes" + per]     = perRayOf(cost->nodes, *cost);
+    m["two_level_triangles" + per] = perRayOf(cost->triangles, *cost);
+  }
+  m["cost_ratio_primary"]            = costRatio(c.primaryCost, flat.primaryCost);
+  m["cost_ratio_ao"]                 = costRatio(c.aoCost, flat.aoCost);
   m["hit_ties"]                      = c.agreement.ties;
   m["build"]["bottom_seconds"]       = c.bottom.seconds;
   m["build"]["top_seconds"]          = c.top.seconds;
@@ -103,13 +125,17 @@ json methodRecordJson(const MethodResult& r, const FlatFigures& flat)
   const TimedSamples& t = r.timing;
   m["primary_mrays_flat"] =
       t.primaryMraysFlat.empty() ? flat.totals.primaryMrays() : spreadOf(t.primaryMraysFlat).median;
-  m["ao_mrays_flat"]           = t.aoMraysFlat.empty() ? flat.totals.aoMrays() : spreadOf(t.aoMraysFlat).median;
-  m["build"]                   = {{"flat_seconds", flat.build.seconds}, {"flat_bytes", flat.build.bytes}};
-  m["mean_ao_flat"]            = flat.totals.meanAo();
-  m["primary_mrays_two_level"] = r.primaryMraysTwoLevel();
-  m["ao_mrays_two_level"]      = r.aoMraysTwoLevel();
-  m["mean_ao_two_level"]       = r.twoLevel.meanAo();
-  clusterFields(m, r);
+  m["ao_mrays_flat"]                  = t.aoMraysFlat.empty() ? flat.totals.aoMrays() : spreadOf(t.aoMraysFlat).median;
+  m["build"]                          = {{"flat_seconds", flat.build.seconds}, {"flat_bytes", flat.build.bytes}};
+  m["mean_ao_flat"]                   = flat.totals.meanAo();
+  m["flat_nodes_per_primary_ray"]     = perRayOf(flat.primaryCost.nodes, flat.primaryCost);
+  m["flat_triangles_per_primary_ray"] = perRayOf(flat.primaryCost.triangles, flat.primaryCost);
+  m["flat_nodes_per_ao_ray"]          = perRayOf(flat.aoCost.nodes, flat.aoCost);
+  m["flat_triangles_per_ao_ray"]      = perRayOf(flat.aoCost.triangles, flat.aoCost);
+  m["primary_mrays_two_level"]        = r.primaryMraysTwoLevel();
+  m["ao_mrays_two_level"]             = r.aoMraysTwoLevel();
+  m["mean_ao_two_level"]              = r.twoLevel.meanAo();
+  clusterFields(m, r, flat);
   if(!t.primaryRatio.empty())
   {
     m["repeats"] = t.primaryRatio.size();

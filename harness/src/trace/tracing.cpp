@@ -420,6 +420,64 @@ FlatView flatView(const FlatStructure& flat, const TriangleMesh& mesh, const Cam
   return view;
 }
 
+namespace {
+
+// Every exactly counted ray of a view, from the flat hits, in parallel over
+// tiles: count(pixel, isAo, ray) with ray.hitBox the mesh triangle the ray
+// ends on (kNoBox for a miss). The one place that decides each ray's
+// segment for the pierced and the traversal counts.
+template <class Count>
+void forEachExactRay(const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds, const TraceSettings& s,
+                     Count&& count)
+{
+  const float      diagonal = bounds.diagonal();
+  const CameraRays rays(view.camera, s.width, s.height);
+  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
+    const uint32_t pixel = y * s.width + x;
+    const Hit&     hit   = flatHits.hits[pixel];
+    float          d[3];
+    rays.direction(x, y, d);
+    if(hit.triangle == kNoHit)
+    {
+      count(pixel, false, rayCount(rays.origin(), d, 0.0f, kHuge, kNoBox, diagonal));
+      return;
+    }
+    const HitFrame& frame = view.frames[pixel];
+    count(pixel, false, rayCount(rays.origin(), d, 0.0f, frame.t, hit.triangle, diagonal));
+    forEachAoRay(frame.point, frame.normal, view.index, pixel, bounds, s,
+                 [&](uint32_t k, const float o[3], const float a[3], float tnear, float) {
+                   const RayEnd& e = view.aoEnds[size_t(pixel) * s.aoSamples + k];
+                   count(pixel, true, rayCount(o, a, tnear, e.t, e.triangle, diagonal));
+                 });
+  });
+}
+
+uint64_t aoRaysOf(const PrimaryFrame& flatHits, const TraceSettings& s)
+{
+  uint64_t rays = 0;
+  for(const Hit& h : flatHits.hits)
+    rays += h.triangle != kNoHit ? s.aoSamples : 0;
+  return rays;
+}
+
+// Per-pixel counts summed in pixel order: the same total whatever the tiles.
+template <class RayCost>
+ViewCost viewCost(const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds, const TraceSettings& s,
+                  RayCost&& rayCost)
+{
+  const size_t                 pixels = size_t(s.width) * s.height;
+  std::vector<TraversalCounts> primary(pixels), ao(pixels);
+  forEachExactRay(flatHits, view, bounds, s, [&](uint32_t pixel, bool isAo, const RayCount& ray) {
+    (isAo ? ao : primary)[pixel].add(rayCost(ray));
+  });
+  ViewCost cost;
+  for(size_t p = 0; p < pixels; ++p)
+    cost.primary.add(primary[p]), cost.ao.add(ao[p]);
+  return cost;
+}
+
+}  // namespace
+
 PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_t>& clusterOfTriangle,
                          const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds,
                          const TraceSettings& s)
@@ -428,30 +486,24 @@ PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_
   const size_t pixels = size_t(s.width) * s.height;
   out.primary.assign(pixels, 0);
   out.ao.assign(pixels, 0);
-  const float      diagonal = bounds.diagonal();
-  const CameraRays rays(view.camera, s.width, s.height);
-  auto             boxOf = [&](uint32_t triangle) { return triangle == kNoHit ? kNoBox : clusterOfTriangle[triangle]; };
-  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-    const uint32_t pixel = y * s.width + x;
-    const Hit&     hit   = flatHits.hits[pixel];
-    float          d[3];
-    rays.direction(x, y, d);
-    if(hit.triangle == kNoHit)
-    {
-      out.primary[pixel] = boxes.count(rayCount(rays.origin(), d, 0.0f, kHuge, kNoBox, diagonal));
-      return;
-    }
-    const HitFrame& frame = view.frames[pixel];
-    out.primary[pixel]    = boxes.count(rayCount(rays.origin(), d, 0.0f, frame.t, boxOf(hit.triangle), diagonal));
-    forEachAoRay(frame.point, frame.normal, view.index, pixel, bounds, s,
-                 [&](uint32_t k, const float o[3], const float a[3], float tnear, float) {
-                   const RayEnd& e = view.aoEnds[size_t(pixel) * s.aoSamples + k];
-                   out.ao[pixel] += boxes.count(rayCount(o, a, tnear, e.t, boxOf(e.triangle), diagonal));
-                 });
+  forEachExactRay(flatHits, view, bounds, s, [&](uint32_t pixel, bool isAo, RayCount ray) {
+    ray.hitBox = ray.hitBox == kNoBox ? kNoBox : clusterOfTriangle[ray.hitBox];
+    (isAo ? out.ao : out.primary)[pixel] += boxes.count(ray);
   });
-  for(const Hit& h : flatHits.hits)
-    out.aoRays += h.triangle != kNoHit ? s.aoSamples : 0;
+  out.aoRays = aoRaysOf(flatHits, s);
   return out;
+}
+
+ViewCost countFlatCost(const ReferenceBvh& flat, const PrimaryFrame& flatHits, const FlatView& view,
+                       const Bounds& bounds, const TraceSettings& s)
+{
+  return viewCost(flatHits, view, bounds, s, [&](const RayCount& ray) { return flatRayCost(flat, ray); });
+}
+
+ViewCost countTwoLevelCost(const TwoLevelReference& reference, const PrimaryFrame& flatHits, const FlatView& view,
+                           const Bounds& bounds, const TraceSettings& s)
+{
+  return viewCost(flatHits, view, bounds, s, [&](const RayCount& ray) { return twoLevelRayCost(reference, ray); });
 }
 
 Agreement compareHits(const PrimaryFrame& reference, const PrimaryFrame& other)

@@ -4,6 +4,7 @@
 
 #include "scene/mesh.hpp"
 #include "trace/trace_results.hpp"
+#include "trace/traversal_cost.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -152,6 +153,18 @@ struct PiercedView
 PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_t>& clusterOfTriangle,
                          const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds,
                          const TraceSettings& settings);
+
+// The exact traversal cost of each ray (traversal_cost.hpp), the rays chosen
+// as countPierced chooses them, summed over the view's primary rays and over
+// its AO rays. Deterministic on every machine and thread count.
+struct ViewCost
+{
+  TraversalCounts primary, ao;
+};
+ViewCost countFlatCost(const ReferenceBvh& flat, const PrimaryFrame& flatHits, const FlatView& view,
+                       const Bounds& bounds, const TraceSettings& settings);
+ViewCost countTwoLevelCost(const TwoLevelReference& reference, const PrimaryFrame& flatHits, const FlatView& view,
+                           const Bounds& bounds, const TraceSettings& settings);
 
 // Hits agree when both miss, or both hit at distances within a relative
 // 1e-4; a different triangle at the same distance is a tie (shared edge or

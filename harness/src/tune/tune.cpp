@@ -87,8 +87,8 @@ public:
       const MeasuredScene& scene  = m_scenes[s];
       const MethodResult   result = measureMethod(m_device, scene.prepared, scene.flat, *findMethod(method), run);
       m_sink(scene.prepared.loaded.name, result, scene.flat.figures);
-      figures.push_back(
-          {objectiveValue(result, m_options.objective), result.clusters->metrics.basic.clusterCount, result.aoRatio()});
+      figures.push_back({objectiveValue(result, scene.flat.figures, m_options.objective),
+                         result.clusters->metrics.basic.clusterCount, result.aoRatio()});
     }
     return figures;
   }

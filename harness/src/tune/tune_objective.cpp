@@ -26,14 +26,14 @@ bool isObjective(const std::string& name)
   return m != nullptr && m->objective;
 }
 
-double objectiveValue(const MethodResult& result, const std::string& name)
+double objectiveValue(const MethodResult& result, const FlatFigures& flat, const std::string& name)
 {
   if(!result.clusters)
     throw std::runtime_error("--objective " + name + ": " + result.method + " has no clusters to measure");
   if(!isObjective(name))
     throw std::runtime_error("unknown --objective '" + name + "' (" + objectiveNames() + ")");
   // The value run.json records for it: the report's field, not a copy here.
-  const nlohmann::json record = methodRecordJson(result, FlatFigures{});
+  const nlohmann::json record = methodRecordJson(result, flat);
   return record.at(name).get<double>();
 }
 

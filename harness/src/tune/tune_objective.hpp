@@ -21,6 +21,6 @@ bool        isObjective(const std::string& name);
 
 // The metric `name` of a clustered result (lower is better for all).
 // Throws std::runtime_error for flat (no clusters) or an unknown name.
-double objectiveValue(const MethodResult& result, const std::string& name);
+double objectiveValue(const MethodResult& result, const FlatFigures& flat, const std::string& name);
 
 }  // namespace clusterlab::tune

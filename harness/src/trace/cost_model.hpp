@@ -1,0 +1,60 @@
+// The modelled traversal cost: what an ideal traversal of the reference BVHs
+// (reference_bvh.hpp) enters and tests, weighted per test. Pure functions,
+// so that the arithmetic can be checked by hand.
+//
+// Two-level:   cost = node * (topNodes + nodes) + instance * instances + triangle * triangles
+//              (top-level boxes entered, instance leaves included; every
+//              entered cluster's bottom-level nodes and triangles)
+// Flat:        cost = node * nodes + triangle * triangles
+//
+// cost_ratio = two-level cost / flat cost, summed over the rays of a kind:
+// above 1 the clustering costs more than the flat BVH (it predicts the
+// inverse of the measured throughput ratio).
+//
+// The default weights are fixed constants, never fitted on the machine at
+// hand, so that the gate and tune give the same answer on every CPU. A node
+// and a triangle test cost alike (the convention of Embree's own SAH builder,
+// travCost = intCost = 1); entering an instance costs two node tests (the
+// ray's transform into the instance and the push of its context).
+// `clusterlab calibrate` fits them to this machine's timings and prints how
+// well the model explains them.
+#pragma once
+
+#include <cstdint>
+
+namespace clusterlab {
+
+struct TraversalCounts
+{
+  uint64_t topNodes  = 0;  // two-level: top-level boxes entered; flat: 0
+  uint64_t instances = 0;  // two-level: clusters entered; flat: 0
+  uint64_t nodes     = 0;  // bottom-level nodes entered (flat: the flat BVH's)
+  uint64_t triangles = 0;  // triangles tested
+  uint64_t rays      = 0;
+
+  void add(const TraversalCounts& o)
+  {
+    topNodes += o.topNodes, instances += o.instances, nodes += o.nodes, triangles += o.triangles, rays += o.rays;
+  }
+};
+
+struct CostWeights
+{
+  double node = 1.0, instance = 2.0, triangle = 1.0;
+};
+inline constexpr CostWeights kDefaultCostWeights{};
+
+inline double modelledCost(const TraversalCounts& c, const CostWeights& w = kDefaultCostWeights)
+{
+  return w.node * double(c.topNodes + c.nodes) + w.instance * double(c.instances) + w.triangle * double(c.triangles);
+}
+
+// Two-level over flat; 0 when flat costs nothing (no rays).
+inline double costRatio(const TraversalCounts& twoLevel, const TraversalCounts& flat,
+                        const CostWeights& w = kDefaultCostWeights)
+{
+  const double f = modelledCost(flat, w);
+  return f > 0.0 ? modelledCost(twoLevel, w) / f : 0.0;
+}
+
+}  // namespace clusterlab
