@@ -4,7 +4,7 @@
 
 # Small enough that all cases take well under a minute on 2 cores; the
 # deterministic figures do not depend on --threads (results/README.md).
-REFERENCE_FLAGS=(--triangles 20000 --width 96 --height 72 --views 2 --ao-samples 2)
+REFERENCE_FLAGS=(--triangles 20000 --width 96 --height 72 --views 2 --ao-samples 2 --repeat 1)
 REFERENCE_METHODS=clusterlib,morton,meshopt
 REFERENCE_THREADS=2
 REFERENCE_BUILTIN=(terrain city foliage spheres)
