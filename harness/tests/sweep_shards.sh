@@ -2,7 +2,8 @@
 # ctest: a sweep in 3 shards run through GNU parallel and merged is the
 # unsharded sweep, record by record (timing fields aside); merge refuses a
 # missing shard, a duplicated one, shards of two grids, an incomplete shard
-# and a damaged record; a merged sweep is gate-comparable (compare exits 0)
+# and a damaged record; warns of shards measured in different environments
+# and correlates them apart; a merged sweep is gate-comparable (compare exits 0)
 # and `sweep --resume` on it measures nothing and makes the sheets.
 #   sweep_shards.sh CLUSTERLAB WORKDIR
 set -uo pipefail
@@ -52,6 +53,16 @@ cp -r shards/1 incomplete && sed -i '$d' incomplete/points.jsonl
 refuse "is incomplete" shards/0 incomplete shards/2
 cp -r shards/1 damaged && sed -i '1s/"method"/"methxd"/' damaged/points.jsonl
 refuse "damaged record" shards/0 damaged shards/2
+
+# Shards measured on different machines: merge warns, tags each point with
+# its environment and correlates them apart.
+cp -r shards/1 elsewhere && jq '.environment.cpu = "Another CPU"' shards/1/sweep.json > elsewhere/sweep.json
+"$clusterlab" merge shards/0 elsewhere shards/2 --out mixed > mixed.txt || fail "merge of mixed environments failed"
+grep -q "measured in 2 environments" mixed.txt || fail "merge did not warn of mixed environments: $(head -3 mixed.txt)"
+[ "$(jq -r 'select(.environment_key | startswith("Another CPU")) | .scene' mixed/points.jsonl | wc -l)" -gt 0 ] \
+  || fail "no point records its environment"
+[ "$(jq '[.correlation[] | select(.environment)] | length' mixed/sweep.json)" -gt 1 ] \
+  || fail "the correlations are not per environment"
 
 # The merged folder is the unsharded sweep's: --resume finds every point and makes the sheets.
 "$clusterlab" sweep "${grid[@]}" --resume --out merged > resumed.txt || fail "sweep --resume on the merged folder failed"

@@ -3,6 +3,7 @@
 // (measuring, shards through GNU parallel, merge, kill and resume) is tested
 // by sweep_shards.sh and sweep_resume.sh.
 #include "base/rank_correlation.hpp"
+#include "base/spread.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_points.hpp"
 #include "sweep/sweep_sheet.hpp"
@@ -166,18 +167,97 @@ json record(const std::string& scene, float underfill, float overlap, double met
           {"ao_mrays_two_level", 0.0}};
 }
 
-TEST(SweepSummary, CorrelatesEachMetricWithTheTimeRatio)
+TEST(RankCorrelation, PermutationPIsExactUpToEightPoints)
 {
-  // Time ratio = 10 / two-level Mrays: 1, 2, 4 and 5 for sa_ratio 1, 2, 3, 4.
-  const std::vector<json> records{record("a", 0, 0, 1, 10), record("a", 0, 1, 2, 5), record("a", 1, 0, 3, 2.5),
-                                  record("a", 1, 1, 4, 2), record("b", 0, 0, 1, 1)};
-  const json              summary = correlationSummary(records);
+  const std::vector<double> x{1, 2, 3, 4, 5, 6, 7, 8};
+  // rho 1: only the same and the reversed of the 8! = 40320 orderings reach |rho| = 1.
+  EXPECT_DOUBLE_EQ(*spearmanPermutationP(x, x), 2.0 / 40320.0);
+  // Two neighbours swapped: sum d^2 = 2, rho = 1 - 6 * 2 / (8 * 63) = 0.97619. As
+  // far from 0 are the identity and the 7 single neighbour swaps, and their 8
+  // reversals: p = 16 / 40320.
+  const std::vector<double> swapped{1, 2, 3, 4, 5, 6, 8, 7};
+  EXPECT_NEAR(*spearman(x, swapped), 1.0 - 12.0 / 504.0, 1e-12);
+  EXPECT_DOUBLE_EQ(*spearmanPermutationP(x, swapped), 16.0 / 40320.0);
+  // rho 0 (sum d^2 = n (n^2 - 1) / 6 = 84): every ordering is as far from 0.
+  const std::vector<double> none{1, 4, 6, 7, 8, 5, 3, 2};
+  ASSERT_NEAR(*spearman(x, none), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(*spearmanPermutationP(x, none), 1.0);
+  // Ten points: 20,000 seeded shuffles and the observed ordering; a perfect
+  // order is met by chance with probability 2 / 10!, so p is 1 / 20001.
+  const std::vector<double> ten{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  EXPECT_DOUBLE_EQ(*spearmanPermutationP(ten, ten), 1.0 / 20001.0);
+  EXPECT_FALSE(spearmanPermutationP({1, 2, 3}, {4, 4, 4}));
+  // Noise ceilings by Spearman-Brown: sqrt(2r / (1 + r)).
+  EXPECT_DOUBLE_EQ(noiseCeiling(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(noiseCeiling(0.5), std::sqrt(2.0 / 3.0));
+  EXPECT_DOUBLE_EQ(noiseCeiling(-0.2), 0.0);
+}
+
+// A clusterlib point whose primary throughput ratio repeats as `samples`
+// (the median is the reported ratio), its metric `metric`.
+json repeatedPoint(const std::string& method, double metric, const std::vector<double>& samples,
+                   const std::string& environment = "")
+{
+  json r{{"scene", "a"},
+         {"method", method},
+         {"cluster_count", 10},
+         {"sa_ratio", metric},
+         {"config", json::object()},
+         {"primary_ratio", spreadOf(samples).median},
+         {"ao_ratio", nullptr},
+         {"spread", {{"primary_ratio", {{"samples", samples}}}}}};
+  if(!environment.empty())
+    r["environment_key"] = environment;
+  return r;
+}
+
+TEST(SweepSummary, CorrelatesPerMethodWithPAndTheNoiseCeiling)
+{
+  // Eight clusterlib points: the time ratio (1 / throughput ratio) rises with
+  // sa_ratio, and both halves of the repeats order the points alike.
+  std::vector<json> records;
+  for(int k = 0; k < 8; ++k)
+  {
+    const double ratio = 1.0 / (1.0 + k);  // time ratio 1 + k
+    records.push_back(repeatedPoint("clusterlib", k, {ratio, ratio * 1.01, ratio * 0.99, ratio}));
+  }
+  records.push_back(repeatedPoint("morton", 3.0, {0.5, 0.5}));  // a baseline: one point, apart
+  const json summary = correlationSummary(records);
   ASSERT_EQ(summary.size(), 2u);
-  EXPECT_EQ(summary[0]["points"], 4);
-  EXPECT_NEAR(summary[0]["metrics"]["sa_ratio"]["primary_time_ratio"].get<double>(), 1.0, 1e-12);
-  EXPECT_TRUE(summary[0]["metrics"]["sa_ratio"]["ao_time_ratio"].is_null());            // no AO rays
-  EXPECT_TRUE(summary[0]["metrics"]["overlap_ratio"]["primary_time_ratio"].is_null());  // absent
-  EXPECT_TRUE(summary[1]["metrics"]["sa_ratio"]["primary_time_ratio"].is_null());       // one point
+  const json& c = summary[0];
+  EXPECT_EQ(c["method"], "clusterlib");
+  EXPECT_EQ(c["points"], 8);
+  const json& sa = c["metrics"]["sa_ratio"]["primary_time_ratio"];
+  EXPECT_DOUBLE_EQ(sa["rho"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(sa["p"].get<double>(), 2.0 / 40320.0);
+  EXPECT_EQ(sa["n"], 8);
+  EXPECT_TRUE(c["metrics"]["sa_ratio"]["ao_time_ratio"].is_null());            // no AO ratio
+  EXPECT_TRUE(c["metrics"]["overlap_ratio"]["primary_time_ratio"].is_null());  // absent
+  EXPECT_DOUBLE_EQ(c["noise"]["primary_time_ratio"]["split_half_rho"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(c["noise"]["primary_time_ratio"]["ceiling"].get<double>(), 1.0);
+  // The baseline's one point: no table, and the reason.
+  EXPECT_EQ(summary[1]["method"], "morton");
+  EXPECT_FALSE(summary[1].contains("metrics"));
+  EXPECT_NE(correlationTable(summary).find("fewer than 8 points"), std::string::npos);
+
+  // Seven points are too few, however clear the order.
+  records.resize(7);
+  EXPECT_TRUE(correlationSummary(records)[0].contains("note"));
+}
+
+TEST(SweepSummary, ShardsOfDifferentEnvironmentsAreCorrelatedApart)
+{
+  std::vector<json> records;
+  for(int k = 0; k < 16; ++k)
+    records.push_back(repeatedPoint("clusterlib", k, {1.0 / (1.0 + k)}, k < 8 ? "cpu A avx2" : "cpu B sse4.2"));
+  const json summary = correlationSummary(records);
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0]["environment"], "cpu A avx2");
+  EXPECT_EQ(summary[1]["environment"], "cpu B sse4.2");
+  EXPECT_EQ(summary[0]["points"], 8);
+  // One repeat each: no split half, so the ceiling is unknown and says why.
+  EXPECT_TRUE(summary[0]["noise"]["primary_time_ratio"].is_null());
+  EXPECT_NE(correlationTable(summary).find("needs --repeat 2"), std::string::npos);
 }
 
 TEST(SweepSheet, CornersAndTheBestPoint)

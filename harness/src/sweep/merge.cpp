@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace clusterlab {
@@ -67,8 +68,19 @@ void checkShardSet(const std::vector<ShardFolder>& shards)
       throw std::runtime_error("shard " + shardName(i, first.count) + " is missing");
 }
 
-// The records of every shard by key, each checked against its slice.
-std::map<std::string, json> shardRecords(const std::vector<ShardFolder>& shards, const std::vector<SweepPoint>& grid)
+// Where a shard was measured, as far as its timings depend on it: the CPU
+// and the ISA Embree ran.
+std::string environmentKey(const ShardFolder& s)
+{
+  const json& e = s.sweep.contains("environment") ? s.sweep["environment"] : json::object();
+  return e.value("cpu", std::string("unknown CPU")) + " " + e.value("embree_isa", std::string("unknown ISA"));
+}
+
+// The records of every shard by key, each checked against its slice; each
+// tagged with its shard's environment key when `tag` (shards measured in
+// different environments, whose timings are correlated apart).
+std::map<std::string, json> shardRecords(const std::vector<ShardFolder>& shards, const std::vector<SweepPoint>& grid,
+                                         bool tag)
 {
   std::map<std::string, size_t> indexOf;
   for(const SweepPoint& p : grid)
@@ -89,6 +101,8 @@ std::map<std::string, json> shardRecords(const std::vector<ShardFolder>& shards,
                                  "twice: " +
                                  key + ")");
       records[key] = r;
+      if(tag)
+        records[key]["environment_key"] = environmentKey(s);
     }
     if(s.lines.records.size() != expected)
       throw std::runtime_error(s.folder + ": shard " + shardName(s.index, s.count) + " is incomplete (" +
@@ -121,7 +135,10 @@ std::string mergeSweeps(const std::vector<std::string>& folders, const std::stri
   checkShardSet(shards);
   const json&                       gridText = shards.front().sweep["grid"];
   const std::vector<SweepPoint>     grid     = expandGrid(listsFromGridJson(gridText));
-  const std::map<std::string, json> records  = shardRecords(shards, grid);
+  std::set<std::string>             environments;
+  for(const ShardFolder& s : shards)
+    environments.insert(environmentKey(s));
+  const std::map<std::string, json> records = shardRecords(shards, grid, environments.size() > 1);
 
   std::vector<json> ordered;
   for(const SweepPoint& p : grid)
@@ -166,6 +183,15 @@ std::string mergeSweeps(const std::vector<std::string>& folders, const std::stri
     std::error_code ec;
     fs::remove_all(temporary, ec);
     throw;
+  }
+  if(environments.size() > 1)
+  {
+    std::string list;
+    for(const std::string& e : environments)
+      list += (list.empty() ? "" : "; ") + e;
+    text << "merge: warning: the shards were measured in " << environments.size() << " environments (" << list
+         << "): their timings are not comparable, so the correlations are computed per environment and each point "
+            "records its environment_key\n";
   }
   text << "merge: " << shards.size() << " shards, " << ordered.size() << " points\n"
        << correlationTable(sweep["correlation"]);

@@ -1,6 +1,7 @@
 #include "sweep/sweep_summary.hpp"
 
 #include "base/rank_correlation.hpp"
+#include "base/spread.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,32 +12,78 @@ namespace {
 
 using nlohmann::json;
 
-// Two-level time per ray over flat's: the inverse of the throughput ratio.
-double timeRatio(const json& record, const char* flatKey, const char* twoLevelKey)
+// Two-level time per ray over flat's: the inverse of the throughput ratio
+// (the median of the repeats' ratios).
+double timeRatio(const json& record, const char* ratioKey)
 {
-  const double flat = metricOf(record, flatKey), twoLevel = metricOf(record, twoLevelKey);
-  return flat > 0 && twoLevel > 0 ? flat / twoLevel : std::nan("");
+  const double ratio = metricOf(record, ratioKey);
+  return ratio > 0 ? 1.0 / ratio : std::nan("");
 }
 
-// rho over the pairs where both are finite.
-json rho(const std::vector<double>& x, const std::vector<double>& y)
+// The pairs where both are finite.
+std::pair<std::vector<double>, std::vector<double>> finitePairs(const std::vector<double>& x,
+                                                                const std::vector<double>& y)
 {
   std::vector<double> a, b;
   for(size_t k = 0; k < x.size(); ++k)
     if(std::isfinite(x[k]) && std::isfinite(y[k]))
       a.push_back(x[k]), b.push_back(y[k]);
-  const std::optional<double> r = spearman(a, b);
-  return r ? json(*r) : json(nullptr);
+  return {a, b};
 }
 
-std::string cell(const json& value)
+// {rho, p, n} over the finite pairs, null below kMinCorrelationPoints or
+// when undefined (a constant side).
+json rhoWithP(const std::vector<double>& x, const std::vector<double>& y)
 {
-  char text[32];
-  if(value.is_number())
-    std::snprintf(text, sizeof(text), "%+.3f", value.get<double>());
-  else
-    std::snprintf(text, sizeof(text), "-");
-  return text;
+  const auto [a, b] = finitePairs(x, y);
+  if(a.size() < kMinCorrelationPoints)
+    return nullptr;
+  const std::optional<double> r = spearman(a, b), p = spearmanPermutationP(a, b);
+  return r && p ? json{{"rho", *r}, {"p", *p}, {"n", a.size()}} : json(nullptr);
+}
+
+// The two halves of a record's repeats (even and odd repeats), as time
+// ratios: their medians. NaN with fewer than two repeats.
+std::pair<double, double> halves(const json& record, const char* ratioKey)
+{
+  const double nan = std::nan("");
+  if(!record.contains("spread") || !record["spread"].contains(ratioKey))
+    return {nan, nan};
+  const json& samples = record["spread"][ratioKey]["samples"];
+  if(!samples.is_array() || samples.size() < 2)
+    return {nan, nan};
+  std::vector<double> even, odd;
+  for(size_t k = 0; k < samples.size(); ++k)
+    (k % 2 ? odd : even).push_back(samples[k].is_number() ? samples[k].get<double>() : nan);
+  const double e = spreadOf(even).median, o = spreadOf(odd).median;
+  return {e > 0 ? 1.0 / e : nan, o > 0 ? 1.0 / o : nan};
+}
+
+// The test-retest of a time ratio across the points: split-half rho and
+// the ceiling it puts on any correlation with it (rank_correlation.hpp).
+json noiseOf(const std::vector<const json*>& points, const char* ratioKey)
+{
+  std::vector<double> first, second;
+  for(const json* r : points)
+  {
+    const auto [a, b] = halves(*r, ratioKey);
+    first.push_back(a), second.push_back(b);
+  }
+  const auto [a, b] = finitePairs(first, second);
+  if(a.size() < kMinCorrelationPoints)
+    return nullptr;
+  const std::optional<double> r = spearman(a, b);
+  return r ? json{{"split_half_rho", *r}, {"ceiling", noiseCeiling(*r)}, {"n", a.size()}} : json(nullptr);
+}
+
+// The groups correlations are computed within: one scene, one method, one
+// environment (a merged sweep's shards may have been measured on different
+// machines; merge tags their records).
+std::string groupKey(const json& r)
+{
+  return r["scene"].get<std::string>() + "\n" + r.value("method", std::string()) + "\n" +
+         (r.contains("environment_key") && r["environment_key"].is_string() ? r["environment_key"].get<std::string>()
+                                                                            : std::string());
 }
 
 }  // namespace
@@ -78,22 +125,33 @@ double metricOf(const json& record, const std::string& metric)
 
 json correlationSummary(const std::vector<json>& records)
 {
-  std::vector<std::string> scenes;
+  std::vector<std::string> groups;
   for(const json& r : records)
-    if(std::find(scenes.begin(), scenes.end(), r["scene"].get<std::string>()) == scenes.end())
-      scenes.push_back(r["scene"].get<std::string>());
+    if(r.contains("cluster_count") && r["cluster_count"].is_number() &&
+       std::find(groups.begin(), groups.end(), groupKey(r)) == groups.end())
+      groups.push_back(groupKey(r));
   json summary = json::array();
-  for(const std::string& scene : scenes)
+  for(const std::string& group : groups)
   {
     std::vector<const json*> points;
     for(const json& r : records)
-      if(r["scene"] == scene && r.contains("cluster_count") && r["cluster_count"].is_number())
+      if(r.contains("cluster_count") && r["cluster_count"].is_number() && groupKey(r) == group)
         points.push_back(&r);
+    const json& first = *points.front();
+    json entry{{"scene", first["scene"]}, {"method", first.value("method", std::string())}, {"points", points.size()}};
+    if(first.contains("environment_key"))
+      entry["environment"] = first["environment_key"];
+    if(points.size() < kMinCorrelationPoints)
+    {
+      entry["note"] = "fewer than " + std::to_string(kMinCorrelationPoints) + " points: no correlation";
+      summary.push_back(entry);
+      continue;
+    }
     std::vector<double> primary, ao;
     for(const json* r : points)
     {
-      primary.push_back(timeRatio(*r, "primary_mrays_flat", "primary_mrays_two_level"));
-      ao.push_back(timeRatio(*r, "ao_mrays_flat", "ao_mrays_two_level"));
+      primary.push_back(timeRatio(*r, "primary_ratio"));
+      ao.push_back(timeRatio(*r, "ao_ratio"));
     }
     json metrics = json::object();
     for(const MetricInfo* m : sweepMetrics())
@@ -103,29 +161,68 @@ json correlationSummary(const std::vector<json>& records)
       std::vector<double> values;
       for(const json* r : points)
         values.push_back(metricOf(*r, m->name));
-      metrics[m->name] = {{"primary_time_ratio", rho(values, primary)}, {"ao_time_ratio", rho(values, ao)}};
+      metrics[m->name] = {{"primary_time_ratio", rhoWithP(values, primary)}, {"ao_time_ratio", rhoWithP(values, ao)}};
     }
-    summary.push_back({{"scene", scene}, {"points", points.size()}, {"metrics", metrics}});
+    entry["noise"]   = {{"primary_time_ratio", noiseOf(points, "primary_ratio")},
+                        {"ao_time_ratio", noiseOf(points, "ao_ratio")}};
+    entry["metrics"] = metrics;
+    summary.push_back(entry);
   }
   return summary;
 }
 
+namespace {
+
+std::string rhoCell(const json& value)
+{
+  char text[48];
+  if(value.is_object())
+    std::snprintf(text, sizeof(text), "%+.3f (p %.3f)", value["rho"].get<double>(), value["p"].get<double>());
+  else
+    std::snprintf(text, sizeof(text), "-");
+  return text;
+}
+
+std::string noiseText(const json& noise)
+{
+  char text[96];
+  if(!noise.is_object())
+    return "unknown (needs --repeat 2 or more)";
+  std::snprintf(text, sizeof(text), "split-half rho %+.3f, ceiling %.3f", noise["split_half_rho"].get<double>(),
+                noise["ceiling"].get<double>());
+  return text;
+}
+
+}  // namespace
+
 std::string correlationTable(const json& summary)
 {
   std::string table;
-  char        line[256];
-  for(const json& scene : summary)
+  char        line[320];
+  for(const json& g : summary)
   {
-    std::snprintf(line, sizeof(line),
-                  "rank correlation (Spearman) with the two-level/flat time ratio, %s, %zu points:\n  %-24s %8s %8s\n",
-                  scene["scene"].get<std::string>().c_str(), scene["points"].get<size_t>(), "metric", "primary", "AO");
-    table += line;
-    for(auto it = scene["metrics"].begin(); it != scene["metrics"].end(); ++it)
+    const std::string where = g["scene"].get<std::string>() + ", " + g["method"].get<std::string>() +
+                              (g.contains("environment") ? ", " + g["environment"].get<std::string>() : "");
+    if(g.contains("note"))
     {
-      std::snprintf(line, sizeof(line), "  %-24s %8s %8s\n", it.key().c_str(),
-                    cell(it.value()["primary_time_ratio"]).c_str(), cell(it.value()["ao_time_ratio"]).c_str());
+      std::snprintf(line, sizeof(line), "rank correlation, %s, %zu point(s): none printed (%s)\n", where.c_str(),
+                    g["points"].get<size_t>(), g["note"].get<std::string>().c_str());
+      table += line;
+      continue;
+    }
+    std::snprintf(line, sizeof(line),
+                  "rank correlation (Spearman, permutation p) with the median two-level/flat time ratio, %s, "
+                  "%zu points:\n  %-36s %18s %18s\n",
+                  where.c_str(), g["points"].get<size_t>(), "metric", "primary", "AO");
+    table += line;
+    for(auto it = g["metrics"].begin(); it != g["metrics"].end(); ++it)
+    {
+      std::snprintf(line, sizeof(line), "  %-36s %18s %18s\n", it.key().c_str(),
+                    rhoCell(it.value()["primary_time_ratio"]).c_str(), rhoCell(it.value()["ao_time_ratio"]).c_str());
       table += line;
     }
+    table += "  noise: primary " + noiseText(g["noise"]["primary_time_ratio"]) + "; AO " +
+             noiseText(g["noise"]["ao_time_ratio"]) + "\n";
   }
   return table;
 }
