@@ -89,7 +89,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
     # sweep/, tune/, compare/: the commands' work, without the command line
     src/sweep/sweep.cpp src/sweep/sweep_folder.cpp src/sweep/sweep_grid.cpp src/sweep/sweep_points.cpp
     src/sweep/sweep_sheet.cpp src/sweep/sweep_summary.cpp src/sweep/merge.cpp
-    src/tune/tune.cpp src/tune/tune_objective.cpp src/tune/tune_report.cpp
+    src/tune/tune.cpp src/tune/tune_objective.cpp src/tune/verification.cpp src/tune/tune_report.cpp
     src/compare/compare.cpp src/compare/comparison.cpp src/compare/compare_input.cpp src/compare/compare_metrics.cpp src/compare/compare_report.cpp)
   add_library(clusterlab_harness STATIC ${CLUSTERLAB_HARNESS_SOURCES})
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json

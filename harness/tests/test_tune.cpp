@@ -8,6 +8,7 @@
 #include "tune/tune.hpp"
 #include "tune/tune_report.hpp"
 #include "tune/tune_search.hpp"
+#include "tune/verification.hpp"
 
 #include <gtest/gtest.h>
 #include <nvcluster/nvcluster.h>
@@ -229,8 +230,8 @@ TEST(Tune, RealSceneNeverWorseThanItsCoarseGrid)
       });
   ASSERT_FALSE(outcome.points.empty());
   EXPECT_LE(outcome.points.size(), 24u);
-  EXPECT_EQ(sunk, outcome.points.size() + 2);  // and morton and index
-  EXPECT_EQ(lastMethod, "index");
+  EXPECT_EQ(sunk, outcome.points.size() + 3);  // and morton, index and meshopt; never the verification's rounds
+  EXPECT_EQ(lastMethod, "meshopt");
   EXPECT_DOUBLE_EQ(outcome.points[0].evaluation.value, 1.0);
   EXPECT_FLOAT_EQ(outcome.points[0].settings.underfill, 0.1f);
   EXPECT_FLOAT_EQ(outcome.points[0].settings.overlap, 0.1f);
@@ -265,4 +266,40 @@ TEST(SweepPlots, FindsTheScriptAndFailsSoftly)
   const std::string said = drawSweepPlots("/no/such/folder", "pierced_per_ao_ray");
   EXPECT_EQ(said.rfind("pictures skipped: ", 0), 0u) << said;
   EXPECT_EQ(said.find('\n'), std::string::npos) << said;
+}
+
+// The verification's rule (tune/verification.hpp) on synthetic timings.
+TEST(TuneVerification, TheSignTestDecides)
+{
+  using namespace clusterlab::tune;
+  // Binomial tails, by hand: 5-0: 2 * 1/32; 4-1: 2 * (1 + 5)/32; 3-2: capped at 1;
+  // 8-2: 2 * (1 + 10 + 45)/1024.
+  EXPECT_DOUBLE_EQ(signTestP(5, 0), 0.0625);
+  EXPECT_DOUBLE_EQ(signTestP(1, 4), 0.375);
+  EXPECT_DOUBLE_EQ(signTestP(3, 2), 1.0);
+  EXPECT_DOUBLE_EQ(signTestP(8, 2), 112.0 / 1024.0);
+  EXPECT_DOUBLE_EQ(signTestP(0, 0), 1.0);
+
+  const std::vector<double> base{0.70, 0.71, 0.69, 0.70, 0.72};
+  const Verdict             faster = verdictOf(base, {0.80, 0.79, 0.82, 0.78, 0.81});
+  EXPECT_EQ(faster.wins, 5u);
+  EXPECT_EQ(faster.verdict, "faster");
+  const Verdict slower = verdictOf(base, {0.60, 0.61, 0.59, 0.62, 0.58});
+  EXPECT_EQ(slower.losses, 5u);
+  EXPECT_EQ(slower.verdict, "slower");
+  // Noise: 3 rounds better, 2 worse.
+  const Verdict noise = verdictOf(base, {0.71, 0.70, 0.70, 0.69, 0.73});
+  EXPECT_EQ(noise.wins, 3u);
+  EXPECT_EQ(noise.losses, 2u);
+  EXPECT_EQ(noise.verdict, "not distinguishable");
+  // 4-1 is not enough at 5 rounds, 9-1 is at 10 (p = 2 * 11/1024).
+  EXPECT_EQ(verdictOf(base, {0.80, 0.79, 0.82, 0.78, 0.70}).verdict, "not distinguishable");
+  std::vector<double> ten(10, 0.5), better(10, 0.6);
+  better[3]             = 0.4;
+  const Verdict nineOne = verdictOf(ten, better);
+  EXPECT_DOUBLE_EQ(nineOne.p, 22.0 / 1024.0);
+  EXPECT_EQ(nineOne.verdict, "faster");
+  const Verdict ties = verdictOf({0.5, 0.5}, {0.5, 0.5});
+  EXPECT_EQ(ties.ties, 2u);
+  EXPECT_EQ(ties.verdict, "not distinguishable");
 }

@@ -38,8 +38,9 @@ TuneCommand::TuneCommand(CLI::App& app)
   m_command
       ->add_option("--objective", o.objective,
                    "The deterministic metric to minimise: " + tune::objectiveNames() +
-                       ". The default, the exact pierced count, is the same on every CPU; visits_per_* are "
-                       "Embree's visits, which change with its ISA (4- or 8-wide BVHs)")
+                       ". The default, the modelled AO traversal cost of both levels (exact, the same on every CPU), "
+                       "counts bottom-level work, so more and emptier clusters do not win for free; pierced_per_* "
+                       "count the top level only; visits_per_* are Embree's visits, which change with its ISA")
       ->capture_default_str();
   m_command
       ->add_option("--budget", o.budget,
@@ -50,9 +51,22 @@ TuneCommand::TuneCommand(CLI::App& app)
                    "Points with more than R times the default config's clusters on a scene are not eligible "
                    "(0: no bound)")
       ->capture_default_str();
-  m_command->add_flag("--tune-sizes", o.tuneSizes,
-                      "Also tune max_size (coarse: half, given, twice; min_size keeps its ratio to it). The objectives "
-                      "count cluster boxes only, so smaller clusters look better: bound with --max-clusters-ratio");
+  m_command
+      ->add_option("--max-clustering-seconds-ratio", o.maxClusteringSecondsRatio,
+                   "Points whose clustering takes more than R times the default config's on a scene are not "
+                   "eligible (0: no bound; timing, so keep R well above 1)")
+      ->capture_default_str();
+  m_command
+      ->add_option("--verify-repeats", o.verifyRepeats,
+                   "Rounds that time the best against the default back to back at the end, with a sign-test "
+                   "verdict (faster, slower, not distinguishable; 0: no verification)" +
+                       rangeText(0u, tune::kMaxVerifyRepeats))
+      ->capture_default_str();
+  m_command->add_flag(
+      "--tune-sizes", o.tuneSizes,
+      "Also tune max_size (coarse: half, given, twice; min_size keeps its ratio to it). The pierced and "
+      "visit objectives count cluster boxes only, so smaller clusters look better with them: bound "
+      "with --max-clusters-ratio");
   addRunOptions(*m_command, o.run, m_text->run, OptionSet::tune);
   m_command->add_option("--out", m_text->out,
                         "Results folder (default: results/runs/tune-SCENE-TIME); if it exists, empty or a previous "

@@ -88,9 +88,27 @@ public:
       const MethodResult   result = measureMethod(m_device, scene.prepared, scene.flat, *findMethod(method), run);
       m_sink(scene.prepared.loaded.name, result, scene.flat.figures);
       figures.push_back({objectiveValue(result, scene.flat.figures, m_options.objective),
-                         result.clusters->metrics.basic.clusterCount, result.aoRatio()});
+                         result.clusters->metrics.basic.clusterCount, result.aoRatio(),
+                         result.clusters->clusteringSeconds});
     }
     return figures;
+  }
+
+  // Every scene at `settings`, timed once against flat and kept out of
+  // points.jsonl: the verification's rounds. {primary, AO} ratio per scene.
+  std::vector<std::pair<double, double>> timeOnce(const ClusterSettings& settings)
+  {
+    std::vector<std::pair<double, double>> ratios;
+    for(size_t s = 0; s < m_scenes.size(); ++s)
+    {
+      checkInterrupt();
+      RunOptions run = sceneRun(m_options, m_options.scenes[s], settings);
+      run.repeats    = 1;
+      const MethodResult result =
+          measureMethod(m_device, m_scenes[s].prepared, m_scenes[s].flat, *findMethod("clusterlib"), run);
+      ratios.emplace_back(result.primaryRatio(), result.aoRatio());
+    }
+    return ratios;
   }
 
 private:
@@ -102,7 +120,7 @@ private:
 
 // The score and feasibility of `figures` against the default config's.
 Evaluation evaluate(const std::vector<SceneFigures>& figures, const std::vector<SceneFigures>& defaults,
-                    double maxClustersRatio)
+                    double maxClustersRatio, double maxClusteringSecondsRatio)
 {
   std::vector<double> values, reference;
   bool                feasible = true;
@@ -112,8 +130,49 @@ Evaluation evaluate(const std::vector<SceneFigures>& figures, const std::vector<
     reference.push_back(defaults[s].objective);
     if(maxClustersRatio > 0 && double(figures[s].clusters) > maxClustersRatio * double(defaults[s].clusters))
       feasible = false;
+    if(maxClusteringSecondsRatio > 0 &&
+       figures[s].clusteringSeconds > maxClusteringSecondsRatio * defaults[s].clusteringSeconds)
+      feasible = false;
   }
   return {geometricMeanRatio(values, reference), feasible};
+}
+
+// The verification (verification.hpp): rounds of the default and the best
+// back to back, alternating which goes first.
+void verifyBest(const TuneOptions& options, Tuner& tuner, TuneOutcome& outcome)
+{
+  if(options.verifyRepeats == 0)
+  {
+    outcome.verifyNote = "not verified (--verify-repeats 0)";
+    return;
+  }
+  if(outcome.best == kNone || outcome.best == 0)
+  {
+    outcome.verifyNote =
+        outcome.best == 0 ? "the default config is the best: nothing to verify" : "no feasible best: nothing to verify";
+    return;
+  }
+  const ClusterSettings& defaults = outcome.points[0].settings;
+  const ClusterSettings& best     = outcome.points[outcome.best].settings;
+  outcome.verification.resize(outcome.sceneNames.size());
+  for(uint32_t r = 0; r < options.verifyRepeats; ++r)
+    for(const bool bestFirst : {r % 2 == 1, r % 2 == 0})
+    {
+      progress("verifying the best against the default, round " + std::to_string(r + 1) + "/" +
+               std::to_string(options.verifyRepeats) + (bestFirst ? ", best" : ", default"));
+      const auto ratios = tuner.timeOnce(bestFirst ? best : defaults);
+      for(size_t s = 0; s < ratios.size(); ++s)
+      {
+        TuneOutcome::SceneVerification& v = outcome.verification[s];
+        (bestFirst ? v.bestPrimary : v.defaultPrimary).push_back(ratios[s].first);
+        (bestFirst ? v.bestAo : v.defaultAo).push_back(ratios[s].second);
+      }
+    }
+  for(TuneOutcome::SceneVerification& v : outcome.verification)
+  {
+    v.primary = verdictOf(v.defaultPrimary, v.bestPrimary);
+    v.ao      = verdictOf(v.defaultAo, v.bestAo);
+  }
 }
 
 std::string describePoint(const std::vector<Knob>& knobs, const Point& point)
@@ -147,6 +206,11 @@ std::vector<std::string> validateTuneOptions(const TuneOptions& options)
                              std::to_string(options.budget) + ")");
   if(!(options.maxClustersRatio >= 0 && options.maxClustersRatio <= kMaxClustersRatio))
     throw std::runtime_error("--max-clusters-ratio must be 0 (no bound) to " + std::to_string(int(kMaxClustersRatio)));
+  if(!(options.maxClusteringSecondsRatio >= 0 && options.maxClusteringSecondsRatio <= kMaxClustersRatio))
+    throw std::runtime_error("--max-clustering-seconds-ratio must be 0 (no bound) to " +
+                             std::to_string(int(kMaxClustersRatio)));
+  if(options.verifyRepeats > kMaxVerifyRepeats)
+    throw std::runtime_error("--verify-repeats must be 0 (no verification) to " + std::to_string(kMaxVerifyRepeats));
   std::vector<std::string> warnings;
   for(const std::string& scene : options.scenes)
     for(std::string& w : validateOptions(sceneRun(options, scene, options.run.cluster)).warnings)
@@ -220,8 +284,8 @@ TuneOutcome tuneScenes(const TuneOptions& options, const PointSink& sink)
                                describePoint(outcome.knobs, point));
     p.scenes = tuner.measure(p.settings, "clusterlib");
     // The search tries the default config first: the reference of every score.
-    p.evaluation =
-        evaluate(p.scenes, outcome.points.empty() ? p.scenes : outcome.points[0].scenes, options.maxClustersRatio);
+    p.evaluation = evaluate(p.scenes, outcome.points.empty() ? p.scenes : outcome.points[0].scenes,
+                                              options.maxClustersRatio, options.maxClusteringSecondsRatio);
     outcome.points.push_back(p);
     return p.evaluation;
   };
@@ -233,13 +297,14 @@ TuneOutcome tuneScenes(const TuneOptions& options, const PointSink& sink)
   outcome.stopped              = search.stopped;
   const ClusterSettings& sizes = outcome.points[outcome.best == kNone ? 0 : outcome.best].settings;
   outcome.baselines.resize(outcome.sceneNames.size());
-  for(const char* method : {"morton", "index"})
+  for(const char* method : {"morton", "index", "meshopt"})
   {
     progress(std::string("baseline ") + method);
     const std::vector<SceneFigures> figures = tuner.measure(sizes, method);
     for(size_t s = 0; s < figures.size(); ++s)
       outcome.baselines[s].emplace_back(method, figures[s]);
   }
+  verifyBest(options, tuner, outcome);
   progressDone();
   return outcome;
 }

@@ -12,7 +12,7 @@ namespace clusterlab::tune {
 // The default objective: the exact count of cluster boxes an AO ray's
 // segment pierces. Unlike Embree's visits it does not depend on the CPU's
 // ISA (4- or 8-wide BVHs), so a tune gives the same answer on every machine.
-inline constexpr const char* kDefaultObjective = "pierced_per_ao_ray";
+inline constexpr const char* kDefaultObjective = "cost_ratio_ao";
 
 // "pierced_per_ao_ray, pierced_per_primary_ray, visits_per_ao_ray, ...": the
 // names --objective takes, for the help and the error.

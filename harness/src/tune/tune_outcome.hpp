@@ -5,6 +5,7 @@
 #include "measure/run_options.hpp"
 #include "tune/tune_objective.hpp"
 #include "tune/tune_search.hpp"
+#include "tune/verification.hpp"
 
 #include <cstdint>
 #include <string>
@@ -19,24 +20,28 @@ struct TuneOptions
   // default config; its scene, methods, underfill and overlap are not used.
   RunOptions               run;
   std::vector<std::string> scenes{"terrain"};
-  std::string              objective        = kDefaultObjective;
-  size_t                   budget           = 40;
-  double                   maxClustersRatio = 0.0;  // 0: no bound
-  bool                     tuneSizes        = false;
-  bool                     pictures         = true;
+  std::string              objective                 = kDefaultObjective;
+  size_t                   budget                    = 40;
+  double                   maxClustersRatio          = 0.0;                    // 0: no bound
+  double                   maxClusteringSecondsRatio = 0.0;                    // 0: no bound
+  uint32_t                 verifyRepeats             = kDefaultVerifyRepeats;  // 0: no verification
+  bool                     tuneSizes                 = false;
+  bool                     pictures                  = true;
 };
 
 // Accepted ranges of tune's own options.
-constexpr size_t kMaxBudget        = 10'000;
-constexpr double kMaxClustersRatio = 1000.0;
-constexpr size_t kMaxScenes        = 64;
+constexpr size_t   kMaxBudget        = 10'000;
+constexpr double   kMaxClustersRatio = 1000.0;
+constexpr uint32_t kMaxVerifyRepeats = 1000;
+constexpr size_t   kMaxScenes        = 64;
 
 // What one point measured on one scene.
 struct SceneFigures
 {
-  double   objective = 0.0;
-  uint32_t clusters  = 0;
-  double   aoRatio   = 0.0;  // AO rays, two-level over flat throughput (timing: not an objective)
+  double   objective         = 0.0;
+  uint32_t clusters          = 0;
+  double   aoRatio           = 0.0;  // AO rays, two-level over flat throughput (timing: not an objective)
+  double   clusteringSeconds = 0.0;
 };
 
 struct TunePoint
@@ -56,6 +61,15 @@ struct TuneOutcome
   std::string              stopped;
   // Per scene, morton and index at the best point's max size.
   std::vector<std::vector<std::pair<std::string, SceneFigures>>> baselines;
+  // Per scene, the best against the default in measured time
+  // (verification.hpp); empty when not verified (and `verifyNote` says why).
+  struct SceneVerification
+  {
+    std::vector<double> defaultPrimary, bestPrimary, defaultAo, bestAo;  // throughput ratios per round
+    Verdict             primary, ao;
+  };
+  std::vector<SceneVerification> verification;
+  std::string                    verifyNote;
 };
 
 }  // namespace clusterlab::tune

@@ -52,8 +52,10 @@ json figuresJson(const std::vector<std::string>& names, const std::vector<SceneF
 {
   json scenes = json::object();
   for(size_t s = 0; s < figures.size(); ++s)
-    scenes[names[s]] = {
-        {"objective", figures[s].objective}, {"cluster_count", figures[s].clusters}, {"ao_ratio", figures[s].aoRatio}};
+    scenes[names[s]] = {{"objective", figures[s].objective},
+                        {"cluster_count", figures[s].clusters},
+                        {"ao_ratio", figures[s].aoRatio},
+                        {"clustering_seconds", figures[s].clusteringSeconds}};
   return scenes;
 }
 
@@ -79,27 +81,96 @@ json knobsJson(const std::vector<Knob>& knobs)
   return list;
 }
 
-// The table of the default, the best and the baselines per scene.
+// The table of the default, the best and the baselines per scene: the
+// objective, then what the best costs (clusters, clustering seconds) and the
+// measured AO ratio.
 std::string sceneTable(const TuneOutcome& outcome, const TunePoint& best)
 {
   const TunePoint& start = outcome.points[0];
   char             line[512];
-  std::snprintf(line, sizeof(line), "%-22s %10s %10s %9s %10s %10s %9s %15s %15s\n", "scene", "default", "best",
-                "best/def", "morton", "index", "best/mort", "clusters", "AO 2L/flat");
+  std::snprintf(line, sizeof(line), "%-22s %9s %9s %9s %9s %9s %9s %9s %13s %15s %13s\n", "scene", "default", "best",
+                "best/def", "morton", "index", "meshopt", "best/mort", "clusters", "clustering s", "AO 2L/flat");
   std::string table = line;
   for(size_t s = 0; s < outcome.sceneNames.size(); ++s)
   {
     const SceneFigures &d = start.scenes[s], &b = best.scenes[s];
-    const SceneFigures &morton = outcome.baselines[s][0].second, &index = outcome.baselines[s][1].second;
-    const std::string   clusters = std::to_string(d.clusters) + "->" + std::to_string(b.clusters);
-    const std::string   ao       = number(d.aoRatio).substr(0, 5) + "->" + number(b.aoRatio).substr(0, 5);
-    std::snprintf(line, sizeof(line), "%-22s %10.4f %10.4f %9.4f %10.4f %10.4f %9.4f %15s %15s\n",
-                  outcome.sceneNames[s].c_str(), d.objective, b.objective, b.objective / d.objective, morton.objective,
-                  index.objective, morton.objective > 0 ? b.objective / morton.objective : 0.0, clusters.c_str(),
-                  ao.c_str());
+    const auto          baseline = [&](const char* name) {
+      for(const auto& [method, figures] : outcome.baselines[s])
+        if(method == name)
+          return figures.objective;
+      return 0.0;
+    };
+    const double      morton   = baseline("morton");
+    const std::string clusters = std::to_string(d.clusters) + "->" + std::to_string(b.clusters);
+    char              seconds[64];
+    std::snprintf(seconds, sizeof(seconds), "%.3g->%.3g", d.clusteringSeconds, b.clusteringSeconds);
+    const std::string ao = number(d.aoRatio).substr(0, 5) + "->" + number(b.aoRatio).substr(0, 5);
+    std::snprintf(line, sizeof(line), "%-22s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %13s %15s %13s\n",
+                  outcome.sceneNames[s].c_str(), d.objective, b.objective, b.objective / d.objective, morton,
+                  baseline("index"), baseline("meshopt"), morton > 0 ? b.objective / morton : 0.0, clusters.c_str(),
+                  seconds, ao.c_str());
     table += line;
   }
   return table;
+}
+
+std::string spreadText(const std::vector<double>& samples)
+{
+  const Spread s = spreadOf(samples);
+  char         text[96];
+  std::snprintf(text, sizeof(text), "%.3f (%.3f-%.3f)", s.median, s.min, s.max);
+  return text;
+}
+
+// The verification's lines: per scene the median ratios with their ranges
+// and the verdicts.
+std::string verificationText(const TuneOptions& options, const TuneOutcome& outcome)
+{
+  if(outcome.verification.empty())
+    return "verification: " + outcome.verifyNote + "\n";
+  std::string text = "verification: " + std::to_string(options.verifyRepeats) +
+                     " rounds of default and best back to back; two-level/flat throughput, median (range); sign test, "
+                     "verdict at p < 0.1\n";
+  for(size_t s = 0; s < outcome.verification.size(); ++s)
+  {
+    const TuneOutcome::SceneVerification& v = outcome.verification[s];
+    char                                  line[512];
+    std::snprintf(line, sizeof(line), "  %s: primary %s -> %s, %u-%u, p %.3f: %s; AO %s -> %s, %u-%u, p %.3f: %s\n",
+                  outcome.sceneNames[s].c_str(), spreadText(v.defaultPrimary).c_str(),
+                  spreadText(v.bestPrimary).c_str(), v.primary.wins, v.primary.losses, v.primary.p,
+                  v.primary.verdict.c_str(), spreadText(v.defaultAo).c_str(), spreadText(v.bestAo).c_str(), v.ao.wins,
+                  v.ao.losses, v.ao.p, v.ao.verdict.c_str());
+    text += line;
+  }
+  return text;
+}
+
+json verdictJson(const Verdict& v, const std::vector<double>& defaults, const std::vector<double>& best)
+{
+  return {{"default", spreadJson(defaults)},
+          {"best", spreadJson(best)},
+          {"wins", v.wins},
+          {"losses", v.losses},
+          {"ties", v.ties},
+          {"p", v.p},
+          {"verdict", v.verdict}};
+}
+
+json verificationJson(const TuneOptions& options, const TuneOutcome& outcome)
+{
+  json scenes = json::array();
+  for(size_t s = 0; s < outcome.verification.size(); ++s)
+  {
+    const TuneOutcome::SceneVerification& v = outcome.verification[s];
+    scenes.push_back({{"scene", outcome.sceneNames[s]},
+                      {"primary_ratio", verdictJson(v.primary, v.defaultPrimary, v.bestPrimary)},
+                      {"ao_ratio", verdictJson(v.ao, v.defaultAo, v.bestAo)}});
+  }
+  return {{"repeats", options.verifyRepeats},
+          {"rule", "rounds of default and best back to back, alternating first; a round is won when the best's "
+                   "throughput ratio is higher; two-sided exact sign test, verdict at p < 0.1"},
+          {"note", outcome.verifyNote},
+          {"scenes", scenes}};
 }
 
 }  // namespace
@@ -158,8 +229,9 @@ std::string tuneSummary(const TuneOptions& options, const TuneOutcome& outcome)
     text += "coarse grid's best: " + settingsText(outcome.points[outcome.coarseBest].settings) + ", score " +
             number(outcome.points[outcome.coarseBest].evaluation.value) + "\n";
   text += sceneTable(outcome, best);
-  text += "(objective per scene; morton and index at the best point's max size; AO 2L/flat: measured throughput "
+  text += "(objective per scene; the baselines at the best point's max size; AO 2L/flat: measured throughput "
           "ratio, timing)\n";
+  text += verificationText(options, outcome);
   for(const std::string& scene : options.scenes)
     text += runCommandFor(scene, best.settings, options) + "\n";
   text += nvclusterInitializer(best.settings) + "\n";
@@ -175,8 +247,10 @@ std::string tuneJson(const TuneOptions& options, const TuneOutcome& outcome)
   json baselines = json::object();
   for(size_t s = 0; s < outcome.sceneNames.size(); ++s)
     for(const auto& [method, figures] : outcome.baselines[s])
-      baselines[outcome.sceneNames[s]][method] = {
-          {"objective", figures.objective}, {"cluster_count", figures.clusters}, {"ao_ratio", figures.aoRatio}};
+      baselines[outcome.sceneNames[s]][method] = {{"objective", figures.objective},
+                                                  {"cluster_count", figures.clusters},
+                                                  {"ao_ratio", figures.aoRatio},
+                                                  {"clustering_seconds", figures.clusteringSeconds}};
   const TraceSettings& t = options.run.trace;
   json                 tune{{"schema_version", 1},
             {"tool", "clusterlab"},
@@ -197,6 +271,8 @@ std::string tuneJson(const TuneOptions& options, const TuneOutcome& outcome)
                               {"embree_config", options.run.embreeConfig}}},
             {"budget", options.budget},
             {"max_clusters_ratio", options.maxClustersRatio},
+            {"max_clustering_seconds_ratio", options.maxClusteringSecondsRatio},
+            {"verification", verificationJson(options, outcome)},
             {"knobs", knobsJson(outcome.knobs)},
             {"stopped", outcome.stopped},
             {"default", pointJsonOf(outcome, 0)},
