@@ -32,6 +32,8 @@ json methodEntry(const std::string& method)
           {"sah_cost_ratio", 1.2},
           {"pierced_per_primary_ray", 2.5},
           {"pierced_per_ao_ray", 1.5},
+          {"cost_ratio_primary", 1.3},
+          {"cost_ratio_ao", 1.25},
           {"hit_agreement", 0.999},
           {"visits_per_primary_ray", 3.0},
           {"visits_per_ao_ray", 2.0},
@@ -380,6 +382,36 @@ TEST(Compare, GateChoosesTheDecidingMetrics)
   const Outcome bad = compare(b, n, {}, {"ao_ratio"});  // a timing never gates
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("--gate 'ao_ratio': not a gated metric"), std::string::npos) << bad.err;
+}
+
+// What the issue asked for, in its words: fill worsens, the two-level cost
+// improves; gated on cost the change passes, gated on everything it fails.
+TEST(Compare, ATuningPassesWhenGatedOnItsCost)
+{
+  json tuned             = methodEntry("clusterlib");
+  tuned["fill"]          = tuned["fill"].get<double>() * 0.8;
+  tuned["cost_ratio_ao"] = tuned["cost_ratio_ao"].get<double>() * 0.7;
+  const std::string b    = writeRun("tuning_base", runWith("terrain", {methodEntry("clusterlib")}));
+  const std::string n    = writeRun("tuning_new", runWith("terrain", {tuned}));
+  EXPECT_EQ(compare(b, n).code, 1);
+  EXPECT_EQ(compare(b, n, {}, {"cost_ratio_ao"}).code, 0);
+}
+
+// Timing changes show both sides' ranges when both were repeated.
+TEST(Compare, RepeatedTimingsShowTheirRanges)
+{
+  json a = methodEntry("clusterlib"), b = methodEntry("clusterlib");
+  a["spread"]["ao_ratio"] = {{"n", 3}, {"min", 0.75}, {"max", 0.85}};
+  b["ao_ratio"]           = 0.9;
+  b["spread"]["ao_ratio"] = {{"n", 3}, {"min", 0.88}, {"max", 0.93}};
+  const Outcome both =
+      compare(writeRun("ranges_base", runWith("terrain", {a})), writeRun("ranges_new", runWith("terrain", {b})));
+  EXPECT_NE(both.out.find("ao_ratio +12.50% (0.75-0.85 -> 0.88-0.93)"), std::string::npos) << both.out;
+  b["spread"]["ao_ratio"]["n"] = 1;  // one pass: no range to show
+  const Outcome one =
+      compare(writeRun("ranges_base1", runWith("terrain", {a})), writeRun("ranges_new1", runWith("terrain", {b})));
+  EXPECT_NE(one.out.find("ao_ratio +12.50%"), std::string::npos) << one.out;
+  EXPECT_EQ(one.out.find("0.88-0.93"), std::string::npos) << one.out;
 }
 
 // Comparing two knob settings (--ignore-config) shows both configs as

@@ -87,6 +87,13 @@ std::string reportedLines(const Comparison& result)
     }
     point = c.point;
     text.append(1, ' ').append(c.metric).append(1, ' ').append(percent(c));
+    if(c.baseRange && c.freshRange)  // both repeated: the ranges tell a change from noise
+    {
+      char ranges[128];
+      std::snprintf(ranges, sizeof(ranges), " (%.4g-%.4g -> %.4g-%.4g)", c.baseRange->first, c.baseRange->second,
+                    c.freshRange->first, c.freshRange->second);
+      text += ranges;
+    }
   }
   return text.empty() ? text : text + "\n";
 }
@@ -161,6 +168,10 @@ std::string compareJson(const Comparison& result, const std::string& base, const
       entry["relative_change"] = c.relative;
     if(c.gated)
       entry["tolerance"] = c.tolerance;
+    if(c.baseRange)
+      entry["base_range"] = {c.baseRange->first, c.baseRange->second};
+    if(c.freshRange)
+      entry["new_range"] = {c.freshRange->first, c.freshRange->second};
     changes.push_back(entry);
   }
   const json out{{"schema_version", 1},

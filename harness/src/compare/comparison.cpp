@@ -31,6 +31,18 @@ double relativeChange(double base, double fresh)
   return (fresh - base) / std::fabs(base);
 }
 
+// min and max of a timed figure's repeats, when there were several.
+std::optional<std::pair<double, double>> rangeOf(const nlohmann::json& fields, const std::string& metric)
+{
+  if(!fields.contains("spread") || !fields["spread"].is_object() || !fields["spread"].contains(metric))
+    return std::nullopt;
+  const nlohmann::json& s = fields["spread"][metric];
+  if(!s.is_object() || !s.contains("n") || !s["n"].is_number() || s["n"].get<double>() < 2 || !s.contains("min") ||
+     !s.contains("max") || !s["min"].is_number() || !s["max"].is_number())
+    return std::nullopt;
+  return std::pair{s["min"].get<double>(), s["max"].get<double>()};
+}
+
 // The change of one metric, or nothing when the values are the same.
 std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& base, const ComparePoint& fresh,
                                   const std::map<std::string, double>& tolerances, bool withConfig)
@@ -48,7 +60,9 @@ std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& ba
     change.regressed = change.gated;
     return change;
   }
-  change.relative = relativeChange(*change.base, *change.fresh);
+  change.baseRange  = rangeOf(base.fields, rule.name);
+  change.freshRange = rangeOf(fresh.fields, rule.name);
+  change.relative   = relativeChange(*change.base, *change.fresh);
   if(change.relative == 0.0)
     return std::nullopt;
   const double worse = rule.worse == Worse::higher ? change.relative : -change.relative;

@@ -22,6 +22,9 @@ struct MetricChange
   bool                  gated     = false;
   bool                  regressed = false;
   double                tolerance = 0.0;  // gated metrics only
+  // A timed figure's range over its repeats (points' `spread`), when the
+  // side was measured more than once.
+  std::optional<std::pair<double, double>> baseRange{}, freshRange{};
 };
 
 struct Comparison
