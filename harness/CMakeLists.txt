@@ -87,7 +87,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
     # report/: what a run writes and reads back
     src/report/run_report.cpp src/report/pictures.cpp src/report/images.cpp src/report/replay.cpp src/report/plots.cpp
     # sweep/, tune/, compare/: the commands' work, without the command line
-    src/sweep/sweep.cpp src/sweep/sweep_folder.cpp src/sweep/sweep_grid.cpp src/sweep/sweep_points.cpp
+    src/sweep/sweep.cpp src/sweep/calibrate.cpp src/sweep/sweep_folder.cpp src/sweep/sweep_grid.cpp src/sweep/sweep_points.cpp
     src/sweep/sweep_sheet.cpp src/sweep/sweep_summary.cpp src/sweep/merge.cpp
     src/tune/tune.cpp src/tune/tune_objective.cpp src/tune/verification.cpp src/tune/tune_report.cpp
     src/compare/compare.cpp src/compare/comparison.cpp src/compare/compare_input.cpp src/compare/compare_metrics.cpp src/compare/compare_report.cpp)

@@ -4,6 +4,7 @@
 // by sweep_shards.sh and sweep_resume.sh.
 #include "base/rank_correlation.hpp"
 #include "base/spread.hpp"
+#include "sweep/calibrate.hpp"
 #include "sweep/sweep_grid.hpp"
 #include "sweep/sweep_points.hpp"
 #include "sweep/sweep_sheet.hpp"
@@ -317,6 +318,36 @@ TEST(SweepPoints, CsvFlattensNestedFieldsAndQuotes)
   EXPECT_EQ(pointsCsv(records), "scene,method,config.k,h,n,note,extra\n"
                                 "a,m,1,1;2,,\"x,y\",\n"
                                 "b,m,2,,,,3.5\n");
+}
+
+// The calibration's least squares (sweep/calibrate.hpp) recovers weights it
+// was given, and says when the counts cannot separate them.
+TEST(Calibrate, RecoversKnownWeights)
+{
+  // seconds per ray = 5 + 2 * nodes + 7 * instances + 3 * triangles (units of 1e-9 s).
+  std::vector<CalibrationSample> samples;
+  for(int k = 0; k < 12; ++k)
+  {
+    CalibrationSample s;
+    s.topNodes      = 1.0 + k % 3;
+    s.nodes         = 4.0 + (k * 7) % 5;
+    s.instances     = 0.5 + (k * 3) % 4;
+    s.triangles     = 2.0 + (k * k) % 6;
+    s.secondsPerRay = 1e-9 * (5 + 2 * (s.topNodes + s.nodes) + 7 * s.instances + 3 * s.triangles);
+    samples.push_back(s);
+  }
+  const CalibrationFit fit = fitCostWeights(samples);
+  ASSERT_TRUE(fit.solved);
+  EXPECT_NEAR(fit.base * 1e9, 5.0, 1e-6);
+  EXPECT_NEAR(fit.node * 1e9, 2.0, 1e-6);
+  EXPECT_NEAR(fit.instance * 1e9, 7.0, 1e-6);
+  EXPECT_NEAR(fit.triangle * 1e9, 3.0, 1e-6);
+  EXPECT_NEAR(fit.rSquared, 1.0, 1e-9);
+  // Instances always twice the triangles: the two weights cannot be told apart.
+  for(CalibrationSample& s : samples)
+    s.instances = 2 * s.triangles;
+  EXPECT_FALSE(fitCostWeights(samples).solved);
+  EXPECT_FALSE(fitCostWeights({samples.begin(), samples.begin() + 4}).solved);  // too few
 }
 
 }  // namespace

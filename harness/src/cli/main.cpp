@@ -9,6 +9,7 @@
 #include "cli/tune_command.hpp"
 #include "run/run.hpp"
 #include "scene/mesh.hpp"
+#include "sweep/calibrate.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -39,8 +40,13 @@ int main(int argc, char** argv)
           "metrics", "List the metrics a run records: which way is better, how each is measured, what compare, sweep and "
                          "tune do with it");
   metrics->add_flag("--json", metricsJson, "The catalogue as JSON (the metrics.json of sweep and tune folders)");
-  const CompareCommand compare(app);
-  const TuneCommand    tune(app);
+  const CompareCommand     compare(app);
+  const TuneCommand        tune(app);
+  std::vector<std::string> calibrateFolders;
+  CLI::App*                calibrateCommand = app.add_subcommand(
+                     "calibrate", "Fit the traversal cost model's weights to this machine's timings in sweep or tune folders, and "
+                                                 "print how well it explains them (R^2); the model's fixed weights stay as they are");
+  calibrateCommand->add_option("FOLDER", calibrateFolders, "Sweep or tune folders (their points.jsonl)")->required();
 
   try
   {
@@ -62,6 +68,19 @@ int main(int argc, char** argv)
     return code;
   if(const int code = tune.runIfChosen(argc, argv); code >= 0)
     return code;
+  if(app.got_subcommand("calibrate"))
+  {
+    try
+    {
+      std::fputs(calibrate(calibrateFolders).c_str(), stdout);
+      return 0;
+    }
+    catch(const std::exception& e)
+    {
+      std::fprintf(stderr, "clusterlab: %s\n", e.what());
+      return 1;
+    }
+  }
   if(app.got_subcommand("metrics"))
   {
     std::fputs(metricsJson ? metricCatalogueJson().c_str() : metricCatalogueTable().c_str(), stdout);
