@@ -93,15 +93,15 @@ struct ClusterFigures
   double         clusteringSeconds = 0.0;
   // Embree's visits on this CPU (the counting structure), and the exact
   // boxes pierced (pierce.hpp), the same on every machine.
-  double     visitsPerPrimaryRay  = 0.0;
-  double     visitsPerAoRay       = 0.0;
-  double     piercedPerPrimaryRay = 0.0;
-  double     piercedPerAoRay      = 0.0;
+  double visitsPerPrimaryRay  = 0.0;
+  double visitsPerAoRay       = 0.0;
+  double piercedPerPrimaryRay = 0.0;
+  double piercedPerAoRay      = 0.0;
   // The exact traversal cost of the two levels' reference BVHs
   // (trace/traversal_cost.hpp), summed over every view's rays.
   TraversalCounts primaryCost, aoCost;
-  Agreement  agreement;  // two-level against flat, primary rays
-  BuildStats bottom, top, countingTop;
+  Agreement       agreement;  // two-level against flat, primary rays
+  BuildStats      bottom, top, countingTop;
 };
 
 // A method's timed figures, one sample per repeat (measure/timing_protocol.hpp):

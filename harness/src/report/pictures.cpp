@@ -25,8 +25,7 @@ std::string caption(const MethodResult& m)
       text, sizeof(text),
       "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nvisits/primary %.2f\npierced/primary %.2f\ntwo-level/flat %.2f",
       m.method.c_str(), c.metrics.basic.clusterCount, c.metrics.basic.fill, c.metrics.basic.saRatio,
-      c.visitsPerPrimaryRay, c.piercedPerPrimaryRay,
-      m.primaryRatio());
+      c.visitsPerPrimaryRay, c.piercedPerPrimaryRay, m.primaryRatio());
   return text;
 }
 

@@ -144,8 +144,8 @@ RunOptions replayOptions(const std::string& path)
   o.trace.aoDistance   = float(r.number<double>(settings, "ao_distance", "settings."));
   o.trace.packets      = r.number<uint32_t>(settings, "packets", "settings.");
   // Runs before the timing protocol timed once.
-  o.repeats = settings.contains("repeats") ? r.number<uint32_t>(settings, "repeats", "settings.") : 1u;
-  o.embreeConfig       = r.text(settings, "embree_config", "settings.");
+  o.repeats      = settings.contains("repeats") ? r.number<uint32_t>(settings, "repeats", "settings.") : 1u;
+  o.embreeConfig = r.text(settings, "embree_config", "settings.");
   for(const json& camera : r.array(settings, "cameras", "settings."))
     o.cameras.push_back(parseCamera(r.text(camera, "camera", "settings.cameras[].")));
   if(o.cameras.empty())

@@ -133,9 +133,9 @@ std::string mergeSweeps(const std::vector<std::string>& folders, const std::stri
   for(const std::string& folder : folders)
     shards.push_back(readShard(folder));
   checkShardSet(shards);
-  const json&                       gridText = shards.front().sweep["grid"];
-  const std::vector<SweepPoint>     grid     = expandGrid(listsFromGridJson(gridText));
-  std::set<std::string>             environments;
+  const json&                   gridText = shards.front().sweep["grid"];
+  const std::vector<SweepPoint> grid     = expandGrid(listsFromGridJson(gridText));
+  std::set<std::string>         environments;
   for(const ShardFolder& s : shards)
     environments.insert(environmentKey(s));
   const std::map<std::string, json> records = shardRecords(shards, grid, environments.size() > 1);
