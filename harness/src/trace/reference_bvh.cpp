@@ -109,7 +109,9 @@ private:
     const float scale = float(kBins) / extent;
     const auto  binOf = [&](uint32_t item) {
       const float offset = (centre(m_boxes[item], axis) - lo[axis]) * scale;
-      return std::min(kBins - 1, uint32_t(std::max(offset, 0.0f)));
+      // Clamped before the conversion: the last centroid may round to
+      // kBins, and a NaN (never from a checked mesh) must not reach it.
+      return offset > 0.0f ? uint32_t(std::min(offset, float(kBins - 1))) : 0u;
     };
     uint32_t       count[kBins]{};
     nvcluster_AABB box[kBins];
