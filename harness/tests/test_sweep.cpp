@@ -324,30 +324,74 @@ TEST(SweepPoints, CsvFlattensNestedFieldsAndQuotes)
 // was given, and says when the counts cannot separate them.
 TEST(Calibrate, RecoversKnownWeights)
 {
-  // seconds per ray = 5 + 2 * nodes + 7 * instances + 3 * triangles (units of 1e-9 s).
+  // seconds per ray = base[scene] + 2 * nodes + 7 * instances + 3 * triangles
+  // (units of 1e-9 s), base 5 for scene 0 and 40 for scene 1.
+  const double                   base[2] = {5.0, 40.0};
   std::vector<CalibrationSample> samples;
   for(int k = 0; k < 12; ++k)
   {
     CalibrationSample s;
+    s.scene         = size_t(k % 2);
     s.topNodes      = 1.0 + k % 3;
     s.nodes         = 4.0 + (k * 7) % 5;
     s.instances     = 0.5 + (k * 3) % 4;
     s.triangles     = 2.0 + (k * k) % 6;
-    s.secondsPerRay = 1e-9 * (5 + 2 * (s.topNodes + s.nodes) + 7 * s.instances + 3 * s.triangles);
+    s.secondsPerRay = 1e-9 * (base[s.scene] + 2 * (s.topNodes + s.nodes) + 7 * s.instances + 3 * s.triangles);
     samples.push_back(s);
   }
   const CalibrationFit fit = fitCostWeights(samples);
   ASSERT_TRUE(fit.solved);
-  EXPECT_NEAR(fit.base * 1e9, 5.0, 1e-6);
+  ASSERT_EQ(fit.base.size(), 2u);
+  EXPECT_NEAR(fit.base[0] * 1e9, 5.0, 1e-6);
+  EXPECT_NEAR(fit.base[1] * 1e9, 40.0, 1e-6);
   EXPECT_NEAR(fit.node * 1e9, 2.0, 1e-6);
   EXPECT_NEAR(fit.instance * 1e9, 7.0, 1e-6);
   EXPECT_NEAR(fit.triangle * 1e9, 3.0, 1e-6);
   EXPECT_NEAR(fit.rSquared, 1.0, 1e-9);
+  // One shared base cannot explain two scenes' different bases.
+  std::vector<CalibrationSample> pooled = samples;
+  for(CalibrationSample& s : pooled)
+    s.scene = 0;
+  const CalibrationFit shared = fitCostWeights(pooled);
+  ASSERT_TRUE(shared.solved);
+  EXPECT_LT(shared.rSquared, 0.99);
   // Instances always twice the triangles: the two weights cannot be told apart.
   for(CalibrationSample& s : samples)
     s.instances = 2 * s.triangles;
   EXPECT_FALSE(fitCostWeights(samples).solved);
-  EXPECT_FALSE(fitCostWeights({samples.begin(), samples.begin() + 4}).solved);  // too few
+  EXPECT_FALSE(fitCostWeights({samples.begin(), samples.begin() + 5}).solved);  // too few: 5 unknowns
+}
+
+// Samples from points.jsonl records: one flat sample per scene, one
+// two-level sample per point, scenes indexed in order of appearance.
+TEST(Calibrate, SamplesIndexScenesInOrder)
+{
+  auto record = [](const std::string& scene, double instances) {
+    return json{{"scene", scene},
+                {"primary_mrays_flat", 10.0},
+                {"primary_mrays_two_level", 5.0},
+                {"flat_nodes_per_primary_ray", 20.0},
+                {"flat_triangles_per_primary_ray", 4.0},
+                {"two_level_top_nodes_per_primary_ray", 3.0},
+                {"two_level_instances_per_primary_ray", instances},
+                {"two_level_nodes_per_primary_ray", 9.0},
+                {"two_level_triangles_per_primary_ray", 6.0}};
+  };
+  std::vector<std::string>             scenes;
+  const std::vector<CalibrationSample> s =
+      calibrationSamples({record("b", 1.0), record("a", 2.0), record("b", 3.0)}, false, scenes);
+  ASSERT_EQ(scenes, (std::vector<std::string>{"b", "a"}));
+  ASSERT_EQ(s.size(), 5u);  // flat b, b, flat a, a, b
+  EXPECT_EQ(s[0].scene, 0u);
+  EXPECT_DOUBLE_EQ(s[0].nodes, 20.0);
+  EXPECT_DOUBLE_EQ(s[0].instances, 0.0);
+  EXPECT_DOUBLE_EQ(s[0].secondsPerRay, 1e-7);
+  EXPECT_EQ(s[2].scene, 1u);
+  EXPECT_EQ(s[3].scene, 1u);
+  EXPECT_DOUBLE_EQ(s[3].instances, 2.0);
+  EXPECT_EQ(s[4].scene, 0u);
+  EXPECT_DOUBLE_EQ(s[4].secondsPerRay, 2e-7);
+  EXPECT_TRUE(calibrationSamples({record("a", 1.0)}, true, scenes).empty());  // no AO fields
 }
 
 }  // namespace
