@@ -96,27 +96,28 @@ TEST(TraversalCost, TwoClustersInARow)
 
   // Through both clusters, hitting nothing: 3 top-level boxes (root, two
   // instance leaves), 2 instances, 2 bottom-level leaves, 4 triangles.
-  // cost = 1 * (3 + 2) + 2 * 2 + 1 * 4 = 13; flat: 1 node + 4 triangles = 5.
+  // With the default weights (node 1, instance 30, triangle 10):
+  // cost = 1 * (3 + 2) + 30 * 2 + 10 * 4 = 105; flat: 1 node + 10 * 4 triangles = 41.
   const RayCount  through = alongX(100.0f, kNoBox);
   TraversalCounts c       = twoLevelRayCost(two, through);
   EXPECT_EQ(c.topNodes, 3u);
   EXPECT_EQ(c.instances, 2u);
   EXPECT_EQ(c.nodes, 2u);
   EXPECT_EQ(c.triangles, 4u);
-  EXPECT_DOUBLE_EQ(modelledCost(c), 13.0);
+  EXPECT_DOUBLE_EQ(modelledCost(c), 105.0);
   const TraversalCounts f = flatRayCost(flat, through);
-  EXPECT_DOUBLE_EQ(modelledCost(f), 5.0);
-  EXPECT_DOUBLE_EQ(costRatio(c, f), 13.0 / 5.0);
+  EXPECT_DOUBLE_EQ(modelledCost(f), 41.0);
+  EXPECT_DOUBLE_EQ(costRatio(c, f), 105.0 / 41.0);
 
   // A hit on T1 (x = 2, t = 3) ends the ray in the first cluster: the second
   // is never entered. Root + cluster 0's leaf, 1 instance, its leaf, 2
-  // triangles: cost = (2 + 1) + 2 + 2 = 7.
+  // triangles: cost = (2 + 1) + 30 + 10 * 2 = 53.
   c = twoLevelRayCost(two, alongX(3.0f, 1));
   EXPECT_EQ(c.topNodes, 2u);
   EXPECT_EQ(c.instances, 1u);
   EXPECT_EQ(c.nodes, 1u);
   EXPECT_EQ(c.triangles, 2u);
-  EXPECT_DOUBLE_EQ(modelledCost(c), 7.0);
+  EXPECT_DOUBLE_EQ(modelledCost(c), 53.0);
 
   // Across cluster 0 at x = 1.5, between its triangles: the cluster is
   // entered and both its triangles tested, though the ray hits neither.
@@ -126,7 +127,7 @@ TEST(TraversalCost, TwoClustersInARow)
   EXPECT_EQ(c.nodes, 1u);
   EXPECT_EQ(c.triangles, 2u);
 
-  // Other weights: one instance entry worth 10 node tests.
+  // Other weights: nodes and triangles alike, an instance entry worth 10.
   const CostWeights heavy{1.0, 10.0, 1.0};
   EXPECT_DOUBLE_EQ(modelledCost(twoLevelRayCost(two, through), heavy), 5.0 + 20.0 + 4.0);
 }

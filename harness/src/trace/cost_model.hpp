@@ -12,12 +12,19 @@
 // inverse of the measured throughput ratio).
 //
 // The default weights are fixed constants, never fitted on the machine at
-// hand, so that the gate and tune give the same answer on every CPU. A node
-// and a triangle test cost alike (the convention of Embree's own SAH builder,
-// travCost = intCost = 1); entering an instance costs two node tests (the
-// ray's transform into the instance and the push of its context).
-// `clusterlab calibrate` fits them to this machine's timings and prints how
-// well the model explains them.
+// hand, so that the gate and tune give the same answer on every CPU. They
+// are this project's calibration, rounded: `clusterlab calibrate` with one
+// base per scene over 6 shared scenes x 16 points at --repeat 3 (doc/tune.md)
+// fitted, per AO ray, node 1.04 ns, instance 29.2 ns, triangle 10.6 ns
+// (R^2 0.93), and per primary ray 2.7, 44 and 12.5 ns (R^2 0.88). An
+// instance entry is dear because Embree transforms the ray and starts a new
+// traversal; a triangle test dearer than one box of our binary reference BVH
+// because Embree's wide nodes test four boxes in one instruction. The first
+// model (node 1, instance 2, triangle 1, after Embree's SAH convention
+// travCost = intCost = 1) ranked the AO points of q3_oacmpctf3 and
+// kicad_samtec_fmc worse against their median times (Spearman +0.78 and
+// -0.12, against +0.91 and +0.18 with these). `clusterlab calibrate` fits them to a user's machine and
+// prints how well the model explains its timings.
 #pragma once
 
 #include <cstdint>
@@ -40,7 +47,7 @@ struct TraversalCounts
 
 struct CostWeights
 {
-  double node = 1.0, instance = 2.0, triangle = 1.0;
+  double node = 1.0, instance = 30.0, triangle = 10.0;
 };
 inline constexpr CostWeights kDefaultCostWeights{};
 
