@@ -24,10 +24,10 @@ using Matrix = std::vector<std::vector<double>>;
 std::vector<double> row(const CalibrationSample& s, size_t scenes)
 {
   std::vector<double> r(scenes + 3, 0.0);
-  r[s.scene]      = 1.0;
-  r[scenes]       = s.topNodes + s.nodes;
-  r[scenes + 1]   = s.instances;
-  r[scenes + 2]   = s.triangles;
+  r[s.scene]    = 1.0;
+  r[scenes]     = s.topNodes + s.nodes;
+  r[scenes + 1] = s.instances;
+  r[scenes + 2] = s.triangles;
   return r;
 }
 
@@ -196,8 +196,8 @@ std::string calibrate(const std::vector<std::string>& folders)
     std::snprintf(line, sizeof(line),
                   "  %-7s %zu samples: R^2 %.3f; node %.3g ns, instance %.3g ns, triangle %.3g ns; "
                   "relative to a node: instance %.2f, triangle %.2f (the fixed model: %.2f, %.2f)\n",
-                  ao ? "AO" : "primary", f.samples, f.rSquared, f.node * 1e9, f.instance * 1e9,
-                  f.triangle * 1e9, f.node != 0 ? f.instance / f.node : 0.0, f.node != 0 ? f.triangle / f.node : 0.0,
+                  ao ? "AO" : "primary", f.samples, f.rSquared, f.node * 1e9, f.instance * 1e9, f.triangle * 1e9,
+                  f.node != 0 ? f.instance / f.node : 0.0, f.node != 0 ? f.triangle / f.node : 0.0,
                   fixed.instance / fixed.node, fixed.triangle / fixed.node);
     text += line;
     for(size_t k = 0; k < scenes.size(); ++k)
