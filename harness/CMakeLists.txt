@@ -73,7 +73,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
   set(CLUSTERLAB_HARNESS_SOURCES
     # base/: no harness dependencies
     src/base/interrupt.cpp src/base/json_file.cpp src/base/progress.cpp src/base/rank_correlation.cpp
-    src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/spread.cpp src/base/machine_load.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
+    src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/spread.cpp src/base/machine_load.cpp src/base/cpu_pin.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
     # cluster/: the method table and the metrics that need the whole clustering
     src/cluster/methods.cpp src/cluster/cluster_metrics.cpp
     # trace/: Embree and the rays

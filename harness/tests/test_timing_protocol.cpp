@@ -2,6 +2,7 @@
 // are reported with (base/spread.hpp) and the machine-load record
 // (base/machine_load.hpp). No timing is asserted: the order of the traces is
 // recorded, and the statistics are checked on numbers worked out by hand.
+#include "base/cpu_pin.hpp"
 #include "base/machine_load.hpp"
 #include "base/spread.hpp"
 #include "base/thread_limit.hpp"
@@ -11,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -69,6 +72,39 @@ TEST(MachineLoad, ReadsTheKernelsFiguresAndWarnsWhenBusy)
   EXPECT_FALSE(busyMachineWarning(parseLoad("0.3", ""), 2, 2));  // 2.3 <= 2.5
   EXPECT_FALSE(busyMachineWarning(none, 2, 2));                  // unknown: no claim
   EXPECT_NE(busyMachineWarning(load, 2, 2)->find("1.52"), std::string::npos);
+}
+
+TEST(CpuPin, ParsesListsAndRanges)
+{
+  EXPECT_EQ(parseCpuList("0"), (std::vector<int>{0}));
+  EXPECT_EQ(parseCpuList("3,0-1,1"), (std::vector<int>{0, 1, 3}));  // sorted, once each
+  EXPECT_EQ(parseCpuList("2-4"), (std::vector<int>{2, 3, 4}));
+  EXPECT_EQ(cpuListText({0, 2, 3}), "0,2,3");
+  for(const char* bad : {"", ",", "a", "1,", "-1", "3-1", "1-", "0x1", "1.5", "99999", "1024"})
+    EXPECT_THROW(parseCpuList(bad), std::runtime_error) << "'" << bad << "'";
+}
+
+TEST(CpuPin, PinsWhileItLivesAndRestores)
+{
+  const std::string before = allowedCpus();
+  if(before.empty())
+    GTEST_SKIP() << "this system does not report the CPUs a thread may use";
+  const std::vector<int> allowed = parseCpuList(before);
+  {
+    const CpuPin pin({allowed.back()});
+    EXPECT_EQ(allowedCpus(), std::to_string(allowed.back()));
+  }
+  EXPECT_EQ(allowedCpus(), before);
+  {
+    const CpuPin none({});  // no pin: nothing changes
+    EXPECT_EQ(allowedCpus(), before);
+  }
+  // A CPU this process may not use is refused with the reason, and nothing changes.
+  if(allowed.back() < kMaxPinCpu)
+  {
+    EXPECT_THROW(CpuPin({kMaxPinCpu}), std::runtime_error);
+    EXPECT_EQ(allowedCpus(), before);
+  }
 }
 
 TEST(TimingProtocol, EveryRepeatIsTimedAndTheCountsAreMadeOnce)

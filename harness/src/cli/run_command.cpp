@@ -1,5 +1,6 @@
 #include "cli/run_command.hpp"
 
+#include "base/cpu_pin.hpp"
 #include "cli/terminal.hpp"
 
 #include "cluster/methods.hpp"
@@ -43,8 +44,8 @@ std::vector<std::string> split(const std::string& text)
 // fast, never what is measured.
 bool replayMayAdd(const std::string& option)
 {
-  for(const char* name :
-      {"--replay", "--out", "--no-images", "--threads", "--export-clusters", "--ignore-memory-estimate", "--help"})
+  for(const char* name : {"--replay", "--out", "--no-images", "--threads", "--pin", "--export-clusters",
+                          "--ignore-memory-estimate", "--help"})
     if(option == name)
       return true;
   return false;
@@ -64,6 +65,7 @@ RunOptions replayedOptions(const CLI::App& run, const RunOptions& given, const R
   o.images               = o.images && given.images;
   if(run.count("--threads") > 0)
     o.trace.threads = given.trace.threads;
+  o.pinCpus = given.pinCpus;
   return o;
 }
 
@@ -152,6 +154,9 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
       .add_option(option::kThreads, options.trace.threads,
                   "Threads for clustering, builds and tracing, 0: all" + rangeText(0, kMaxThreads))
       ->capture_default_str();
+  command.add_option(option::kPin, text.pin,
+                     "Keep the threads on these CPUs, e.g. 0,1 or 2-3 (Linux), so that timed runs on a shared "
+                     "machine are compared on the same cores; run.json's environment records the CPUs used");
   if(!run)
     options.repeats = 1;
   command
@@ -192,6 +197,9 @@ void finishRunOptions(const CLI::App& command, RunOptions& options, const RunTex
   options.cameras.clear();
   for(const std::string& camera : text.cameras)
     options.cameras.push_back(parseCamera(camera));
+  options.pinCpus.clear();
+  if(given(option::kPin))
+    options.pinCpus = parseCpuList(text.pin);
   options.methods                          = split(text.methods);
   const std::optional<Adjacency> adjacency = parseAdjacency(text.adjacency);
   if(!adjacency)

@@ -26,6 +26,7 @@ struct RunText
   KnobLists                lists;    // used when the options take lists
   std::vector<std::string> cameras;  // --camera, each as given
   std::string              replay;   // --replay's run.json (run only)
+  std::string              pin;      // --pin's CPU list, as given
 };
 
 enum class OptionSet

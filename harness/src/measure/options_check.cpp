@@ -177,6 +177,10 @@ CheckedOptions validateOptions(const RunOptions& options)
     throw std::runtime_error("--packets must be 1, 4, 8 or 16 (got " + std::to_string(t.packets) + ")");
   requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);
   requireRange("--threads", t.threads, 0, kMaxThreads);
+  if(!options.pinCpus.empty() && size_t(t.threads) > options.pinCpus.size())
+    checked.warnings.push_back("--threads " + std::to_string(t.threads) + " on " +
+                               std::to_string(options.pinCpus.size()) +
+                               " pinned CPU(s): threads will take turns on them, and the times show it");
   checkEmbreeConfig(options.embreeConfig);
   for(const ClusteringMethod* method : methods)
     if(const std::string reason = cannotHonour(*method, c); !reason.empty())

@@ -1,5 +1,6 @@
 #include "measure/run_arguments.hpp"
 
+#include "base/cpu_pin.hpp"
 #include "base/float_text.hpp"
 #include "cluster/knobs.hpp"
 #include "trace/views.hpp"
@@ -89,6 +90,8 @@ std::string runArguments(const RunOptions& o)
   text += ifChanged(option::kAoSamples, o.trace.aoSamples, byDefault.trace.aoSamples);
   text += ifChanged(option::kAoDistance, o.trace.aoDistance, byDefault.trace.aoDistance);
   text += ifChanged(option::kThreads, o.trace.threads, byDefault.trace.threads);
+  if(!o.pinCpus.empty())
+    text += std::string(" ") + option::kPin + " " + cpuListText(o.pinCpus);
   text += ifChanged(option::kPackets, o.trace.packets, byDefault.trace.packets);
   text += ifChanged(option::kRepeat, o.repeats, byDefault.repeats);
   if(!o.embreeConfig.empty())

@@ -24,6 +24,7 @@ inline constexpr const char* kAoSamples    = "--ao-samples";
 inline constexpr const char* kAoDistance   = "--ao-distance";
 inline constexpr const char* kPackets      = "--packets";
 inline constexpr const char* kThreads      = "--threads";
+inline constexpr const char* kPin          = "--pin";
 inline constexpr const char* kRepeat       = "--repeat";
 inline constexpr const char* kEmbreeConfig = "--embree-config";
 }  // namespace option

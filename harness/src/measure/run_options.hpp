@@ -24,7 +24,8 @@ struct RunOptions
   std::string              clustersFile;    // evaluate this .clu instead of making one
   std::string              exportClusters;  // folder for METHOD.clu
   // trace.threads is the run's thread limit: clustering, builds and tracing.
-  TraceSettings trace;
+  TraceSettings    trace;
+  std::vector<int> pinCpus;  // --pin: the CPUs the run's threads stay on; empty: wherever the OS puts them
   // Timed repeats of every method against flat (measure/timing_protocol.hpp).
   // A run times 3 by default (a median and a range); a sweep and a tune 1,
   // since their many points make the trend, and tune verifies its winner

@@ -227,6 +227,7 @@ json environmentJson(const Environment& env, int threads)
 {
   return {{"cpu", env.cpu},
           {"hardware_threads", env.hardwareThreads},
+          {"cpus", env.cpus},
           {"threads", threads},
           {"embree_version", env.embree},
           {"embree_isa", env.embreeIsa},

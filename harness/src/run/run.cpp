@@ -1,5 +1,6 @@
 #include "run/run.hpp"
 
+#include "base/cpu_pin.hpp"
 #include "base/interrupt.hpp"
 #include "base/machine_load.hpp"
 #include "base/messages.hpp"
@@ -47,6 +48,7 @@ std::string runClusterlab(const RunOptions& options, std::ostream& out, std::ost
   RunOptions    run  = options;
   run.exportClusters = folder.inside(options.exportClusters);
   prepareExportFolder(run);
+  const CpuPin      pin(options.pinCpus);
   const ThreadLimit threadLimit(options.trace.threads);
   const MachineLoad loadAtStart = currentLoad();
   if(const auto busy = busyMachineWarning(loadAtStart, usedThreads()))

@@ -1,5 +1,6 @@
 #include "sweep/sweep.hpp"
 
+#include "base/cpu_pin.hpp"
 #include "base/interrupt.hpp"
 #include "base/machine_load.hpp"
 #include "base/messages.hpp"
@@ -304,6 +305,7 @@ std::string runSweep(const SweepOptions& o, std::ostream& out, std::ostream& err
   writeSweepJson(o.base.out, sweep);
 
   PointWriter       writer((fs::path(o.base.out) / "points.jsonl").string(), existing.wholeBytes);
+  const CpuPin      pin(o.base.pinCpus);
   const ThreadLimit threadLimit(o.base.trace.threads);
   if(const auto busy = busyMachineWarning(currentLoad(), usedThreads()))
     printWarnings(err, {*busy});

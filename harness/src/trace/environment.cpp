@@ -1,5 +1,6 @@
 #include "trace/environment.hpp"
 
+#include "base/cpu_pin.hpp"
 #include "trace/embree_device.hpp"
 #include "trace/structures.hpp"
 
@@ -134,6 +135,7 @@ Environment currentEnvironment(const std::string& embreeConfig)
       break;
     }
   e.hardwareThreads         = int(std::thread::hardware_concurrency());
+  e.cpus                    = allowedCpus();
   e.embree                  = embreeVersion();
   const EmbreeChoice choice = probeEmbree(embreeConfig);
   e.embreeIsa               = choice.isa;

@@ -23,6 +23,7 @@ struct Environment
 {
   std::string cpu;
   int         hardwareThreads = 0;
+  std::string cpus;  // the CPUs the run may use, "0,1" (base/cpu_pin.hpp: --pin narrows them)
   std::string embree;
   std::string embreeIsa;     // what Embree chose with the run's configuration (probeEmbree)
   std::string embreeKernel;  // its single-ray triangle kernel, which names the BVH width

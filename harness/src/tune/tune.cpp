@@ -1,5 +1,6 @@
 #include "tune/tune.hpp"
 
+#include "base/cpu_pin.hpp"
 #include "base/interrupt.hpp"
 #include "base/machine_load.hpp"
 #include "base/messages.hpp"
@@ -315,6 +316,7 @@ std::string runTune(const TuneOptions& options, const std::string& out, std::ost
   const ProgressLine   progressLine;
   printWarnings(err, validateTuneOptions(options));
   ResultsFolder     folder(out, options.scenes.size() == 1 ? "tune-" + sceneNameOf(options.scenes[0]) : "tune");
+  const CpuPin      pin(options.run.pinCpus);
   const ThreadLimit threadLimit(options.run.trace.threads);
   if(const auto busy = busyMachineWarning(currentLoad(), usedThreads()))
     printWarnings(err, {*busy});
