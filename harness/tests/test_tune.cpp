@@ -109,6 +109,21 @@ TEST(TuneSearch, InfeasiblePointsAreNeverBestAndTheBudgetHolds)
     EXPECT_EQ(search(kCostKnobs, budget, constrained).trials.size(), budget);
 }
 
+TEST(TuneSearch, TiesWithinTheToleranceKeepTheDefault)
+{
+  // A flat objective whose other points are lower by rounding only (1e-12,
+  // as two settings giving the same clusters can be): the default stays the
+  // best, so nothing is verified in time for a gain that is not there.
+  auto flat = [](double below) {
+    return [below](const Point& p) { return Evaluation{p == Point{0.1, 0.1} ? 2.0 : 2.0 - below, true}; };
+  };
+  EXPECT_EQ(search(kCostKnobs, 20, flat(2e-12)).best, 0u);
+  // A real gain, however small above the tolerance, wins.
+  const SearchResult r = search(kCostKnobs, 20, flat(1e-6));
+  EXPECT_NE(r.best, 0u);
+  EXPECT_EQ(r.best, 1u);  // the first point that beats it; later equal ones tie with it
+}
+
 TEST(TuneSearch, SizesAreWholeNumbersWithinTheirRange)
 {
   const std::vector<Knob> knobs = tuneKnobs(ClusterSettings{}, true);

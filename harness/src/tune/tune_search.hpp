@@ -66,11 +66,22 @@ inline double roundToStep(double value, double step)
   return step > 0 ? std::round(value / step) * step : value;
 }
 
+// Objectives within this relative distance are a tie: two settings that
+// give the same clusters give the same objective up to the summation order
+// of a geometric mean, and a winner by rounding would then be verified in
+// time (and reported as a gain) for nothing.
+constexpr double kTieTolerance = 1e-9;
+
 // Whether `a` beats the trial at `best` (kNone: anything feasible does).
 // Ties keep the earlier point, so the default config wins a tie.
 inline bool beats(const Evaluation& a, const std::vector<Trial>& trials, size_t best)
 {
-  return a.feasible && (best == kNone || a.value < trials[best].evaluation.value);
+  if(!a.feasible)
+    return false;
+  if(best == kNone)
+    return true;
+  const double incumbent = trials[best].evaluation.value;
+  return a.value < incumbent - kTieTolerance * std::fabs(incumbent);
 }
 
 // The coarse grid: the default first, then the cross product of the knobs'
