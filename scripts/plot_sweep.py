@@ -12,7 +12,12 @@ script finds which config keys vary across the points and draws, into FOLDER:
   line-*.png     one varying knob: the metric along it, the baselines at the
                  same sizes as horizontal lines
   pareto-*.png   per scene: cluster count against the metric, every point,
-                 the Pareto front highlighted, the baselines marked
+                 the Pareto front highlighted, the baselines, the default
+                 config and the best point marked
+  scatter-*.png  per scene with timed points: each ray-cost count against
+                 the median two-level/flat time ratio, a min-max bar per
+                 point, one colour per method (what the sweep's correlation
+                 table measures, pictured)
 and plots.json, which lists every picture and, for a heatmap, its grid, so
 that tests can check each point's cell. Exit codes: 0 done, 2 unusable input,
 3 matplotlib missing (Debian's python3-matplotlib; use /usr/bin/python3).
@@ -24,6 +29,7 @@ import math
 import os
 import re
 import sys
+import textwrap
 
 DEFAULT_METRIC = "visits_per_ao_ray"
 
@@ -35,6 +41,15 @@ METRICS = {}
 
 # Methods drawn as reference marks and lines in the other methods' pictures.
 BASELINES = ("index", "morton", "random", "meshopt")
+
+# The default config's knobs (nvcluster_defaultConfig with the harness's sizes,
+# harness/src/cluster/knobs.hpp), to mark the default in a sweep's Pareto
+# plot; a tune folder names its own default in tune.json.
+DEFAULT_CONFIG = {"min_size": 32, "max_size": 128, "cost_underfill": 0.1, "cost_overlap": 0.1,
+                  "cost_underfill_vertices": 0.0, "max_vertices": 0, "presplit_threshold": 0, "adjacency": "none"}
+
+# The deterministic counts the scatter plots set against the time, per ray kind.
+SCATTER_METRICS = ("cost_ratio_{kind}", "pierced_per_{kind}_ray", "visits_per_{kind}_ray")
 
 # Knobs in the order rows, then columns, take them.
 KNOB_ORDER = ("cost_underfill", "cost_overlap", "min_size", "max_size", "presplit_threshold", "max_vertices",
@@ -99,6 +114,33 @@ def folder_metric(folder):
         if isinstance(metric, str):
             return metric
     return None
+
+
+def folder_default(folder):
+    """The default config: tune.json's, else DEFAULT_CONFIG."""
+    try:
+        with open(os.path.join(folder, "tune.json"), encoding="utf-8") as file:
+            config = json.load(file)["default"]["config"]
+        if isinstance(config, dict):
+            return config
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
+    return DEFAULT_CONFIG
+
+
+def same_config(a, b):
+    """Whether config a has b's value for each of its knobs, float knobs to
+    float32 precision (points.jsonl holds 0.1f as 0.10000000149011612)."""
+    for key, value in a.items():
+        if key not in b:
+            return False
+        other = b[key]
+        if isinstance(value, (int, float)) and isinstance(other, (int, float)):
+            if not math.isclose(value, other, rel_tol=1e-6, abs_tol=1e-9):
+                return False
+        elif value != other:
+            return False
+    return True
 
 
 def metric_value(point, metric):
@@ -171,9 +213,10 @@ def title(scene, method, metric):
     return f"{scene}, {method}: {label}\n{metric}" + (f" in {unit}" if unit else "")
 
 
-def axis_label(metric):
+def axis_label(metric, width=44):
+    """The metric's label and unit, wrapped so that it fits beside a plot."""
     label, unit, _ = describe(metric)
-    return f"{label} [{unit}]" if unit else label
+    return textwrap.fill(f"{label} [{unit}]" if unit else label, width)
 
 
 def format_value(value):
@@ -316,7 +359,7 @@ def pareto_front(pairs, direction):
     return front
 
 
-def draw_pareto(plt, folder, scene, points, metric):
+def draw_pareto(plt, folder, scene, points, metric, default_config):
     _, _, direction = describe(metric)
     chosen = [p for p in points if metric_value(p, "cluster_count") is not None and metric_value(p, metric) is not None]
     if not chosen:
@@ -335,6 +378,27 @@ def draw_pareto(plt, folder, scene, points, metric):
         if mine:
             axes.scatter([pairs[i][0] for i in mine], [pairs[i][1] for i in mine], marker=markers[method], s=50,
                          edgecolors="black", label=method, zorder=3)
+    # The default config and the best clusterlib point, named on the plot.
+    clustered = [i for i in others if chosen[i]["method"] == "clusterlib"]
+    marked = {}
+    for i in clustered:
+        if same_config(chosen[i]["config"], default_config):
+            marked["default"] = i
+            break
+    if clustered:
+        best = clustered[0]
+        for i in clustered:
+            if better(pairs[i][1], pairs[best][1], direction or "min"):
+                best = i
+        marked["best"] = best
+    for label, i in marked.items():
+        axes.scatter([pairs[i][0]], [pairs[i][1]], s=90, facecolors="none", edgecolors="black", zorder=4)
+        text = "default = best" if label == "default" and marked.get("best") == i else label
+        if label == "best" and marked.get("default") == i:
+            continue
+        axes.annotate(text, (pairs[i][0], pairs[i][1]), xytext=(8, 8 if label == "best" else -14),
+                      textcoords="offset points", fontsize=8,
+                      arrowprops={"arrowstyle": "-", "color": "black", "lw": 0.6})
     values = [y for _, y in pairs]
     # A baseline far off (index on a scanned mesh: hundreds of boxes per ray)
     # would flatten every other point onto one line.
@@ -353,8 +417,84 @@ def draw_pareto(plt, folder, scene, points, metric):
     plt.close(figure)
     return {"kind": "pareto", "file": name, "scene": scene, "metric": metric, "points": len(chosen),
             "log_scale": logarithmic,
+            "marked": {label: {"config": chosen[i]["config"], "cluster_count": pairs[i][0], "value": pairs[i][1]}
+                       for label, i in marked.items()},
             "front": [{"method": chosen[i]["method"], "config": chosen[i]["config"], "cluster_count": pairs[i][0],
                        "value": pairs[i][1]} for i in front]}
+
+
+def time_ratio(point, kind):
+    """The two-level/flat time ratio of a point (the inverse of its throughput
+    ratio `KIND_ratio`) as (median, min, max), from its repeats when it has
+    them; None when it was not timed."""
+    spread = point.get("spread", {}).get(f"{kind}_ratio") if isinstance(point.get("spread"), dict) else None
+    samples = spread.get("samples") if isinstance(spread, dict) else None
+    if isinstance(samples, list) and samples and all(isinstance(v, (int, float)) and v > 0 for v in samples):
+        times = sorted(1.0 / v for v in samples)
+        middle = len(times) // 2
+        median = times[middle] if len(times) % 2 else 0.5 * (times[middle - 1] + times[middle])
+        return median, times[0], times[-1]
+    ratio = metric_value(point, f"{kind}_ratio")
+    return (1.0 / ratio, 1.0 / ratio, 1.0 / ratio) if ratio and ratio > 0 else None
+
+
+def draw_scatter(plt, folder, scene, points):
+    """Each ray-cost count against the median time ratio, primary and AO."""
+    timed = [p for p in points if p["method"] != "flat" and
+             (time_ratio(p, "primary") is not None or time_ratio(p, "ao") is not None)]
+    panels = [(kind, template.format(kind=kind)) for kind in ("primary", "ao") for template in SCATTER_METRICS]
+    panels = [(kind, metric) for kind, metric in panels if any(metric_value(p, metric) is not None for p in timed)]
+    if not timed or not panels:
+        return None
+    columns = len(SCATTER_METRICS)
+    rows = len({kind for kind, _ in panels})
+    figure, grid = plt.subplots(rows, columns, figsize=(4.0 * columns, 3.4 * rows), squeeze=False)
+    methods = sorted({p["method"] for p in timed}, key=lambda m: (m in BASELINES, m))
+    colours = {m: f"C{i % 10}" for i, m in enumerate(methods)}
+    drawn, used = [], set()
+    for r, kind in enumerate(sorted({k for k, _ in panels}, key=("primary", "ao").index)):
+        mine = [metric for k, metric in panels if k == kind]
+        for c in range(columns):
+            axes = grid[r][c]
+            if c >= len(mine):
+                axes.axis("off")
+                continue
+            metric = mine[c]
+            values = []
+            for method in methods:
+                xs, ys, low, high = [], [], [], []
+                for p in timed:
+                    x, t = metric_value(p, metric), time_ratio(p, kind)
+                    if p["method"] == method and x is not None and t is not None:
+                        xs.append(x), ys.append(t[0]), low.append(t[0] - t[1]), high.append(t[2] - t[0])
+                if xs:
+                    axes.errorbar(xs, ys, yerr=[low, high], fmt="o", markersize=4, capsize=2, elinewidth=0.8,
+                                  color=colours[method], label=method if method not in used else None)
+                    used.add(method)
+                    values += [{"method": method, "x": x, "median": y, "min": y - lo, "max": y + hi}
+                               for x, y, lo, hi in zip(xs, ys, low, high)]
+            xs = [v["x"] for v in values]
+            if min(xs) > 0 and max(xs) > 20 * min(xs):
+                axes.set_xscale("log")
+            axes.set_xlabel(axis_label(metric, 48), fontsize=8)
+            axes.set_ylabel(f"{'AO' if kind == 'ao' else kind} time two-level/flat\n(median, min-max)", fontsize=8)
+            axes.tick_params(labelsize=7)
+            axes.grid(alpha=0.3)
+            drawn.append({"metric": metric, "ray": kind, "points": values})
+    figure.suptitle(f"{scene}: deterministic counts against the measured time ratio "
+                    f"(above 1: slower than flat)", fontsize=10)
+    handles, labels = [], []
+    for row in grid:
+        for axes in row:
+            h, l = axes.get_legend_handles_labels()
+            handles += h
+            labels += l
+    figure.legend(handles, labels, loc="lower center", ncol=max(1, len(labels)), fontsize=8, frameon=False)
+    figure.tight_layout(rect=(0, 0.06, 1, 0.95))
+    name = f"scatter-{slug(scene)}.png"
+    figure.savefig(os.path.join(folder, name), dpi=90)
+    plt.close(figure)
+    return {"kind": "scatter", "file": name, "scene": scene, "methods": methods, "panels": drawn}
 
 
 def grid_pictures(plt, folder, scene, method, points, metric, all_points):
@@ -411,7 +551,8 @@ def main():
         for method in sorted({p["method"] for p in mine}):
             pictures += grid_pictures(plt, arguments.folder, scene, method, [p for p in mine if p["method"] == method],
                                       metric, points)
-        pictures.append(draw_pareto(plt, arguments.folder, scene, mine, metric))
+        pictures.append(draw_pareto(plt, arguments.folder, scene, mine, metric, folder_default(arguments.folder)))
+        pictures.append(draw_scatter(plt, arguments.folder, scene, mine))
     pictures = [p for p in pictures if p is not None]
     label, unit, direction = describe(metric)
     with open(os.path.join(arguments.folder, "plots.json"), "w", encoding="utf-8") as file:

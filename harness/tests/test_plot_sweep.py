@@ -120,6 +120,59 @@ class PlotSweep(unittest.TestCase):
                            if not any(o[0] <= pair[0] and o[1] <= pair[1] and o != pair for o in measured)})
         self.assertEqual(sorted((p["cluster_count"], p["value"]) for p in front), expected)
 
+    def test_pareto_marks_the_default_and_the_best(self):
+        folder = os.path.join(WORKDIR, "grid_marks")
+        write_points(folder, grid_points())
+        self.assertEqual(run(folder).returncode, 0)
+        with open(os.path.join(folder, "plots.json"), encoding="utf-8") as file:
+            marked = [p for p in json.load(file)["plots"] if p["kind"] == "pareto"][0]["marked"]
+        self.assertEqual((marked["default"]["config"]["cost_underfill"], marked["default"]["config"]["cost_overlap"]),
+                         (0.1, 0.1))
+        self.assertAlmostEqual(marked["default"]["value"], synthetic(0.1, 0.1))
+        self.assertEqual((marked["best"]["config"]["cost_underfill"], marked["best"]["config"]["cost_overlap"]), BEST)
+        # A tune folder names its own default.
+        with open(os.path.join(folder, "tune.json"), "w", encoding="utf-8") as file:
+            json.dump({"default": {"config": sizes({"cost_underfill": 0.5, "cost_overlap": 1.0})}}, file)
+        self.assertEqual(run(folder).returncode, 0)
+        with open(os.path.join(folder, "plots.json"), encoding="utf-8") as file:
+            marked = [p for p in json.load(file)["plots"] if p["kind"] == "pareto"][0]["marked"]
+        self.assertEqual(marked["default"]["config"]["cost_underfill"], 0.5)
+
+    def test_scatter_sets_the_counts_against_the_median_time(self):
+        folder = os.path.join(WORKDIR, "scatter")
+        points = grid_points()
+        for i, p in enumerate(points):
+            if p["method"] == "flat":
+                continue
+            p["cost_ratio_ao"] = 1.0 + 0.01 * i
+            # Three repeats of the throughput ratio: the time ratio is their inverse.
+            p["spread"] = {"ao_ratio": {"samples": [0.5, 0.8, 0.625]}}
+        points[0].pop("spread")
+        points[0]["ao_ratio"] = 0.25  # one timing only: no bar
+        write_points(folder, points)
+        result = run(folder)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(folder, "plots.json"), encoding="utf-8") as file:
+            scatter = [p for p in json.load(file)["plots"] if p["kind"] == "scatter"]
+        self.assertEqual(len(scatter), 1)
+        self.assertEqual(scatter[0]["methods"], ["clusterlib", "index", "morton"])
+        panels = {(p["ray"], p["metric"]): p["points"] for p in scatter[0]["panels"]}
+        self.assertEqual(set(panels), {("ao", "cost_ratio_ao"), ("ao", "pierced_per_ao_ray"),
+                                       ("ao", "visits_per_ao_ray")})
+        cost = panels[("ao", "cost_ratio_ao")]
+        self.assertEqual(len(cost), len(points) - 1)  # flat is not a point of its own
+        first = [v for v in cost if v["x"] == 1.0][0]
+        self.assertEqual((first["median"], first["min"], first["max"]), (4.0, 4.0, 4.0))
+        other = [v for v in cost if v["x"] == 1.01][0]
+        self.assertAlmostEqual(other["median"], 1.6)
+        self.assertAlmostEqual(other["min"], 1.25)
+        self.assertAlmostEqual(other["max"], 2.0)
+        # Untimed points draw no scatter.
+        write_points(folder, grid_points())
+        self.assertEqual(run(folder).returncode, 0)
+        with open(os.path.join(folder, "plots.json"), encoding="utf-8") as file:
+            self.assertFalse([p for p in json.load(file)["plots"] if p["kind"] == "scatter"])
+
     def test_one_knob_is_a_line_with_the_baselines_at_the_same_size(self):
         folder = os.path.join(WORKDIR, "line")
         write_points(folder, line_points())
