@@ -209,16 +209,18 @@ MeanCounts checkLowerBound(const std::string& sceneName, const std::string& meth
   double              seconds    = 0;
   const auto          clustering = std::make_shared<const Clustering>(
       makeClustering(method, scene.loaded.mesh, scene.items, o.cluster, true, seconds));
-  const ClusteredStructures   structures(device, scene.loaded.mesh, clustering, true);
-  const PierceStructure       pierce(device, clusterBoxes(scene.items, *clustering));
-  const std::vector<uint32_t> cluster = clusterOfTriangle(*clustering, scene.triangleCount());
-  uint64_t                    rays = 0, aoRays = 0, violations = 0;
-  MeanCounts                  sums;
+  const ClusteredStructures         structures(device, scene.loaded.mesh, clustering, true);
+  const std::vector<nvcluster_AABB> boxes = clusterBoxes(scene.items, *clustering);
+  const PierceStructure             pierce(device, boxes);
+  const TwoLevelReference           reference =
+      twoLevelReference(scene.items.boxes, boxes, clustering->ranges, clustering->items);
+  uint64_t   rays = 0, aoRays = 0, violations = 0;
+  MeanCounts sums;
   for(uint32_t v = 0; v < scene.views.size(); ++v)
   {
     const VisitView   visits = countVisits(structures, scene.views[v], v, scene.bounds, o.trace);
     const PiercedView pierced =
-        countPierced(pierce, cluster, flat.views[v].primary, flat.exact[v], scene.bounds, o.trace);
+        countClusteredView(pierce, reference, flat.views[v].primary, flat.exact[v], scene.bounds, o.trace).pierced;
     for(size_t p = 0; p < pierced.primary.size(); ++p)
     {
       if(pierced.primary[p] > visits.primaryVisits[p] && ++violations <= 5)

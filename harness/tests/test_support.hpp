@@ -38,6 +38,41 @@ inline std::string runError(const RunOptions& o)
   return "";
 }
 
+// The options of a run of a few hundred milliseconds: a built-in scene of
+// `triangles`, 2 views of width x 3/4 width, no images.
+inline RunOptions smallRun(const std::string& scene, uint32_t triangles, uint32_t width, uint32_t aoSamples)
+{
+  RunOptions o;
+  o.scene           = scene;
+  o.triangles       = triangles;
+  o.trace.width     = width;
+  o.trace.height    = width * 3 / 4;
+  o.trace.aoSamples = aoSamples;
+  o.views           = 2;
+  o.images          = false;
+  return o;
+}
+
+// A scene prepared and its flat reference measured as a run does, under
+// the options' thread limit, for tests of measureMethod.
+struct MeasuredScene
+{
+  explicit MeasuredScene(const RunOptions& o)
+      : limit(o.trace.threads), scene(prepareScene(o)), device(o.trace.threads),
+        flat(measureFlat(device, scene, o.trace, false))
+  {
+  }
+  MethodResult measure(const RunOptions& o, const std::string& method = "clusterlib")
+  {
+    return measureMethod(device, scene, flat, *findMethod(method), o);
+  }
+
+  ThreadLimit   limit;
+  PreparedScene scene;
+  EmbreeDevice  device;
+  FlatReference flat;
+};
+
 inline TraceSettings smallTrace(uint32_t size = 96)
 {
   TraceSettings s;

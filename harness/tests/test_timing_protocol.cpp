@@ -8,6 +8,7 @@
 #include "base/thread_limit.hpp"
 #include "measure/stages.hpp"
 #include "measure/timing_protocol.hpp"
+#include "test_support.hpp"
 #include "trace/embree_device.hpp"
 
 #include <gtest/gtest.h>
@@ -109,24 +110,14 @@ TEST(CpuPin, PinsWhileItLivesAndRestores)
 
 TEST(TimingProtocol, EveryRepeatIsTimedAndTheCountsAreMadeOnce)
 {
-  RunOptions o;
-  o.scene           = "city";
-  o.triangles       = 8000;
-  o.trace.width     = 48;
-  o.trace.height    = 36;
-  o.trace.aoSamples = 2;
-  o.trace.threads   = 2;
-  o.views           = 2;
-  o.images          = false;
-  const ThreadLimit   limit(o.trace.threads);
-  const PreparedScene scene = prepareScene(o);
-  EmbreeDevice        device(o.trace.threads);
-  const FlatReference flat = measureFlat(device, scene, o.trace, false);
+  RunOptions o    = test::smallRun("city", 8000, 48, 2);
+  o.trace.threads = 2;
+  test::MeasuredScene measured(o);
 
   o.repeats                = 1;
-  const MethodResult once  = measureMethod(device, scene, flat, *findMethod("clusterlib"), o);
+  const MethodResult once  = measured.measure(o);
   o.repeats                = 4;
-  const MethodResult  four = measureMethod(device, scene, flat, *findMethod("clusterlib"), o);
+  const MethodResult  four = measured.measure(o);
   const TimedSamples& t    = four.timing;
   for(const auto* samples : {&t.clusteringSeconds, &t.primaryMraysFlat, &t.aoMraysFlat, &t.primaryMraysTwoLevel,
                              &t.aoMraysTwoLevel, &t.primaryRatio, &t.aoRatio})
@@ -147,7 +138,7 @@ TEST(TimingProtocol, EveryRepeatIsTimedAndTheCountsAreMadeOnce)
   EXPECT_EQ(once.clusters->visitsPerAoRay, four.clusters->visitsPerAoRay);
   EXPECT_EQ(once.twoLevel.meanAo(), four.twoLevel.meanAo());
   // Flat against itself has no samples and a ratio of 1.
-  const MethodResult flatItself = measureMethod(device, scene, flat, *findMethod("flat"), o);
+  const MethodResult flatItself = measured.measure(o, "flat");
   EXPECT_TRUE(flatItself.timing.primaryRatio.empty());
   EXPECT_EQ(flatItself.primaryRatio(), 1.0);
 }

@@ -2,6 +2,7 @@
 // cost_model.hpp) on boxes small enough to work out by hand.
 #include "base/thread_limit.hpp"
 #include "measure/stages.hpp"
+#include "test_support.hpp"
 #include "trace/embree_device.hpp"
 #include "trace/traversal_cost.hpp"
 
@@ -134,26 +135,16 @@ TEST(TraversalCost, TwoClustersInARow)
 
 TEST(TraversalCost, SameCountsWithOneAndTwoThreads)
 {
-  RunOptions o;
-  o.scene           = "foliage";
-  o.triangles       = 12000;
-  o.trace.width     = 40;
-  o.trace.height    = 30;
-  o.trace.aoSamples = 3;
-  o.views           = 2;
-  o.images          = false;
-  o.repeats         = 1;
+  RunOptions o = test::smallRun("foliage", 12000, 40, 3);
+  o.repeats    = 1;
   std::vector<TraversalCounts> seen;
   for(int threads : {1, 2})
   {
     o.trace.threads = threads;
-    const ThreadLimit   limit(threads);
-    const PreparedScene scene = prepareScene(o);
-    EmbreeDevice        device(threads);
-    const FlatReference flat = measureFlat(device, scene, o.trace, false);
-    const MethodResult  r    = measureMethod(device, scene, flat, *findMethod("clusterlib"), o);
-    seen.push_back(flat.figures.primaryCost);
-    seen.push_back(flat.figures.aoCost);
+    test::MeasuredScene measured(o);
+    const MethodResult  r = measured.measure(o);
+    seen.push_back(measured.flat.figures.primaryCost);
+    seen.push_back(measured.flat.figures.aoCost);
     seen.push_back(r.clusters->primaryCost);
     seen.push_back(r.clusters->aoCost);
   }

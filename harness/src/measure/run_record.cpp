@@ -63,6 +63,15 @@ double MethodResult::aoMraysTwoLevel() const
   return medianOr(timing.aoMraysTwoLevel, twoLevel.aoMrays());
 }
 
+double MethodResult::primaryMraysFlat(const FlatFigures& flat) const
+{
+  return medianOr(timing.primaryMraysFlat, flat.totals.primaryMrays());
+}
+double MethodResult::aoMraysFlat(const FlatFigures& flat) const
+{
+  return medianOr(timing.aoMraysFlat, flat.totals.aoMrays());
+}
+
 std::vector<double> flatPrimaryMrays(const FlatFigures& flat, const std::vector<MethodResult>& methods)
 {
   return pooled(methods, &TimedSamples::primaryMraysFlat, flat.totals.primaryMrays());

@@ -132,6 +132,10 @@ struct MethodResult
   double aoRatio() const;
   double primaryMraysTwoLevel() const;
   double aoMraysTwoLevel() const;
+  // Flat's throughput paired with this method: its repeats' median, or the
+  // flat reference's own pass when there were none.
+  double primaryMraysFlat(const FlatFigures& flat) const;
+  double aoMraysFlat(const FlatFigures& flat) const;
 };
 
 // The flat reference's throughput samples as a run reports them: every

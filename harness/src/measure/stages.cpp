@@ -133,10 +133,9 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
                          const TwoLevelReference& costReference, const PreparedScene& scene, const FlatReference& flat,
                          const std::string& name, const TraceSettings& trace, bool pictures, const TimedRepeats& timed)
 {
-  MethodTraces                result;
-  const uint32_t              viewCount = uint32_t(scene.views.size());
-  const std::vector<uint32_t> cluster   = clusterOfTriangle(structures.clustering(), scene.triangleCount());
-  result.totals                         = timed.firstTotals;
+  MethodTraces   result;
+  const uint32_t viewCount = uint32_t(scene.views.size());
+  result.totals            = timed.firstTotals;
   for(uint32_t v = 0; v < viewCount; ++v)
   {
     checkInterrupt();
@@ -145,13 +144,12 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
     const VisitView visits = countVisits(structures, scene.views[v], v, scene.bounds, trace);
     addAgreement(result.twoLevel, compareHits(flat.views[v].primary, traced.primary));
     addAgreement(result.counting, compareHits(flat.views[v].primary, visits.primary));
-    progress(name + ": counting pierced cluster boxes, view " + std::to_string(v + 1));
-    const PiercedView pierced =
-        countPierced(pierce, cluster, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
-    progress(name + ": counting the traversal cost, view " + std::to_string(v + 1));
-    const ViewCost cost = countTwoLevelCost(costReference, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
-    result.primaryCost.add(cost.primary);
-    result.aoCost.add(cost.ao);
+    progress(name + ": counting pierced cluster boxes and the traversal cost, view " + std::to_string(v + 1));
+    const ClusteredView exact =
+        countClusteredView(pierce, costReference, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
+    const PiercedView& pierced = exact.pierced;
+    result.primaryCost.add(exact.cost.primary);
+    result.aoCost.add(exact.cost.ao);
     result.primaryVisits += sum(visits.primaryVisits);
     result.aoVisits += sum(visits.aoVisits);
     result.primaryPierced += sum(pierced.primary);
@@ -159,7 +157,8 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
     result.primaryRays += visits.primaryVisits.size();
     result.aoRays += visits.aoRays;
     if(v == 0 && pictures)
-      result.pictures = methodPictures(structures, cluster, scene, trace, traced, visits, pierced);
+      result.pictures =
+          methodPictures(structures, costReference.clusterOfTriangle, scene, trace, traced, visits, pierced);
   }
   if(result.twoLevel.agreeing != result.twoLevel.rays || result.counting.agreeing != result.counting.rays)
     throw std::runtime_error("hit check failed for '" + name + "': two-level agrees with flat on " +

@@ -122,10 +122,8 @@ json methodRecordJson(const MethodResult& r, const FlatFigures& flat)
   json m{{"method", r.method}, {"config", configJson(r.config)}};
   if(!r.source.empty())
     m["source"] = r.source;
-  const TimedSamples& t = r.timing;
-  m["primary_mrays_flat"] =
-      t.primaryMraysFlat.empty() ? flat.totals.primaryMrays() : spreadOf(t.primaryMraysFlat).median;
-  m["ao_mrays_flat"]                  = t.aoMraysFlat.empty() ? flat.totals.aoMrays() : spreadOf(t.aoMraysFlat).median;
+  m["primary_mrays_flat"]             = r.primaryMraysFlat(flat);
+  m["ao_mrays_flat"]                  = r.aoMraysFlat(flat);
   m["build"]                          = {{"flat_seconds", flat.build.seconds}, {"flat_bytes", flat.build.bytes}};
   m["mean_ao_flat"]                   = flat.totals.meanAo();
   m["flat_nodes_per_primary_ray"]     = perRayOf(flat.primaryCost.nodes, flat.primaryCost);
@@ -136,7 +134,7 @@ json methodRecordJson(const MethodResult& r, const FlatFigures& flat)
   m["ao_mrays_two_level"]             = r.aoMraysTwoLevel();
   m["mean_ao_two_level"]              = r.twoLevel.meanAo();
   clusterFields(m, r, flat);
-  if(!t.primaryRatio.empty())
+  if(const TimedSamples& t = r.timing; !t.primaryRatio.empty())
   {
     m["repeats"] = t.primaryRatio.size();
     m["spread"]  = {{"clustering_seconds", spreadJson(t.clusteringSeconds)},
@@ -241,40 +239,39 @@ std::string runJson(const RunRecord& r)
   json methods = json::array();
   for(const MethodResult& m : r.methods)
     methods.push_back(methodRecordJson(m, r.flat));
-  const Environment& env = r.environment;
-  json               run{{"schema_version", 1},
+  const Environment&        env         = r.environment;
+  const std::vector<double> flatPrimary = flatPrimaryMrays(r.flat, r.methods), flatAo = flatAoMrays(r.flat, r.methods);
+  json                      run{{"schema_version", 1},
            {"tool", "clusterlab"},
            {"version", env.version},
            {"command_line", r.commandLine},
            {"environment", environmentJson(env, r.threads)},
            {"scene",
-                          {{"name", r.sceneName},
-                           {"source", r.sceneSource},
-                           {"triangles", r.triangles},
-                           {"triangle_budget", r.triangleBudget ? json(r.triangleBudget) : json(nullptr)},
-                           {"vertices", r.vertices},
-                           {"bounds", boundsJson(r.bounds)}}},
+                                 {{"name", r.sceneName},
+                                  {"source", r.sceneSource},
+                                  {"triangles", r.triangles},
+                                  {"triangle_budget", r.triangleBudget ? json(r.triangleBudget) : json(nullptr)},
+                                  {"vertices", r.vertices},
+                                  {"bounds", boundsJson(r.bounds)}}},
            {"settings",
-                          {{"width", r.trace.width},
-                           {"height", r.trace.height},
-                           {"views", r.views},
-                           {"camera_source", r.cameraSource},
-                           {"cameras", camerasJson(r)},
-                           {"ao_samples", r.trace.aoSamples},
-                           {"ao_distance", r.trace.aoDistance},
-                           {"packets", r.trace.packets},
-                           {"repeats", r.repeats},
-                           {"embree_config", r.embreeConfig}}},
+                                 {{"width", r.trace.width},
+                                  {"height", r.trace.height},
+                                  {"views", r.views},
+                                  {"camera_source", r.cameraSource},
+                                  {"cameras", camerasJson(r)},
+                                  {"ao_samples", r.trace.aoSamples},
+                                  {"ao_distance", r.trace.aoDistance},
+                                  {"packets", r.trace.packets},
+                                  {"repeats", r.repeats},
+                                  {"embree_config", r.embreeConfig}}},
            {"flat",
-                          {{"build_seconds", r.flat.build.seconds},
-                           {"memory_bytes", r.flat.build.bytes},
-                           {"primary_mrays", spreadOf(flatPrimaryMrays(r.flat, r.methods)).median},
-                           {"ao_mrays", spreadOf(flatAoMrays(r.flat, r.methods)).median},
-                           {"spread",
-                            {{"primary_mrays", spreadJson(flatPrimaryMrays(r.flat, r.methods))},
-                             {"ao_mrays", spreadJson(flatAoMrays(r.flat, r.methods))}}},
-                           {"sah_cost", r.flat.sahCost},
-                           {"mean_ao", r.flat.totals.meanAo()}}},
+                                 {{"build_seconds", r.flat.build.seconds},
+                                  {"memory_bytes", r.flat.build.bytes},
+                                  {"primary_mrays", spreadOf(flatPrimary).median},
+                                  {"ao_mrays", spreadOf(flatAo).median},
+                                  {"spread", {{"primary_mrays", spreadJson(flatPrimary)}, {"ao_mrays", spreadJson(flatAo)}}},
+                                  {"sah_cost", r.flat.sahCost},
+                                  {"mean_ao", r.flat.totals.meanAo()}}},
            {"methods", methods},
            {"images", imagesJson(r.images)},
            {"total_seconds", r.totalSeconds},

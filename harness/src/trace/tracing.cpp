@@ -461,49 +461,45 @@ uint64_t aoRaysOf(const PrimaryFrame& flatHits, const TraceSettings& s)
 }
 
 // Per-pixel counts summed in pixel order: the same total whatever the tiles.
-template <class RayCost>
-ViewCost viewCost(const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds, const TraceSettings& s,
-                  RayCost&& rayCost)
+ViewCost summed(const std::vector<TraversalCounts>& primary, const std::vector<TraversalCounts>& ao)
 {
-  const size_t                 pixels = size_t(s.width) * s.height;
-  std::vector<TraversalCounts> primary(pixels), ao(pixels);
-  forEachExactRay(flatHits, view, bounds, s, [&](uint32_t pixel, bool isAo, const RayCount& ray) {
-    (isAo ? ao : primary)[pixel].add(rayCost(ray));
-  });
   ViewCost cost;
-  for(size_t p = 0; p < pixels; ++p)
+  for(size_t p = 0; p < primary.size(); ++p)
     cost.primary.add(primary[p]), cost.ao.add(ao[p]);
   return cost;
 }
 
 }  // namespace
 
-PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_t>& clusterOfTriangle,
-                         const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds,
-                         const TraceSettings& s)
+ClusteredView countClusteredView(const PierceStructure& boxes, const TwoLevelReference& reference,
+                                 const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds,
+                                 const TraceSettings& s)
 {
-  PiercedView  out;
-  const size_t pixels = size_t(s.width) * s.height;
-  out.primary.assign(pixels, 0);
-  out.ao.assign(pixels, 0);
-  forEachExactRay(flatHits, view, bounds, s, [&](uint32_t pixel, bool isAo, RayCount ray) {
-    ray.hitBox = ray.hitBox == kNoBox ? kNoBox : clusterOfTriangle[ray.hitBox];
-    (isAo ? out.ao : out.primary)[pixel] += boxes.count(ray);
+  ClusteredView                out;
+  const size_t                 pixels = size_t(s.width) * s.height;
+  std::vector<TraversalCounts> primaryCost(pixels), aoCost(pixels);
+  out.pierced.primary.assign(pixels, 0);
+  out.pierced.ao.assign(pixels, 0);
+  forEachExactRay(flatHits, view, bounds, s, [&](uint32_t pixel, bool isAo, const RayCount& ray) {
+    (isAo ? aoCost : primaryCost)[pixel].add(twoLevelRayCost(reference, ray));
+    RayCount toCluster = ray;  // the pierced count ends on the hit's cluster box
+    toCluster.hitBox   = ray.hitBox == kNoBox ? kNoBox : reference.clusterOfTriangle[ray.hitBox];
+    (isAo ? out.pierced.ao : out.pierced.primary)[pixel] += boxes.count(toCluster);
   });
-  out.aoRays = aoRaysOf(flatHits, s);
+  out.pierced.aoRays = aoRaysOf(flatHits, s);
+  out.cost           = summed(primaryCost, aoCost);
   return out;
 }
 
 ViewCost countFlatCost(const ReferenceBvh& flat, const PrimaryFrame& flatHits, const FlatView& view,
                        const Bounds& bounds, const TraceSettings& s)
 {
-  return viewCost(flatHits, view, bounds, s, [&](const RayCount& ray) { return flatRayCost(flat, ray); });
-}
-
-ViewCost countTwoLevelCost(const TwoLevelReference& reference, const PrimaryFrame& flatHits, const FlatView& view,
-                           const Bounds& bounds, const TraceSettings& s)
-{
-  return viewCost(flatHits, view, bounds, s, [&](const RayCount& ray) { return twoLevelRayCost(reference, ray); });
+  const size_t                 pixels = size_t(s.width) * s.height;
+  std::vector<TraversalCounts> primary(pixels), ao(pixels);
+  forEachExactRay(flatHits, view, bounds, s, [&](uint32_t pixel, bool isAo, const RayCount& ray) {
+    (isAo ? ao : primary)[pixel].add(flatRayCost(flat, ray));
+  });
+  return summed(primary, ao);
 }
 
 Agreement compareHits(const PrimaryFrame& reference, const PrimaryFrame& other)

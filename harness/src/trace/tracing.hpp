@@ -142,29 +142,36 @@ FlatView flatView(const FlatStructure& flat, const TriangleMesh& mesh, const Cam
 // The exact count of each ray (pierce.hpp, rayCount): a primary ray's from
 // the camera to the flat hit's frame (to kHuge on a miss), an AO ray's from
 // its start on that frame to its aoEnds entry; per pixel, primary and the
-// sum over its AO rays. clusterOfTriangle maps a hit to its box.
-// Deterministic on every machine.
+// sum over its AO rays. Deterministic on every machine.
 struct PiercedView
 {
   std::vector<uint32_t> primary;
   std::vector<uint32_t> ao;
   uint64_t              aoRays = 0;
 };
-PiercedView countPierced(const PierceStructure& boxes, const std::vector<uint32_t>& clusterOfTriangle,
-                         const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds,
-                         const TraceSettings& settings);
 
-// The exact traversal cost of each ray (traversal_cost.hpp), the rays chosen
-// as countPierced chooses them, summed over the view's primary rays and over
-// its AO rays. Deterministic on every machine and thread count.
+// The exact traversal cost of the same rays (traversal_cost.hpp), summed over
+// the view's primary rays and over its AO rays. Deterministic on every
+// machine and thread count.
 struct ViewCost
 {
   TraversalCounts primary, ao;
 };
+
+// A clustering's two exact counts, made in one pass over the view's rays:
+// the cluster boxes pierced (`boxes`, the hit's cluster from
+// reference.clusterOfTriangle) and the two-level traversal cost.
+struct ClusteredView
+{
+  PiercedView pierced;
+  ViewCost    cost;
+};
+ClusteredView countClusteredView(const PierceStructure& boxes, const TwoLevelReference& reference,
+                                 const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds,
+                                 const TraceSettings& settings);
+
 ViewCost countFlatCost(const ReferenceBvh& flat, const PrimaryFrame& flatHits, const FlatView& view,
                        const Bounds& bounds, const TraceSettings& settings);
-ViewCost countTwoLevelCost(const TwoLevelReference& reference, const PrimaryFrame& flatHits, const FlatView& view,
-                           const Bounds& bounds, const TraceSettings& settings);
 
 // Hits agree when both miss, or both hit at distances within a relative
 // 1e-4; a different triangle at the same distance is a tie (shared edge or

@@ -81,17 +81,12 @@ public:
   std::vector<SceneFigures> measure(const ClusterSettings& settings, const std::string& method)
   {
     std::vector<SceneFigures> figures;
-    for(size_t s = 0; s < m_scenes.size(); ++s)
-    {
-      checkInterrupt();
-      const RunOptions     run    = sceneRun(m_options, m_options.scenes[s], settings);
-      const MeasuredScene& scene  = m_scenes[s];
-      const MethodResult   result = measureMethod(m_device, scene.prepared, scene.flat, *findMethod(method), run);
+    forEachScene(settings, method, 0, [&](const MeasuredScene& scene, const MethodResult& result) {
       m_sink(scene.prepared.loaded.name, result, scene.flat.figures);
       figures.push_back({objectiveValue(result, scene.flat.figures, m_options.objective),
                          result.clusters->metrics.basic.clusterCount, result.aoRatio(),
                          result.clusters->clusteringSeconds});
-    }
+    });
     return figures;
   }
 
@@ -100,19 +95,29 @@ public:
   std::vector<std::pair<double, double>> timeOnce(const ClusterSettings& settings)
   {
     std::vector<std::pair<double, double>> ratios;
-    for(size_t s = 0; s < m_scenes.size(); ++s)
-    {
-      checkInterrupt();
-      RunOptions run = sceneRun(m_options, m_options.scenes[s], settings);
-      run.repeats    = 1;
-      const MethodResult result =
-          measureMethod(m_device, m_scenes[s].prepared, m_scenes[s].flat, *findMethod("clusterlib"), run);
+    forEachScene(settings, "clusterlib", 1, [&](const MeasuredScene&, const MethodResult& result) {
       ratios.emplace_back(result.primaryRatio(), result.aoRatio());
-    }
+    });
     return ratios;
   }
 
 private:
+  // Measures `method` at `settings` on every scene in turn, `repeats` timed
+  // repeats (0: the tune's --repeat), and gives each result to `use`.
+  template <class Use>
+  void forEachScene(const ClusterSettings& settings, const std::string& method, uint32_t repeats, Use&& use)
+  {
+    for(size_t s = 0; s < m_scenes.size(); ++s)
+    {
+      checkInterrupt();
+      RunOptions run = sceneRun(m_options, m_options.scenes[s], settings);
+      if(repeats > 0)
+        run.repeats = repeats;
+      const MeasuredScene& scene = m_scenes[s];
+      use(scene, measureMethod(m_device, scene.prepared, scene.flat, *findMethod(method), run));
+    }
+  }
+
   const TuneOptions&        m_options;
   const PointSink&          m_sink;
   EmbreeDevice              m_device;
