@@ -15,6 +15,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -73,6 +74,37 @@ TEST(MachineLoad, ReadsTheKernelsFiguresAndWarnsWhenBusy)
   EXPECT_FALSE(busyMachineWarning(parseLoad("0.3", ""), 2, 2));  // 2.3 <= 2.5
   EXPECT_FALSE(busyMachineWarning(none, 2, 2));                  // unknown: no claim
   EXPECT_NE(busyMachineWarning(load, 2, 2)->find("1.52"), std::string::npos);
+
+  // Measured busy CPUs before the run outrank the load average: a job that
+  // ended a few seconds ago still weighs on the 1-minute average.
+  MachineLoad justEnded   = load;  // load average 1.52
+  justEnded.otherBusyCpus = 0.05;
+  EXPECT_FALSE(busyMachineWarning(justEnded, 2, 2));  // 2.05 <= 2.5
+  MachineLoad otherJob   = parseLoad("0.1", "");
+  otherJob.otherBusyCpus = 0.9;
+  ASSERT_TRUE(busyMachineWarning(otherJob, 2, 2));  // 2.9 > 2.5
+  EXPECT_NE(busyMachineWarning(otherJob, 2, 2)->find("other processes kept 0.90 CPU(s) busy"), std::string::npos);
+}
+
+TEST(MachineLoad, BusyCpusFromTwoReadingsOfProcStat)
+{
+  // user nice system idle iowait irq softirq steal: total 1000, busy 1000 - 700 - 50 = 250.
+  const CpuTimes a = parseCpuTimes("cpu  100 0 100 700 50 25 25 0 0 0\ncpu0 1 2 3\n");
+  EXPECT_EQ(a.total, 1000u);
+  EXPECT_EQ(a.busy, 250u);
+  // 200 more ticks on 2 CPUs, 50 of them busy: a quarter of the time, half a CPU.
+  const CpuTimes b = parseCpuTimes("cpu  130 0 120 850 50 25 25 0 0 0\n");
+  EXPECT_EQ(b.total, 1200u);
+  EXPECT_DOUBLE_EQ(busyCpusBetween(a, b, 2), 0.5);
+  EXPECT_LT(busyCpusBetween(a, a, 2), 0.0);  // no time passed
+  EXPECT_LT(busyCpusBetween(parseCpuTimes(""), b, 2), 0.0);
+  EXPECT_EQ(parseCpuTimes("intr 1 2 3").total, 0u);
+  // This machine: a reading over the idle window gives a figure within [0, cores].
+  const MachineLoad now = loadBeforeRun();
+  if(now.otherBusyCpus >= 0.0)
+  {
+    EXPECT_LE(now.otherBusyCpus, double(std::thread::hardware_concurrency()) + 1e-9);
+  }
 }
 
 TEST(CpuPin, ParsesListsAndRanges)

@@ -40,7 +40,10 @@ json imagesJson(const PictureFiles& files)
 json loadJson(const MachineLoad& load)
 {
   const auto known = [](double v) { return v < 0.0 ? json(nullptr) : json(v); };
-  return {{"load_average_1min", known(load.loadAverage1)}, {"cpu_pressure_some_avg10", known(load.cpuPressure10)}};
+  json       j{{"load_average_1min", known(load.loadAverage1)}, {"cpu_pressure_some_avg10", known(load.cpuPressure10)}};
+  if(load.otherBusyCpus >= 0.0)
+    j["other_busy_cpus"] = load.otherBusyCpus;
+  return j;
 }
 
 json spreadJson(const std::vector<double>& samples)

@@ -50,7 +50,7 @@ std::string runClusterlab(const RunOptions& options, std::ostream& out, std::ost
   prepareExportFolder(run);
   const CpuPin      pin(options.pinCpus);
   const ThreadLimit threadLimit(options.trace.threads);
-  const MachineLoad loadAtStart = currentLoad();
+  const MachineLoad loadAtStart = loadBeforeRun();
   if(const auto busy = busyMachineWarning(loadAtStart, usedThreads()))
     printWarnings(err, {*busy});
   const PreparedScene scene = prepareScene(options);

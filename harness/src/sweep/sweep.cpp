@@ -307,7 +307,7 @@ std::string runSweep(const SweepOptions& o, std::ostream& out, std::ostream& err
   PointWriter       writer((fs::path(o.base.out) / "points.jsonl").string(), existing.wholeBytes);
   const CpuPin      pin(o.base.pinCpus);
   const ThreadLimit threadLimit(o.base.trace.threads);
-  if(const auto busy = busyMachineWarning(currentLoad(), usedThreads()))
+  if(const auto busy = busyMachineWarning(loadBeforeRun(), usedThreads()))
     printWarnings(err, {*busy});
   EmbreeDevice device(o.base.trace.threads, o.base.embreeConfig);
   try

@@ -323,7 +323,7 @@ std::string runTune(const TuneOptions& options, const std::string& out, std::ost
   ResultsFolder     folder(out, options.scenes.size() == 1 ? "tune-" + sceneNameOf(options.scenes[0]) : "tune");
   const CpuPin      pin(options.run.pinCpus);
   const ThreadLimit threadLimit(options.run.trace.threads);
-  if(const auto busy = busyMachineWarning(currentLoad(), usedThreads()))
+  if(const auto busy = busyMachineWarning(loadBeforeRun(), usedThreads()))
     printWarnings(err, {*busy});
   std::ofstream   points(folder.temporary() / "points.jsonl");
   const PointSink sink = [&points](const std::string& scene, const MethodResult& result, const FlatFigures& flat) {
