@@ -348,6 +348,20 @@ TEST(Calibrate, RecoversKnownWeights)
   EXPECT_NEAR(fit.instance * 1e9, 7.0, 1e-6);
   EXPECT_NEAR(fit.triangle * 1e9, 3.0, 1e-6);
   EXPECT_NEAR(fit.rSquared, 1.0, 1e-9);
+  EXPECT_LT(fit.nodeError, 1e-15);  // exact data: no residual, no error
+  // With noise (+-0.5e-9 s, alternating) the errors grow above zero and the
+  // true weights lie within a few of them.
+  std::vector<CalibrationSample> noisy = samples;
+  for(size_t k = 0; k < noisy.size(); ++k)
+    noisy[k].secondsPerRay += (k % 2 ? 0.5e-9 : -0.5e-9) * double(1 + k % 3);
+  const CalibrationFit rough = fitCostWeights(noisy);
+  ASSERT_TRUE(rough.solved);
+  EXPECT_GT(rough.nodeError, 0.0);
+  EXPECT_GT(rough.instanceError, 0.0);
+  EXPECT_GT(rough.triangleError, 0.0);
+  EXPECT_NEAR(rough.node, 2e-9, 4 * rough.nodeError);
+  EXPECT_NEAR(rough.instance, 7e-9, 4 * rough.instanceError);
+  EXPECT_NEAR(rough.triangle, 3e-9, 4 * rough.triangleError);
   // One shared base cannot explain two scenes' different bases.
   std::vector<CalibrationSample> pooled = samples;
   for(CalibrationSample& s : pooled)

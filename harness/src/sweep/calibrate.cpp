@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -123,6 +124,17 @@ CalibrationFit fitCostWeights(const std::vector<CalibrationSample>& samples)
     total += (s.secondsPerRay - mean) * (s.secondsPerRay - mean);
   }
   fit.rSquared = total > 0 ? 1.0 - residual / total : 0.0;
+  // Standard errors: sqrt(sigma^2 * (A^T A)^-1 [i][i]), sigma^2 the
+  // residual variance with samples - unknowns degrees of freedom.
+  const double           variance = residual / double(samples.size() - unknowns);
+  std::array<double*, 3> errors   = {&fit.nodeError, &fit.instanceError, &fit.triangleError};
+  for(size_t k = 0; k < 3; ++k)
+  {
+    std::vector<double> unit(unknowns, 0.0), column;
+    unit[scenes + k] = 1.0;
+    if(solve(ata, unit, column))
+      *errors[k] = std::sqrt(std::max(0.0, variance * column[scenes + k]));
+  }
   return fit;
 }
 
@@ -194,12 +206,17 @@ std::string calibrate(const std::vector<std::string>& folders)
       continue;
     }
     std::snprintf(line, sizeof(line),
-                  "  %-7s %zu samples: R^2 %.3f; node %.3g ns, instance %.3g ns, triangle %.3g ns; "
-                  "relative to a node: instance %.2f, triangle %.2f (the fixed model: %.2f, %.2f)\n",
-                  ao ? "AO" : "primary", f.samples, f.rSquared, f.node * 1e9, f.instance * 1e9, f.triangle * 1e9,
+                  "  %-7s %zu samples: R^2 %.3f; node %.3g +- %.2g ns, instance %.3g +- %.2g ns, triangle %.3g +- %.2g "
+                  "ns; relative to a node: instance %.2f, triangle %.2f (the fixed model: %.2f, %.2f)\n",
+                  ao ? "AO" : "primary", f.samples, f.rSquared, f.node * 1e9, f.nodeError * 1e9, f.instance * 1e9,
+                  f.instanceError * 1e9, f.triangle * 1e9, f.triangleError * 1e9,
                   f.node != 0 ? f.instance / f.node : 0.0, f.node != 0 ? f.triangle / f.node : 0.0,
                   fixed.instance / fixed.node, fixed.triangle / fixed.node);
     text += line;
+    if(!(f.nodeError < std::fabs(f.node) && f.instanceError < std::fabs(f.instance) &&
+         f.triangleError < std::fabs(f.triangle)))
+      text += "          (a weight's standard error (+-) is as large as the weight: these points do not tell it "
+              "apart from the others; sweep knobs that move the counts apart, or more scenes)\n";
     for(size_t k = 0; k < scenes.size(); ++k)
     {
       std::snprintf(line, sizeof(line), "          base %-24s %.3g ns\n", scenes[k].c_str(), f.base[k] * 1e9);

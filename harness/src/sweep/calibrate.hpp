@@ -39,7 +39,11 @@ struct CalibrationFit
   bool                solved  = false;  // false: too few samples or the counts do not vary independently
   std::vector<double> base;             // seconds, per scene
   double              node = 0, instance = 0, triangle = 0;  // seconds
-  double              rSquared = 0;
+  // Their standard errors (seconds), from the residuals: a weight whose
+  // error is near its size is not told apart from the others by these
+  // points (node and triangle counts often rise together).
+  double nodeError = 0, instanceError = 0, triangleError = 0;
+  double rSquared = 0;
 };
 
 // Least squares of the model above; unsolved with fewer samples than

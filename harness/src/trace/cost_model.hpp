@@ -16,7 +16,11 @@
 // are this project's calibration, rounded: `clusterlab calibrate` with one
 // base per scene over 6 shared scenes x 16 points at --repeat 3 (doc/tune.md)
 // fitted, per AO ray, node 1.04 ns, instance 29.2 ns, triangle 10.6 ns
-// (R^2 0.93), and per primary ray 2.7, 44 and 12.5 ns (R^2 0.88). An
+// (R^2 0.93), and per primary ray 2.7, 44 and 12.5 ns (R^2 0.88). Only the
+// instance entry is well determined (+-7 ns; a second session's sweeps gave
+// 30 +- 5 ns): over a knob grid a scene's node and triangle counts rise
+// together, so their split (+-3 ns and +-30 ns) is the first fit's point
+// estimate, not a measurement. An
 // instance entry is dear because Embree transforms the ray and starts a new
 // traversal; a triangle test dearer than one box of our binary reference BVH
 // because Embree's wide nodes test four boxes in one instruction. The first
