@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-add_executable(harness_tests test_structures.cpp test_timing_protocol.cpp test_traversal_cost.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp
+add_executable(harness_tests test_structures.cpp test_images.cpp test_timing_protocol.cpp test_traversal_cost.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp
                              test_pierce.cpp test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp
                              test_sweep.cpp test_tune.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)

@@ -13,7 +13,8 @@
 namespace clusterlab {
 namespace {
 
-constexpr const char* kFont = "DejaVuSans";
+constexpr const char* kFont        = "DejaVuSans";
+constexpr int         kMinFontSize = 8;  // smaller is not read; such a label is left out
 
 OIIO::ImageBuf toBuf(const Image& image)
 {
@@ -22,30 +23,145 @@ OIIO::ImageBuf toBuf(const Image& image)
   return buf;
 }
 
-Image fromBuf(const OIIO::ImageBuf& buf)
+enum class Align
 {
-  Image image(uint32_t(buf.spec().width), uint32_t(buf.spec().height));
-  buf.get_pixels(OIIO::ROI(0, buf.spec().width, 0, buf.spec().height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
-                 image.rgb.data());
-  return image;
-}
+  left,
+  centre,
+  right
+};
 
-// Text on an image, when its baseline is inside the image (OpenImageIO
-// asserts on text entirely outside); without the font the image stays
-// unlabelled.
-void label(OIIO::ImageBuf& buf, int x, int y, const std::string& text, int size, float grey = 1.0f)
+// An image being labelled: text is measured before it is drawn, shrunk
+// until it fits between `left` and `right` (and inside the image), and its
+// box recorded. Without the font nothing is drawn.
+class Canvas
 {
-  if(text.empty() || x < 0 || x >= buf.spec().width || y - size < 0 || y >= buf.spec().height)
-    return;
-  const float colour[3]{grey, grey, grey};
-  OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, kFont, colour);
-}
+public:
+  explicit Canvas(const Image& image) : m_buf(toBuf(image)), m_labels(image.labels) {}
 
-std::string number(float v)
+  // `x` is the left edge, the centre or the right edge of the text by
+  // `align`; `y` its baseline. False when it cannot fit at kMinFontSize.
+  bool text(int x, int y, const std::string& text, int size, Align align, int left, int right, float grey = 1.0f)
+  {
+    const OIIO::ROI& bounds = m_buf.roi();
+    left = std::max(left, 0), right = std::min(right, bounds.xend);
+    for(; size >= kMinFontSize && !text.empty(); --size)
+    {
+      const OIIO::ROI extent = OIIO::ImageBufAlgo::text_size(text, size, kFont);
+      if(!extent.defined())
+        return false;
+      const int w = extent.width();
+      if(w > right - left || y + extent.ybegin < 0 || y + extent.yend > bounds.yend)
+        continue;
+      int x0 = align == Align::left ? x : align == Align::centre ? x - w / 2 : x - w;
+      x0     = std::clamp(x0, left, right - w);
+      const float colour[3]{grey, grey, grey};
+      OIIO::ImageBufAlgo::render_text(m_buf, x0 - extent.xbegin, y, text, size, kFont, colour);
+      m_labels.push_back({x0, y + extent.ybegin, x0 + w, y + extent.yend, text});
+      return true;
+    }
+    return false;
+  }
+
+  // The last drawn label's left and right edges.
+  int lastLeft() const { return m_labels.back().x0; }
+  int lastRight() const { return m_labels.back().x1; }
+
+  Image image() const
+  {
+    Image image(uint32_t(m_buf.spec().width), uint32_t(m_buf.spec().height));
+    m_buf.get_pixels(OIIO::ROI(0, m_buf.spec().width, 0, m_buf.spec().height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                     image.rgb.data());
+    image.labels = m_labels;
+    return image;
+  }
+
+private:
+  OIIO::ImageBuf       m_buf;
+  std::vector<TextBox> m_labels;
+};
+
+// A scale's number as a person reads it: 3 significant digits, but whole
+// numbers from 1000 up (5120, not 5.12e+03).
+std::string scaleNumber(float v)
 {
   char s[32];
-  std::snprintf(s, sizeof(s), "%.3g", double(v));
+  if(std::fabs(v) >= 1000.0f && std::fabs(v) < 1e7f)
+    std::snprintf(s, sizeof(s), "%.0f", double(v));
+  else
+    std::snprintf(s, sizeof(s), "%.3g", double(v));
   return s;
+}
+
+// The frame around a picture: a title strip above it, a strip for the
+// colour bar and its scale below it. Every framed cell has this size, so
+// a sheet's rows line up.
+struct Frame
+{
+  uint32_t title, bar;
+};
+Frame frameOf(uint32_t height)
+{
+  return {std::max(22u, height / 12), std::max(64u, height / 5)};
+}
+
+// `content` in its frame, the title drawn; the bar strip left empty.
+Canvas framed(const Image& content, const std::string& title, Frame& frame)
+{
+  frame = frameOf(content.height);
+  Image image(content.width, frame.title + content.height + frame.bar, 0.08f);
+  for(uint32_t y = 0; y < content.height; ++y)
+    std::copy_n(&content.rgb[size_t(y) * content.width * 3], size_t(content.width) * 3, image.at(0, frame.title + y));
+  Canvas    canvas(image);
+  const int size = int(std::clamp(frame.title * 2 / 3, 10u, 18u));
+  canvas.text(6, int(frame.title) - 6, title, size, Align::left, 6, int(content.width) - 6);
+  return canvas;
+}
+
+// A colour bar from `colour(0)` to `colour(1)` in the frame's bar strip,
+// with 0, the middle and the top of `scale` under it; clipped: an arrow
+// after the bar, "≥" before the top and a line saying what clipped.
+template <class Colour>
+Image withColourBar(Canvas canvas, uint32_t width, uint32_t height, const Frame& frame, const HeatScale& scale,
+                    bool clipped, Colour&& colour)
+{
+  Image          image  = canvas.image();
+  const uint32_t margin = std::max(6u, width / 40), arrow = clipped ? std::max(6u, frame.bar / 6) : 0u;
+  const uint32_t top = frame.title + height + frame.bar / 10, bottom = top + frame.bar / 4;
+  const uint32_t left = margin, right = width > 2 * margin + arrow + 2 ? width - margin - arrow : left + 1;
+  for(uint32_t x = left; x < right; ++x)
+  {
+    const Rgb c = colour(float(x - left) / float(std::max(1u, right - left - 1)));
+    for(uint32_t y = top; y < bottom; ++y)
+      std::copy(c.begin(), c.end(), image.at(x, y));
+  }
+  // The over-range arrow: a triangle of the top colour pointing right.
+  const Rgb topColour = colour(1.0f);
+  for(uint32_t x = right; x < right + arrow && x < width; ++x)
+  {
+    const uint32_t half = (bottom - top) / 2, reach = half * (right + arrow - x) / std::max(1u, arrow);
+    for(uint32_t y = top + half - std::min(half, reach); y < top + half + std::min(half, reach); ++y)
+      std::copy(topColour.begin(), topColour.end(), image.at(x, y));
+  }
+  Canvas            labels(image);
+  const int         size     = int(std::clamp(frame.bar / 4, 9u, 16u));
+  const int         baseline = int(bottom) + size + 2;
+  const int         w        = int(width);
+  const std::string topText =
+      (clipped ? ">= " : "") + scaleNumber(scale.max) + (scale.unit.empty() ? "" : " " + scale.unit);
+  // The top first (it carries the unit), then 0 and the middle in the room left.
+  const int topLeft =
+      labels.text(int(right + arrow), baseline, topText, size, Align::right, w / 3, w) ? labels.lastLeft() - 4 : w;
+  const int zeroRight =
+      labels.text(int(left), baseline, "0", size, Align::left, 0, topLeft) ? labels.lastRight() + 4 : 0;
+  labels.text(int(left + right) / 2, baseline, scaleNumber(scale.max / 2), size, Align::centre, zeroRight, topLeft);
+  if(clipped)
+  {
+    const std::string above = "above " + scaleNumber(scale.max) + ": the top colour";
+    if(scale.clipNote.empty() ||
+       !labels.text(w / 2, baseline + size + 4, above + " (" + scale.clipNote + ")", size - 1, Align::centre, 0, w))
+      labels.text(w / 2, baseline + size + 4, above, size - 1, Align::centre, 0, w);
+  }
+  return labels.image();
 }
 
 }  // namespace
@@ -59,6 +175,18 @@ Image aoImage(const std::vector<float>& ao, const std::vector<bool>& hit, uint32
     std::fill_n(&image.rgb[p * 3], 3, g);
   }
   return image;
+}
+
+Image aoPicture(const std::vector<float>& ao, const std::vector<bool>& hit, uint32_t width, uint32_t height)
+{
+  Frame        frame;
+  const Canvas canvas = framed(aoImage(ao, hit, width, height), "ambient occlusion (black: no hit)", frame);
+  HeatScale    scale;
+  scale.unit = "open";
+  return withColourBar(canvas, width, height, frame, scale, false, [](float t) {
+    const float g = 0.1f + 0.9f * t;
+    return Rgb{g, g, g};
+  });
 }
 
 Image clusterImage(const std::vector<uint32_t>& clusterOfPixel, const std::vector<float>& ao, uint32_t width,
@@ -77,34 +205,37 @@ Image clusterImage(const std::vector<uint32_t>& clusterOfPixel, const std::vecto
   return image;
 }
 
-Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t height, float maxValue,
+Image titledImage(const Image& content, const std::string& title)
+{
+  Frame frame;
+  return framed(content, title, frame).image();
+}
+
+Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t height, const HeatScale& scale,
                    const std::string& title)
 {
-  const uint32_t barHeight = std::max(28u, height / 12);
-  Image          image(width, height + barHeight, 0.08f);
-  const float    scale = maxValue > 0 ? 1.0f / maxValue : 0.0f;
+  Image       content(width, height);
+  const float toUnit  = scale.max > 0 ? 1.0f / scale.max : 0.0f;
+  bool        clipped = false;
   for(uint32_t y = 0; y < height; ++y)
     for(uint32_t x = 0; x < width; ++x)
     {
-      const Rgb c = heatColour(values[size_t(y) * width + x] * scale);
-      std::copy(c.begin(), c.end(), image.at(x, y));
+      const float v = values[size_t(y) * width + x];
+      clipped |= std::isfinite(v) && v > scale.max;
+      const Rgb c = heatColour(v * toUnit);
+      std::copy(c.begin(), c.end(), content.at(x, y));
     }
-  // The colour bar, with its scale: 0, the middle and the maximum.
-  const uint32_t margin = width / 20, barTop = height + barHeight / 6, barBottom = height + barHeight / 2;
-  for(uint32_t x = margin; x + margin < width; ++x)
-  {
-    const Rgb c = heatColour(float(x - margin) / float(std::max(1u, width - 2 * margin - 1)));
-    for(uint32_t y = barTop; y < barBottom; ++y)
-      std::copy(c.begin(), c.end(), image.at(x, y));
-  }
-  OIIO::ImageBuf buf      = toBuf(image);
-  const int      fontSize = int(std::max(10u, barHeight / 3));
-  const int      textY    = int(height + barHeight - 3);
-  label(buf, int(margin), textY, "0", fontSize);
-  label(buf, int(width / 2) - fontSize, textY, number(maxValue / 2), fontSize);
-  label(buf, int(width - margin) - 3 * fontSize, textY, number(maxValue), fontSize);
-  label(buf, 6, fontSize + 4, title, fontSize + 2);
-  return fromBuf(buf);
+  Frame        frame;
+  const Canvas canvas = framed(content, title, frame);
+  return withColourBar(canvas, width, height, frame, scale, clipped, [](float t) { return heatColour(t); });
+}
+
+Image blankCell(uint32_t width, uint32_t height, const std::string& text)
+{
+  const Frame frame = frameOf(height);
+  Canvas      canvas{Image{width, frame.title + height + frame.bar, 0.08f}};
+  canvas.text(int(width / 2), int(frame.title + height / 2), text, 18, Align::centre, 4, int(width) - 4, 0.7f);
+  return canvas.image();
 }
 
 Image comparisonSheet(const std::vector<SheetRow>& rows, const std::vector<std::string>& columnTitles)
@@ -119,7 +250,7 @@ Image comparisonSheet(const std::vector<SheetRow>& rows, const std::vector<std::
   // Rows are as tall as their images or their caption lines, whichever is more.
   for(const SheetRow& r : rows)
     cellH = std::max(cellH, 40u + 24u * uint32_t(std::count(r.label.begin(), r.label.end(), '\n') + 1));
-  const uint32_t labelW = 220, titleH = 36, gap = 6;
+  const uint32_t labelW = 240, titleH = 36, gap = 6;
   Image          sheet(labelW + columns * (cellW + gap), titleH + uint32_t(rows.size()) * (cellH + gap), 0.15f);
   for(size_t r = 0; r < rows.size(); ++r)
     for(size_t c = 0; c < rows[r].images.size(); ++c)
@@ -128,10 +259,18 @@ Image comparisonSheet(const std::vector<SheetRow>& rows, const std::vector<std::
       const uint32_t x0 = labelW + uint32_t(c) * (cellW + gap), y0 = titleH + uint32_t(r) * (cellH + gap);
       for(uint32_t y = 0; y < cell.height; ++y)
         std::copy_n(&cell.rgb[size_t(y) * cell.width * 3], size_t(cell.width) * 3, sheet.at(x0, y0 + y));
+      for(TextBox box : cell.labels)
+      {
+        box.x0 += int(x0), box.x1 += int(x0), box.y0 += int(y0), box.y1 += int(y0);
+        sheet.labels.push_back(box);
+      }
     }
-  OIIO::ImageBuf buf = toBuf(sheet);
+  Canvas canvas(sheet);
   for(size_t c = 0; c < columnTitles.size(); ++c)
-    label(buf, int(labelW + uint32_t(c) * (cellW + gap)) + 8, 26, columnTitles[c], 22);
+  {
+    const int x0 = int(labelW + uint32_t(c) * (cellW + gap));
+    canvas.text(x0 + 8, 26, columnTitles[c], 22, Align::left, x0 + 4, x0 + int(cellW) - 4);
+  }
   for(size_t r = 0; r < rows.size(); ++r)
   {
     const int y     = int(titleH + uint32_t(r) * (cellH + gap)) + 30;
@@ -140,14 +279,15 @@ Image comparisonSheet(const std::vector<SheetRow>& rows, const std::vector<std::
     while(start <= rows[r].label.size())
     {
       const size_t end = rows[r].label.find('\n', start);
-      label(buf, 8, y + 24 * line, rows[r].label.substr(start, end - start), line == 0 ? 22 : 16);
+      canvas.text(8, y + 24 * line, rows[r].label.substr(start, end - start), line == 0 ? 22 : 16, Align::left, 4,
+                  int(labelW) - 4);
       ++line;
       if(end == std::string::npos)
         break;
       start = end + 1;
     }
   }
-  return fromBuf(buf);
+  return canvas.image();
 }
 
 void writePng(const std::string& path, const Image& image)

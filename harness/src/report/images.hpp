@@ -9,11 +9,22 @@
 
 namespace clusterlab {
 
-// RGB, 3 floats per pixel in [0, 1], rows top to bottom.
+// Where a label was drawn: its text's extent as OpenImageIO measured it,
+// pixels [x0, x1) x [y0, y1) of the image. Kept with the image so that a
+// test can check that no label runs off it.
+struct TextBox
+{
+  int         x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::string text;
+};
+
+// RGB, 3 floats per pixel in [0, 1], rows top to bottom, with the labels
+// drawn on it.
 struct Image
 {
-  uint32_t           width = 0, height = 0;
-  std::vector<float> rgb;
+  uint32_t             width = 0, height = 0;
+  std::vector<float>   rgb;
+  std::vector<TextBox> labels;
 
   Image() = default;
   Image(uint32_t w, uint32_t h, float fill = 0.0f) : width(w), height(h), rgb(size_t(w) * h * 3, fill) {}
@@ -22,13 +33,33 @@ struct Image
 
 // Grey ambient occlusion (1 = open); misses are black.
 Image aoImage(const std::vector<float>& ao, const std::vector<bool>& hit, uint32_t width, uint32_t height);
+// The same framed as a heatmap is: a title above, a grey scale from 0
+// (closed) to 1 (open) below (ao.png).
+Image aoPicture(const std::vector<float>& ao, const std::vector<bool>& hit, uint32_t width, uint32_t height);
 // One colour per cluster, shaded by the ambient occlusion.
 Image clusterImage(const std::vector<uint32_t>& clusterOfPixel, const std::vector<float>& ao, uint32_t width,
                    uint32_t height);
-// A heatmap of `values` on [0, maxValue] with a colour bar below, labelled
-// with `title` and the scale's numbers.
-Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t height, float maxValue,
+// The scale of a heatmap: values from 0 to `max` span the colour map
+// (report/heatmap.hpp), larger ones show its top colour.
+struct HeatScale
+{
+  float       max = 1.0f;
+  std::string unit;      // on the bar, after the top value: "boxes per ray", "cycles"
+  std::string clipNote;  // why the top is where it is, said when a value lies above it
+};
+// A heatmap of `values`: `title` in a strip above the image, the colour bar
+// and its scale (0, the middle, the top with its unit) in a strip below.
+// When a value exceeds the top, the top reads ">= top" (OpenImageIO 2.4 draws no "≥"), an arrow ends the
+// bar and a line says so with the clip note. Every label is measured and
+// shrunk (to 8 px at the least) to fit the image, or left out.
+Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t height, const HeatScale& scale,
                    const std::string& title);
+// `content` with `title` in a strip above it and an empty strip below, the
+// size of a heatmap of the same content size (the clusters picture).
+Image titledImage(const Image& content, const std::string& title);
+// A cell of a heatmap's size with `text` in its middle, for what a row does
+// not have ("n/a: flat has no clusters").
+Image blankCell(uint32_t width, uint32_t height, const std::string& text);
 // Rows of images with a label each and column titles on top.
 struct SheetRow
 {

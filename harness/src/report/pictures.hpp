@@ -15,6 +15,26 @@ namespace clusterlab {
 // values (at least 1), so that a few outliers do not flatten the maps.
 float percentile99(std::vector<float> values);
 
+// One map of a kind (visits, time) and the method it belongs to.
+struct NamedMap
+{
+  std::string               name;
+  const std::vector<float>* values = nullptr;
+};
+// The shared scale of maps of one kind: percentile99 of the maps pooled,
+// leaving out a map whose own 99th percentile is more than
+// kOffScaleFactor times the lowest map's (index's hundreds of boxes per ray
+// would paint every other method in its darkest colour). The left-out maps
+// clip, and the clip note names them.
+inline constexpr float kOffScaleFactor = 10.0f;
+struct SharedScale
+{
+  float                    max = 1.0f;
+  std::vector<std::string> offScale;  // the names left out
+  std::string              note;      // for HeatScale::clipNote
+};
+SharedScale sharedScale(const std::vector<NamedMap>& maps);
+
 // Writes the images into `folder` and returns their names. Methods without
 // pictures (flat) get none. Throws std::runtime_error when a file cannot be
 // written.

@@ -93,7 +93,7 @@ std::string writeSweepSheet(const std::string& folder, const std::vector<SheetPo
   std::vector<float> allVisits;
   for(const SheetPoint& p : points)
     allVisits.insert(allVisits.end(), p.pictures.visits.begin(), p.pictures.visits.end());
-  const float           scale = percentile99(std::move(allVisits));
+  const HeatScale       scale{percentile99(std::move(allVisits)), "boxes per ray", "99th percentile of the sheet"};
   std::vector<SheetRow> rows;
   for(const SheetPoint& p : points)
   {
@@ -101,7 +101,7 @@ std::string writeSweepSheet(const std::string& folder, const std::vector<SheetPo
         p.pictures.ao.empty() ? std::vector<float>(p.pictures.clusterOfPixel.size(), 1.0f) : p.pictures.ao;
     rows.push_back(
         {label(p, knobs, metric),
-         {clusterImage(p.pictures.clusterOfPixel, ao, trace.width, trace.height),
+         {titledImage(clusterImage(p.pictures.clusterOfPixel, ao, trace.width, trace.height), "clusters"),
           heatmapImage(p.pictures.visits, trace.width, trace.height, scale, "cluster visits per primary ray")}});
   }
   const json&       first = points.front().record;
