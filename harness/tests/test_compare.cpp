@@ -1,5 +1,6 @@
 // clusterlab compare: result sets built as run.json-like files in scratch
 // folders, judged through runCompare (the command without its command line).
+#include "base/float_text.hpp"
 #include "compare/compare.hpp"
 #include "compare/compare_input.hpp"
 #include "compare/compare_metrics.hpp"
@@ -439,4 +440,28 @@ TEST(Compare, TwoSettingsShowTheirConfigsReadably)
   markdown << std::ifstream(md).rdbuf();
   EXPECT_EQ(markdown.str().find(fs::current_path().string()), std::string::npos) << markdown.str();
   EXPECT_EQ(markdown.str().find("`/"), std::string::npos) << markdown.str();
+}
+
+TEST(Compare, PointsAreNamedWithTidyConfigs)
+{
+  json a        = methodEntry("clusterlib");
+  a["config"]   = {{"cost_overlap", double(0.3f)}, {"adjacency", "none"}, {"max_size", 128}};
+  json b        = a;
+  b["sa_ratio"] = a["sa_ratio"].get<double>() * 1.5;
+  const Outcome r =
+      compare(writeRun("tidy_base", runWith("terrain", {a})), writeRun("tidy_new", runWith("terrain", {b})));
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("terrain clusterlib adjacency=none cost_overlap=0.3 max_size=128"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("0.30000001"), std::string::npos) << r.out;
+}
+
+TEST(FloatText, ConfigValuesAsPeopleReadThem)
+{
+  EXPECT_EQ(configValueText(json(double(0.3f))), "0.3");
+  EXPECT_EQ(configValueText(json(double(0.015f))), "0.015");
+  EXPECT_EQ(configValueText(json(128)), "128");
+  EXPECT_EQ(configValueText(json("edges")), "edges");
+  EXPECT_EQ(configValueText(json(true)), "true");
+  EXPECT_EQ(configText(json::object()), "(no config)");
+  EXPECT_EQ(configText(json{{"b", double(1.75f)}, {"a", 2}}), "a=2 b=1.75");
 }

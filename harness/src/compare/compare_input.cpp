@@ -1,5 +1,6 @@
 #include "compare/compare_input.hpp"
 
+#include "base/float_text.hpp"
 #include "base/json_file.hpp"
 
 #include <algorithm>
@@ -124,7 +125,7 @@ std::string ComparePoint::key(bool withConfig) const
   std::string key = scene;
   key.append(1, ' ').append(method);
   if(withConfig)
-    key.append(1, ' ').append(config.dump());
+    key.append(1, ' ').append(configText(config));
   return key;
 }
 

@@ -84,21 +84,6 @@ int changeRank(const MetricChange& c)
   return c.regressed ? 0 : c.gated ? 1 : 2;
 }
 
-// A config as knob=value pairs, floats as the float32 they were.
-std::string configText(const nlohmann::json& config)
-{
-  std::string text;
-  for(auto it = config.begin(); it != config.end(); ++it)
-  {
-    const nlohmann::json& v     = it.value();
-    const std::string     value = v.is_number_float() ? shortestFloatText(v.get<double>())
-                                  : v.is_string()     ? v.get<std::string>()
-                                                      : v.dump();
-    text += (text.empty() ? "" : " ") + it.key() + "=" + value;
-  }
-  return text.empty() ? "(no config)" : text;
-}
-
 }  // namespace
 
 Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::map<std::string, double>& tolerances,

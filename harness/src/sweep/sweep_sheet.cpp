@@ -1,5 +1,6 @@
 #include "sweep/sweep_sheet.hpp"
 
+#include "base/float_text.hpp"
 #include "report/images.hpp"
 #include "report/pictures.hpp"
 #include "sweep/sweep_summary.hpp"
@@ -32,7 +33,7 @@ std::string label(const SheetPoint& point, const std::vector<std::string>& knobs
 {
   std::string text = point.corner ? (point.best ? "corner, best\n" : "corner\n") : "best\n";
   for(const std::string& knob : knobs)
-    text += knob + " " + point.record["config"][knob].dump() + "\n";
+    text += knob + " " + configValueText(point.record["config"][knob]) + "\n";
   char value[64];
   std::snprintf(value, sizeof(value), "%.3f", metricOf(point.record, metric));
   const MetricInfo* known = findSweepMetric(metric);
