@@ -59,10 +59,11 @@ TEST(EndToEnd, RunWritesEveryDocumentedField)
     bool     varies = false;
     ASSERT_TRUE(readImageInfo((fs::path(o.out) / image).string(), w, h, varies)) << image;
     EXPECT_TRUE(varies) << image << " is constant";
-    if(std::string(image) == "ao.png" || std::string(image) == "clusterlib_clusters.png")
+    if(std::string(image) != "comparison.png")  // each picture: the trace's size in its title and bar frame
     {
-      EXPECT_EQ(w, 120u);
-      EXPECT_EQ(h, 90u);
+      EXPECT_EQ(w, 120u) << image;
+      EXPECT_EQ(h, framedHeight(90u)) << image;
+      EXPECT_GT(framedHeight(90u), 90u);
     }
   }
   EXPECT_TRUE(fs::exists(fs::path(o.exportClusters) / "clusterlib.clu"));

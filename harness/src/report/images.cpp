@@ -205,6 +205,12 @@ Image clusterImage(const std::vector<uint32_t>& clusterOfPixel, const std::vecto
   return image;
 }
 
+uint32_t framedHeight(uint32_t height)
+{
+  const Frame f = frameOf(height);
+  return f.title + height + f.bar;
+}
+
 Image titledImage(const Image& content, const std::string& title)
 {
   Frame frame;

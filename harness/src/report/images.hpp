@@ -54,6 +54,9 @@ struct HeatScale
 // shrunk (to 8 px at the least) to fit the image, or left out.
 Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t height, const HeatScale& scale,
                    const std::string& title);
+// The height of a framed picture (heatmap, titled image, blank cell) of
+// content `height` pixels tall: a title strip above, a bar strip below.
+uint32_t framedHeight(uint32_t height);
 // `content` with `title` in a strip above it and an empty strip below, the
 // size of a heatmap of the same content size (the clusters picture).
 Image titledImage(const Image& content, const std::string& title);
