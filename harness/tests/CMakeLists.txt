@@ -16,12 +16,14 @@ set_tests_properties(harness.bad_scene PROPERTIES WILL_FAIL TRUE)
 # A value out of range is refused by validateOptions, before any work.
 add_test(NAME harness.bad_option COMMAND clusterlab run --width 0 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad_option)
 set_tests_properties(harness.bad_option PROPERTIES WILL_FAIL TRUE)
-# --pin: a CPU the process may not use is refused with the reason, exit 1, nothing written;
+# --pin: a CPU the process may not use is refused with the reason, exit 1, nothing written (run and sweep);
 # a pin to CPU 0 runs and records it.
 add_test(NAME harness.pin COMMAND bash -c [=[
   out=$1/run_pin; rm -rf "$out" "$out-bad"
   err=$("$0" run --scene foliage --triangles 2000 --width 16 --height 12 --no-images --pin 1023 --out "$out-bad" 2>&1)
   [ $? -eq 1 ] && [[ $err == *"--pin 1023: the system refused"* ]] && [ ! -e "$out-bad" ] || { echo "refusal: $err"; exit 1; }
+  err=$("$0" sweep --scene foliage --triangles 2000 --width 16 --height 12 --no-images --underfill 0,1 --pin 1023 --out "$out-bad" 2>&1)
+  [ $? -eq 1 ] && [[ $err == *"--pin 1023: the system refused"* ]] && [ ! -e "$out-bad" ] || { echo "sweep refusal: $err"; exit 1; }
   "$0" run --scene foliage --triangles 2000 --width 16 --height 12 --no-images --pin 0 --out "$out" > /dev/null || exit 1
   grep -q '"cpus": "0"' "$out/run.json" || { echo "run.json does not record cpus 0"; exit 1; }
   ]=] $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})

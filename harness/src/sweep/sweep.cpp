@@ -292,6 +292,7 @@ std::string runSweep(const SweepOptions& o, std::ostream& out, std::ostream& err
   SweepState state;
   state.grid = expandGrid(o.lists);
   printWarnings(err, validateGrid(state.grid, o.base));
+  const CpuPin             pin(o.base.pinCpus);  // before the folder: a refused pin leaves nothing behind
   const json               gridText  = gridJson(o.lists, o.base);
   const json               shardText = {{"index", o.shard.index}, {"count", o.shard.count}};
   std::vector<std::string> warnings;
@@ -305,7 +306,6 @@ std::string runSweep(const SweepOptions& o, std::ostream& out, std::ostream& err
   writeSweepJson(o.base.out, sweep);
 
   PointWriter       writer((fs::path(o.base.out) / "points.jsonl").string(), existing.wholeBytes);
-  const CpuPin      pin(o.base.pinCpus);
   const ThreadLimit threadLimit(o.base.trace.threads);
   if(const auto busy = busyMachineWarning(loadBeforeRun(), usedThreads()))
     printWarnings(err, {*busy});
