@@ -104,27 +104,34 @@ Frame frameOf(uint32_t height)
   return {std::max(22u, height / 12), std::max(64u, height / 5)};
 }
 
-// `content` in its frame, the title drawn; the bar strip left empty.
-Canvas framed(const Image& content, const std::string& title, Frame& frame)
+// `content` in its frame: a strip above for the title and one below for
+// the colour bar, both empty.
+Image framedPixels(const Image& content, Frame& frame)
 {
   frame = frameOf(content.height);
   Image image(content.width, frame.title + content.height + frame.bar, 0.08f);
   for(uint32_t y = 0; y < content.height; ++y)
     std::copy_n(&content.rgb[size_t(y) * content.width * 3], size_t(content.width) * 3, image.at(0, frame.title + y));
-  Canvas    canvas(image);
-  const int size = int(std::clamp(frame.title * 2 / 3, 10u, 18u));
-  canvas.text(6, int(frame.title) - 6, title, size, Align::left, 6, int(content.width) - 6);
-  return canvas;
+  return image;
 }
 
-// A colour bar from `colour(0)` to `colour(1)` in the frame's bar strip,
-// with 0, the middle and the top of `scale` under it; clipped: an arrow
-// after the bar, "≥" before the top and a line saying what clipped.
-template <class Colour>
-Image withColourBar(Canvas canvas, uint32_t width, uint32_t height, const Frame& frame, const HeatScale& scale,
-                    bool clipped, Colour&& colour)
+void drawTitle(Canvas& canvas, const std::string& title, uint32_t width, const Frame& frame)
 {
-  Image          image  = canvas.image();
+  const int size = int(std::clamp(frame.title * 2 / 3, 10u, 18u));
+  canvas.text(6, int(frame.title) - 6, title, size, Align::left, 6, int(width) - 6);
+}
+
+// `content` framed, `title` above it and a colour bar from `colour(0)` to
+// `colour(1)` below it with 0, the middle and the top of `scale`; clipped:
+// an arrow after the bar, ">=" before the top and a line saying what
+// clipped. The pixels are drawn first, then every label on one canvas.
+template <class Colour>
+Image withColourBar(const Image& content, const std::string& title, const HeatScale& scale, bool clipped,
+                    Colour&& colour)
+{
+  Frame          frame;
+  Image          image = framedPixels(content, frame);
+  const uint32_t width = content.width, height = content.height;
   const uint32_t margin = std::max(6u, width / 40), arrow = clipped ? std::max(6u, frame.bar / 6) : 0u;
   const uint32_t top = frame.title + height + frame.bar / 10, bottom = top + frame.bar / 4;
   const uint32_t left = margin, right = width > 2 * margin + arrow + 2 ? width - margin - arrow : left + 1;
@@ -142,7 +149,8 @@ Image withColourBar(Canvas canvas, uint32_t width, uint32_t height, const Frame&
     for(uint32_t y = top + half - std::min(half, reach); y < top + half + std::min(half, reach); ++y)
       std::copy(topColour.begin(), topColour.end(), image.at(x, y));
   }
-  Canvas            labels(image);
+  Canvas labels(image);
+  drawTitle(labels, title, width, frame);
   const int         size     = int(std::clamp(frame.bar / 4, 9u, 16u));
   const int         baseline = int(bottom) + size + 2;
   const int         w        = int(width);
@@ -179,11 +187,9 @@ Image aoImage(const std::vector<float>& ao, const std::vector<bool>& hit, uint32
 
 Image aoPicture(const std::vector<float>& ao, const std::vector<bool>& hit, uint32_t width, uint32_t height)
 {
-  Frame        frame;
-  const Canvas canvas = framed(aoImage(ao, hit, width, height), "ambient occlusion (black: no hit)", frame);
-  HeatScale    scale;
+  HeatScale scale;
   scale.unit = "open";
-  return withColourBar(canvas, width, height, frame, scale, false, [](float t) {
+  return withColourBar(aoImage(ao, hit, width, height), "ambient occlusion (black: no hit)", scale, false, [](float t) {
     const float g = 0.1f + 0.9f * t;
     return Rgb{g, g, g};
   });
@@ -213,8 +219,10 @@ uint32_t framedHeight(uint32_t height)
 
 Image titledImage(const Image& content, const std::string& title)
 {
-  Frame frame;
-  return framed(content, title, frame).image();
+  Frame  frame;
+  Canvas canvas(framedPixels(content, frame));
+  drawTitle(canvas, title, content.width, frame);
+  return canvas.image();
 }
 
 Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t height, const HeatScale& scale,
@@ -231,9 +239,7 @@ Image heatmapImage(const std::vector<float>& values, uint32_t width, uint32_t he
       const Rgb c = heatColour(v * toUnit);
       std::copy(c.begin(), c.end(), content.at(x, y));
     }
-  Frame        frame;
-  const Canvas canvas = framed(content, title, frame);
-  return withColourBar(canvas, width, height, frame, scale, clipped, [](float t) { return heatColour(t); });
+  return withColourBar(content, title, scale, clipped, [](float t) { return heatColour(t); });
 }
 
 Image blankCell(uint32_t width, uint32_t height, const std::string& text)
