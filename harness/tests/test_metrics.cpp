@@ -169,3 +169,47 @@ TEST(Hits, CompareHitsCountsAgreementAndTies)
   EXPECT_EQ(compareHits(reference, other).rays, 2u);
   EXPECT_DOUBLE_EQ(Agreement{}.fraction(), 1.0);
 }
+
+TEST(Hits, HitMissDisagreementsOnAnEdgeAreCracks)
+{
+  PrimaryFrame reference, other;
+  Hit          hit;
+  hit.t        = 10;
+  hit.triangle = 4;
+  const Hit miss;
+  Hit       behind;
+  behind.t        = 20;
+  behind.triangle = 9;
+  reference.hits  = {hit, miss, hit, hit, behind, hit};
+  other.hits      = {miss, hit, hit, hit, hit, behind};
+  // Pixel 0: flat hits triangle 4 on its edge, the other misses: a crack.
+  // Pixel 1: the other hits off every edge, flat misses: a disagreement.
+  // Pixels 4 and 5: one structure passes triangle 4's edge to triangle 9
+  // behind: cracks, judged on the nearer hit (4), whichever side has it.
+  const EdgeTest  onEdge = [](uint32_t pixel, uint32_t triangle) { return pixel != 1 && triangle == 4; };
+  const Agreement a      = compareHits(reference, other, onEdge);
+  EXPECT_EQ(a.rays, 6u);
+  EXPECT_EQ(a.agreeing, 2u);
+  EXPECT_EQ(a.edgeCracks, 3u);
+  EXPECT_FALSE(a.consistent());
+  EXPECT_DOUBLE_EQ(a.fraction(), 2.0 / 6.0);
+  // Without an edge test no disagreement is a crack.
+  EXPECT_EQ(compareHits(reference, other).edgeCracks, 0u);
+  other.hits[1] = miss;
+  EXPECT_TRUE(compareHits(reference, other, onEdge).consistent());
+}
+
+TEST(Hits, DistanceFromATrianglesBoundary)
+{
+  TriangleMesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh.triangles = {{0, 1, 2}};
+  const double inside[3]{0.25, 0.25, 0};   // 0.25 from both legs, 0.354 from the long side
+  const double nearLeg[3]{0.5, -1e-7, 0};  // just outside the leg on the x axis
+  const double beyond[3]{2, 0, 0};         // past corner (1, 0, 0) along the leg's line
+  const double above[3]{0.25, 0.25, 0.5};  // off the plane
+  EXPECT_NEAR(distanceFromBoundary(mesh, 0, inside), 0.25, 1e-12);
+  EXPECT_NEAR(distanceFromBoundary(mesh, 0, nearLeg), 1e-7, 1e-12);
+  EXPECT_NEAR(distanceFromBoundary(mesh, 0, beyond), 1.0, 1e-12);
+  EXPECT_NEAR(distanceFromBoundary(mesh, 0, above), std::sqrt(0.25 * 0.25 + 0.5 * 0.5), 1e-12);
+}

@@ -47,6 +47,7 @@ const char* const kDeterministic[] = {"method",
                                       "pierced_per_ao_ray",
                                       "hit_agreement",
                                       "hit_ties",
+                                      "hit_edge_cracks",
                                       "mean_ao_flat",
                                       "mean_ao_two_level"};
 

@@ -86,6 +86,8 @@ const std::vector<MetricInfo>& metricCatalogue()
       {"flat_triangles_per_ao_ray", "flat triangles tested per AO ray", "triangles per ray, exact",
        "flat triangles / AO ray", B::neither, M::exact},
       {"hit_ties", "primary hits at equal distance", "rays", "ties", B::neither, M::embree},
+      {"hit_edge_cracks", "primary rays one structure hits on a triangle's edge and the other passes", "rays",
+       "edge cracks", B::neither, M::embree},
       {"mean_ao_flat", "mean ambient occlusion, flat", "fraction unoccluded", "AO flat", B::neither, M::embree},
       {"mean_ao_two_level", "mean ambient occlusion, two-level", "fraction unoccluded", "AO two-level", B::neither,
        M::embree},

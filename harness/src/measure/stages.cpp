@@ -38,7 +38,7 @@ std::vector<float> pixelTimes(const TraceTarget& target, const PreparedScene& sc
 
 void addAgreement(Agreement& total, const Agreement& a)
 {
-  total.rays += a.rays, total.agreeing += a.agreeing, total.ties += a.ties;
+  total.rays += a.rays, total.agreeing += a.agreeing, total.ties += a.ties, total.edgeCracks += a.edgeCracks;
 }
 
 // Every view of a method traced through the two-level structure (timed) and
@@ -142,8 +142,12 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
     const TracedView& traced = timed.firstPass[v];
     progress(name + ": counting cluster visits, view " + std::to_string(v + 1) + "/" + std::to_string(viewCount));
     const VisitView visits = countVisits(structures, scene.views[v], v, scene.bounds, trace);
-    addAgreement(result.twoLevel, compareHits(flat.views[v].primary, traced.primary));
-    addAgreement(result.counting, compareHits(flat.views[v].primary, visits.primary));
+    // A millionth of the scene's diagonal: a few float steps of its
+    // coordinates, far below a pixel's footprint.
+    const EdgeTest onEdge = primaryEdgeTest(scene.loaded.mesh, scene.views[v], trace.width, trace.height,
+                                            1e-6 * double(scene.bounds.diagonal()));
+    addAgreement(result.twoLevel, compareHits(flat.views[v].primary, traced.primary, onEdge));
+    addAgreement(result.counting, compareHits(flat.views[v].primary, visits.primary, onEdge));
     progress(name + ": counting pierced cluster boxes and the traversal cost, view " + std::to_string(v + 1));
     const ClusteredView exact =
         countClusteredView(pierce, costReference, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
@@ -160,10 +164,12 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
       result.pictures =
           methodPictures(structures, costReference.clusterOfTriangle, scene, trace, traced, visits, pierced);
   }
-  if(result.twoLevel.agreeing != result.twoLevel.rays || result.counting.agreeing != result.counting.rays)
+  if(!result.twoLevel.consistent() || !result.counting.consistent())
     throw std::runtime_error("hit check failed for '" + name + "': two-level agrees with flat on " +
                              std::to_string(result.twoLevel.agreeing) + " of " + std::to_string(result.twoLevel.rays) +
-                             " primary rays, counting on " + std::to_string(result.counting.agreeing));
+                             " primary rays (" + std::to_string(result.twoLevel.edgeCracks) +
+                             " more through edge cracks), counting on " + std::to_string(result.counting.agreeing) +
+                             " (" + std::to_string(result.counting.edgeCracks) + ")");
   return result;
 }
 

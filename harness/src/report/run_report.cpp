@@ -110,6 +110,7 @@ void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
   m["cost_ratio_primary"]            = costRatio(c.primaryCost, flat.primaryCost);
   m["cost_ratio_ao"]                 = costRatio(c.aoCost, flat.aoCost);
   m["hit_ties"]                      = c.agreement.ties;
+  m["hit_edge_cracks"]               = c.agreement.edgeCracks;
   m["build"]["bottom_seconds"]       = c.bottom.seconds;
   m["build"]["top_seconds"]          = c.top.seconds;
   m["build"]["two_level_seconds"]    = c.bottom.seconds + c.top.seconds;
