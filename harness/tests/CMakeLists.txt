@@ -28,6 +28,23 @@ add_test(NAME harness.pin COMMAND bash -c [=[
   grep -q '"cpus": "0"' "$out/run.json" || { echo "run.json does not record cpus 0"; exit 1; }
   ]=] $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
 
+# --up: a value other than x, y or z is refused with the choices; z is recorded in settings.up, and its
+# top view looks down -z.
+add_test(NAME harness.up_axis COMMAND bash -c [=[
+  out=$1/run_up; rm -rf "$out" "$out-bad"
+  err=$("$0" run --scene foliage --triangles 2000 --width 16 --height 12 --no-images --up w --out "$out-bad" 2>&1)
+  [ $? -ne 0 ] && [[ $err == *"--up 'w': x, y or z"* ]] && [ ! -e "$out-bad" ] || { echo "refusal: $err"; exit 1; }
+  "$0" run --scene foliage --triangles 2000 --width 16 --height 12 --no-images --up z --out "$out" > /dev/null || exit 1
+  /usr/bin/python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))['settings']
+top = s['cameras'][2]
+forward = [t - e for t, e in zip(top['target'], top['eye'])]
+assert s['up'] == 'z', s['up']
+assert forward[2] < -0.999 * sum(f * f for f in forward) ** 0.5, forward
+" "$out/run.json" || exit 1
+  ]=] $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
+
 # The regression gate (scripts/gate.sh, results/reference): it fails on a
 # deliberately worse clustering, and passes with the shared scenes absent.
 add_test(NAME gate.catches_worse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_catches_worse.sh

@@ -139,6 +139,7 @@ TEST(Replay, AReplayedRunMeasuresTheSame)
   o.trace               = smallTrace(80);
   o.trace.packets       = 8;
   o.views               = 2;
+  o.up                  = UpAxis::z;
   o.images              = false;
   o.out                 = scratch("replay_original").string();
   ASSERT_NO_THROW(runClusterlab(o));
@@ -152,6 +153,7 @@ TEST(Replay, AReplayedRunMeasuresTheSame)
   EXPECT_EQ(replay.cluster.adjacency, Adjacency::edges);
   EXPECT_EQ(replay.trace.packets, 8u);
   EXPECT_EQ(replay.cameras.size(), 2u);
+  EXPECT_EQ(replay.up, UpAxis::z);
   EXPECT_FALSE(replay.images);
   replay.out = scratch("replay_again").string();
   ASSERT_NO_THROW(runClusterlab(replay));
@@ -233,10 +235,12 @@ TEST(RunArguments, EveryChangedOptionOnceWithItsValue)
   o.trace.aoDistance          = 0.3f;
   o.trace.packets             = 8;
   o.embreeConfig              = "isa=sse4.2";
+  o.up                        = UpAxis::x;
   const std::string text      = runArguments(o);
-  for(const char* expected : {"--scene 'my scene.glb' ", " --presplit 4096", " --max-vertices 64",
-                              " --underfill-vertices 0.015", " --adjacency edges", " --method clusterlib,meshopt",
-                              " --width 320", " --ao-distance 0.3", " --packets 8", " --embree-config isa=sse4.2"})
+  for(const char* expected :
+      {"--scene 'my scene.glb' ", " --presplit 4096", " --max-vertices 64", " --underfill-vertices 0.015",
+       " --adjacency edges", " --method clusterlib,meshopt", " --width 320", " --ao-distance 0.3", " --packets 8",
+       " --embree-config isa=sse4.2", " --up x"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " in " << text;
   for(const KnobName& k : knobNames())
   {

@@ -2,6 +2,12 @@
 // and run.json give them.
 #include "trace/views.hpp"
 
+#include "scene/scene_lookup.hpp"
+#include "scene/shared_scenes.hpp"
+#include "test_support.hpp"
+#include "trace/embree_device.hpp"
+#include "trace/structures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,7 +72,138 @@ std::vector<Vec3> diagonalStrip()
   return points;
 }
 
+// A flat square terrain, 100 x 100 at height 0 on the plane across `up`, as
+// a 20 x 20 grid of quads.
+TriangleMesh flatTerrain(UpAxis up)
+{
+  TriangleMesh mesh;
+  for(int j = 0; j <= 20; ++j)
+    for(int i = 0; i <= 20; ++i)
+    {
+      const float a = 5.0f * float(i), b = 5.0f * float(j);
+      mesh.positions.push_back(up == UpAxis::y ? Vec3{a, 0, b} : up == UpAxis::z ? Vec3{a, b, 0} : Vec3{0, a, b});
+    }
+  for(uint32_t j = 0; j < 20; ++j)
+    for(uint32_t i = 0; i < 20; ++i)
+    {
+      const uint32_t k = j * 21 + i;
+      mesh.triangles.push_back({k, k + 1, k + 22});
+      mesh.triangles.push_back({k, k + 22, k + 21});
+    }
+  return mesh;
+}
+
+// The share of each view's primary rays that hit, traced through Embree.
+std::vector<double> tracedHitFractions(const TriangleMesh& mesh, const std::vector<Camera>& views)
+{
+  EmbreeDevice        device(1);
+  const FlatStructure flat(device, mesh);
+  TraceSettings       s = test::smallTrace(128);
+  s.aoSamples           = 0;
+  std::vector<double> fractions;
+  for(const Camera& camera : views)
+  {
+    const TracedView traced = traceView(flat.target(), camera, 0, meshBounds(mesh), s);
+    size_t           hits   = 0;
+    for(const Hit& h : traced.primary.hits)
+      hits += h.triangle != kNoHit ? 1 : 0;
+    fractions.push_back(double(hits) / double(traced.primary.hits.size()));
+  }
+  return fractions;
+}
+
+// The cosine between a view's up vector and its direction, and the up
+// vector's length.
+double upCosine(const Camera& c)
+{
+  const Vec3 f = normalize(c.forward());
+  return double(dot(f, c.up)) / std::sqrt(double(dot(c.up, c.up)));
+}
+
 }  // namespace
+
+TEST(Views, UpIsOrthogonalToTheViewDirectionForEveryUpAxis)
+{
+  Bounds box;
+  box.lo = {-3, 0, 1};
+  box.hi = {5, 2, 4};
+  std::vector<Vec3> corners;
+  for(int k = 0; k < 8; ++k)
+    corners.push_back({k & 1 ? box.hi[0] : box.lo[0], k & 2 ? box.hi[1] : box.lo[1], k & 4 ? box.hi[2] : box.lo[2]});
+  for(UpAxis up : {UpAxis::x, UpAxis::y, UpAxis::z})
+  {
+    const std::vector<Camera> views = automaticViews(corners, 3, 4.0f / 3.0f, up);
+    ASSERT_EQ(views.size(), 3u);
+    for(const Camera& c : views)
+    {
+      EXPECT_LT(std::fabs(upCosine(c)), 1e-6) << upAxisName(up);
+      EXPECT_NEAR(std::sqrt(double(dot(c.up, c.up))), 1.0, 1e-6) << upAxisName(up);
+    }
+    // The top view looks down the up axis; the front one across it.
+    const size_t axis    = up == UpAxis::x ? 0 : up == UpAxis::y ? 1 : 2;
+    const Vec3   topDown = normalize(views[2].forward()), front = normalize(views[1].forward());
+    EXPECT_LT(topDown[axis], -0.999f) << upAxisName(up);
+    EXPECT_NEAR(front[axis], 0.0f, 1e-6f) << upAxisName(up);
+    EXPECT_GT(views[1].up[axis], 0.999f) << upAxisName(up);
+  }
+  EXPECT_FALSE(parseUpAxis("Y").has_value());
+  EXPECT_FALSE(parseUpAxis("").has_value());
+  EXPECT_EQ(parseUpAxis("z"), UpAxis::z);
+}
+
+TEST(Views, AFlatTerrainIsNeverSeenEdgeOn)
+{
+  for(UpAxis up : {UpAxis::x, UpAxis::y, UpAxis::z})
+  {
+    const TriangleMesh mesh = flatTerrain(up);
+    // Edge-on from the front: the terrain is a line through the image.
+    const Camera edgeOn = automaticViews(referencedPositions(mesh), 3, 4.0f / 3.0f, up)[1];
+    EXPECT_LT(tracedHitFractions(mesh, {edgeOn})[0], 0.02) << upAxisName(up);
+    EXPECT_LT(imageCoverage(mesh, edgeOn, 4.0f / 3.0f), 0.02f) << upAxisName(up);
+    std::vector<std::string>  notes;
+    const std::vector<Camera> views = meshViews(mesh, 3, 4.0f / 3.0f, up, notes);
+    ASSERT_EQ(views.size(), 3u);
+    const std::vector<double> traced = tracedHitFractions(mesh, views);
+    for(size_t v = 0; v < views.size(); ++v)
+    {
+      EXPECT_GE(traced[v], 0.10) << upAxisName(up) << " view " << v + 1;
+      // The estimate that chose the view follows the traced rays.
+      EXPECT_NEAR(imageCoverage(mesh, views[v], 4.0f / 3.0f), traced[v], 0.05) << upAxisName(up) << " view " << v + 1;
+      EXPECT_LT(std::fabs(upCosine(views[v])), 1e-6) << upAxisName(up) << " view " << v + 1;
+    }
+    // One line, for the front view only.
+    ASSERT_EQ(notes.size(), 1u) << upAxisName(up);
+    EXPECT_NE(notes[0].find("automatic view 2 (front)"), std::string::npos) << notes[0];
+    EXPECT_NE(notes[0].find(std::string("(up ") + upAxisName(up) + ")"), std::string::npos) << notes[0];
+  }
+}
+
+TEST(Views, SharedScenesAreNeverSeenEdgeOn)
+{
+  int tried = 0;
+  for(const char* name :
+      {"bunny", "fg_terrain_reykjavik", "kicad_samtec_fmc", "q3_oa_minia", "q3_oacmpctf3", "torcs_forza"})
+  {
+    const std::string path = sharedScenePath(name);
+    if(path.empty())
+      continue;
+    ++tried;
+    const TriangleMesh        mesh = loadScene(path, 0).mesh;
+    std::vector<std::string>  notes;
+    const std::vector<Camera> views  = meshViews(mesh, 3, 4.0f / 3.0f, UpAxis::y, notes);
+    const std::vector<double> traced = tracedHitFractions(mesh, views);
+    for(size_t v = 0; v < views.size(); ++v)
+    {
+      std::printf("%s view %zu: %.1f%% of primary rays hit\n", name, v + 1, 100.0 * traced[v]);
+      EXPECT_GE(traced[v], 0.10) << name << " view " << v + 1;
+      EXPECT_LT(std::fabs(upCosine(views[v])), 1e-6) << name << " view " << v + 1;
+    }
+    for(const std::string& note : notes)
+      std::printf("%s: %s\n", name, note.c_str());
+  }
+  if(tried == 0)
+    GTEST_SKIP() << "no shared scene in ../shared/scenes";
+}
 
 TEST(Views, AutomaticViewsFitTheBox)
 {

@@ -133,6 +133,12 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
                       ": 1 oblique, 2 + front, 3 + top; without it a glTF file's own cameras are used, all of them, "
                       "when it has any")
       ->capture_default_str();
+  command
+      .add_option(option::kUp, text.up,
+                  "The scene's up axis for the automatic views: x, y (glTF's convention) or z; \"top\" looks down "
+                  "it. A view that would show the scene on less than 10% of its pixels is turned to see it, and "
+                  "says so")
+      ->capture_default_str();
   command.add_option(option::kCamera, text.cameras,
                      "A view to trace instead of the automatic or glTF ones, as run.json's cameras record it: "
                      "ex,ey,ez,tx,ty,tz,ux,uy,uz,fovy_deg (eye, target, up, vertical field of view in degrees); "
@@ -200,6 +206,10 @@ void finishRunOptions(const CLI::App& command, RunOptions& options, const RunTex
   options.pinCpus.clear();
   if(given(option::kPin))
     options.pinCpus = parseCpuList(text.pin);
+  const std::optional<UpAxis> up = parseUpAxis(text.up);
+  if(!up)
+    throw std::runtime_error(std::string(option::kUp) + " '" + text.up + "': x, y or z");
+  options.up                               = *up;
   options.methods                          = split(text.methods);
   const std::optional<Adjacency> adjacency = parseAdjacency(text.adjacency);
   if(!adjacency)

@@ -85,6 +85,8 @@ std::string runArguments(const RunOptions& o)
   text += ifChanged(option::kHeight, o.trace.height, byDefault.trace.height);
   if(o.viewsGiven)
     text += std::string(" ") + option::kViews + " " + std::to_string(o.views);
+  if(o.up != UpAxis::y)
+    text += std::string(" ") + option::kUp + " " + upAxisName(o.up);
   for(const Camera& camera : o.cameras)
     text += std::string(" ") + option::kCamera + " " + cameraText(camera);
   text += ifChanged(option::kAoSamples, o.trace.aoSamples, byDefault.trace.aoSamples);

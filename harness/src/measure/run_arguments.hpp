@@ -20,6 +20,7 @@ inline constexpr const char* kWidth        = "--width";
 inline constexpr const char* kHeight       = "--height";
 inline constexpr const char* kViews        = "--views";
 inline constexpr const char* kCamera       = "--camera";
+inline constexpr const char* kUp           = "--up";
 inline constexpr const char* kAoSamples    = "--ao-samples";
 inline constexpr const char* kAoDistance   = "--ao-distance";
 inline constexpr const char* kPackets      = "--packets";

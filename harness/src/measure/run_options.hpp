@@ -34,6 +34,7 @@ struct RunOptions
   uint32_t            views      = 3;      // automatic views: used when there is no --camera nor a glTF camera
   bool                viewsGiven = false;  // --views given: automatic views even when the file has cameras
   std::vector<Camera> cameras;             // --camera: these views, nothing else
+  UpAxis              up = UpAxis::y;      // --up: the scene's up axis for the automatic views
   std::string         embreeConfig;        // appended to Embree's device configuration
   std::string         out;                 // results folder; default results/runs/SCENE-TIME
   bool                images               = true;
@@ -47,7 +48,7 @@ struct RunOptions
   // The views these options ask for (traceable_scene.hpp).
   ViewRequest viewRequest() const
   {
-    return {cameras, views, viewsGiven, float(trace.width) / float(trace.height > 0 ? trace.height : 1u)};
+    return {cameras, views, viewsGiven, float(trace.width) / float(trace.height > 0 ? trace.height : 1u), up};
   }
 };
 

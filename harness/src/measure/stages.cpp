@@ -185,6 +185,8 @@ PreparedScene prepareScene(const RunOptions& options)
   scene.bounds             = traceable.bounds;
   scene.views              = std::move(traceable.views);
   scene.cameraSource       = std::move(traceable.cameraSource);
+  for(std::string& note : traceable.notes)
+    scene.loaded.warnings.push_back(std::move(note));
   return scene;
 }
 
@@ -291,6 +293,7 @@ RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, 
   r.embreeConfig   = options.embreeConfig;
   r.trace          = options.trace;
   r.repeats        = options.repeats;
+  r.upAxis         = upAxisName(options.up);
   r.threads        = usedThreads();
   r.sceneName      = scene.loaded.name;
   r.sceneSource    = scene.loaded.source;

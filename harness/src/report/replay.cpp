@@ -146,6 +146,13 @@ RunOptions replayOptions(const std::string& path)
   // Runs before the timing protocol timed once.
   o.repeats      = settings.contains("repeats") ? r.number<uint32_t>(settings, "repeats", "settings.") : 1u;
   o.embreeConfig = r.text(settings, "embree_config", "settings.");
+  if(settings.contains("up"))  // runs before --up: y
+  {
+    const std::optional<UpAxis> up = parseUpAxis(r.text(settings, "up", "settings."));
+    if(!up)
+      throw r.bad("settings.up is not x, y or z");
+    o.up = *up;
+  }
   for(const json& camera : r.array(settings, "cameras", "settings."))
     o.cameras.push_back(parseCamera(r.text(camera, "camera", "settings.cameras[].")));
   if(o.cameras.empty())

@@ -261,6 +261,7 @@ std::string runJson(const RunRecord& r)
                                  {{"width", r.trace.width},
                                   {"height", r.trace.height},
                                   {"views", r.views},
+                                  {"up", r.upAxis},
                                   {"camera_source", r.cameraSource},
                                   {"cameras", camerasJson(r)},
                                   {"ao_samples", r.trace.aoSamples},

@@ -76,7 +76,7 @@ void chooseViews(const LoadedScene& scene, const ViewRequest& request, Traceable
     out.views = scene.cameras, out.cameraSource = "gltf";
   else
   {
-    out.views        = automaticViews(referencedPositions(scene.mesh), request.automaticViews, request.aspect);
+    out.views        = meshViews(scene.mesh, request.automaticViews, request.aspect, request.up, out.notes);
     out.cameraSource = "automatic";
   }
 }
@@ -109,7 +109,7 @@ TraceableScene traceableScene(const LoadedScene& scene, const ViewRequest& reque
     fail("every triangle lies at the one point " + where(b.lo) + ": the scene has zero extent");
   if(!anyArea)
     fail("every triangle has zero area: there is no surface to trace");
-  TraceableScene traceable{b, {}, ""};
+  TraceableScene traceable{b, {}, "", {}};
   chooseViews(scene, request, traceable);
   const std::string what = traceable.cameraSource == "automatic" ? "an automatic view"
                            : traceable.cameraSource == "gltf"    ? "a camera of the file"

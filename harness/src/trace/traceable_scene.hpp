@@ -6,6 +6,7 @@
 
 #include "scene/scene_lookup.hpp"
 #include "trace/tracing.hpp"
+#include "trace/views.hpp"
 
 #include <string>
 #include <vector>
@@ -26,14 +27,16 @@ struct ViewRequest
   uint32_t            automaticViews = 3;
   bool                automaticGiven = false;  // --views given: automatic views even when the file has cameras
   float               aspect         = 4.0f / 3.0f;
+  UpAxis              up             = UpAxis::y;  // --up: the scene's up axis for the automatic views
 };
 
 // The bounds of the referenced vertices and the cameras a run traces.
 struct TraceableScene
 {
-  Bounds              bounds;
-  std::vector<Camera> views;
-  std::string         cameraSource;  // "command line", "gltf" or "automatic"
+  Bounds                   bounds;
+  std::vector<Camera>      views;
+  std::string              cameraSource;  // "command line", "gltf" or "automatic"
+  std::vector<std::string> notes;         // one line per automatic view turned to see the scene (meshViews)
 };
 // Throws std::runtime_error with one line that starts with the scene's name
 // or path when a vertex or a camera lies beyond kMaxTraceCoordinate, the

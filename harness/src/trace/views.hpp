@@ -4,6 +4,7 @@
 
 #include "trace/tracing.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,42 @@ namespace clusterlab {
 // point is inside the view at the image's aspect ratio (with a 5% margin), so
 // that a long thin scene (a race track, a terrain strip) fills the image
 // rather than its bounding box.
-std::vector<Camera> automaticViews(const std::vector<Vec3>& points, uint32_t count, float aspect = 4.0f / 3.0f);
+//
+// `up` is the scene's up axis (--up; glTF's convention is y): "top" looks
+// down it and every view's up vector is the component of it orthogonal to
+// the view direction, so a recorded camera pastes into another renderer.
+enum class UpAxis
+{
+  x,
+  y,
+  z
+};
+std::optional<UpAxis> parseUpAxis(const std::string& text);  // "x", "y" or "z"
+const char*           upAxisName(UpAxis axis);
+std::vector<Camera>   automaticViews(const std::vector<Vec3>& points, uint32_t count, float aspect = 4.0f / 3.0f,
+                                     UpAxis up = UpAxis::y);
 // Framed on the box's eight corners.
 std::vector<Camera> automaticViews(const Bounds& bounds, uint32_t count, float aspect = 4.0f / 3.0f);
+
+// The fraction of the image a mesh covers from `camera`, at the centres of
+// a kCoverageWidth x kCoverageHeight grid of pixels (a triangle between the
+// centres adds its area to its cell's share): an estimate of the share of
+// primary rays that hit, made without tracing.
+inline constexpr uint32_t kCoverageWidth = 128, kCoverageHeight = 96;
+float                     imageCoverage(const TriangleMesh& mesh, const Camera& camera, float aspect);
+
+// A view that covers less than this is turned until it sees the scene.
+inline constexpr float kMinCoverage = 0.10f;
+
+// automaticViews of the mesh's referenced vertices, each checked: a view
+// that would cover less than kMinCoverage (a terrain seen edge-on from the
+// front, a thin wall from the top) is turned to 30, 45 or 60 degrees of
+// elevation above the horizon (a top view: down to them), the first that
+// covers 1.5 kMinCoverage, else the one of them that covers most if that is
+// kMinCoverage; when none is (a sparse scene) the view is kept.
+// `notes` gets a line per view turned or kept below kMinCoverage.
+std::vector<Camera> meshViews(const TriangleMesh& mesh, uint32_t count, float aspect, UpAxis up,
+                              std::vector<std::string>& notes);
 
 // The positions the triangles use, each once, in first-use order: an
 // unreferenced vertex must not move the cameras.
