@@ -83,9 +83,16 @@ TEST(MemoryEstimate, GrowsWithTrianglesPixelsAndSamples)
 {
   RunOptions o;
   o.trace.width = 100, o.trace.height = 10, o.trace.aoSamples = 4, o.views = 2;
+  o.images = false;
   EXPECT_EQ(estimatedRunBytes(1000, o),
             1000 * memory::kBytesPerTriangle +
                 1000 * (memory::kBytesPerPixel + 2 * memory::kBytesPerPixelView + 8 * memory::kBytesPerAoSample));
+  // With images every method (3 by default) keeps its pictures of each view.
+  o.images = true;
+  EXPECT_EQ(estimatedRunBytes(1000, o),
+            1000 * memory::kBytesPerTriangle +
+                1000 * (memory::kBytesPerPixel + 2 * memory::kBytesPerPixelView + 8 * memory::kBytesPerAoSample +
+                        2 * 3 * memory::kBytesPerPictureCell));
 }
 
 TEST(MemoryEstimate, RefusesWhatCannotFitUnlessTold)
@@ -102,7 +109,7 @@ TEST(MemoryEstimate, RefusesWhatCannotFitUnlessTold)
   catch(const std::runtime_error& e)
   {
     EXPECT_STREQ(e.what(),
-                 "the run needs about 50.9 GB (100000000 triangles, 1024x768 pixels, 8 AO samples, 3 view(s)), more "
+                 "the run needs about 51.1 GB (100000000 triangles, 1024x768 pixels, 8 AO samples, 3 view(s)), more "
                  "than this machine's 4.0 GB of memory; --ignore-memory-estimate runs it anyway");
   }
   o.ignoreMemoryEstimate = true;

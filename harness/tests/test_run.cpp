@@ -66,6 +66,20 @@ TEST(EndToEnd, RunWritesEveryDocumentedField)
       EXPECT_GT(framedHeight(90u), 90u);
     }
   }
+  // One sheet per view, each with six columns of 120-pixel cells after the
+  // 240-pixel row labels: clusters, visits and pierced of primary and of AO
+  // rays, trace time.
+  const std::vector<std::string> sheets{"comparison.png", "comparison-view2.png", "comparison-view3.png"};
+  EXPECT_EQ(run["images"]["comparisons"], sheets);
+  EXPECT_EQ(run["images"]["comparison"], "comparison.png");
+  for(const std::string& sheet : sheets)
+  {
+    uint32_t w = 0, h = 0;
+    bool     varies = false;
+    ASSERT_TRUE(readImageInfo((fs::path(o.out) / sheet).string(), w, h, varies)) << sheet;
+    EXPECT_TRUE(varies) << sheet;
+    EXPECT_EQ(w, 240u + 6u * (120u + 6u)) << sheet;
+  }
   EXPECT_TRUE(fs::exists(fs::path(o.exportClusters) / "clusterlib.clu"));
   // The exported clustering evaluates again through --clusters, with the same
   // cluster count.

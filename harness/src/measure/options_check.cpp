@@ -94,11 +94,13 @@ uint64_t viewCount(const RunOptions& options)
 
 uint64_t estimatedRunBytes(uint64_t triangles, const RunOptions& options)
 {
-  const TraceSettings& t      = options.trace;
-  const uint64_t       pixels = uint64_t(t.width) * t.height;
+  const TraceSettings& t        = options.trace;
+  const uint64_t       pixels   = uint64_t(t.width) * t.height;
+  const uint64_t       pictures = options.images ? memory::kBytesPerPictureCell * options.methods.size() : 0;
   return triangles * memory::kBytesPerTriangle +
-         pixels * (memory::kBytesPerPixel + viewCount(options) * (memory::kBytesPerPixelView +
-                                                                  memory::kBytesPerAoSample * uint64_t(t.aoSamples)));
+         pixels * (memory::kBytesPerPixel +
+                   viewCount(options) *
+                       (memory::kBytesPerPixelView + memory::kBytesPerAoSample * uint64_t(t.aoSamples) + pictures));
 }
 
 uint64_t physicalMemoryBytes()

@@ -74,10 +74,11 @@ constexpr size_t   kMaxEmbreeConfig = 256;  // characters of --embree-config
 // per AO sample, with images), rounded up. Refusing from an estimate avoids a
 // bad_alloc or the OOM killer after minutes of work. Per pixel and view, the
 // flat reference also keeps each hit's exact frame (trace/tracing.hpp's
-// HitFrame, 28 bytes) for every method's exact counts.
+// HitFrame, 28 bytes) for every method's exact counts; with images, every
+// method keeps 7 floats a pixel and view until all ran (ViewPictures).
 namespace memory {
 constexpr uint64_t kBytesPerTriangle = 500, kBytesPerPixel = 700, kBytesPerAoSample = 16;
-constexpr uint64_t kBytesPerPixelView = 28;
+constexpr uint64_t kBytesPerPixelView = 28, kBytesPerPictureCell = 28;
 }  // namespace memory
 
 }  // namespace clusterlab

@@ -75,15 +75,22 @@ struct FlatReference
   std::vector<FlatView>                exact;
   std::shared_ptr<const FlatStructure> structure;
 };
-// What view 0 of a method looks like, kept until every method ran so that
-// the heatmaps share one scale.
-struct MethodPictures
+// What one view of a method looks like, per pixel, kept until every method
+// ran so that the heatmaps of a view share one scale.
+struct ViewPictures
 {
   std::vector<uint32_t> clusterOfPixel;  // ~0u for a miss
   std::vector<float>    ao;
-  std::vector<float>    visits;   // primary visits per pixel
-  std::vector<float>    pierced;  // cluster boxes each primary ray pierces
-  std::vector<float>    cycles;
+  std::vector<float>    visits;     // primary ray's cluster visits (Embree)
+  std::vector<float>    pierced;    // cluster boxes the primary ray pierces (exact)
+  std::vector<float>    aoVisits;   // the mean over the pixel's AO rays; 0 for a miss
+  std::vector<float>    aoPierced;  // the same, exact
+  std::vector<float>    cycles;     // primary and AO rays of the pixel
+};
+// 7 floats a pixel, view and method (options_check's memory estimate).
+struct MethodPictures
+{
+  std::vector<ViewPictures> views;
 };
 
 // The figures only a clustering has.
@@ -148,9 +155,12 @@ struct MethodPictureFiles
 {
   std::string method, clusters, visits, pierced, time, visitsExr, piercedExr, timeExr;
 };
+// The single pictures are of view 1; `comparisons` has one sheet per view
+// (comparison.png, comparison-view2.png, ...).
 struct PictureFiles
 {
-  std::string                     ao, comparison;
+  std::string                     ao;
+  std::vector<std::string>        comparisons;
   std::vector<MethodPictureFiles> methods;
 };
 

@@ -29,11 +29,12 @@ void warmUp(const TraceTarget& target, const PreparedScene& scene, const TraceSe
 
 // Per-pixel times in a pass of their own, so the counter does not slow the
 // measured rays.
-std::vector<float> pixelTimes(const TraceTarget& target, const PreparedScene& scene, const TraceSettings& trace)
+std::vector<float> pixelTimes(const TraceTarget& target, const PreparedScene& scene, const TraceSettings& trace,
+                              uint32_t view)
 {
   TraceSettings timed = trace;
   timed.pixelTimes    = true;
-  return traceView(target, scene.views[0], 0, scene.bounds, timed).cycles;
+  return traceView(target, scene.views[view], view, scene.bounds, timed).cycles;
 }
 
 void addAgreement(Agreement& total, const Agreement& a)
@@ -67,17 +68,29 @@ double perRay(uint64_t total, uint64_t rays)
 }
 
 // `cluster`: each triangle's cluster, as traceMethod made it for the pierce counts.
-MethodPictures methodPictures(const ClusteredStructures& structures, const std::vector<uint32_t>& cluster,
-                              const PreparedScene& scene, const TraceSettings& trace, const TracedView& traced,
-                              const VisitView& visits, const PiercedView& pierced)
+// Per pixel the mean of an AO count over the pixel's AO rays.
+std::vector<float> perAoRay(const std::vector<uint32_t>& sums, uint32_t aoSamples)
 {
-  MethodPictures picture;
+  std::vector<float> mean(sums.size(), 0.0f);
+  if(aoSamples > 0)
+    for(size_t p = 0; p < sums.size(); ++p)
+      mean[p] = float(sums[p]) / float(aoSamples);
+  return mean;
+}
+
+ViewPictures viewPictures(const ClusteredStructures& structures, const std::vector<uint32_t>& cluster,
+                          const PreparedScene& scene, const TraceSettings& trace, uint32_t view,
+                          const TracedView& traced, const VisitView& visits, const PiercedView& pierced)
+{
+  ViewPictures picture;
   for(const Hit& h : traced.primary.hits)
     picture.clusterOfPixel.push_back(h.triangle == kNoHit ? ~0u : cluster[h.triangle]);
   picture.ao     = traced.ao;
-  picture.cycles = pixelTimes(structures.twoLevelTarget(), scene, trace);
+  picture.cycles = pixelTimes(structures.twoLevelTarget(), scene, trace, view);
   picture.visits.assign(visits.primaryVisits.begin(), visits.primaryVisits.end());
   picture.pierced.assign(pierced.primary.begin(), pierced.primary.end());
+  picture.aoVisits  = perAoRay(visits.aoVisits, trace.aoSamples);
+  picture.aoPierced = perAoRay(pierced.ao, trace.aoSamples);
   return picture;
 }
 
@@ -160,9 +173,13 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
     result.aoPierced += sum(pierced.ao);
     result.primaryRays += visits.primaryVisits.size();
     result.aoRays += visits.aoRays;
-    if(v == 0 && pictures)
-      result.pictures =
-          methodPictures(structures, costReference.clusterOfTriangle, scene, trace, traced, visits, pierced);
+    if(pictures)
+    {
+      if(!result.pictures)
+        result.pictures.emplace();
+      result.pictures->views.push_back(
+          viewPictures(structures, costReference.clusterOfTriangle, scene, trace, v, traced, visits, pierced));
+    }
   }
   if(!result.twoLevel.consistent() || !result.counting.consistent())
     throw std::runtime_error("hit check failed for '" + name + "': two-level agrees with flat on " +
@@ -216,8 +233,8 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
     const ViewCost cost = countFlatCost(costBvh, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
     flat.figures.primaryCost.add(cost.primary);
     flat.figures.aoCost.add(cost.ao);
-    if(v == 0 && pictures)
-      flat.views[0].cycles = pixelTimes(structure.target(), scene, trace);
+    if(pictures)
+      flat.views[v].cycles = pixelTimes(structure.target(), scene, trace, v);
   }
   return flat;
 }

@@ -22,10 +22,10 @@ std::string caption(const MethodResult& m)
   const ClusterFigures& c = *m.clusters;
   char                  text[256];
   std::snprintf(text, sizeof(text),
-                "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nvisits/primary %.2f\npierced/primary "
-                "%.2f\ntwo-level/flat\nthroughput %.2f",
+                "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nover every view:\nvisits/primary %.2f\npierced/primary "
+                "%.2f\nvisits/AO %.2f\npierced/AO %.2f\ntwo-level/flat\nthroughput %.2f",
                 m.method.c_str(), c.metrics.basic.clusterCount, c.metrics.basic.fill, c.metrics.basic.saRatio,
-                c.visitsPerPrimaryRay, c.piercedPerPrimaryRay, m.primaryRatio());
+                c.visitsPerPrimaryRay, c.piercedPerPrimaryRay, c.visitsPerAoRay, c.piercedPerAoRay, m.primaryRatio());
   return text;
 }
 
@@ -61,72 +61,114 @@ SharedScale sharedScale(const std::vector<NamedMap>& maps)
   return scale;
 }
 
+namespace {
+
+// The scales of one view's sheet: primary counts (visits and pierced on one
+// scale, so that the two kinds of count compare by colour), AO counts, times.
+struct ViewScales
+{
+  HeatScale primary, ao, time;
+};
+ViewScales viewScales(const TracedView& flatView, const std::vector<MethodResult>& methods, size_t v)
+{
+  std::vector<NamedMap> primaryMaps, aoMaps, timeMaps{{"flat", &flatView.cycles}};
+  for(const MethodResult& m : methods)
+    if(m.pictures && v < m.pictures->views.size())
+    {
+      const ViewPictures& p = m.pictures->views[v];
+      primaryMaps.push_back({m.method, &p.visits});
+      aoMaps.push_back({m.method, &p.aoVisits});
+      timeMaps.push_back({m.method, &p.cycles});
+    }
+  const SharedScale primary = sharedScale(primaryMaps), ao = sharedScale(aoMaps), time = sharedScale(timeMaps);
+  return {{primary.max, "boxes per ray", primary.note},
+          {ao.max, "boxes per AO ray", ao.note},
+          {time.max, "cycles", time.note}};
+}
+
+std::string sheetName(size_t v)
+{
+  return v == 0 ? "comparison.png" : "comparison-view" + std::to_string(v + 1) + ".png";
+}
+
+}  // namespace
+
 PictureFiles writePictures(const std::string& folder, const FlatReference& flat,
                            const std::vector<MethodResult>& methods, const TraceSettings& trace)
 {
-  const fs::path           out = folder;
-  const uint32_t           w = trace.width, h = trace.height;
-  const size_t             pixels = size_t(w) * h;
-  const TracedView&        view0  = flat.views[0];
-  const std::vector<float> flatAo = aoOrOpen(view0.ao, pixels);
-  std::vector<bool>        hit(pixels);
-  for(size_t p = 0; p < pixels; ++p)
-    hit[p] = view0.primary.hits[p].triangle != kNoHit;
-  PictureFiles files;
-  files.ao       = "ao.png";
-  const Image ao = aoPicture(flatAo, hit, w, h);
-  writePng((out / files.ao).string(), ao);
-
-  std::vector<NamedMap> visitMaps, timeMaps{{"flat", &view0.cycles}};
-  for(const MethodResult& m : methods)
-    if(m.pictures)
-    {
-      visitMaps.push_back({m.method, &m.pictures->visits});
-      timeMaps.push_back({m.method, &m.pictures->cycles});
-    }
-  // One scale per kind across methods; pierced on the visits' scale, so
-  // that the two kinds of count compare by colour.
-  const SharedScale visits = sharedScale(visitMaps), times = sharedScale(timeMaps);
-  const HeatScale   visitScale{visits.max, "boxes per ray", visits.note};
-  const HeatScale   timeScale{times.max, "cycles", times.note};
-
-  std::vector<SheetRow> rows;
-  rows.push_back({"flat\n(no clusters)",
-                  {ao, blankCell(w, h, "n/a: flat has no clusters"), blankCell(w, h, "n/a: flat has no clusters"),
-                   heatmapImage(view0.cycles, w, h, timeScale, "trace time per pixel, flat")}});
-  writePng((out / "flat_time.png").string(), rows.back().images[3]);
-  writeExr((out / "flat_time.exr").string(), view0.cycles, w, h);
-  for(const MethodResult& m : methods)
+  const fs::path    out = folder;
+  const uint32_t    w = trace.width, h = trace.height;
+  const size_t      pixels  = size_t(w) * h;
+  const bool        withAo  = trace.aoSamples > 0;
+  const std::string noAo    = "n/a: no AO rays (--ao-samples 0)";
+  const std::string noBoxes = "n/a: flat has no cluster boxes";
+  PictureFiles      files;
+  files.ao = "ao.png";
+  for(size_t v = 0; v < flat.views.size(); ++v)
   {
-    if(!m.pictures)
-      continue;
-    const MethodPictures&    p = *m.pictures;
-    const MethodPictureFiles names{m.method,
-                                   m.method + "_clusters.png",
-                                   m.method + "_visits.png",
-                                   m.method + "_pierced.png",
-                                   m.method + "_time.png",
-                                   m.method + "_visits.exr",
-                                   m.method + "_pierced.exr",
-                                   m.method + "_time.exr"};
-    const Image              clusters =
-        titledImage(clusterImage(p.clusterOfPixel, aoOrOpen(p.ao, pixels), w, h), "clusters, one colour each");
-    const Image visits  = heatmapImage(p.visits, w, h, visitScale, "cluster visits per primary ray (Embree)");
-    const Image pierced = heatmapImage(p.pierced, w, h, visitScale, "cluster boxes pierced per primary ray");
-    const Image cycles  = heatmapImage(p.cycles, w, h, timeScale, "trace time per pixel, two-level");
-    writePng((out / names.clusters).string(), clusters);
-    writePng((out / names.visits).string(), visits);
-    writePng((out / names.time).string(), cycles);
-    writePng((out / names.pierced).string(), pierced);
-    writeExr((out / names.visitsExr).string(), p.visits, w, h);
-    writeExr((out / names.piercedExr).string(), p.pierced, w, h);
-    writeExr((out / names.timeExr).string(), p.cycles, w, h);
-    files.methods.push_back(names);
-    rows.push_back({caption(m), {clusters, visits, pierced, cycles}});
+    const TracedView& flatView = flat.views[v];
+    std::vector<bool> hit(pixels);
+    for(size_t p = 0; p < pixels; ++p)
+      hit[p] = flatView.primary.hits[p].triangle != kNoHit;
+    const Image      ao     = aoPicture(aoOrOpen(flatView.ao, pixels), hit, w, h);
+    const ViewScales scales = viewScales(flatView, methods, v);
+    const Image      flatTime =
+        heatmapImage(flatView.cycles, w, h, scales.time, "trace time per pixel (primary and AO rays), flat");
+    std::vector<SheetRow> rows;
+    rows.push_back({"flat\n(no clusters)",
+                    {ao, blankCell(w, h, noBoxes), blankCell(w, h, noBoxes), blankCell(w, h, withAo ? noBoxes : noAo),
+                     blankCell(w, h, withAo ? noBoxes : noAo), flatTime}});
+    if(v == 0)
+    {
+      writePng((out / files.ao).string(), ao);
+      writePng((out / "flat_time.png").string(), flatTime);
+      writeExr((out / "flat_time.exr").string(), flatView.cycles, w, h);
+    }
+    for(const MethodResult& m : methods)
+    {
+      if(!m.pictures || v >= m.pictures->views.size())
+        continue;
+      const ViewPictures& p = m.pictures->views[v];
+      const Image         clusters =
+          titledImage(clusterImage(p.clusterOfPixel, aoOrOpen(p.ao, pixels), w, h), "clusters, one colour each");
+      const Image visits  = heatmapImage(p.visits, w, h, scales.primary, "cluster visits per primary ray (Embree)");
+      const Image pierced = heatmapImage(p.pierced, w, h, scales.primary, "cluster boxes pierced per primary ray");
+      const Image aoVisits =
+          withAo ? heatmapImage(p.aoVisits, w, h, scales.ao, "cluster visits per AO ray, pixel mean (Embree)")
+                 : blankCell(w, h, noAo);
+      const Image aoPierced =
+          withAo ? heatmapImage(p.aoPierced, w, h, scales.ao, "cluster boxes pierced per AO ray, pixel mean")
+                 : blankCell(w, h, noAo);
+      const Image cycles =
+          heatmapImage(p.cycles, w, h, scales.time, "trace time per pixel (primary and AO rays), two-level");
+      if(v == 0)
+      {
+        const MethodPictureFiles names{m.method,
+                                       m.method + "_clusters.png",
+                                       m.method + "_visits.png",
+                                       m.method + "_pierced.png",
+                                       m.method + "_time.png",
+                                       m.method + "_visits.exr",
+                                       m.method + "_pierced.exr",
+                                       m.method + "_time.exr"};
+        writePng((out / names.clusters).string(), clusters);
+        writePng((out / names.visits).string(), visits);
+        writePng((out / names.time).string(), cycles);
+        writePng((out / names.pierced).string(), pierced);
+        writeExr((out / names.visitsExr).string(), p.visits, w, h);
+        writeExr((out / names.piercedExr).string(), p.pierced, w, h);
+        writeExr((out / names.timeExr).string(), p.cycles, w, h);
+        files.methods.push_back(names);
+      }
+      rows.push_back({caption(m), {clusters, visits, pierced, aoVisits, aoPierced, cycles}});
+    }
+    const std::string viewTitle = "view " + std::to_string(v + 1) + " of " + std::to_string(flat.views.size());
+    files.comparisons.push_back(sheetName(v));
+    writePng((out / files.comparisons.back()).string(),
+             comparisonSheet(rows, {viewTitle + ": clusters", "visits / primary ray (Embree)",
+                                    "pierced / primary ray (exact)", "visits / AO ray (Embree)",
+                                    "pierced / AO ray (exact)", "trace time"}));
   }
-  files.comparison = "comparison.png";
-  writePng((out / files.comparison).string(),
-           comparisonSheet(rows, {"clusters", "cluster visits (Embree)", "boxes pierced (exact)", "trace time"}));
   return files;
 }
 

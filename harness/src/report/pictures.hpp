@@ -1,7 +1,9 @@
-// The run's images of view 0: flat's ambient occlusion and trace time, and
-// for each clustering its clusters, cluster visits and trace time (PNG, and
-// EXR of the raw values), then one comparison sheet. Heatmaps of one kind
-// share a scale across methods.
+// The run's images. Of view 1: flat's ambient occlusion and trace time, and
+// for each clustering its clusters, cluster visits, boxes pierced and trace
+// time (PNG, and EXR of the raw values). Of every view: a comparison sheet,
+// one row per method, with clusters, visits and pierced boxes of primary and
+// of AO rays (per pixel the mean over its AO rays) and trace time. In a
+// view, heatmaps of one kind share a scale across methods.
 #pragma once
 
 #include "measure/run_record.hpp"

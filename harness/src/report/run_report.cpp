@@ -26,8 +26,9 @@ json imagesJson(const PictureFiles& files)
   json images = json::object();
   if(files.ao.empty())
     return images;
-  images["ao"]         = files.ao;
-  images["comparison"] = files.comparison;
+  images["ao"]          = files.ao;
+  images["comparison"]  = files.comparisons.empty() ? std::string() : files.comparisons.front();
+  images["comparisons"] = files.comparisons;  // one sheet per view
   for(const MethodPictureFiles& m : files.methods)
     images[m.method] = {{"clusters", m.clusters}, {"visits", m.visits},        {"pierced", m.pierced},
                         {"time", m.time},         {"visits_exr", m.visitsExr}, {"pierced_exr", m.piercedExr},

@@ -147,8 +147,8 @@ std::vector<std::string> writeSheets(const std::string& folder, EmbreeDevice& de
       RunOptions   options = pointOptions(o.base, *ofMethod[row]);
       options.images       = true;
       MethodResult result  = measureMethod(device, scene, flat, *ofMethod[row]->method, options);
-      sheet.push_back(
-          {recordsOfMethod[row], std::move(*result.pictures), row == selection.best, k < selection.corners});
+      sheet.push_back({recordsOfMethod[row], std::move(result.pictures->views.front()), row == selection.best,
+                       k < selection.corners});
     }
     files.push_back(writeSweepSheet(folder, sheet, varyingKnobs(recordsOfMethod), o.metric, o.base.trace));
   }

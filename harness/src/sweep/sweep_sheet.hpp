@@ -32,7 +32,7 @@ std::vector<std::string> varyingKnobs(const std::vector<nlohmann::json>& records
 struct SheetPoint
 {
   nlohmann::json record;
-  MethodPictures pictures;
+  ViewPictures   pictures;  // of view 1
   bool           best = false, corner = false;
 };
 // Writes sheet_SCENE_METHOD.png into `folder` and returns its name.
