@@ -197,7 +197,11 @@ c ".clu with a triangle id out of range" clu_out_of_range.clu
 c ".clu with 3 items for 2 triangles" clu_three_items.clu
 c "a directory as --clusters" clu_directory.clu
 case_ 0 "a good .clu (accepted)" --scene good.glb --clusters good.clu "${small[@]}"
-case_ 1 "--clusters with --method" --scene good.glb --clusters good.clu --method morton "${small[@]}"
+case_ 0 "--clusters beside --method (accepted: two methods)" --scene good.glb --clusters mine=good.clu --method morton \
+  "${small[@]}"
+case_ 1 "--clusters named after a method" --scene good.glb --clusters clusterlib=good.clu "${small[@]}"
+case_ 1 "--clusters with one name twice" --scene good.glb --clusters a=good.clu --clusters a=good.clu "${small[@]}"
+case_ 1 "--clusters NAME=FILE whose NAME has a space (read as a file name)" --scene good.glb --clusters "my clu=good.clu" "${small[@]}"
 # o EXPECTED LABEL OPTIONS...: a small built-in run with OPTIONS, which replace the small defaults.
 o() {
   local expected=$1 label=$2 args=(--triangles 2000 --method morton "${small[@]}") kept=() k

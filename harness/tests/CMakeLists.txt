@@ -110,3 +110,30 @@ add_test(NAME harness.tune_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_s
 # The floor plan of harness/src (CONTRIBUTING.md, "Harness layout"): the tree
 # follows it, and each rule broken on purpose in a scratch copy is caught.
 add_test(NAME floorplan.include_rules COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-includes.py --self-test)
+
+# doc/clu-format.md's Python writer, run as the page gives it: its chunks of 64 measure as index's at
+# --max-size 64 do, cluster for cluster.
+add_test(NAME harness.clu_python_writer COMMAND bash -c [=[
+  out=$2/clu_python; rm -rf "$out"; mkdir -p "$out"
+  /usr/bin/python3 - "$1" "$out/write_clu.py" <<'PY' || exit 1
+import re, sys
+page = open(sys.argv[1]).read()
+blocks = re.findall(r"```python\n(.*?)```", page, re.S)
+assert len(blocks) == 1, "one python block"
+assert len(blocks[0].splitlines()) <= 25, "a short example"
+open(sys.argv[2], "w").write(blocks[0])
+PY
+  "$0" run --scene foliage --triangles 3000 --width 32 --height 24 --no-images --method flat --out "$out/count" > /dev/null || exit 1
+  n=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['scene']['triangles'])" "$out/count/run.json")
+  /usr/bin/python3 "$out/write_clu.py" "$n" "$out/mine.clu" || exit 1
+  "$0" run --scene foliage --triangles 3000 --width 32 --height 24 --no-images --method index --max-size 64 \
+    --clusters "mine=$out/mine.clu" --out "$out/run" > /dev/null || exit 1
+  /usr/bin/python3 -c "
+import json, sys
+m = json.load(open(sys.argv[1]))['methods']
+assert [x['method'] for x in m] == ['index', 'mine'], m
+for key in ('cluster_count', 'pierced_per_primary_ray', 'pierced_per_ao_ray', 'cost_ratio_primary'):
+    assert m[0][key] == m[1][key], (key, m[0][key], m[1][key])
+assert m[1]['config']['clusters_hash'].startswith('fnv1a64:'), m[1]['config']
+" "$out/run/run.json" || exit 1
+  ]=] $<TARGET_FILE:clusterlab> ${PROJECT_SOURCE_DIR}/doc/clu-format.md ${CMAKE_CURRENT_BINARY_DIR})

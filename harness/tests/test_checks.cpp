@@ -2,6 +2,7 @@
 // --out and --export-clusters before the scene is loaded), a memory
 // estimate, and options that conflict.
 #include "cluster/methods.hpp"
+#include "measure/options_check.hpp"
 #include "measure/stages.hpp"
 #include "test_support.hpp"
 
@@ -46,7 +47,7 @@ TEST(PathsFirst, ABadClustersFileIsFoundBeforeTheScene)
   fs::create_directories(scratch("paths_clu"));
   const fs::path clu = scratch("paths_clu") / "bad.clu";
   std::ofstream(clu) << "CLU2 and some bytes";
-  o.clustersFile = clu.string();
+  o.clusterFiles = {{"file", clu.string()}};
   o.methods.clear();
   EXPECT_EQ(runError(o), clu.string() + ": not a .clu file (no CLU1 header)");
   std::ofstream(clu, std::ios::binary).write("CLU1\1\0\0\0\2\0\0\0", 12);  // 1 cluster, 2 items, no body
@@ -134,16 +135,38 @@ TEST(Conflicts, ADuplicateMethodIsRefused)
   EXPECT_EQ(runError(o), "--method lists 'morton' twice");
 }
 
-TEST(Conflicts, MethodWithClustersIsRefused)
+TEST(NamedClusters, NamesAreCheckedBeforeTheScene)
 {
   RunOptions o = beforeTheScene("method_clusters");
   fs::create_directories(scratch("method_clusters"));
   const fs::path clu = scratch("method_clusters") / "two.clu";
   writeClu(clu.string(), Clustering{"index", {{0, 2}}, {0, 1}});
-  o.clustersFile = clu.string();
-  EXPECT_EQ(runError(o).find("no built-in scene or file named"), 0u);  // the default methods: not given
-  o.methodsGiven = true;
-  EXPECT_EQ(runError(o), "--method and --clusters exclude each other: --clusters measures the file's clustering");
+  const std::string path = clu.string();
+  o.clusterFiles         = {{"mine", path}};
+  EXPECT_EQ(runError(o).find("no built-in scene or file named"), 0u);  // accepted: the scene is what fails
+  o.methodsGiven = true;                                               // beside --method methods too
+  EXPECT_EQ(runError(o).find("no built-in scene or file named"), 0u);
+  o.clusterFiles = {{"mine", path}, {"mine", path}};
+  EXPECT_EQ(runError(o), "--clusters mine=" + path + ": the name 'mine' is given twice");
+  o.clusterFiles = {{"clusterlib", path}};
+  EXPECT_EQ(runError(o), "--clusters clusterlib=" + path +
+                             ": 'clusterlib' is a method's name (clusterlib, index, morton, random, meshopt, flat)");
+  for(const std::string& bad : std::vector<std::string>{"", "a b", ".hidden", "x/y", std::string(65, 'n')})
+  {
+    o.clusterFiles = {{bad, path}};
+    EXPECT_NE(runError(o).find(": a name is 1 to 64 letters, digits"), std::string::npos) << "'" << bad << "'";
+  }
+}
+
+TEST(NamedClusters, TheTextIsNameEqualsFileOrAFile)
+{
+  EXPECT_EQ(parseNamedClusters("mine=a/b.clu").name, "mine");
+  EXPECT_EQ(parseNamedClusters("mine=a/b.clu").path, "a/b.clu");
+  EXPECT_EQ(parseNamedClusters("a/b.clu").name, "file");  // what runs recorded before names
+  EXPECT_EQ(parseNamedClusters("a/b.clu").path, "a/b.clu");
+  EXPECT_EQ(parseNamedClusters("dir/x=1.clu").path, "dir/x=1.clu");  // '/' is no name character
+  EXPECT_EQ(parseNamedClusters("v2=dir/x=1.clu").path, "dir/x=1.clu");
+  EXPECT_EQ(parseNamedClusters("=x.clu").path, "=x.clu");
 }
 
 TEST(Conflicts, TrianglesWithAFileSceneIsWarnedAbout)

@@ -1,6 +1,9 @@
 // A run end to end through runClusterlab, and its clear errors.
+#include "cluster/clu_file.hpp"
 #include "cluster/methods.hpp"
+#include "compare/compare.hpp"
 #include "measure/stages.hpp"
+#include "report/replay.hpp"
 #include "report/images.hpp"
 #include "test_support.hpp"
 #include "trace/ray_queries.hpp"
@@ -13,6 +16,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 using namespace clusterlab;
@@ -84,7 +88,7 @@ TEST(EndToEnd, RunWritesEveryDocumentedField)
   // The exported clustering evaluates again through --clusters, with the same
   // cluster count.
   RunOptions again     = o;
-  again.clustersFile   = (fs::path(o.exportClusters) / "clusterlib.clu").string();
+  again.clusterFiles   = {{"file", (fs::path(o.exportClusters) / "clusterlib.clu").string()}};
   again.exportClusters = "";
   again.images         = false;
   again.out            = scratch("end_to_end_again").string();
@@ -135,7 +139,10 @@ TEST(EndToEnd, BadOptionsAreClearErrorsInALibraryCall)
        }},
       {"unknown method 'file'", [](RunOptions& o) { o.methods = {"file"}; }},
       {"--method lists no method", [](RunOptions& o) { o.methods.clear(); }},
-      {"--clusters: no file named", [](RunOptions& o) { o.clustersFile = "no-such-file.clu"; }},
+      {"--clusters mine=no-such-file.clu: no file named",
+       [](RunOptions& o) {
+         o.clusterFiles = {{"mine", "no-such-file.clu"}};
+       }},
       {"--max-size must be at least 1 (got 0)", [](RunOptions& o) { o.cluster.maxSize = 0; }},
       {"--min-size must be at least 1 (got 0)", [](RunOptions& o) { o.cluster.minSize = 0; }},
       {"--min-size must not exceed --max-size", [](RunOptions& o) { o.cluster.minSize = 200; }},
@@ -211,4 +218,76 @@ TEST(Stages, OneFlatReferenceServesManyMethods)
   const MethodResult f = measureMethod(device, scene, flat, *findMethod("flat"), o);
   EXPECT_FALSE(f.clusters);
   EXPECT_EQ(f.twoLevel.primaryRays, flat.figures.totals.primaryRays);
+}
+
+// Two clusterings of one's own and --method morton in one run give three
+// methods; a second run of the same files copied elsewhere matches them in
+// compare by name and content hash, and a changed file no longer matches.
+TEST(NamedClusters, OwnClusteringsAreMethodsThatCompareMatches)
+{
+  RunOptions exporter;
+  exporter.scene          = "foliage";
+  exporter.triangles      = 3000;
+  exporter.methods        = {"clusterlib", "random", "index"};
+  exporter.trace          = smallTrace(48);
+  exporter.images         = false;
+  exporter.out            = scratch("named_export_run").string();
+  exporter.exportClusters = scratch("named_export").string();
+  ASSERT_NO_THROW(runClusterlab(exporter));
+  const fs::path made = exporter.exportClusters, copies = scratch("named_copies");
+  fs::remove_all(copies);
+  fs::create_directories(copies);
+  fs::copy_file(made / "clusterlib.clu", copies / "a.clu");
+  fs::copy_file(made / "random.clu", copies / "b.clu");
+
+  RunOptions o   = exporter;
+  o.methods      = {"morton"};
+  o.methodsGiven = true;
+  o.exportClusters.clear();
+  o.clusterFiles = {{"mine", (made / "clusterlib.clu").string()}, {"shuffled", (made / "random.clu").string()}};
+  o.out          = scratch("named_first").string();
+  ASSERT_NO_THROW(runClusterlab(o));
+  const nlohmann::json first = nlohmann::json::parse(std::ifstream(fs::path(o.out) / "run.json"));
+  ASSERT_EQ(first["methods"].size(), 3u);
+  EXPECT_EQ(first["methods"][0]["method"], "morton");
+  EXPECT_EQ(first["methods"][1]["method"], "mine");
+  EXPECT_EQ(first["methods"][2]["method"], "shuffled");
+  EXPECT_EQ(first["methods"][1]["source"], (made / "clusterlib.clu").string());
+  const std::string hash = first["methods"][1]["config"]["clusters_hash"];
+  EXPECT_EQ(hash, cluFileHash((made / "clusterlib.clu").string()));
+  EXPECT_EQ(hash.rfind("fnv1a64:", 0), 0u);
+  EXPECT_NE(first["methods"][2]["config"]["clusters_hash"], hash);
+  // The file's clustering measures as the method that made it did.
+  const nlohmann::json exported = nlohmann::json::parse(std::ifstream(fs::path(exporter.out) / "run.json"));
+  EXPECT_EQ(first["methods"][1]["cluster_count"], exported["methods"][0]["cluster_count"]);
+  EXPECT_EQ(first["methods"][1]["pierced_per_primary_ray"], exported["methods"][0]["pierced_per_primary_ray"]);
+
+  // A replay measures the same files under the same names.
+  const RunOptions replay = replayOptions((fs::path(o.out) / "run.json").string());
+  EXPECT_EQ(replay.methods, std::vector<std::string>{"morton"});
+  ASSERT_EQ(replay.clusterFiles.size(), 2u);
+  EXPECT_EQ(replay.clusterFiles[1].name, "shuffled");
+  EXPECT_EQ(replay.clusterFiles[1].path, (made / "random.clu").string());
+
+  // The same files elsewhere: compare matches all three points.
+  o.clusterFiles = {{"mine", (copies / "a.clu").string()}, {"shuffled", (copies / "b.clu").string()}};
+  o.out          = scratch("named_second").string();
+  ASSERT_NO_THROW(runClusterlab(o));
+  auto compared = [&](const std::string& fresh) {
+    CompareOptions c;
+    c.base  = scratch("named_first").string();
+    c.fresh = fresh;
+    std::ostringstream out, err;
+    runCompare(c, out, err);
+    return out.str() + err.str();
+  };
+  const std::string same = compared(o.out);
+  EXPECT_NE(same.find("3 point(s) matched"), std::string::npos) << same;
+  // Another clustering under the same name is another point.
+  fs::copy_file(made / "index.clu", copies / "b.clu", fs::copy_options::overwrite_existing);
+  o.out = scratch("named_third").string();
+  ASSERT_NO_THROW(runClusterlab(o));
+  const std::string changed = compared(o.out);
+  EXPECT_NE(changed.find("2 point(s) matched"), std::string::npos) << changed;
+  EXPECT_NE(changed.find("only in NEW: foliage shuffled"), std::string::npos) << changed;
 }

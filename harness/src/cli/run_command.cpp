@@ -4,6 +4,7 @@
 #include "cli/terminal.hpp"
 
 #include "cluster/methods.hpp"
+#include "measure/options_check.hpp"
 #include "measure/run_arguments.hpp"
 #include "report/replay.hpp"
 #include "trace/views.hpp"
@@ -118,8 +119,11 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
   if(!tune)
   {
     const std::string runOnly = run ? "" : "Refused by sweep (run only): ";
-    command.add_option(option::kClusters, options.clustersFile,
-                       runOnly + "Evaluate this .clu clustering instead of making one");
+    command.add_option(option::kClusters, text.clusters,
+                       runOnly +
+                           "NAME=FILE: measure the clustering of this .clu file (doc/clu-format.md) as the method "
+                           "NAME, after the --method methods (without --method, alone); repeatable. A bare FILE is "
+                           "named \"file\"");
     command.add_option("--export-clusters", options.exportClusters,
                        runOnly + "Write METHOD.clu for each method run into this folder");
   }
@@ -203,14 +207,22 @@ void finishRunOptions(const CLI::App& command, RunOptions& options, const RunTex
   options.cameras.clear();
   for(const std::string& camera : text.cameras)
     options.cameras.push_back(parseCamera(camera));
+  if(given(option::kClusters))
+  {
+    options.clusterFiles.clear();
+    for(const std::string& clusters : text.clusters)
+      options.clusterFiles.push_back(parseNamedClusters(clusters));
+  }
   options.pinCpus.clear();
   if(given(option::kPin))
     options.pinCpus = parseCpuList(text.pin);
   const std::optional<UpAxis> up = parseUpAxis(text.up);
   if(!up)
     throw std::runtime_error(std::string(option::kUp) + " '" + text.up + "': x, y or z");
-  options.up                               = *up;
-  options.methods                          = split(text.methods);
+  options.up      = *up;
+  options.methods = split(text.methods);
+  if(given(option::kClusters) && !given(option::kMethod))
+    options.methods.clear();  // --clusters alone: the files alone
   const std::optional<Adjacency> adjacency = parseAdjacency(text.adjacency);
   if(!adjacency)
     throw std::runtime_error(std::string("unknown ") + knob::kAdjacency.option + " '" + text.adjacency + "' (" +

@@ -25,6 +25,7 @@ struct RunText
   std::string              adjacency;
   KnobLists                lists;     // used when the options take lists
   std::vector<std::string> cameras;   // --camera, each as given
+  std::vector<std::string> clusters;  // --clusters, each as given
   std::string              replay;    // --replay's run.json (run only)
   std::string              pin;       // --pin's CPU list, as given
   std::string              up = "y";  // --up, as given

@@ -1,5 +1,6 @@
 #include "cluster/clu_file.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +105,25 @@ Clustering readClu(const std::string& path, uint32_t triangleCount)
     throw std::runtime_error(path + ": " + e.what());  // the message names the file, as every other here
   }
   return c;
+}
+
+std::string cluFileHash(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
+    throw std::runtime_error(path + ": cannot open");
+  uint64_t hash = 14695981039346656037ull;  // FNV-1a's offset basis and prime
+  char     block[65536];
+  while(in.read(block, sizeof(block)) || in.gcount() > 0)
+  {
+    for(std::streamsize k = 0; k < in.gcount(); ++k)
+      hash = (hash ^ uint64_t(uint8_t(block[k]))) * 1099511628211ull;
+    if(in.eof())
+      break;
+  }
+  char text[32];
+  std::snprintf(text, sizeof(text), "fnv1a64:%016llx", static_cast<unsigned long long>(hash));
+  return text;
 }
 
 }  // namespace clusterlab

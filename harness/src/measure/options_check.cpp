@@ -90,7 +90,32 @@ uint64_t viewCount(const RunOptions& options)
   return options.cameras.empty() ? options.views : options.cameras.size();
 }
 
+bool isNameCharacter(char c)
+{
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+}
+
+// A clustering's name becomes file names (NAME_clusters.png, NAME.clu) and
+// a method in compare: short, plain, and not a built-in method's.
+void checkClusteringName(const std::string& name, const std::string& what)
+{
+  if(name.empty() || name.size() > 64 || !std::all_of(name.begin(), name.end(), isNameCharacter) || name[0] == '.')
+    throw std::runtime_error(what + ": a name is 1 to 64 letters, digits, '_', '-' or '.', not starting with '.'");
+  const ClusteringMethod* method = findMethod(name);
+  if(method != nullptr && !method->readsClusters)
+    throw std::runtime_error(what + ": '" + name + "' is a method's name (" + listedMethodNames() + ")");
+}
+
 }  // namespace
+
+NamedClusters parseNamedClusters(const std::string& text)
+{
+  const size_t equals = text.find('=');
+  if(equals != std::string::npos && equals > 0 &&
+     std::all_of(text.begin(), text.begin() + ptrdiff_t(equals), isNameCharacter))
+    return {text.substr(0, equals), text.substr(equals + 1)};
+  return {"file", text};
+}
 
 uint64_t estimatedRunBytes(uint64_t triangles, const RunOptions& options)
 {
@@ -126,25 +151,28 @@ CheckedOptions validateOptions(const RunOptions& options)
 {
   CheckedOptions                        checked;
   std::vector<const ClusteringMethod*>& methods = checked.methods;
-  if(!options.clustersFile.empty())
+  for(const std::string& name : options.methods)
   {
-    if(!fs::is_regular_file(options.clustersFile))
-      throw std::runtime_error("--clusters: no file named '" + options.clustersFile + "'");
-    checkCluFile(options.clustersFile);
+    const ClusteringMethod* method = findMethod(name);
+    if(method == nullptr || method->readsClusters)
+      throw std::runtime_error("unknown method '" + name + "' (" + listedMethodNames() + ")");
+    if(std::find(methods.begin(), methods.end(), method) != methods.end())
+      throw std::runtime_error("--method lists '" + name + "' twice");
+    methods.push_back(method);
+  }
+  for(size_t k = 0; k < options.clusterFiles.size(); ++k)
+  {
+    const NamedClusters& file = options.clusterFiles[k];
+    const std::string    what = "--clusters " + file.name + "=" + file.path;
+    checkClusteringName(file.name, what);
+    for(size_t j = 0; j < k; ++j)
+      if(options.clusterFiles[j].name == file.name)
+        throw std::runtime_error(what + ": the name '" + file.name + "' is given twice");
+    if(!fs::is_regular_file(file.path))
+      throw std::runtime_error(what + ": no file named '" + file.path + "'");
+    checkCluFile(file.path);
     methods.push_back(findMethod("file"));
   }
-  else
-    for(const std::string& name : options.methods)
-    {
-      const ClusteringMethod* method = findMethod(name);
-      if(method == nullptr || method->readsClusters)
-        throw std::runtime_error("unknown method '" + name + "' (" + listedMethodNames() + ")");
-      if(std::find(methods.begin(), methods.end(), method) != methods.end())
-        throw std::runtime_error("--method lists '" + name + "' twice");
-      methods.push_back(method);
-    }
-  if(!options.clustersFile.empty() && options.methodsGiven)
-    throw std::runtime_error("--method and --clusters exclude each other: --clusters measures the file's clustering");
   if(options.trianglesGiven && !isBuiltinScene(options.scene))
     checked.warnings.push_back("--triangles applies to built-in scenes only; " + options.scene + " has its own");
   if(methods.empty())

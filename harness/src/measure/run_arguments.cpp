@@ -72,15 +72,16 @@ std::string runArguments(const RunOptions& o)
   }
   if(o.trianglesGiven)
     text += std::string(" ") + option::kTriangles + " " + std::to_string(o.triangles);
-  if(o.methods != byDefault.methods && o.clustersFile.empty())
+  // --clusters without --method measures the files alone.
+  if(!o.methods.empty() && (o.methods != byDefault.methods || !o.clusterFiles.empty()))
   {
     std::string list;
     for(const std::string& m : o.methods)
       list += (list.empty() ? "" : ",") + m;
     text += std::string(" ") + option::kMethod + " " + shellQuote(list);
   }
-  if(!o.clustersFile.empty())
-    text += std::string(" ") + option::kClusters + " " + shellQuote(o.clustersFile);
+  for(const NamedClusters& file : o.clusterFiles)
+    text += std::string(" ") + option::kClusters + " " + shellQuote(file.name + "=" + file.path);
   text += ifChanged(option::kWidth, o.trace.width, byDefault.trace.width);
   text += ifChanged(option::kHeight, o.trace.height, byDefault.trace.height);
   if(o.viewsGiven)

@@ -15,14 +15,21 @@
 
 namespace clusterlab {
 
+// --clusters NAME=FILE: a clustering of one's own (a .clu file), measured
+// as the method NAME beside the --method methods.
+struct NamedClusters
+{
+  std::string name, path;
+};
+
 struct RunOptions
 {
-  std::string              scene     = "terrain";  // a built-in name or a .gltf/.glb path
-  uint32_t                 triangles = 1'000'000;  // budget of a built-in scene
-  std::vector<std::string> methods{"clusterlib", "morton", "index"};
-  ClusterSettings          cluster;
-  std::string              clustersFile;    // evaluate this .clu instead of making one
-  std::string              exportClusters;  // folder for METHOD.clu
+  std::string                scene     = "terrain";  // a built-in name or a .gltf/.glb path
+  uint32_t                   triangles = 1'000'000;  // budget of a built-in scene
+  std::vector<std::string>   methods{"clusterlib", "morton", "index"};
+  ClusterSettings            cluster;
+  std::vector<NamedClusters> clusterFiles;    // measured after `methods`, in order
+  std::string                exportClusters;  // folder for METHOD.clu
   // trace.threads is the run's thread limit: clustering, builds and tracing.
   TraceSettings    trace;
   std::vector<int> pinCpus;  // --pin: the CPUs the run's threads stay on; empty: wherever the OS puts them

@@ -240,27 +240,34 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
 }
 
 MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, const FlatReference& flat,
-                           const ClusteringMethod& method, const RunOptions& options)
+                           const ClusteringMethod& method, const RunOptions& options, const NamedClusters* file)
 {
-  MethodResult result;
-  result.method   = method.name;
+  if(method.readsClusters && file == nullptr)
+    throw std::logic_error("measureMethod: a clustering read from a file needs the file");
+  const std::string name = method.readsClusters ? file->name : method.name;
+  MethodResult      result;
+  result.method   = name;
   result.config   = method.config(options.cluster);
   result.twoLevel = flat.figures.totals;
   if(method.make == nullptr)
     return result;  // flat, the reference itself: no clusters, and so no visits
+  const std::string noFile;
   if(method.readsClusters)
-    result.source = options.clustersFile;
+  {
+    result.source = file->path;
+    result.config = {{"clusters_hash", cluFileHash(file->path)}};
+  }
   const TriangleMesh& mesh = scene.loaded.mesh;
-  progress(method.name + ": clustering");
+  progress(name + ": clustering");
   ClusterFigures    figures;
-  const MethodInput input{mesh, scene.items, options.cluster, options.clustersFile, true};
+  const MethodInput input{mesh, scene.items, options.cluster, method.readsClusters ? file->path : noFile, true};
   Clustering        clustering = makeClustering(method, input, figures.clusteringSeconds);
   result.timing.clusteringSeconds.push_back(figures.clusteringSeconds);
   for(uint32_t r = 1; r < options.repeats; ++r)
   {
     // Only timed: the clustering is deterministic (test_determinism).
     checkInterrupt();
-    progress(method.name + ": clustering, repeat " + std::to_string(r + 1) + "/" + std::to_string(options.repeats));
+    progress(name + ": clustering, repeat " + std::to_string(r + 1) + "/" + std::to_string(options.repeats));
     double seconds = 0.0;
     makeClustering(method, input, seconds);
     result.timing.clusteringSeconds.push_back(seconds);
@@ -269,20 +276,20 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   validateClustering(clustering, scene.triangleCount(), method.limits(options.cluster).triangles);
   checkInterrupt();  // before the builds, the longest steps without a safe point
   if(!options.exportClusters.empty())
-    writeClu((fs::path(options.exportClusters) / (method.name + ".clu")).string(), clustering);
-  progress(method.name + ": metrics");
+    writeClu((fs::path(options.exportClusters) / (name + ".clu")).string(), clustering);
+  progress(name + ": metrics");
   figures.metrics = clusterMetrics(mesh, scene.items, clustering, options.cluster.maxSize, flat.figures.sahCost);
-  progress(method.name + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
+  progress(name + ": building " + std::to_string(clustering.ranges.size()) + " bottom-level scenes");
   const ClusteredStructures structures(device, mesh, std::make_shared<const Clustering>(std::move(clustering)), true);
   const std::vector<nvcluster_AABB> boxes = clusterBoxes(scene.items, structures.clustering());
   const PierceStructure             pierce(device, boxes);
-  progress(method.name + ": reference BVHs of the two levels");
+  progress(name + ": reference BVHs of the two levels");
   const TwoLevelReference costReference =
       twoLevelReference(scene.items.boxes, boxes, structures.clustering().ranges, structures.clustering().items);
-  TimedRepeats timed = timeRepeats(flat.structure->target(), structures.twoLevelTarget(), scene, method.name,
-                                   options.trace, options.repeats);
+  TimedRepeats timed =
+      timeRepeats(flat.structure->target(), structures.twoLevelTarget(), scene, name, options.trace, options.repeats);
   MethodTraces traces =
-      traceMethod(structures, pierce, costReference, scene, flat, method.name, options.trace, options.images, timed);
+      traceMethod(structures, pierce, costReference, scene, flat, name, options.trace, options.images, timed);
   figures.primaryCost             = traces.primaryCost;
   figures.aoCost                  = traces.aoCost;
   timed.samples.clusteringSeconds = std::move(result.timing.clusteringSeconds);

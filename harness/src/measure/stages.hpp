@@ -31,8 +31,11 @@ FlatReference measureFlat(EmbreeDevice& device, const PreparedScene& scene, cons
 // Clusters the scene with `method` and options.cluster, checks, exports
 // (options.exportClusters), measures and traces the clustering against the
 // flat reference. Throws std::runtime_error, also when a hit disagrees.
+// For "file" (method.readsClusters), `file` is the clustering to read: the
+// result is named after it and its config is the file's content hash.
 MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, const FlatReference& flat,
-                           const ClusteringMethod& method, const RunOptions& options);
+                           const ClusteringMethod& method, const RunOptions& options,
+                           const NamedClusters* file = nullptr);
 
 // Everything the report writes, from the stages' results.
 RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, const FlatReference& flat,

@@ -130,8 +130,8 @@ RunOptions replayOptions(const std::string& path)
   for(const json& m : methods)
   {
     const std::string name = r.text(m, "method", "methods[].");
-    if(m.contains("source"))
-      o.clustersFile = r.text(m, "source", "methods[].");  // measured a .clu file
+    if(m.contains("source"))  // measured a .clu file, as the method `name` ("file" before names)
+      o.clusterFiles.push_back({name, r.text(m, "source", "methods[].")});
     else
       o.methods.push_back(name);
   }

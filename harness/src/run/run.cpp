@@ -59,10 +59,12 @@ std::string runClusterlab(const RunOptions& options, std::ostream& out, std::ost
   EmbreeDevice              device(options.trace.threads, options.embreeConfig);
   const FlatReference       flat = measureFlat(device, scene, options.trace, options.images);
   std::vector<MethodResult> results;
+  size_t                    nextFile = 0;  // the "file" methods are options.clusterFiles, in order
   for(const ClusteringMethod* method : checked.methods)
   {
     checkInterrupt();
-    results.push_back(measureMethod(device, scene, flat, *method, run));
+    const NamedClusters* file = method->readsClusters ? &options.clusterFiles.at(nextFile++) : nullptr;
+    results.push_back(measureMethod(device, scene, flat, *method, run, file));
   }
 
   checkInterrupt();

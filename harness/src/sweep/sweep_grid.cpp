@@ -164,7 +164,7 @@ RunOptions pointOptions(const RunOptions& base, const SweepPoint& point)
 
 std::vector<std::string> validateGrid(const std::vector<SweepPoint>& points, const RunOptions& base)
 {
-  if(!base.clustersFile.empty())
+  if(!base.clusterFiles.empty())
     throw std::runtime_error("sweep takes no --clusters: it measures the clusterings it makes (run measures a file)");
   if(!base.exportClusters.empty())
     throw std::runtime_error("sweep takes no --export-clusters: its points would overwrite each other's METHOD.clu");

@@ -41,7 +41,7 @@ RunOptions sceneRun(const TuneOptions& options, const std::string& scene, const 
   run.images     = false;
   run.out.clear();
   run.exportClusters.clear();
-  run.clustersFile.clear();
+  run.clusterFiles.clear();
   return run;
 }
 
