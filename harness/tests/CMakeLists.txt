@@ -69,6 +69,8 @@ set_tests_properties(harness.memory_estimate PROPERTIES PASS_REGULAR_EXPRESSION 
 # refused before any work.
 add_test(NAME sweep.shards_parallel_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh
                                                   $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_shards)
+add_test(NAME sweep.clusters_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_clusters.sh $<TARGET_FILE:clusterlab>
+         ${CMAKE_CURRENT_BINARY_DIR}/sweep_clusters)
 add_test(NAME sweep.kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:clusterlab>
                                             ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume)
 add_test(NAME sweep.bad_grid_point COMMAND clusterlab sweep --min-size 64 --max-size 32,128

@@ -3,8 +3,8 @@
 #include "cluster/methods.hpp"
 #include "compare/compare.hpp"
 #include "measure/stages.hpp"
-#include "report/replay.hpp"
 #include "report/images.hpp"
+#include "report/replay.hpp"
 #include "test_support.hpp"
 #include "trace/ray_queries.hpp"
 

@@ -120,10 +120,9 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
   {
     const std::string runOnly = run ? "" : "Refused by sweep (run only): ";
     command.add_option(option::kClusters, text.clusters,
-                       runOnly +
-                           "NAME=FILE: measure the clustering of this .clu file (doc/clu-format.md) as the method "
-                           "NAME, after the --method methods (without --method, alone); repeatable. A bare FILE is "
-                           "named \"file\"");
+                       std::string("NAME=FILE: measure the clustering of this .clu file (doc/clu-format.md) as the "
+                                   "method NAME, after the --method methods (without --method, alone; in a sweep, one "
+                                   "point per scene); repeatable. A bare FILE is named \"file\""));
     command.add_option("--export-clusters", options.exportClusters,
                        runOnly + "Write METHOD.clu for each method run into this folder");
   }

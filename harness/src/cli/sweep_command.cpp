@@ -2,10 +2,12 @@
 
 #include "cli/run_command.hpp"
 #include "cli/terminal.hpp"
+#include "cluster/clu_file.hpp"
 #include "sweep/merge.hpp"
 #include "sweep/sweep.hpp"
 #include "sweep/sweep_summary.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 namespace clusterlab {
@@ -51,7 +53,10 @@ int SweepCommand::runIfChosen(int argc, char** argv) const
     finishRunOptions(*m_command, options.base, m_text->run, argc, argv);
     options.lists         = m_text->run.lists;
     options.lists.methods = options.base.methods;
-    options.shard         = parseShard(m_text->shard);
+    for(const NamedClusters& file : options.base.clusterFiles)
+      options.lists.clusters.push_back(  // a missing file is refused by the grid's check, with its name
+          {file.name, file.path, std::filesystem::is_regular_file(file.path) ? cluFileHash(file.path) : ""});
+    options.shard = parseShard(m_text->shard);
     return runSweep(options, std::cout, std::cerr);
   });
 }

@@ -146,7 +146,7 @@ std::vector<std::string> writeSheets(const std::string& folder, EmbreeDevice& de
       const size_t row     = selection.rows[k];
       RunOptions   options = pointOptions(o.base, *ofMethod[row]);
       options.images       = true;
-      MethodResult result  = measureMethod(device, scene, flat, *ofMethod[row]->method, options);
+      MethodResult result  = measureMethod(device, scene, flat, *ofMethod[row]->method, options, &ofMethod[row]->file);
       sheet.push_back({recordsOfMethod[row], std::move(result.pictures->views.front()), row == selection.best,
                        k < selection.corners});
     }
@@ -235,7 +235,7 @@ void measureScene(EmbreeDevice& device, const SweepOptions& o, const std::string
     const auto pointStart     = Clock::now();
     RunOptions options        = pointOptions(o.base, *p);
     options.images            = false;
-    const MethodResult result = measureMethod(device, scene, flat, *p->method, options);
+    const MethodResult result = measureMethod(device, scene, flat, *p->method, options, &p->file);
     const std::string  line   = pointJson(scene.loaded.name, result, flat.figures);
     writer.append(line);
     state.records[p->key] = json::parse(line);

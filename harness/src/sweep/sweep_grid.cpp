@@ -69,9 +69,18 @@ std::vector<SweepPoint> expandGrid(const KnobLists& lists)
       forEachSettings(lists, [&](const ClusterSettings& settings) {
         const std::string key = keyOf(name, method->name, configJson(method->config(settings)));
         if(keys.insert(key).second)
-          points.push_back({points.size(), scene, name, method, settings, key});
+          points.push_back({points.size(), scene, name, method, settings, key, {}});
       });
     }
+    // A file's clustering has no knobs: one point, keyed as its record is.
+    for(const HashedClusters& file : lists.clusters)
+      points.push_back({points.size(),
+                        scene,
+                        name,
+                        findMethod("file"),
+                        ClusterSettings{},
+                        keyOf(name, file.name, json{{"clusters_hash", file.hash}}),
+                        {file.name, file.path}});
   }
   return points;
 }
@@ -110,6 +119,14 @@ static std::vector<std::string> cameraTexts(const std::vector<Camera>& cameras)
   return texts;
 }
 
+static json clustersJson(const std::vector<HashedClusters>& clusters)
+{
+  json list = json::array();
+  for(const HashedClusters& c : clusters)
+    list.push_back({{"name", c.name}, {"path", c.path}, {"hash", c.hash}});
+  return list;
+}
+
 json gridJson(const KnobLists& l, const RunOptions& o)
 {
   return {{"scenes", l.scenes},
@@ -122,6 +139,7 @@ json gridJson(const KnobLists& l, const RunOptions& o)
           {knob::kMaxVertices.key, l.maxVertices},
           {knob::kUnderfillVertices.key, l.underfillVertices},
           {knob::kAdjacency.key, l.adjacency},
+          {"clusters", clustersJson(l.clusters)},
           {"triangles", o.triangles},
           {"width", o.trace.width},
           {"height", o.trace.height},
@@ -149,6 +167,18 @@ KnobLists listsFromGridJson(const json& grid)
   l.maxVertices       = listOf<uint32_t>(grid, knob::kMaxVertices.key);
   l.underfillVertices = listOf<float>(grid, knob::kUnderfillVertices.key);
   l.adjacency         = listOf<std::string>(grid, knob::kAdjacency.key);
+  if(grid.contains("clusters"))  // sweeps before --clusters have none
+  {
+    if(!grid["clusters"].is_array())
+      throw std::runtime_error("the grid's clusters is not a list");
+    for(const json& c : grid["clusters"])
+    {
+      if(!c.is_object() || !c.contains("name") || !c["name"].is_string() || !c.contains("path") ||
+         !c["path"].is_string() || !c.contains("hash") || !c["hash"].is_string())
+        throw std::runtime_error("the grid's clusters need a name, a path and a hash");
+      l.clusters.push_back({c["name"], c["path"], c["hash"]});
+    }
+  }
   return l;
 }
 
@@ -157,6 +187,9 @@ RunOptions pointOptions(const RunOptions& base, const SweepPoint& point)
   RunOptions options   = base;
   options.scene        = point.scene;
   options.methods      = {point.method->name};
+  options.clusterFiles = {};
+  if(point.method->readsClusters)
+    options.methods = {}, options.clusterFiles = {point.file};
   options.cluster      = point.settings;
   options.methodsGiven = true;
   return options;
@@ -164,8 +197,6 @@ RunOptions pointOptions(const RunOptions& base, const SweepPoint& point)
 
 std::vector<std::string> validateGrid(const std::vector<SweepPoint>& points, const RunOptions& base)
 {
-  if(!base.clusterFiles.empty())
-    throw std::runtime_error("sweep takes no --clusters: it measures the clusterings it makes (run measures a file)");
   if(!base.exportClusters.empty())
     throw std::runtime_error("sweep takes no --export-clusters: its points would overwrite each other's METHOD.clu");
   if(points.empty())

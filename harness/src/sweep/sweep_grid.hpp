@@ -22,12 +22,14 @@ struct SweepPoint
   std::string             sceneName;  // as the results name it
   const ClusteringMethod* method = nullptr;
   ClusterSettings         settings;
-  std::string             key;  // scene name, method and config: what identifies a point's record
+  std::string             key;   // scene name, method and config: what identifies a point's record
+  NamedClusters           file;  // a --clusters point ("file" method): its name and path
 };
 
 // The grid's order: scenes, methods, max size, min size, underfill, overlap,
 // presplit, max vertices, underfill vertices, adjacency (the last varies
-// fastest). Throws std::runtime_error for an unknown method or adjacency.
+// fastest); after each scene's methods, one point per --clusters file.
+// Throws std::runtime_error for an unknown method or adjacency.
 std::vector<SweepPoint> expandGrid(const KnobLists& lists);
 
 // The key of a record read back (points.jsonl): the same text as
