@@ -34,7 +34,40 @@ void expectLabelsInside(const Image& image, const std::string& what)
   }
 }
 
+// Two labels on one line keep a gap of at least half their height between
+// them, so that "4.5" and "9 boxes per AO ray" do not read as "4.59 boxes".
+void expectLabelsApart(const Image& image, const std::string& what)
+{
+  for(size_t i = 0; i < image.labels.size(); ++i)
+    for(size_t j = i + 1; j < image.labels.size(); ++j)
+    {
+      const TextBox &a = image.labels[i], &b = image.labels[j];
+      if(a.y1 <= b.y0 || b.y1 <= a.y0)
+        continue;  // different lines
+      const int gap = std::max(b.x0 - a.x1, a.x0 - b.x1);
+      EXPECT_GE(gap, std::min(a.y1 - a.y0, b.y1 - b.y0) / 2) << what << ": '" << a.text << "' and '" << b.text << "'";
+    }
+}
+
 }  // namespace
+
+TEST(ColourBar, LabelsOnALineKeepApart)
+{
+  for(uint32_t width : {64u, 96u, 128u, 200u, 256u, 320u, 512u, 1024u})
+    for(float top : {9.0f, 14.6f, 22.0f, 15778.0f})
+    {
+      const uint32_t     height = width * 3 / 4;
+      std::vector<float> values(size_t(width) * height, 1.0f);
+      const std::string  at = std::to_string(width) + " px, top " + std::to_string(top);
+      for(bool clip : {false, true})
+      {
+        values[3]         = clip ? 2 * top : 1.0f;
+        const Image image = heatmapImage(values, width, height, {top, "boxes per AO ray", "99th percentile"}, "t");
+        expectLabelsApart(image, at);
+        expectLabelsInside(image, at);
+      }
+    }
+}
 
 TEST(ColourMap, LightnessRisesMonotonically)
 {

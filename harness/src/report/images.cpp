@@ -156,11 +156,13 @@ Image withColourBar(const Image& content, const std::string& title, const HeatSc
   const int         w        = int(width);
   const std::string topText =
       (clipped ? ">= " : "") + scaleNumber(scale.max) + (scale.unit.empty() ? "" : " " + scale.unit);
-  // The top first (it carries the unit), then 0 and the middle in the room left.
+  // The top first (it carries the unit), then 0 and the middle in the room
+  // left, a letter's width apart: "4.5" a space from "9 boxes" reads 4.59.
+  const int gap = size;
   const int topLeft =
-      labels.text(int(right + arrow), baseline, topText, size, Align::right, w / 3, w) ? labels.lastLeft() - 4 : w;
+      labels.text(int(right + arrow), baseline, topText, size, Align::right, w / 3, w) ? labels.lastLeft() - gap : w;
   const int zeroRight =
-      labels.text(int(left), baseline, "0", size, Align::left, 0, topLeft) ? labels.lastRight() + 4 : 0;
+      labels.text(int(left), baseline, "0", size, Align::left, 0, topLeft) ? labels.lastRight() + gap : 0;
   labels.text(int(left + right) / 2, baseline, scaleNumber(scale.max / 2), size, Align::centre, zeroRight, topLeft);
   if(clipped)
   {
