@@ -67,7 +67,6 @@ double perRay(uint64_t total, uint64_t rays)
   return rays ? double(total) / double(rays) : 0.0;
 }
 
-// `cluster`: each triangle's cluster, as traceMethod made it for the pierce counts.
 // Per pixel the mean of an AO count over the pixel's AO rays.
 std::vector<float> perAoRay(const std::vector<uint32_t>& sums, uint32_t aoSamples)
 {
@@ -78,6 +77,7 @@ std::vector<float> perAoRay(const std::vector<uint32_t>& sums, uint32_t aoSample
   return mean;
 }
 
+// `cluster`: each triangle's cluster, as traceMethod made it for the pierce counts.
 ViewPictures viewPictures(const ClusteredStructures& structures, const std::vector<uint32_t>& cluster,
                           const PreparedScene& scene, const TraceSettings& trace, uint32_t view,
                           const TracedView& traced, const VisitView& visits, const PiercedView& pierced)
