@@ -21,13 +21,42 @@ script finds which config keys vary across the points and draws, into FOLDER:
 and plots.json, which lists every picture and, for a heatmap, its grid, so
 that tests can check each point's cell. Exit codes: 0 done, 2 unusable input,
 3 matplotlib missing (Debian's python3-matplotlib; use /usr/bin/python3).
+
+Unusable input is refused with one line on stderr, naming the file (and the
+line of points.jsonl) and what is wrong, before any picture is drawn:
+  - points.jsonl, metrics.json, sweep.json and tune.json must be regular
+    files (not a FIFO, a directory or a device, checked with os.stat before
+    any read); points.jsonl of at most 256 MiB (MAX_POINTS_BYTES: some
+    100,000 points of about 2.5 KB, which Python holds in some ten times
+    their size), the others of at most 64 MiB (MAX_JSON_BYTES); UTF-8
+    without NUL bytes; JSON nested less deeply than Python's recursion
+    limit (about 1000 levels); numbers within ±1e30 (MAX_MAGNITUDE: no
+    figure clusterlab writes comes near it; beyond, a float cannot hold a
+    long integer, and matplotlib fails on axis limits and colour scales).
+    sweep.json and tune.json may be absent.
+  - a point is an object with a string "scene" and "method" and a "config"
+    object whose values are numbers (finite) or strings, as clusterlab
+    writes them; the points of one scene and method have the same knobs.
+  - at most MAX_POINTS points, MAX_METHODS methods per scene,
+    MAX_VARYING_KNOBS knobs varying per scene and method, MAX_HEATMAP_VALUES
+    values of a knob in a heatmap, MAX_LINE_VALUES in a line plot and
+    MAX_PICTURES pictures in all: beyond them the pictures would be
+    unreadable and take unbounded time and memory.
+A picture or plots.json that cannot be written (a FIFO, a directory or a
+device in its place) is refused the same way, after the pictures before it.
+Names go into file names slugged and, beyond 40 characters, cut and ended
+with a hash of the whole name; into pictures cut to 60 characters, "$"
+escaped. Anything else that goes wrong is still one line and exit 2.
 """
 
 import argparse
+import hashlib
+import io
 import json
 import math
 import os
 import re
+import stat
 import sys
 import textwrap
 
@@ -60,25 +89,180 @@ class InputError(Exception):
     """Unusable input: one line for the user."""
 
 
+# Limits on the input (the module docstring says why).
+MAX_POINTS_BYTES = 256 << 20
+MAX_JSON_BYTES = 64 << 20
+MAX_MAGNITUDE = 1e30
+MAX_POINTS = 200_000
+MAX_METHODS = 50
+MAX_VARYING_KNOBS = 10
+MAX_HEATMAP_VALUES = 50
+MAX_LINE_VALUES = 1000
+MAX_PICTURES = 1000
+# Characters of a name in a picture and in a message.
+MAX_SHOWN = 60
+
+
+def shown(text, limit=MAX_SHOWN):
+    """`text` for a message or a picture: cut to `limit` characters and
+    control characters escaped, so that a 10,000-character scene name or one
+    holding a newline keeps the message one readable line."""
+    text = str(text)
+    cut = len(text) > limit
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in text[:limit])
+    return text[:limit - 1] + "…" if cut or len(text) > limit else text
+
+
+def label(text):
+    """`text` as matplotlib text: shown(), with "$" escaped, which would
+    otherwise start mathtext (and a name like "$\\x" would fail to draw)."""
+    return shown(text).replace("$", r"\$")
+
+
+FILE_KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+              (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+
+
+def not_regular(mode):
+    """What a file of st_mode `mode` is when it is not a regular file, else None."""
+    if stat.S_ISREG(mode):
+        return None
+    return next((kind for test, kind in FILE_KINDS if test(mode)), "not a regular file")
+
+
+def open_regular(path, limit, missing):
+    """`path` opened for reading in binary, when it is a regular file of at
+    most `limit` bytes; InputError `missing` when it does not exist. Checked
+    before any read: a FIFO would block, /dev/zero never end."""
+    try:
+        kind = not_regular(os.stat(path).st_mode)
+        if kind:
+            raise InputError(f"{path}: {kind}, not a regular file")
+        # O_NONBLOCK: should a FIFO replace the file after the stat, the open
+        # does not wait for a writer, and the fstat below refuses it.
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    except FileNotFoundError:
+        raise InputError(missing) from None
+    except OSError as error:
+        raise InputError(f"{path}: cannot open ({error.strerror})") from None
+    file = os.fdopen(fd, "rb")
+    info = os.fstat(fd)
+    problem = not_regular(info.st_mode)
+    if problem:
+        problem = f"{problem}, not a regular file"
+    elif info.st_size > limit:
+        problem = f"{info.st_size} bytes, more than the {limit} this script reads"
+    if problem:
+        file.close()
+        raise InputError(f"{path}: {problem}")
+    return file
+
+
+def json_int(text):
+    """An integer of JSON text, refused beyond MAX_MAGNITUDE. Its digits are
+    counted first: Python converts at most 4300, and a float holds no
+    integer of more than 309."""
+    digits = len(text.lstrip("-"))
+    if digits > 31 or abs(int(text)) > MAX_MAGNITUDE:
+        raise InputError(f"an integer of {digits} digits, beyond the ±{MAX_MAGNITUDE:g} this script draws")
+    return int(text)
+
+
+def json_float(text):
+    """A number with a fraction or an exponent of JSON text, refused beyond
+    MAX_MAGNITUDE (1e999 would be infinite)."""
+    value = float(text)
+    if abs(value) > MAX_MAGNITUDE:
+        raise InputError(f"the number {shown(text, 24)}, beyond the ±{MAX_MAGNITUDE:g} this script draws")
+    return value
+
+
+def parse_json(data):
+    """The JSON of bytes `data`, or InputError saying what is wrong."""
+    if b"\0" in data:
+        raise InputError("a NUL byte: binary, not JSON text")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise InputError(f"not UTF-8 (byte 0x{data[error.start]:02x} at offset {error.start})") from None
+    try:
+        return json.loads(text, parse_int=json_int, parse_float=json_float)
+    except json.JSONDecodeError as error:
+        raise InputError(f"not JSON ({error.msg})") from None
+    except RecursionError:
+        raise InputError("not JSON this script reads (nested too deeply)") from None
+
+
+def read_json(path, missing):
+    """The JSON of file `path` (see open_regular), or InputError."""
+    with open_regular(path, MAX_JSON_BYTES, missing) as file:
+        data = file.read(MAX_JSON_BYTES + 1)
+    if len(data) > MAX_JSON_BYTES:  # it grew since the fstat
+        raise InputError(f"{path}: more than the {MAX_JSON_BYTES} bytes this script reads")
+    try:
+        return parse_json(data)
+    except InputError as error:
+        raise InputError(f"{path}: {error}") from None
+
+
+def value_problem(value):
+    """Why `value` is not a knob value (a finite number or a string, what
+    clusterlab writes), or None."""
+    if isinstance(value, str) or (isinstance(value, (int, float)) and not isinstance(value, bool) and
+                                  math.isfinite(value)):
+        return None
+    if isinstance(value, float):
+        return f"is {value}, not a finite number"
+    kinds = {bool: "a boolean", list: "a list", dict: "an object", type(None): "null"}
+    return f"is {kinds.get(type(value), type(value).__name__)}, not a number or a string"
+
+
+def config_problem(config):
+    """Why `config` is not a config object, or None."""
+    for key, value in config.items():
+        problem = value_problem(value)
+        if problem:
+            return f"config.{shown(key)} {problem}"
+    return None
+
+
 def read_points(folder):
     path = os.path.join(folder, "points.jsonl")
     if not os.path.isdir(folder):
         raise InputError(f"{folder}: no such folder")
-    if not os.path.isfile(path):
-        raise InputError(f"{folder}: no points.jsonl")
     points = []
-    with open(path, encoding="utf-8") as lines:
+    # The knobs of the first point of each scene and method, and its line:
+    # a picture needs every point of it to have them.
+    knobs = {}
+    read = 0
+    with open_regular(path, MAX_POINTS_BYTES, f"{folder}: no points.jsonl") as lines:
         for number, line in enumerate(lines, 1):
+            read += len(line)
+            if read > MAX_POINTS_BYTES:  # it grew since the fstat
+                raise InputError(f"{path}: more than the {MAX_POINTS_BYTES} bytes this script reads")
             if not line.strip():
                 continue
             try:
-                point = json.loads(line)
-            except json.JSONDecodeError as error:
-                raise InputError(f"{path}:{number}: not JSON ({error.msg})") from None
+                point = parse_json(line)
+            except InputError as error:
+                raise InputError(f"{path}:{number}: {error}") from None
             if not isinstance(point, dict) or not isinstance(point.get("scene"), str) or not isinstance(
-                    point.get("method"), str) or not isinstance(point.get("config", {}), dict):
+                    point.get("method"), str) or not isinstance(point.get("config"), dict):
                 raise InputError(f"{path}:{number}: a point needs \"scene\", \"method\" and a \"config\" object")
+            problem = config_problem(point["config"])
+            if problem:
+                raise InputError(f"{path}:{number}: {problem}")
+            group = (point["scene"], point["method"])
+            first, keys = knobs.setdefault(group, (number, set(point["config"])))
+            if keys != set(point["config"]):
+                missing = sorted(keys - set(point["config"]))
+                extra = sorted(set(point["config"]) - keys)
+                problem = f"no config.{shown(missing[0])}" if missing else f"config.{shown(extra[0])} too"
+                raise InputError(f"{path}:{number}: {problem}, unlike line {first} of the same scene and method "
+                                 f"({shown(point['scene'])}, {shown(point['method'])})")
             points.append(point)
+            if len(points) > MAX_POINTS:
+                raise InputError(f"{path}:{number}: more than {MAX_POINTS} points")
     if not points:
         raise InputError(f"{path}: no points")
     return points
@@ -87,45 +271,55 @@ def read_points(folder):
 def read_catalogue(path):
     """METRICS from clusterlab's metrics.json at `path`."""
     hint = f"`clusterlab metrics --json > {path}` writes one"
+    missing = f"{path}: no metric catalogue ({hint})"
     try:
-        with open(path, encoding="utf-8") as file:
-            catalogue = json.load(file)
-    except OSError:
-        raise InputError(f"{path}: no metric catalogue ({hint})") from None
-    except ValueError:
-        raise InputError(f"{path}: not JSON ({hint})") from None
+        catalogue = read_json(path, missing)
+    except InputError as error:
+        raise InputError(error if str(error) == missing else f"{error} ({hint})") from None
     entries = catalogue.get("metrics") if isinstance(catalogue, dict) else None
     if not isinstance(entries, list) or not all(isinstance(m, dict) and isinstance(m.get("name"), str)
                                                 for m in entries):
         raise InputError(f"{path}: not a clusterlab metric catalogue ({hint})")
+    for m in entries:
+        for field in ("label", "unit", "better"):
+            if not isinstance(m.get(field, ""), str):
+                raise InputError(f"{path}: the {field} of metric {shown(m['name'])} is not a string")
     directions = {"lower": "min", "higher": "max"}
-    return {m["name"]: (str(m.get("label", m["name"])), str(m.get("unit", "")), directions.get(m.get("better")))
+    return {m["name"]: (m.get("label", m["name"]), m.get("unit", ""), directions.get(m.get("better")))
             for m in entries}
 
 
-def folder_metric(folder):
-    """The "metric" that sweep.json or tune.json names, if any."""
+def read_folder_json(folder, name):
+    """FOLDER/sweep.json or FOLDER/tune.json as an object; None when absent."""
+    path = os.path.join(folder, name)
+    if not os.path.lexists(path):
+        return None
+    content = read_json(path, f"{path}: no such file")
+    if not isinstance(content, dict):
+        raise InputError(f"{path}: not a JSON object")
+    return content
+
+
+def folder_metric(settings):
+    """The "metric" that sweep.json or tune.json names, if any; `settings`
+    maps each name to its content (None when absent)."""
     for name in ("sweep.json", "tune.json"):
-        try:
-            with open(os.path.join(folder, name), encoding="utf-8") as file:
-                metric = json.load(file).get("metric")
-        except (OSError, ValueError, AttributeError):
-            continue
+        metric = (settings[name] or {}).get("metric")
         if isinstance(metric, str):
             return metric
     return None
 
 
-def folder_default(folder):
-    """The default config: tune.json's, else DEFAULT_CONFIG."""
-    try:
-        with open(os.path.join(folder, "tune.json"), encoding="utf-8") as file:
-            config = json.load(file)["default"]["config"]
-        if isinstance(config, dict):
-            return config
-    except (OSError, ValueError, KeyError, TypeError):
-        pass
-    return DEFAULT_CONFIG
+def folder_default(folder, tune):
+    """The default config: tune.json's (`tune`, its content), else DEFAULT_CONFIG."""
+    default = (tune or {}).get("default")
+    config = default.get("config") if isinstance(default, dict) else None
+    if not isinstance(config, dict):
+        return DEFAULT_CONFIG
+    problem = config_problem(config)
+    if problem:
+        raise InputError(f"{os.path.join(folder, 'tune.json')}: default.{problem}")
+    return config
 
 
 def same_config(a, b):
@@ -174,11 +368,11 @@ def sort_values(values):
     return sorted(values, key=str)
 
 
-def determines(points, a, b):
-    """Whether knob a's value fixes knob b's across the points."""
+def determines(a, b):
+    """Whether knob a's value fixes knob b's across the points, given each
+    knob's values as a list in the points' order."""
     seen = {}
-    for p in points:
-        key, value = json.dumps(p["config"].get(a)), json.dumps(p["config"].get(b))
+    for key, value in zip(a, b):
         if seen.setdefault(key, value) != value:
             return False
     return True
@@ -188,11 +382,15 @@ def varying_knobs(points):
     """The config keys with more than one value, in KNOB_ORDER; of two that
     move together (tune --tune-sizes keeps min_size a fixed fraction of
     max_size) only the later one, which would otherwise give heatmaps of a
-    diagonal."""
+    diagonal. InputError for more than MAX_VARYING_KNOBS, before the pairs
+    are compared."""
     knobs = sorted({k for p in points for k in p["config"]}, key=knob_key)
-    knobs = [k for k in knobs if len({json.dumps(p["config"].get(k)) for p in points}) > 1]
+    values = {k: [json.dumps(p["config"].get(k)) for p in points] for k in knobs}
+    knobs = [k for k in knobs if len(set(values[k])) > 1]
+    if len(knobs) > MAX_VARYING_KNOBS:
+        raise InputError(f"{len(knobs)} knobs vary, more than the {MAX_VARYING_KNOBS} this script draws")
     return [k for i, k in enumerate(knobs)
-            if not any(determines(points, k, j) and determines(points, j, k) for j in knobs[i + 1:])]
+            if not any(determines(values[k], values[j]) and determines(values[j], values[k]) for j in knobs[i + 1:])]
 
 
 def best_point(points, metric, direction):
@@ -205,18 +403,33 @@ def best_point(points, metric, direction):
 
 
 def slug(text):
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", str(text)).strip("_") or "x"
+    """`text` as a part of a file name. Beyond 40 characters it is cut and
+    ends with a hash of the whole text, which keeps two long names apart and
+    a heatmap's name of five parts below the 255 bytes a file name may have."""
+    name = re.sub(r"[^A-Za-z0-9_.-]+", "_", str(text)).strip("_") or "x"
+    if len(name) > 40:
+        digest = hashlib.sha1(str(text).encode("utf-8", "surrogatepass")).hexdigest()[:8]
+        name = f"{name[:31]}-{digest}"
+    return name
+
+
+def catalogue_text(text):
+    """A metric's label or unit from metrics.json as matplotlib text: longer
+    than any clusterlab writes is cut, "$" escaped (see label)."""
+    return shown(text, 200).replace("$", r"\$")
 
 
 def title(scene, method, metric):
-    label, unit, _ = describe(metric)
-    return f"{scene}, {method}: {label}\n{metric}" + (f" in {unit}" if unit else "")
+    name, unit, _ = describe(metric)
+    return (f"{label(scene)}, {label(method)}: {catalogue_text(name)}\n{label(metric)}" +
+            (f" in {catalogue_text(unit)}" if unit else ""))
 
 
 def axis_label(metric, width=44):
     """The metric's label and unit, wrapped so that it fits beside a plot."""
-    label, unit, _ = describe(metric)
-    return textwrap.fill(f"{label} [{unit}]" if unit else label, width)
+    name, unit, _ = describe(metric)
+    name, unit = catalogue_text(name), catalogue_text(unit)
+    return textwrap.fill(f"{name} [{unit}]" if unit else name, width)
 
 
 def format_value(value):
@@ -226,11 +439,11 @@ def format_value(value):
 def format_knob(value):
     """A knob value as the user typed it: points.jsonl holds float knobs as
     doubles (0.1f is 0.10000000149011612)."""
-    return f"{value:.6g}" if isinstance(value, float) else str(value)
+    return f"{value:.6g}" if isinstance(value, float) else label(value)
 
 
 def format_config(config):
-    return ", ".join(f"{k} {format_knob(v)}" for k, v in sorted(config.items()))
+    return ", ".join(f"{label(k)} {format_knob(v)}" for k, v in sorted(config.items()))
 
 
 def baseline_values(points, scene, fixed, metric):
@@ -272,7 +485,7 @@ def draw_heatmap(plt, folder, scene, method, points, row_knob, column_knob, metr
     colours = plt.get_cmap("viridis_r" if direction == "max" else "viridis").copy()
     colours.set_bad("#dddddd")
     image = axes.imshow(grid, cmap=colours, origin="lower", aspect="auto")
-    figure.colorbar(image, ax=axes, label=f"{metric} [{describe(metric)[1]}]")
+    figure.colorbar(image, ax=axes, label=f"{label(metric)} [{catalogue_text(describe(metric)[1])}]")
     low, high = float(grid.min()), float(grid.max())
     for r, row in enumerate(cells):
         for c, value in enumerate(row):
@@ -285,16 +498,16 @@ def draw_heatmap(plt, folder, scene, method, points, row_knob, column_knob, metr
                                  linewidth=2.5))
     axes.set_xticks(range(len(columns)), [format_knob(v) for v in columns], rotation=45 if len(columns) > 6 else 0)
     axes.set_yticks(range(len(rows)), [format_knob(v) for v in rows])
-    axes.set_xlabel(column_knob)
-    axes.set_ylabel(row_knob)
+    axes.set_xlabel(label(column_knob))
+    axes.set_ylabel(label(row_knob))
     held = format_config(fixed)
-    axes.set_title(title(scene, method, metric) + f"\nbest (red) {format_value(best['value'])} at {row_knob} "
-                   f"{format_knob(rows[best['row']])}, {column_knob} {format_knob(columns[best['column']])}" +
+    axes.set_title(title(scene, method, metric) + f"\nbest (red) {format_value(best['value'])} at {label(row_knob)} "
+                   f"{format_knob(rows[best['row']])}, {label(column_knob)} {format_knob(columns[best['column']])}" +
                    (f"; {held}" if held else ""),
                    fontsize=9)
     name = f"heatmap-{slug(scene)}-{slug(method)}-{slug(row_knob)}-{slug(column_knob)}-{slug(metric)}.png"
     figure.tight_layout()
-    figure.savefig(os.path.join(folder, name), dpi=90)
+    save(figure, folder, name)
     plt.close(figure)
     return {"kind": "heatmap", "file": name, "scene": scene, "method": method, "metric": metric,
             "row_knob": row_knob, "column_knob": column_knob, "rows": rows, "columns": columns, "cells": cells,
@@ -317,7 +530,7 @@ def draw_line(plt, folder, scene, method, points, knob, metric, fixed, all_point
         if better(y, ys[best], direction or "min"):
             best = i
     figure, axes = plt.subplots(figsize=(6.4, 4.2))
-    axes.plot(positions, ys, "o-", color="tab:blue", label=method)
+    axes.plot(positions, ys, "o-", color="tab:blue", label=label(method))
     axes.plot([positions[best]], [ys[best]], "*", color="red", markersize=14, label=f"best {format_value(ys[best])}")
     baselines = baseline_values(all_points, scene, fixed, metric) if method not in BASELINES else []
     styles = ("--", ":", "-.", (0, (5, 1)))
@@ -332,14 +545,14 @@ def draw_line(plt, folder, scene, method, points, knob, metric, fixed, all_point
             axes.plot([], [], " ", label=text + " (off the scale)")
     if not numeric:
         axes.set_xticks(positions, [format_knob(x) for x in xs])
-    axes.set_xlabel(knob)
+    axes.set_xlabel(label(knob))
     axes.set_ylabel(axis_label(metric))
     axes.set_title(title(scene, method, metric), fontsize=9)
     axes.legend(fontsize=7)
     axes.grid(alpha=0.3)
     name = f"line-{slug(scene)}-{slug(method)}-{slug(knob)}-{slug(metric)}.png"
     figure.tight_layout()
-    figure.savefig(os.path.join(folder, name), dpi=90)
+    save(figure, folder, name)
     plt.close(figure)
     return {"kind": "line", "file": name, "scene": scene, "method": method, "metric": metric, "knob": knob,
             "x": xs, "y": ys, "best": {"index": best, "value": ys[best]}, "fixed": fixed,
@@ -391,12 +604,12 @@ def draw_pareto(plt, folder, scene, points, metric, default_config):
             if better(pairs[i][1], pairs[best][1], direction or "min"):
                 best = i
         marked["best"] = best
-    for label, i in marked.items():
+    for mark, i in marked.items():
         axes.scatter([pairs[i][0]], [pairs[i][1]], s=90, facecolors="none", edgecolors="black", zorder=4)
-        text = "default = best" if label == "default" and marked.get("best") == i else label
-        if label == "best" and marked.get("default") == i:
+        text = "default = best" if mark == "default" and marked.get("best") == i else mark
+        if mark == "best" and marked.get("default") == i:
             continue
-        axes.annotate(text, (pairs[i][0], pairs[i][1]), xytext=(8, 8 if label == "best" else -14),
+        axes.annotate(text, (pairs[i][0], pairs[i][1]), xytext=(8, 8 if mark == "best" else -14),
                       textcoords="offset points", fontsize=8,
                       arrowprops={"arrowstyle": "-", "color": "black", "lw": 0.6})
     values = [y for _, y in pairs]
@@ -413,12 +626,12 @@ def draw_pareto(plt, folder, scene, points, metric, default_config):
     axes.grid(alpha=0.3)
     name = f"pareto-{slug(scene)}-{slug(metric)}.png"
     figure.tight_layout()
-    figure.savefig(os.path.join(folder, name), dpi=90)
+    save(figure, folder, name)
     plt.close(figure)
     return {"kind": "pareto", "file": name, "scene": scene, "metric": metric, "points": len(chosen),
             "log_scale": logarithmic,
-            "marked": {label: {"config": chosen[i]["config"], "cluster_count": pairs[i][0], "value": pairs[i][1]}
-                       for label, i in marked.items()},
+            "marked": {mark: {"config": chosen[i]["config"], "cluster_count": pairs[i][0], "value": pairs[i][1]}
+                       for mark, i in marked.items()},
             "front": [{"method": chosen[i]["method"], "config": chosen[i]["config"], "cluster_count": pairs[i][0],
                        "value": pairs[i][1]} for i in front]}
 
@@ -429,13 +642,14 @@ def time_ratio(point, kind):
     them; None when it was not timed."""
     spread = point.get("spread", {}).get(f"{kind}_ratio") if isinstance(point.get("spread"), dict) else None
     samples = spread.get("samples") if isinstance(spread, dict) else None
-    if isinstance(samples, list) and samples and all(isinstance(v, (int, float)) and v > 0 for v in samples):
+    if isinstance(samples, list) and samples and all(isinstance(v, (int, float)) and not isinstance(v, bool) and
+                                                     v > 0 and math.isfinite(1.0 / v) for v in samples):
         times = sorted(1.0 / v for v in samples)
         middle = len(times) // 2
         median = times[middle] if len(times) % 2 else 0.5 * (times[middle - 1] + times[middle])
         return median, times[0], times[-1]
     ratio = metric_value(point, f"{kind}_ratio")
-    return (1.0 / ratio, 1.0 / ratio, 1.0 / ratio) if ratio and ratio > 0 else None
+    return (1.0 / ratio, 1.0 / ratio, 1.0 / ratio) if ratio and ratio > 0 and math.isfinite(1.0 / ratio) else None
 
 
 def draw_scatter(plt, folder, scene, points):
@@ -469,7 +683,7 @@ def draw_scatter(plt, folder, scene, points):
                         xs.append(x), ys.append(t[0]), low.append(t[0] - t[1]), high.append(t[2] - t[0])
                 if xs:
                     axes.errorbar(xs, ys, yerr=[low, high], fmt="o", markersize=4, capsize=2, elinewidth=0.8,
-                                  color=colours[method], label=method if method not in used else None)
+                                  color=colours[method], label=label(method) if method not in used else None)
                     used.add(method)
                     values += [{"method": method, "x": x, "median": y, "min": y - lo, "max": y + hi}
                                for x, y, lo, hi in zip(xs, ys, low, high)]
@@ -481,7 +695,7 @@ def draw_scatter(plt, folder, scene, points):
             axes.tick_params(labelsize=7)
             axes.grid(alpha=0.3)
             drawn.append({"metric": metric, "ray": kind, "points": values})
-    figure.suptitle(f"{scene}: deterministic counts against the measured time ratio "
+    figure.suptitle(f"{label(scene)}: deterministic counts against the measured time ratio "
                     f"(above 1: slower than flat)", fontsize=10)
     handles, labels = [], []
     for row in grid:
@@ -492,29 +706,127 @@ def draw_scatter(plt, folder, scene, points):
     figure.legend(handles, labels, loc="lower center", ncol=max(1, len(labels)), fontsize=8, frameon=False)
     figure.tight_layout(rect=(0, 0.06, 1, 0.95))
     name = f"scatter-{slug(scene)}.png"
-    figure.savefig(os.path.join(folder, name), dpi=90)
+    save(figure, folder, name)
     plt.close(figure)
     return {"kind": "scatter", "file": name, "scene": scene, "methods": methods, "panels": drawn}
 
 
-def grid_pictures(plt, folder, scene, method, points, metric, all_points):
-    """The heatmaps or the line plot of one scene and method."""
+def write_output(path, data):
+    """Writes bytes `data` to `path`, refused when `path` is there and is not a
+    regular file: a FIFO there would block the write, a symbolic link to
+    /dev/zero swallow it. O_NONBLOCK: a FIFO without a reader fails the open."""
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_NONBLOCK | os.O_CLOEXEC, 0o666)
+        with os.fdopen(fd, "wb") as file:
+            kind = not_regular(os.fstat(fd).st_mode)
+            if kind:
+                raise InputError(f"{path}: {kind}, not a regular file")
+            file.write(data)
+    except OSError as error:
+        raise InputError(f"{path}: cannot write ({error.strerror})") from None
+
+
+def save(figure, folder, name):
+    picture = io.BytesIO()
+    figure.savefig(picture, format="png", dpi=90)
+    write_output(os.path.join(folder, name), picture.getvalue())
+
+
+def grid_plan(points, metric, scene_points):
+    """The heatmaps or the line plot of one scene and method, as (draw
+    function, its arguments after plt, folder, scene and method); InputError
+    when a knob has more values than MAX_HEATMAP_VALUES or MAX_LINE_VALUES,
+    so that nothing is drawn of input refused."""
     knobs = varying_knobs(points)
     best = best_point(points, metric, describe(metric)[2])
     if best is None or not knobs:
         return []
-    pictures = []
     if len(knobs) == 1:
         fixed = {k: v for k, v in best["config"].items() if k != knobs[0]}
-        pictures.append(draw_line(plt, folder, scene, method, points, knobs[0], metric, fixed, all_points))
-        return pictures
+        check_values(points, knobs[0], MAX_LINE_VALUES, "a line plot")
+        return [(draw_line, (points, knobs[0], metric, fixed, scene_points))]
+    plan = []
     for a in range(len(knobs)):
         for b in range(a + 1, len(knobs)):
             held = [k for k in knobs if k not in (knobs[a], knobs[b])]
             fixed = {k: best["config"].get(k) for k in held}
             sliced = [p for p in points if all(p["config"].get(k) == v for k, v in fixed.items())]
-            pictures.append(draw_heatmap(plt, folder, scene, method, sliced, knobs[a], knobs[b], metric, fixed))
-    return pictures
+            check_values(sliced, knobs[a], MAX_HEATMAP_VALUES, "a heatmap")
+            check_values(sliced, knobs[b], MAX_HEATMAP_VALUES, "a heatmap")
+            plan.append((draw_heatmap, (sliced, knobs[a], knobs[b], metric, fixed)))
+    return plan
+
+
+def check_values(points, knob, limit, picture):
+    count = len({p["config"][knob] for p in points})
+    if count > limit:
+        raise InputError(f"{shown(knob)} has {count} values, more than the {limit} {picture} shows")
+
+
+def plan_pictures(folder, points, metric):
+    """Every picture to draw, as (scene, its points, [(method, grid_plan)]),
+    in the order of scenes and methods; InputError beyond the limits."""
+    path = os.path.join(folder, "points.jsonl")
+    # Each scene's points and each scene and method's, in the file's order
+    # (which orders the baselines, ties and the marked points).
+    scenes, groups_of = {}, {}
+    for p in points:
+        scenes.setdefault(p["scene"], []).append(p)
+        groups_of.setdefault((p["scene"], p["method"]), []).append(p)
+    plan, count = [], 0
+    for scene in sorted(scenes):
+        mine = scenes[scene]
+        methods = sorted({p["method"] for p in mine})
+        if len(methods) > MAX_METHODS:
+            raise InputError(f"{path}: scene {shown(scene)} has {len(methods)} methods, more than {MAX_METHODS}")
+        groups = []
+        for method in methods:
+            try:
+                groups.append((method, grid_plan(groups_of[(scene, method)], metric, mine)))
+            except InputError as error:
+                raise InputError(f"{path}: scene {shown(scene)}, method {shown(method)}: {error}") from None
+        count += sum(len(g) for _, g in groups) + 2  # and at most a Pareto plot and a scatter
+        if count > MAX_PICTURES:
+            raise InputError(f"{path}: more than the {MAX_PICTURES} pictures this script draws")
+        plan.append((scene, mine, groups))
+    return plan
+
+
+def run(arguments):
+    """main() but for the exit on unusable input (InputError)."""
+    folder = arguments.folder
+    points = read_points(folder)
+    METRICS.update(read_catalogue(arguments.metrics or os.path.join(folder, "metrics.json")))
+    settings = {name: read_folder_json(folder, name) for name in ("sweep.json", "tune.json")}
+    metric = arguments.metric or folder_metric(settings) or DEFAULT_METRIC
+    if not any(metric_value(p, metric) is not None for p in points):
+        raise InputError(f"no point of {folder} has the metric '{shown(metric)}'")
+    default_config = folder_default(folder, settings["tune.json"])
+    plan = plan_pictures(folder, points, metric)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("plot_sweep: matplotlib is missing (Debian's python3-matplotlib, with /usr/bin/python3)",
+              file=sys.stderr)
+        return 3
+
+    pictures = []
+    for scene, mine, groups in plan:
+        for method, grid in groups:
+            for draw, draw_arguments in grid:
+                pictures.append(draw(plt, folder, scene, method, *draw_arguments))
+        pictures.append(draw_pareto(plt, folder, scene, mine, metric, default_config))
+        pictures.append(draw_scatter(plt, folder, scene, mine))
+    pictures = [p for p in pictures if p is not None]
+    name, unit, direction = describe(metric)
+    text = json.dumps({"metric": metric, "label": name, "unit": unit, "better": direction, "plots": pictures},
+                      indent=1)
+    write_output(os.path.join(folder, "plots.json"), (text + "\n").encode("utf-8"))
+    if not arguments.quiet:
+        print(f"plot_sweep: {len(pictures)} pictures of {shown(metric)} in {folder}")
+    return 0
 
 
 def main():
@@ -527,41 +839,17 @@ def main():
                                           "writes; `clusterlab metrics --json` prints it)")
     arguments = parser.parse_args()
     try:
-        points = read_points(arguments.folder)
-        METRICS.update(read_catalogue(arguments.metrics or os.path.join(arguments.folder, "metrics.json")))
-        metric = arguments.metric or folder_metric(arguments.folder) or DEFAULT_METRIC
-        if not any(metric_value(p, metric) is not None for p in points):
-            raise InputError(f"no point of {arguments.folder} has the metric '{metric}'")
+        return run(arguments)
     except InputError as error:
-        print(f"plot_sweep: {error}", file=sys.stderr)
-        return 2
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("plot_sweep: matplotlib is missing (Debian's python3-matplotlib, with /usr/bin/python3)",
-              file=sys.stderr)
-        return 3
-
-    pictures = []
-    scenes = sorted({p["scene"] for p in points})
-    for scene in scenes:
-        mine = [p for p in points if p["scene"] == scene]
-        for method in sorted({p["method"] for p in mine}):
-            pictures += grid_pictures(plt, arguments.folder, scene, method, [p for p in mine if p["method"] == method],
-                                      metric, points)
-        pictures.append(draw_pareto(plt, arguments.folder, scene, mine, metric, folder_default(arguments.folder)))
-        pictures.append(draw_scatter(plt, arguments.folder, scene, mine))
-    pictures = [p for p in pictures if p is not None]
-    label, unit, direction = describe(metric)
-    with open(os.path.join(arguments.folder, "plots.json"), "w", encoding="utf-8") as file:
-        json.dump({"metric": metric, "label": label, "unit": unit, "better": direction, "plots": pictures}, file,
-                  indent=1)
-        file.write("\n")
-    if not arguments.quiet:
-        print(f"plot_sweep: {len(pictures)} pictures of {metric} in {arguments.folder}")
-    return 0
+        message = str(error)
+    except Exception as error:  # pylint: disable=broad-except
+        # Not a substitute for the checks above: a case none of them foresaw
+        # still gets one line and the exit code of unusable input, not a
+        # traceback.
+        message = f"{arguments.folder}: unexpected {type(error).__name__}: {error}"
+    # One line whatever the names in it hold.
+    print("plot_sweep: " + message.replace("\n", "\\n").replace("\r", "\\r"), file=sys.stderr)
+    return 2
 
 
 if __name__ == "__main__":
