@@ -7,8 +7,8 @@ find_package(nlohmann_json REQUIRED)
 # the benchmarks and clusterlib's scene tests. The root CMakeLists.txt adds
 # this folder for any of them; the rest needs the harness.
 add_library(clusterlab_scene STATIC
-  # base/: JSON nesting limits
-  src/base/json_depth.cpp
+  # base/: JSON nesting limits, the bounded reader of outside files
+  src/base/json_depth.cpp src/base/outside_file.cpp
   # scene/: built-in scenes, glTF files, the shared scenes
   src/scene/mesh.cpp src/scene/procedural.cpp src/scene/gltf_loader.cpp src/scene/gltf_file.cpp
   src/scene/gltf_references.cpp src/scene/shared_scenes.cpp src/scene/scene_lookup.cpp
@@ -73,7 +73,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
   set(CLUSTERLAB_HARNESS_SOURCES
     # base/: no harness dependencies
     src/base/interrupt.cpp src/base/json_file.cpp src/base/progress.cpp src/base/rank_correlation.cpp
-    src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/spread.cpp src/base/machine_load.cpp src/base/cpu_pin.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
+    src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/spread.cpp src/base/machine_load.cpp src/base/cpu_pin.cpp src/base/folder_lock.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
     # cluster/: the method table and the metrics that need the whole clustering
     src/cluster/methods.cpp src/cluster/cluster_metrics.cpp
     # trace/: Embree and the rays

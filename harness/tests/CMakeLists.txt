@@ -73,6 +73,9 @@ add_test(NAME sweep.clusters_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swee
          ${CMAKE_CURRENT_BINARY_DIR}/sweep_clusters)
 add_test(NAME sweep.kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:clusterlab>
                                             ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume)
+# One writer per sweep folder: a second sweep on a running sweep's folder is refused at once.
+add_test(NAME sweep.one_writer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_lock.sh $<TARGET_FILE:clusterlab>
+                                      ${CMAKE_CURRENT_BINARY_DIR}/sweep_lock)
 add_test(NAME sweep.bad_grid_point COMMAND clusterlab sweep --min-size 64 --max-size 32,128
                                            --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
 set_tests_properties(sweep.bad_grid_point PROPERTIES WILL_FAIL TRUE)
@@ -106,6 +109,11 @@ add_test(NAME plots.sweep_pictures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOUR
                                            ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/plots
                                            $<TARGET_FILE:clusterlab>)
 set_tests_properties(plots.sweep_pictures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# scripts/plot_sweep.py on hostile folders (damaged, binary, FIFOs, /dev/zero, huge grids): one line and exit 2, no traceback.
+add_test(NAME plots.hostile_points COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sweep_hostile.py
+                                          ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py
+                                          ${CMAKE_CURRENT_BINARY_DIR}/plots_hostile)
+set_tests_properties(plots.hostile_points PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # clusterlab tune end to end on a small built-in scene: its folder, points and (with matplotlib) pictures.
 add_test(NAME harness.tune_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_small.sh $<TARGET_FILE:clusterlab>
                                          ${CMAKE_CURRENT_BINARY_DIR}/tune_small)

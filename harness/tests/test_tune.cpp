@@ -195,7 +195,7 @@ TEST(Tune, RefusesBadOptions)
 {
   const std::vector<std::pair<std::string, void (*)(TuneOptions&)>> cases{
       {"--scene lists no scene", [](TuneOptions& o) { o.scenes.clear(); }},
-      {"--scene lists 'city' twice",
+      {"--scene lists two scenes named 'city'",
        [](TuneOptions& o) {
          o.scenes = {"city", "terrain", "city"};
        }},

@@ -305,6 +305,18 @@ TEST(Views, CameraTextGivesTheSameFloatsBack)
   EXPECT_NEAR(c.yfov, 3.14159265f / 2, 1e-6f);
 }
 
+// The frame comes from the up vector's direction alone: a tiny one (1e-30,
+// valid) once gave another frame (hit fraction 0.625 against 0.337).
+TEST(Views, AnUpVectorOfAnyLengthGivesTheFrameOfItsUnitVector)
+{
+  const Camera unit = parseCamera("0,0,5, 0,0,0, 0,1,0, 45");
+  for(const char* text : {"0,0,5, 0,0,0, 0,1e-30,0, 45", "0,0,5, 0,0,0, 0,7,0, 45", "0,0,5, 0,0,0, 0,1e18,0, 45"})
+    EXPECT_EQ(parseCamera(text).up, unit.up) << text;
+  const Camera tilted = parseCamera("0,0,5, 0,0,0, 1e-30,2e-30,0, 45");
+  EXPECT_NEAR(tilted.up[0], 1.0 / std::sqrt(5.0), 1e-7);
+  EXPECT_NEAR(tilted.up[1], 2.0 / std::sqrt(5.0), 1e-7);
+}
+
 TEST(Views, BadCamerasAreRefusedWithTheirReason)
 {
   auto refusal = [](const std::string& text) {

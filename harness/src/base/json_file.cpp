@@ -2,8 +2,6 @@
 
 #include "base/json_depth.hpp"
 
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 namespace clusterlab {
@@ -15,16 +13,19 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& origin)
   return nlohmann::json::parse(text, nullptr, false);
 }
 
-nlohmann::json readJsonObject(const std::string& path)
+nlohmann::json readJsonObject(const std::string& path, uint64_t maxBytes)
 {
-  std::ifstream in(path, std::ios::binary);
-  if(!in)
-    throw std::runtime_error(path + ": cannot be read");
-  const std::string    text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const nlohmann::json parsed = parseJsonText(text, path);
+  const nlohmann::json parsed = parseJsonText(readOutsideFile(path, maxBytes), path);
   if(parsed.is_discarded() || !parsed.is_object())
     throw std::runtime_error(path + ": not a JSON object");
   return parsed;
+}
+
+std::string jsonErrorText(const nlohmann::json::exception& e)
+{
+  const std::string text = e.what();
+  const size_t      tag  = text.find("] ");
+  return text.rfind("[json.exception.", 0) == 0 && tag != std::string::npos ? text.substr(tag + 2) : text;
 }
 
 }  // namespace clusterlab

@@ -1,5 +1,8 @@
 #include "base/results_folder.hpp"
 
+#include "base/json_depth.hpp"
+#include "base/outside_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
@@ -57,14 +60,22 @@ void removeQuietly(const fs::path& folder)
 bool isResultsFolder(const fs::path& folder)
 {
   // A run's folder has run.json, a tune's tune.json.
+  // Read as any outside file: a FIFO or a device named run.json in --out
+  // must not block or exhaust memory; such a folder is no results folder.
   for(const char* name : {"run.json", "tune.json"})
   {
-    std::ifstream file(folder / name);
-    if(!file)
-      continue;
-    const nlohmann::json run = nlohmann::json::parse(file, nullptr, false);
-    if(run.is_object() && run.contains("tool") && run["tool"] == "clusterlab")
-      return true;
+    try
+    {
+      const std::optional<std::string> text = readOutsideFileIfPresent(folder / name, kMaxRecordFileBytes);
+      if(!text || jsonNestedDeeperThan(*text, kMaxJsonDepth))
+        continue;
+      const nlohmann::json run = nlohmann::json::parse(*text, nullptr, false);
+      if(run.is_object() && run.contains("tool") && run["tool"] == "clusterlab")
+        return true;
+    }
+    catch(const std::runtime_error&)
+    {
+    }
   }
   return false;
 }

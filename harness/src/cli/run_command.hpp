@@ -56,6 +56,17 @@ template <class T> std::string rangeText(T lo, T hi)
   return text.str();
 }
 
+// Refuses a negative value of an unsigned option before CLI11 converts it
+// (its conversion to size_t or uint64_t takes "-1" as 2^64 - 1).
+inline CLI::Validator notNegative()
+{
+  return CLI::Validator(
+      [](std::string& value) {
+        return value.find('-') == std::string::npos ? std::string() : "a count, not negative (got " + value + ")";
+      },
+      "", "NOT_NEGATIVE");
+}
+
 // "none, edges, vertices", for help texts and errors.
 std::string adjacencyList();
 

@@ -22,6 +22,7 @@ struct MergeCommand::Text
 {
   std::vector<std::string> folders;
   std::string              out;
+  uint64_t                 maxPoints = kDefaultMaxGridPoints;
 };
 
 SweepCommand::SweepCommand(CLI::App& app)
@@ -40,6 +41,12 @@ SweepCommand::SweepCommand(CLI::App& app)
   m_command
       ->add_option("--metric", t.sweep.metric,
                    "The figure that ranks points, lower is better (sheets, sweep.json): " + sweepMetricNames())
+      ->capture_default_str();
+  m_command
+      ->add_option("--max-points", t.sweep.maxPoints,
+                   "Refuse a grid of more points than this before any work (raise it for a grid meant to be that "
+                   "large, sharded over a cluster)")
+      ->check(notNegative())
       ->capture_default_str();
   m_command->footer("\nKnobs a method ignores do not multiply its points: the baselines run once per size.");
 }
@@ -67,14 +74,20 @@ MergeCommand::MergeCommand(CLI::App& app)
 {
   m_command->add_option("SHARD", m_text->folders, "Every shard folder of the sweep, once each")->required();
   m_command->add_option("--out", m_text->out, "The merged folder (absent or empty)")->required();
+  m_command
+      ->add_option("--max-points", m_text->maxPoints,
+                   "Refuse shards whose grid has more points than this (as sweep --max-points)")
+      ->check(notNegative())
+      ->capture_default_str();
 }
 
 int MergeCommand::runIfChosen(int argc, char** argv) const
 {
   if(!m_command->parsed())
     return -1;
-  return exitCodeOf(
-      [&] { return mergeSweeps(m_text->folders, m_text->out, joinedCommandLine(argc, argv), std::cout); });
+  return exitCodeOf([&] {
+    return mergeSweeps(m_text->folders, m_text->out, joinedCommandLine(argc, argv), std::cout, m_text->maxPoints);
+  });
 }
 
 }  // namespace clusterlab

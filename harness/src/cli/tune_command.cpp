@@ -45,6 +45,7 @@ TuneCommand::TuneCommand(CLI::App& app)
   m_command
       ->add_option("--budget", o.budget,
                    "Points at most, the default config included" + rangeText(size_t(1), tune::kMaxBudget))
+      ->check(notNegative())
       ->capture_default_str();
   m_command
       ->add_option("--max-clusters-ratio", o.maxClustersRatio,

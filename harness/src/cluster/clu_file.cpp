@@ -1,5 +1,7 @@
 #include "cluster/clu_file.hpp"
 
+#include "base/outside_file.hpp"
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -47,6 +49,7 @@ void writeClu(const std::string& path, const Clustering& c)
 
 void checkCluFile(const std::string& path)
 {
+  checkOutsideFile(path, kMaxCluFileBytes);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if(!in)
     throw std::runtime_error(path + ": cannot open");
@@ -67,6 +70,7 @@ void checkCluFile(const std::string& path)
 
 Clustering readClu(const std::string& path, uint32_t triangleCount)
 {
+  checkOutsideFile(path, kMaxCluFileBytes);
   std::ifstream in(path, std::ios::binary);
   if(!in)
     throw std::runtime_error(path + ": cannot open");
@@ -109,6 +113,7 @@ Clustering readClu(const std::string& path, uint32_t triangleCount)
 
 std::string cluFileHash(const std::string& path)
 {
+  checkOutsideFile(path, kMaxCluFileBytes);
   std::ifstream in(path, std::ios::binary);
   if(!in)
     throw std::runtime_error(path + ": cannot open");

@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 namespace clusterlab {
@@ -17,9 +15,12 @@ using nlohmann::json;
 
 void noteSchema(PointSet& set, const json& holder, const std::string& origin)
 {
-  if(!holder.contains("schema_version") || !holder["schema_version"].is_number_integer())
-    throw std::runtime_error(origin + ": no integer schema_version");
-  const int version = holder["schema_version"].get<int>();
+  const json* v = holder.contains("schema_version") ? &holder["schema_version"] : nullptr;
+  // Range first, then the cast: get<int> would wrap 2^32 + 1 to 1.
+  if(!v || !v->is_number_integer() || (v->is_number_unsigned() && v->get<uint64_t>() > 1000000) ||
+     (!v->is_number_unsigned() && (v->get<int64_t>() < 0 || v->get<int64_t>() > 1000000)))
+    throw std::runtime_error(origin + ": no schema_version that is a small integer");
+  const int version = int(v->get<int64_t>());
   if(std::find(set.schemaVersions.begin(), set.schemaVersions.end(), version) == set.schemaVersions.end())
     set.schemaVersions.push_back(version);
 }
@@ -71,13 +72,14 @@ void addRunJson(PointSet& set, const fs::path& file)
 
 void addPointsJsonl(PointSet& set, const fs::path& file)
 {
-  std::ifstream in(file);
-  if(!in)
-    throw std::runtime_error(file.string() + ": cannot be read");
-  size_t number = 0;
-  for(std::string line; std::getline(in, line);)
+  const std::string text   = readOutsideFile(file, kMaxPointsFileBytes);
+  size_t            number = 0;
+  for(size_t start = 0; start < text.size();)
   {
+    const size_t      end    = std::min(text.find('\n', start), text.size());
+    const std::string line   = text.substr(start, end - start);
     const std::string origin = file.string() + ":" + std::to_string(++number);
+    start                    = end + 1;
     if(line.find_first_not_of(" \t\r") == std::string::npos)
       continue;
     const json point = parseJsonText(line, origin);
@@ -90,10 +92,18 @@ void addPointsJsonl(PointSet& set, const fs::path& file)
   }
 }
 
-// Adds the folder's own results; false when it has none.
+// Whether anything (a file, a FIFO, a dangling link) is at `path`.
+bool present(const fs::path& path)
+{
+  std::error_code ec;
+  return fs::exists(fs::symlink_status(path, ec));
+}
+
+// Adds the folder's own results; false when it has none. A run.json or
+// points.jsonl that is there but no regular file is refused, not skipped.
 bool addResultFolder(PointSet& set, const fs::path& folder)
 {
-  const bool run = fs::is_regular_file(folder / "run.json"), sweep = fs::is_regular_file(folder / "points.jsonl");
+  const bool run = present(folder / "run.json"), sweep = present(folder / "points.jsonl");
   if(run)
     addRunJson(set, folder / "run.json");
   if(sweep)
@@ -103,16 +113,24 @@ bool addResultFolder(PointSet& set, const fs::path& folder)
 
 void addPath(PointSet& set, const fs::path& path)
 {
-  if(fs::is_regular_file(path))
+  std::error_code       ec;
+  const fs::file_status status = fs::status(path, ec);
+  if(ec && ec != std::errc::no_such_file_or_directory)
+    throw std::runtime_error(path.string() + ": cannot be read (" + ec.message() + ")");
+  if(!fs::is_directory(status))
+  {
+    if(!present(path))
+      throw std::runtime_error(path.string() + ": no such file or folder");
     return path.extension() == ".jsonl" ? addPointsJsonl(set, path) : addRunJson(set, path);
-  if(!fs::is_directory(path))
-    throw std::runtime_error(path.string() + ": no such file or folder");
+  }
   if(addResultFolder(set, path))
     return;
   std::vector<fs::path> folders;
-  for(const fs::directory_entry& entry : fs::directory_iterator(path))
-    if(entry.is_directory())
+  for(const fs::directory_entry& entry : fs::directory_iterator(path, ec))
+    if(entry.is_directory(ec))
       folders.push_back(entry.path());
+  if(ec)
+    throw std::runtime_error(path.string() + ": cannot be listed (" + ec.message() + ")");
   std::sort(folders.begin(), folders.end());
   for(const fs::path& folder : folders)
     addResultFolder(set, folder);

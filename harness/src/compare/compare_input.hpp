@@ -12,6 +12,10 @@
 
 namespace clusterlab {
 
+// The schema version of the results this build writes (run.json,
+// points.jsonl, tune.json, compare.json) and the only one compare reads.
+inline constexpr int kResultsSchemaVersion = 1;
+
 // One measured point: a method with its config on a scene.
 struct ComparePoint
 {

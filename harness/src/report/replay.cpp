@@ -5,8 +5,11 @@
 #include "cluster/methods.hpp"
 #include "trace/views.hpp"
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace clusterlab {
 namespace {
@@ -20,7 +23,7 @@ class RecordReader
 public:
   explicit RecordReader(const std::string& path) : m_path(path), m_run(readJsonObject(path))
   {
-    if(m_run.value("tool", "") != "clusterlab" || !m_run.contains("schema_version"))
+    if(!m_run.contains("tool") || m_run["tool"] != "clusterlab" || !m_run.contains("schema_version"))
       throw std::runtime_error(path + ": not a clusterlab run.json");
   }
 
@@ -39,11 +42,27 @@ public:
       throw missing(where + key);
     return parent[key];
   }
+  // The number at `key`, its range checked as a double before the cast:
+  // a recorded width of 1e30 would wrap to 0, threads 1e30 to INT_MIN, a
+  // budget of 2^32 + 2 to 2.
   template <class T> T number(const json& parent, const char* key, const std::string& where) const
   {
     if(!parent.contains(key) || !parent[key].is_number())
       throw missing(where + key);
-    return parent[key].get<T>();
+    const double value = parent[key].get<double>();
+    if constexpr(std::is_integral_v<T>)
+    {
+      if(!(value >= double(std::numeric_limits<T>::min()) && value <= double(std::numeric_limits<T>::max())) ||
+         std::floor(value) != value ||
+         (parent[key].is_number_integer() && !parent[key].is_number_unsigned() && std::is_unsigned_v<T> &&
+          parent[key].get<int64_t>() < 0))
+        throw bad(where + key + " is " + parent[key].dump() + ", not an integer from " +
+                  std::to_string(std::numeric_limits<T>::min()) + " to " +
+                  std::to_string(std::numeric_limits<T>::max()));
+    }
+    else if(!std::isfinite(value) || std::fabs(value) > double(std::numeric_limits<float>::max()))
+      throw bad(where + key + " is " + parent[key].dump() + ", not a finite number");
+    return T(value);
   }
   std::string text(const json& parent, const char* key, const std::string& where) const
   {
@@ -74,7 +93,12 @@ std::vector<ConfigValue> configValues(const RecordReader& r, const json& config)
     if(v.is_number_unsigned() && v.get<uint64_t>() <= UINT32_MAX)
       values.push_back({it.key(), v.get<uint32_t>()});
     else if(v.is_number())
+    {
+      if(!std::isfinite(v.get<double>()) || v.get<double>() < 0 ||
+         v.get<double>() > double(std::numeric_limits<float>::max()))
+        throw r.bad("config." + it.key() + " is " + v.dump() + ", not a count or weight (finite, >= 0)");
       values.push_back({it.key(), float(v.get<double>())});
+    }
     else if(v.is_string())
       values.push_back({it.key(), v.get<std::string>()});
     else
@@ -90,7 +114,8 @@ void readClusterSettings(const RecordReader& r, const json& methods, RunOptions&
   std::vector<const ClusteringMethod*>  known;
   std::vector<std::vector<ConfigValue>> configs;
   for(const json& m : methods)
-    if(const ClusteringMethod* method = findMethod(m.value("method", "")); method && !method->config({}).empty())
+    if(const ClusteringMethod* method = findMethod(r.text(m, "method", "methods[]."));
+       method && !method->config({}).empty())
     {
       known.push_back(method);
       configs.push_back(configValues(r, r.object(m, "config", "methods[].")));
@@ -105,9 +130,7 @@ void readClusterSettings(const RecordReader& r, const json& methods, RunOptions&
   }
 }
 
-}  // namespace
-
-RunOptions replayOptions(const std::string& path)
+RunOptions recordedOptions(const std::string& path)
 {
   const RecordReader r(path);
   const json&        run = r.run();
@@ -117,10 +140,8 @@ RunOptions replayOptions(const std::string& path)
   const std::string source = r.text(scene, "source", "scene.");
   if(source == "built-in")
   {
-    o.scene = r.text(scene, "name", "scene.");
-    if(!scene.contains("triangle_budget") || !scene["triangle_budget"].is_number_unsigned())
-      throw r.missing("scene.triangle_budget");
-    o.triangles = scene["triangle_budget"].get<uint32_t>();
+    o.scene     = r.text(scene, "name", "scene.");
+    o.triangles = r.number<uint32_t>(scene, "triangle_budget", "scene.");
   }
   else
     o.scene = source;
@@ -161,6 +182,14 @@ RunOptions replayOptions(const std::string& path)
   o.trace.threads = r.number<int>(r.object(run, "environment", ""), "threads", "environment.");
   o.images        = run.contains("images") && run["images"].is_object() && !run["images"].empty();
   return o;
+}
+
+}  // namespace
+
+RunOptions replayOptions(const std::string& path)
+{
+  // A field of a type nlohmann cannot convert still ends in one line.
+  return interpretJson(path, [&] { return recordedOptions(path); });
 }
 
 }  // namespace clusterlab

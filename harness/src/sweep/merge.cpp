@@ -1,5 +1,6 @@
 #include "sweep/merge.hpp"
 
+#include "base/json_file.hpp"
 #include "base/metric_catalogue.hpp"
 #include "base/results_folder.hpp"
 #include "sweep/sweep_folder.hpp"
@@ -38,8 +39,33 @@ ShardFolder readShard(const std::string& folder)
      shard["index"].get<size_t>() >= shard["count"].get<size_t>())
     throw std::runtime_error(folder + "/sweep.json: a damaged shard entry");
   s.index = shard["index"].get<size_t>(), s.count = shard["count"].get<size_t>();
+  // What the merged sweep.json copies from every shard.
+  const auto has = [&](const char* key, bool (json::*kind)() const noexcept) {
+    return s.sweep.contains(key) && (s.sweep[key].*kind)();
+  };
+  if(!has("command_line", &json::is_string) || !has("environment", &json::is_object))
+    throw std::runtime_error(folder + "/sweep.json: no command_line or environment (the merged sweep.json records "
+                                      "both for every shard)");
+  for(const char* key : {"cpu", "embree_isa"})
+    if(s.sweep["environment"].contains(key) && !s.sweep["environment"][key].is_string())
+      throw std::runtime_error(folder + "/sweep.json: environment." + key + " is not a text");
   s.lines = readPointLines((fs::path(folder) / "points.jsonl").string(), LastLine::mustBeWhole);
   return s;
+}
+
+// The knob lists of a shard's grid; every failure names its sweep.json.
+KnobLists gridLists(const ShardFolder& s)
+{
+  const std::string file = s.folder + "/sweep.json";
+  try
+  {
+    return interpretJson(file, [&] { return listsFromGridJson(s.sweep["grid"]); });
+  }
+  catch(const std::runtime_error& e)
+  {
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind(file, 0) == 0 ? what : file + ": " + what);
+  }
 }
 
 std::string shardName(size_t index, size_t count)
@@ -72,7 +98,7 @@ void checkShardSet(const std::vector<ShardFolder>& shards)
 // and the ISA Embree ran.
 std::string environmentKey(const ShardFolder& s)
 {
-  const json& e = s.sweep.contains("environment") ? s.sweep["environment"] : json::object();
+  const json& e = s.sweep["environment"];
   return e.value("cpu", std::string("unknown CPU")) + " " + e.value("embree_isa", std::string("unknown ISA"));
 }
 
@@ -124,7 +150,7 @@ void checkOut(const std::string& out)
 }  // namespace
 
 std::string mergeSweeps(const std::vector<std::string>& folders, const std::string& out, const std::string& commandLine,
-                        std::ostream& text)
+                        std::ostream& text, uint64_t maxPoints)
 {
   checkOut(out);
   if(folders.empty())
@@ -133,8 +159,8 @@ std::string mergeSweeps(const std::vector<std::string>& folders, const std::stri
   for(const std::string& folder : folders)
     shards.push_back(readShard(folder));
   checkShardSet(shards);
-  const json&                   gridText = shards.front().sweep["grid"];
-  const std::vector<SweepPoint> grid     = expandGrid(listsFromGridJson(gridText));
+  const std::string             gridFile = shards.front().folder + "/sweep.json";
+  const std::vector<SweepPoint> grid     = expandGrid(gridLists(shards.front()), maxPoints, gridFile);
   std::set<std::string>         environments;
   for(const ShardFolder& s : shards)
     environments.insert(environmentKey(s));

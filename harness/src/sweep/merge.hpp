@@ -4,6 +4,9 @@
 // compare, the plots and `sweep --resume` (for the sheets) take it.
 #pragma once
 
+#include "sweep/sweep_grid.hpp"
+
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -14,8 +17,9 @@ namespace clusterlab {
 // different grids or shard counts, a shard given twice, a missing shard, an
 // incomplete shard and a damaged record. The output folder must be absent or
 // empty; it is written beside its place and renamed in. Returns it; the
-// summary (shards, points, correlations) goes to `text`.
+// summary (shards, points, correlations) goes to `text`. A grid of more than
+// `maxPoints` is refused before it is expanded.
 std::string mergeSweeps(const std::vector<std::string>& shards, const std::string& out, const std::string& commandLine,
-                        std::ostream& text);
+                        std::ostream& text, uint64_t maxPoints = kDefaultMaxGridPoints);
 
 }  // namespace clusterlab

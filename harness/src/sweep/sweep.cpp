@@ -290,13 +290,14 @@ std::string runSweep(const SweepOptions& o, std::ostream& out, std::ostream& err
   if(findSweepMetric(o.metric) == nullptr)
     throw std::runtime_error("unknown --metric '" + o.metric + "' (" + sweepMetricNames() + ")");
   SweepState state;
-  state.grid = expandGrid(o.lists);
+  state.grid = expandGrid(o.lists, o.maxPoints, "the sweep's grid");
   printWarnings(err, validateGrid(state.grid, o.base));
   const CpuPin             pin(o.base.pinCpus);  // before the folder: a refused pin leaves nothing behind
   const json               gridText  = gridJson(o.lists, o.base);
   const json               shardText = {{"index", o.shard.index}, {"count", o.shard.count}};
   std::vector<std::string> warnings;
-  PointLines               existing = openSweepFolder(o.base.out, gridText, shardText, o.resume, warnings);
+  FolderLock               lock;
+  PointLines               existing = openSweepFolder(o.base.out, gridText, shardText, o.resume, lock, warnings);
   printWarnings(err, warnings);
   for(const SweepPoint& p : state.grid)
     if(o.shard.holds(p.index))

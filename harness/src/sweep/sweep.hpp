@@ -19,8 +19,9 @@ struct SweepOptions
   RunOptions  base;  // the run's options; the knobs come from lists
   KnobLists   lists;
   Shard       shard;
-  bool        resume = false;
-  std::string metric = "visits_per_ao_ray";  // ranks points for the sheets, named in sweep.json
+  bool        resume    = false;
+  std::string metric    = "visits_per_ao_ray";    // ranks points for the sheets, named in sweep.json
+  uint64_t    maxPoints = kDefaultMaxGridPoints;  // --max-points: larger grids are refused before any work
 };
 
 // Runs the sweep (or this shard of it) into options.base.out and returns

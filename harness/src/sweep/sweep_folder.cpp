@@ -1,11 +1,10 @@
 #include "sweep/sweep_folder.hpp"
 
-#include "base/json_depth.hpp"
+#include "base/json_file.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 namespace clusterlab {
@@ -23,37 +22,43 @@ std::string shardText(const json& shard)
 
 json readSweepJson(const std::string& folder)
 {
-  const fs::path file = fs::path(folder) / "sweep.json";
-  std::ifstream  in(file, std::ios::binary);
-  if(!in)
-    throw std::runtime_error(file.string() + ": missing or unreadable (not a sweep folder)");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if(jsonNestedDeeperThan(text, 64))
-    throw std::runtime_error(file.string() + ": JSON nested too deep");
-  const json sweep = json::parse(text, nullptr, false);
-  if(sweep.is_discarded() || !sweep.is_object() || sweep.value("kind", "") != "sweep" || !sweep.contains("grid") ||
+  const fs::path  file = fs::path(folder) / "sweep.json";
+  std::error_code ec;
+  if(!fs::exists(fs::symlink_status(file, ec)))
+    throw std::runtime_error(file.string() + ": missing (not a sweep folder)");
+  const json sweep  = readJsonObject(file.string());
+  const auto isText = [&](const char* key) { return sweep.contains(key) && sweep[key].is_string(); };
+  if(!isText("kind") || sweep["kind"] != "sweep" || !sweep.contains("grid") || !sweep["grid"].is_object() ||
      !sweep.contains("shard") || !sweep["shard"].is_object())
     throw std::runtime_error(file.string() + ": not a clusterlab sweep's sweep.json");
   return sweep;
 }
 
 PointLines openSweepFolder(const std::string& folder, const json& grid, const json& shard, bool resume,
-                           std::vector<std::string>& warnings)
+                           FolderLock& lock, std::vector<std::string>& warnings)
 {
   if(folder.empty())
     throw std::runtime_error("sweep needs --out DIR: the folder its points go to (and --resume continues)");
   std::error_code ec;
   if(fs::exists(folder, ec) && !fs::is_directory(folder, ec))
     throw std::runtime_error("--out " + folder + ": exists and is not a folder");
-  const bool empty = !fs::exists(folder, ec) || fs::is_empty(folder, ec);
+  fs::create_directories(folder, ec);
+  if(ec)
+    throw std::runtime_error("--out " + folder + ": cannot create the folder: " + ec.message());
+  lock = FolderLock(folder);  // before anything in it is read: the holder may be writing
+  // A folder that holds no more than the lock and a sweep.json that was
+  // never renamed into place (a sweep killed before its first point, or
+  // refused after taking the lock) has nothing measured: it starts again.
+  const fs::path temporary = fs::path(folder) / ".sweep.json.tmp";
+  bool           empty     = true;
+  for(const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
+    empty = empty && (entry.path().filename() == kLockFileName || entry.path() == temporary);
   if(empty)
   {
-    fs::create_directories(folder, ec);
-    if(ec)
-      throw std::runtime_error("--out " + folder + ": cannot create the folder: " + ec.message());
+    fs::remove(temporary, ec);
     return {};
   }
-  if(!fs::exists(fs::path(folder) / "sweep.json"))
+  if(!fs::exists(fs::symlink_status(fs::path(folder) / "sweep.json", ec)))
     throw std::runtime_error("--out " + folder + ": not empty and not a sweep folder; choose another");
   if(!resume)
     throw std::runtime_error("--out " + folder + " holds a sweep already: --resume continues it, or choose another");

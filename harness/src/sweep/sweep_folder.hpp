@@ -9,6 +9,7 @@
 // refused before any work.
 #pragma once
 
+#include "base/folder_lock.hpp"
 #include "sweep/sweep_points.hpp"
 
 #include <nlohmann/json.hpp>
@@ -18,12 +19,13 @@
 namespace clusterlab {
 
 // Checks and creates `folder` for a sweep whose sweep.json will carry
-// `grid` and `shard`; returns the records already there (resume), with a
-// truncated last line of points.jsonl dropped (and a line saying so added
-// to `warnings`). Throws std::runtime_error
-// with a one-line reason.
+// `grid` and `shard`, and takes its lock into `lock` (one writer per
+// folder); returns the records already there (resume), with a truncated
+// last line of points.jsonl dropped (and a line saying so added to
+// `warnings`). Throws std::runtime_error with a one-line reason, at once
+// when another process holds the folder.
 PointLines openSweepFolder(const std::string& folder, const nlohmann::json& grid, const nlohmann::json& shard,
-                           bool resume, std::vector<std::string>& warnings);
+                           bool resume, FolderLock& lock, std::vector<std::string>& warnings);
 
 // sweep.json of `folder`; throws std::runtime_error naming the file when it
 // is missing or not a sweep's.

@@ -8,9 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
 
 namespace clusterlab {
 namespace {
@@ -22,11 +25,42 @@ std::string keyOf(const std::string& sceneName, const std::string& method, const
   return sceneName + " " + method + " " + config.dump();
 }
 
+// One value of a grid list read back, its type and range checked before
+// the conversion (get<uint32_t> would wrap -1 to 4294967295).
+template <class T> T listValue(const json& v, const char* key)
+{
+  const auto wrong = [&](const char* what) {
+    return std::runtime_error(std::string("the grid's list '") + key + "' holds " + v.dump().substr(0, 40) + ", not " +
+                              what);
+  };
+  if constexpr(std::is_same_v<T, std::string>)
+  {
+    if(!v.is_string())
+      throw wrong("a text");
+    return v.get<std::string>();
+  }
+  else if constexpr(std::is_same_v<T, uint32_t>)
+  {
+    if(!v.is_number_unsigned() || v.get<uint64_t>() > UINT32_MAX)
+      throw wrong("a count (an integer from 0 to 4294967295)");
+    return v.get<uint32_t>();
+  }
+  else
+  {
+    if(!v.is_number() || !std::isfinite(v.get<double>()) || std::fabs(v.get<double>()) > 1e30)
+      throw wrong("a finite weight");
+    return float(v.get<double>());
+  }
+}
+
 template <class T> std::vector<T> listOf(const json& grid, const char* key)
 {
   if(!grid.contains(key) || !grid[key].is_array() || grid[key].empty())
     throw std::runtime_error(std::string("the grid has no list '") + key + "'");
-  return grid[key].get<std::vector<T>>();
+  std::vector<T> values;
+  for(const json& v : grid[key])
+    values.push_back(listValue<T>(v, key));
+  return values;
 }
 
 // Calls `visit` with every combination of the lists' settings.
@@ -52,15 +86,31 @@ template <class Visit> void forEachSettings(const KnobLists& l, Visit&& visit)
 
 }  // namespace
 
-std::vector<SweepPoint> expandGrid(const KnobLists& lists)
+uint64_t gridPointBound(const KnobLists& l)
 {
+  uint64_t product = 1;
+  for(const size_t n : {l.methods.size(), l.maxSize.size(), l.minSize.size(), l.underfill.size(), l.overlap.size(),
+                        l.presplit.size(), l.maxVertices.size(), l.underfillVertices.size(), l.adjacency.size()})
+    product = n != 0 && product > UINT64_MAX / n ? UINT64_MAX : product * n;
+  const uint64_t perScene = product > UINT64_MAX - l.clusters.size() ? UINT64_MAX : product + l.clusters.size();
+  return l.scenes.size() != 0 && perScene > UINT64_MAX / l.scenes.size() ? UINT64_MAX : perScene * l.scenes.size();
+}
+
+std::vector<SweepPoint> expandGrid(const KnobLists& lists, uint64_t maxPoints, const std::string& origin)
+{
+  if(const uint64_t bound = gridPointBound(lists); bound > maxPoints)
+    throw std::runtime_error(origin + " has up to " + (bound == UINT64_MAX ? "2^64" : std::to_string(bound)) +
+                             " points, more than --max-points " + std::to_string(maxPoints) +
+                             "; shorten the knob lists, or raise --max-points for a grid that is meant to be this "
+                             "large (sharded over a cluster)");
   std::vector<SweepPoint> points;
   std::set<std::string>   keys, sceneNames;
   for(const std::string& scene : lists.scenes)
   {
     const std::string name = sceneNameOf(scene);
-    if(!sceneNames.insert(name).second)
-      throw std::runtime_error("--scene lists two scenes named '" + name + "'");
+    if(!sceneNames.insert(name).second)  // one file twice, two files of one name, a built-in and a file
+      throw std::runtime_error("--scene lists two scenes named '" + name +
+                               "': results are keyed by the scene's name, so each must be measured once");
     for(const std::string& methodName : lists.methods)
     {
       const ClusteringMethod* method = findMethod(methodName);

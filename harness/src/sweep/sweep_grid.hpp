@@ -10,6 +10,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,25 @@ struct SweepPoint
   NamedClusters           file;  // a --clusters point ("file" method): its name and path
 };
 
+// The most points a grid may have unless --max-points raises it: counted
+// from the list lengths before anything is allocated (10^8 points would
+// exhaust memory; 10^6 would start a run of weeks without a word). A
+// sharded grid on a real cluster may pass a larger limit.
+inline constexpr uint64_t kDefaultMaxGridPoints = 100000;
+
+// How many points the lists describe before points a method cannot tell
+// apart are counted once: the product of the list lengths (saturating at
+// UINT64_MAX) plus one point per scene and --clusters file.
+uint64_t gridPointBound(const KnobLists& lists);
+
 // The grid's order: scenes, methods, max size, min size, underfill, overlap,
 // presplit, max vertices, underfill vertices, adjacency (the last varies
 // fastest); after each scene's methods, one point per --clusters file.
-// Throws std::runtime_error for an unknown method or adjacency.
-std::vector<SweepPoint> expandGrid(const KnobLists& lists);
+// Throws std::runtime_error for an unknown method or adjacency, and, before
+// allocating, for a grid whose bound exceeds `maxPoints` (the message starts
+// with `origin`).
+std::vector<SweepPoint> expandGrid(const KnobLists& lists, uint64_t maxPoints = kDefaultMaxGridPoints,
+                                   const std::string& origin = "the grid");
 
 // The key of a record read back (points.jsonl): the same text as
 // SweepPoint::key for the point that made it. Throws std::runtime_error when

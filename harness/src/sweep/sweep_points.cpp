@@ -1,12 +1,13 @@
 #include "sweep/sweep_points.hpp"
 
+#include "base/json_depth.hpp"
+#include "base/outside_file.hpp"
 #include "sweep/sweep_grid.hpp"
 
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <unistd.h>
@@ -19,6 +20,8 @@ using nlohmann::json;
 // Whether `line` is a record; the reason why not otherwise.
 std::string damage(const std::string& line, json& record)
 {
+  if(jsonNestedDeeperThan(line, kMaxJsonDepth))
+    return "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
   record = json::parse(line, nullptr, false);
   if(record.is_discarded())
     return "not JSON";
@@ -77,12 +80,12 @@ std::string csvCell(const std::string& text)
 
 PointLines readPointLines(const std::string& path, LastLine lastLine)
 {
-  PointLines    result;
-  std::ifstream in(path, std::ios::binary);
-  if(!in)
+  PointLines                       result;
+  const std::optional<std::string> read = readOutsideFileIfPresent(path, kMaxPointsFileBytes);
+  if(!read)
     return result;
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  size_t            start = 0, number = 0;
+  const std::string& text  = *read;
+  size_t             start = 0, number = 0;
   while(start < text.size())
   {
     const size_t      end   = text.find('\n', start);

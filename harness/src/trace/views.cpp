@@ -343,12 +343,21 @@ Camera parseCamera(const std::string& text)
   }
   if(values.size() != 10)
     throw std::runtime_error(usage + " (10 numbers, " + std::to_string(values.size()) + " given)");
-  Camera c;
+  // The up vector as its unit vector, normalised in double: any length that
+  // is not zero gives the same frame (one of 1e-30 underflowed in the float
+  // products that build the frame and turned it). One that is a unit vector
+  // in float already (every recorded camera's) is kept bit for bit, so that
+  // a replay traces the same rays.
+  const double length = std::sqrt(values[6] * values[6] + values[7] * values[7] + values[8] * values[8]);
+  if(!(length > 0.0) || !std::isfinite(length))
+    throw std::runtime_error(usage + " (the up vector is zero or along the view direction)");
+  const double upLength = std::fabs(length - 1.0) < 1e-6 ? 1.0 : length;
+  Camera       c;
   for(size_t a = 0; a < 3; ++a)
   {
     c.position[a] = float(values[a]);
     c.target[a]   = float(values[3 + a]);
-    c.up[a]       = float(values[6 + a]);
+    c.up[a]       = float(values[6 + a] / upLength);
   }
   if(!(values[9] > 0 && values[9] < 180))
     throw std::runtime_error(usage + " (the field of view must lie between 0 and 180 degrees)");

@@ -201,10 +201,15 @@ std::vector<std::string> validateTuneOptions(const TuneOptions& options)
     throw std::runtime_error("--scene lists no scene");
   if(options.scenes.size() > kMaxScenes)
     throw std::runtime_error("--scene lists more than " + std::to_string(kMaxScenes) + " scenes");
+  // Points are keyed by the scene's name: two spellings of one file, two
+  // files of one name or a built-in and a file named after it would share
+  // keys (and compare and merge refuse such a points.jsonl later).
   for(size_t s = 0; s < options.scenes.size(); ++s)
-    if(std::find(options.scenes.begin(), options.scenes.begin() + long(s), options.scenes[s]) !=
-       options.scenes.begin() + long(s))
-      throw std::runtime_error("--scene lists '" + options.scenes[s] + "' twice");
+    for(size_t t = 0; t < s; ++t)
+      if(sceneNameOf(options.scenes[t]) == sceneNameOf(options.scenes[s]))
+        throw std::runtime_error("--scene lists two scenes named '" + sceneNameOf(options.scenes[s]) + "' ('" +
+                                 options.scenes[t] + "' and '" + options.scenes[s] +
+                                 "'): results are keyed by the scene's name, so each must be measured once");
   if(!isObjective(options.objective))
     throw std::runtime_error("unknown --objective '" + options.objective + "' (" + objectiveNames() + ")");
   if(options.budget < 1 || options.budget > kMaxBudget)
