@@ -16,6 +16,11 @@ mkdir -p "$out"
 start=$SECONDS
 run_reference_cases "$clusterlab" "$out/runs" "$REFERENCE_THREADS" images
 status=0
-"$clusterlab" compare results/reference "$out/runs" --json "$out/compare.json" --markdown "$out/gate.md" || status=$?
+# Without the shared scenes (a fork) their reference cases cannot run: they
+# are listed as allowed to be missing; otherwise every reference point must
+# be measured again.
+allow=()
+compgen -G "$REFERENCE_SHARED_DIR/*.glb" > /dev/null || allow=(--allow-missing)
+"$clusterlab" compare results/reference "$out/runs" "${allow[@]}" --json "$out/compare.json" --markdown "$out/gate.md" || status=$?
 echo "gate: $((SECONDS - start)) s, exit $status; compare.json and gate.md in $out"
 exit "$status"

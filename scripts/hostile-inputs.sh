@@ -3,9 +3,11 @@
 # wrap, deep nesting, node graphs that are not trees, references tinygltf
 # misreads, data outside its buffers, coordinates Embree cannot trace, bad
 # URIs and GLB headers), bad .clu files, bad option values, options that
-# conflict and paths that are not regular files. Each
-# runs through `clusterlab run` (small images, so a case that is accepted is
-# quick) and the script prints a Markdown table: input | exit code | message
+# conflict and paths that are not regular files; then the files the other
+# commands read back (sweep folders for merge and --resume, compare's
+# inputs and output, replayed run.json files, tune's scene lists) damaged in
+# every way we know. Each runs the command on something small, so a case
+# that is accepted is quick, and the script prints a Markdown table: input | exit code | message
 # (the first line the command printed on stderr that is not a warning, or
 # "(runs)" for accepted ones).
 #   scripts/hostile-inputs.sh [CLUSTERLAB] [WORK_FOLDER]
@@ -116,14 +118,13 @@ small=(--width 16 --height 12 --ao-samples 1 --no-images)
 status=0 n=0
 echo "| # | input | exit | message |"
 echo "|---|---|---|---|"
-case_() {
+# row EXPECTED LABEL COMMAND...: runs COMMAND and prints its row. A case
+# that ignores SIGTERM (a FIFO read without O_NONBLOCK) is killed after 5 s
+# more and counts as a hang.
+row() {
   local expected=$1 label=$2
   shift 2
-  n=$((n + 1))
-  rm -rf "out$n"
-  local out=(--out "out$n")
-  [[ " $* " == *" --out "* ]] && out=()
-  timeout 120 "$exe" run "$@" "${out[@]}" > stdout.txt 2> stderr.txt < /dev/null
+  timeout -k 5 60 "$@" > stdout.txt 2> stderr.txt < /dev/null
   local code=$?
   local message
   # The first line that is not a warning (a warning alone when nothing else).
@@ -139,6 +140,22 @@ case_() {
     status=1
   fi
   echo "| $n | $label | $code$mark | ${message:0:300} |"
+}
+case_() {
+  local expected=$1 label=$2
+  shift 2
+  n=$((n + 1))
+  rm -rf "out$n"
+  local out=(--out "out$n")
+  [[ " $* " == *" --out "* ]] && out=()
+  row "$expected" "$label" "$exe" run "$@" "${out[@]}"
+}
+# cmd EXPECTED LABEL ARGS...: any other command, `clusterlab ARGS`.
+cmd() {
+  local expected=$1 label=$2
+  shift 2
+  n=$((n + 1))
+  row "$expected" "$label" "$exe" "$@"
 }
 g() { case_ 1 "$1" --scene "$2" --method morton "${small[@]}"; }
 g "missing scene file" missing.glb
@@ -241,4 +258,88 @@ o 1 "--export-clusters is a file" --export-clusters a_file
 case_ 1 "--out is a file" --triangles 2000 --method morton "${small[@]}" --out a_file
 case_ 1 "--out a non-empty folder, not a results folder" --triangles 2000 --method morton "${small[@]}" --out not_results
 case_ 0 "--triangles with a glTF scene (a warning)" --scene good.glb --triangles 5 --method morton "${small[@]}"
+
+# --- the files clusterlab reads back: sweeps, merges, compare, replay, tune --
+# A small sweep (4 points), a run, and damaged copies of them.
+sweep_args=(--scene terrain --triangles 2000 --method morton,index --max-size 64,128 "${small[@]}")
+"$exe" sweep "${sweep_args[@]}" --out sw > /dev/null 2>&1 || { echo "hostile-inputs.sh: the small sweep failed" >&2; exit 2; }
+"$exe" run --triangles 2000 --method morton "${small[@]}" --out r1 > /dev/null 2>&1 || exit 2
+copy() { rm -rf "$1"; cp -r "${2:-sw}" "$1"; }
+# edit FILE PYTHON: FILE's JSON `d` changed by a Python statement.
+edit() { /usr/bin/python3 -c "import json,sys; d=json.load(open('$1')); $2; json.dump(d, open('$1', 'w'))"; }
+copy sw_deep && /usr/bin/python3 -c "
+import json; l = open('sw_deep/points.jsonl').read().splitlines(); r = json.loads(l[0])
+l[0] = json.dumps(r).replace('\"config\": {', '\"config\": {\"x\": ' + '[' * 200000 + ']' * 200000 + ', ', 1)
+open('sw_deep/points.jsonl', 'w').write('\n'.join(l) + '\n')"
+copy sw_fifo && rm sw_fifo/points.jsonl && mkfifo sw_fifo/points.jsonl
+copy sw_fifo_json && rm sw_fifo_json/sweep.json && mkfifo sw_fifo_json/sweep.json
+copy sw_zero && rm sw_zero/points.jsonl && ln -s /dev/zero sw_zero/points.jsonl
+copy sw_zero_json && rm sw_zero_json/sweep.json && ln -s /dev/zero sw_zero_json/sweep.json
+copy sw_dir_json && rm sw_dir_json/sweep.json && mkdir sw_dir_json/sweep.json
+copy sw_loop && rm sw_loop/points.jsonl && ln -s points.jsonl sw_loop/points.jsonl
+copy sw_kind && edit sw_kind/sweep.json "d['kind'] = 5"
+copy sw_string && edit sw_string/sweep.json "d['grid']['max_size'] = ['64']"
+copy sw_negative && edit sw_negative/sweep.json "d['grid']['max_size'] = [-1]"
+copy sw_huge && edit sw_huge/sweep.json "d['grid']['cost_underfill'] = list(range(10000)); d['grid']['cost_overlap'] = list(range(10000))"
+copy sw_no_env && edit sw_no_env/sweep.json "del d['environment']"
+mkdir -p sw_tmp_only && echo '{' > sw_tmp_only/.sweep.json.tmp
+copy r1_fifo r1 && rm r1_fifo/run.json && mkfifo r1_fifo/run.json
+mkfifo replay_fifo.json
+copy r1_tool r1 && edit r1_tool/run.json "d['tool'] = 7"
+copy r1_width r1 && edit r1_width/run.json "d['settings']['width'] = 1e30"
+copy r1_threads r1 && edit r1_threads/run.json "d['environment']['threads'] = 1e30"
+copy r1_max_size r1 && edit r1_max_size/run.json "[m['config'].update(max_size=-1) for m in d['methods']]"
+copy r1_budget r1 && edit r1_budget/run.json "d['scene']['triangle_budget'] = 2**32 + 2"
+copy r1_missing sw && /usr/bin/python3 -c "
+l = open('r1_missing/points.jsonl').read().splitlines(); open('r1_missing/points.jsonl', 'w').write('\n'.join(l[1:]) + '\n')"
+copy r1_negative r1 && edit r1_negative/run.json "d['methods'][0]['sa_ratio'] = -0.5"
+copy r1_fraction r1 && edit r1_fraction/run.json "d['methods'][0]['hit_agreement'] = 2"
+copy r1_null r1 && edit r1_null/run.json "d['methods'][0]['fill'] = None"
+copy r1_schema r1 && edit r1_schema/run.json "d['schema_version'] = 7"
+copy r1_json r1 && ln -s "$work/r1/run.json" r1_json/compare.json
+mkfifo compare_fifo.json
+cp good.glb terrain.glb && mkdir -p elsewhere && cp good.glb elsewhere/good.glb
+tune_small=(--budget 2 --triangles 2000 "${small[@]}" --threads 1)
+cmd 1 "merge: a points.jsonl record nested 200,000 levels deep" merge sw_deep --out m1
+cmd 1 "sweep --resume: the same" sweep "${sweep_args[@]}" --out sw_deep --resume
+cmd 2 "compare: the same" compare sw sw_deep
+cmd 1 "merge: a FIFO as points.jsonl" merge sw_fifo --out m2
+cmd 1 "sweep --resume: a FIFO as points.jsonl" sweep "${sweep_args[@]}" --out sw_fifo --resume
+cmd 2 "compare: a FIFO as points.jsonl in NEW" compare sw sw_fifo
+cmd 1 "merge: a FIFO as sweep.json" merge sw_fifo_json --out m3
+cmd 1 "sweep --resume: a FIFO as sweep.json" sweep "${sweep_args[@]}" --out sw_fifo_json --resume
+cmd 1 "merge: /dev/zero as points.jsonl" merge sw_zero --out m4
+cmd 1 "sweep --resume: /dev/zero as sweep.json" sweep "${sweep_args[@]}" --out sw_zero_json --resume
+cmd 1 "merge: a folder as sweep.json" merge sw_dir_json --out m5
+cmd 2 "compare: points.jsonl a symlink to itself" compare sw sw_loop
+cmd 1 "merge: a number as sweep.json's kind" merge sw_kind --out m6
+cmd 1 "merge: a text in a grid list" merge sw_string --out m7
+cmd 1 "merge: -1 in the max_size list" merge sw_negative --out m8
+cmd 1 "merge: a 16 KB sweep.json of 10^8 points" merge sw_huge --out m9
+cmd 1 "merge: a shard without environment" merge sw_no_env --out m10
+cmd 1 "sweep: 1000 x 1000 knob values" sweep --scene terrain --triangles 2000 --method morton --underfill "$(seq -s, 0 999)" --overlap "$(seq -s, 0 999)" "${small[@]}" --out sw_big
+cmd 2 "sweep: --max-points -1" sweep "${sweep_args[@]}" --max-points -1 --out sw_neg
+cmd 0 "sweep --resume: only .sweep.json.tmp left (a kill before the first rename)" sweep --scene terrain --triangles 2000 --method morton "${small[@]}" --out sw_tmp_only --resume
+cmd 1 "run: a FIFO as run.json in --out" run --triangles 2000 --method morton "${small[@]}" --out r1_fifo
+cmd 1 "tune: a FIFO as run.json in --out" tune --scene terrain "${tune_small[@]}" --out r1_fifo
+cmd 1 "run --replay: a FIFO" run --replay replay_fifo.json --out rp1
+cmd 1 "run --replay: /dev/zero" run --replay /dev/zero --out rp2
+cmd 1 "run --replay: a number as tool" run --replay r1_tool/run.json --out rp3
+cmd 1 "run --replay: width 1e30" run --replay r1_width/run.json --out rp4
+cmd 1 "run --replay: threads 1e30" run --replay r1_threads/run.json --out rp5
+cmd 1 "run --replay: max_size -1" run --replay r1_max_size/run.json --out rp6
+cmd 1 "run --replay: triangle budget 2^32 + 2" run --replay r1_budget/run.json --out rp7
+cmd 1 "compare: a point of BASE missing in NEW" compare sw r1_missing
+cmd 0 "compare --allow-missing: the same" compare sw r1_missing --allow-missing
+cmd 2 "compare: a negative sa_ratio in NEW" compare r1 r1_negative
+cmd 2 "compare: hit_agreement 2 in NEW" compare r1 r1_fraction
+cmd 2 "compare: fill null in BASE" compare r1_null r1
+cmd 2 "compare: schema version 7" compare r1 r1_schema
+cmd 0 "compare --json: a symlink to another run's run.json (replaced, not followed)" compare r1 r1 --json r1_json/compare.json
+cmd 0 "compare --json: a FIFO (replaced, not opened)" compare r1 r1 --json compare_fifo.json
+cmd 2 "tune: --budget -1" tune --scene terrain "${tune_small[@]}" --budget -1 --out t1
+cmd 1 "tune: ./good.glb and good.glb" tune --scene ./good.glb,good.glb "${tune_small[@]}" --out t2
+cmd 1 "tune: good.glb and elsewhere/good.glb" tune --scene good.glb,elsewhere/good.glb "${tune_small[@]}" --out t3
+cmd 1 "tune: the built-in terrain and terrain.glb" tune --scene terrain,terrain.glb "${tune_small[@]}" --out t4
+cmd 1 "sweep: ./good.glb and good.glb" sweep --scene ./good.glb,good.glb --method morton "${small[@]}" --out sw_twice
 exit $status

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace {
@@ -152,7 +153,7 @@ TEST(Compare, TimingAndVisitsChangesAreReportedNeverFail)
     EXPECT_TRUE(listed(r.out, "reported", metric)) << metric << "\n" << r.out;
 }
 
-TEST(Compare, UnmatchedPointsAreListedAndSkipped)
+TEST(Compare, APointMissingInNewFailsUnlessAllowed)
 {
   const std::string reference = test::scratch("reference_set").string();
   fs::remove_all(reference);
@@ -160,10 +161,52 @@ TEST(Compare, UnmatchedPointsAreListedAndSkipped)
   writeRun("reference/bunny", runWith("bunny", {methodEntry("clusterlib")}));
   const std::string fresh = writeRun("new", runWith("terrain", {methodEntry("clusterlib"), methodEntry("meshopt")}));
   const Outcome     r     = compare(fs::path(base).parent_path().string(), fresh);
-  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("1 point(s) matched"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("only in BASE (skipped): bunny clusterlib"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("missing in NEW: bunny clusterlib"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("only in NEW: terrain meshopt"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("RESULT: failed: 1 point(s) of BASE missing in NEW"), std::string::npos) << r.out;
+
+  CompareOptions     allowing{.base = fs::path(base).parent_path().string(), .fresh = fresh, .allowMissing = true};
+  std::ostringstream out, err;
+  EXPECT_EQ(runCompare(allowing, out, err), 0) << out.str() << err.str();
+  EXPECT_NE(out.str().find("only in BASE (allowed by --allow-missing): bunny clusterlib"), std::string::npos)
+      << out.str();
+}
+
+// A gated metric no measurement can give, in either side, or null in BASE:
+// the input is unusable (exit 2), never judged.
+TEST(Compare, GatedMetricsOutsideTheirDomainAreUnusable)
+{
+  struct Case
+  {
+    const char*    metric;
+    nlohmann::json value;
+    bool           inBase;
+  };
+  for(const Case& c : {Case{"sa_ratio", -0.5, false}, Case{"pierced_per_ao_ray", -1, true}, Case{"fill", 2.0, false},
+                       Case{"hit_agreement", 2, true}, Case{"fill", nullptr, true}})
+  {
+    json bad        = methodEntry("clusterlib");
+    bad[c.metric]   = c.value;
+    const Outcome r = compare(writeRun("domain_base", runWith("terrain", {c.inBase ? bad : methodEntry("clusterlib")})),
+                              writeRun("domain_new", runWith("terrain", {c.inBase ? methodEntry("clusterlib") : bad})));
+    EXPECT_EQ(r.code, 2) << c.metric << " " << c.value << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find(c.metric), std::string::npos) << r.err;
+  }
+}
+
+TEST(Compare, SchemaVersionsOtherThanThisBuildsAreUnusable)
+{
+  for(const json& version : {json(2), json(4294967297ull), json(-1)})
+  {
+    json run              = runWith("terrain", {methodEntry("clusterlib")});
+    run["schema_version"] = version;
+    const Outcome r =
+        compare(writeRun("schema_base", runWith("terrain", {methodEntry("clusterlib")})), writeRun("schema_new", run));
+    EXPECT_EQ(r.code, 2) << version << "\n" << r.out;
+    EXPECT_NE(r.err.find("schema"), std::string::npos) << r.err;
+  }
 }
 
 TEST(Compare, ConfigIsPartOfThePoint)
@@ -464,4 +507,24 @@ TEST(FloatText, ConfigValuesAsPeopleReadThem)
   EXPECT_EQ(configValueText(json(true)), "true");
   EXPECT_EQ(configText(json::object()), "(no config)");
   EXPECT_EQ(configText(json{{"b", double(1.75f)}, {"a", 2}}), "a=2 b=1.75");
+}
+
+// --json writes beside the file and renames: a symlink named compare.json
+// is replaced, the file it pointed to (another run's run.json) untouched.
+TEST(Compare, JsonIsNeverWrittenThroughASymlink)
+{
+  const std::string b      = writeRun("base", runWith("terrain", {methodEntry("clusterlib")}));
+  const std::string n      = writeRun("new", runWith("terrain", {methodEntry("clusterlib")}));
+  const fs::path    victim = fs::path(b) / "run.json", link = fs::path(n) / "compare.json";
+  std::ifstream     before(victim);
+  const std::string kept((std::istreambuf_iterator<char>(before)), std::istreambuf_iterator<char>());
+  fs::remove(link);
+  fs::create_symlink(victim, link);
+  std::ostringstream out, err;
+  EXPECT_EQ(runCompare({.base = b, .fresh = n, .jsonFile = link.string()}, out, err), 0) << err.str();
+  std::ifstream     after(victim);
+  const std::string now((std::istreambuf_iterator<char>(after)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(now, kept);
+  EXPECT_FALSE(fs::is_symlink(link));
+  EXPECT_TRUE(nlohmann::json::parse(std::ifstream(link)).contains("matched"));
 }

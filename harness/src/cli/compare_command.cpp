@@ -35,7 +35,7 @@ std::string metricTable()
 
 CompareCommand::CompareCommand(CLI::App& app)
     : m_command(app.add_subcommand("compare", "Compare two result sets point by point; exit 1 when a gated metric "
-                                              "got worse, 2 for unusable input")),
+                                              "got worse or a BASE point is missing in NEW, 2 for unusable input")),
       m_text(std::make_shared<Text>())
 {
   CompareOptions& o = m_text->options;
@@ -53,6 +53,9 @@ CompareCommand::CompareCommand(CLI::App& app)
                    "judge a knob change on pierced_per_ao_ray without failing on fill)")
       ->expected(1)
       ->take_all();
+  m_command->add_flag("--allow-missing", o.allowMissing,
+                      "A BASE point that NEW lacks is listed, not a failure (for a deliberate subset; by default "
+                      "it fails with exit 1)");
   m_command->add_flag("--ignore-config", o.ignoreConfig,
                       "Match points by scene and method alone, e.g. to compare two knob settings");
   m_command->footer(metricTable());

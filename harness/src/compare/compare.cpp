@@ -4,22 +4,45 @@
 #include "compare/compare_report.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <limits>
-#include <set>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace clusterlab {
 namespace {
 
+// Written beside its place and renamed in: a symlink or a FIFO at `path` is
+// replaced, never written through (a symlink named compare.json in NEW
+// overwrote another run's run.json), and a full disk leaves no torn file.
 void writeFile(const std::string& path, const std::string& text)
 {
-  std::ofstream file(path);
-  file << text;
-  if(!file.flush())
-    throw std::runtime_error(path + ": cannot be written");
+  std::string temporary = path + ".tmp-XXXXXX";
+  const int   fd        = ::mkstemp(temporary.data());
+  if(fd < 0)
+    throw std::runtime_error(path + ": cannot be written (" + std::strerror(errno) + ")");
+  bool written = ::fchmod(fd, 0644) == 0;
+  for(size_t done = 0; written && done < text.size();)
+  {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if(n < 0 && errno == EINTR)
+      continue;
+    written = n > 0;
+    done += written ? size_t(n) : 0;
+  }
+  const int error = errno;
+  written         = ::fsync(fd) == 0 && written;
+  written         = ::close(fd) == 0 && written;
+  if(!written || std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    const std::string reason = std::strerror(written ? errno : error);
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path + ": cannot be written (" + reason + ")");
+  }
 }
 
 // Throws for input that cannot be compared: mixed schema versions, no match.
@@ -27,6 +50,10 @@ void checkUsable(const PointSet& base, const PointSet& fresh, const Comparison& 
 {
   std::vector<int> versions = base.schemaVersions;
   versions.insert(versions.end(), fresh.schemaVersions.begin(), fresh.schemaVersions.end());
+  for(const int version : versions)
+    if(version != kResultsSchemaVersion)
+      throw std::runtime_error("schema version " + std::to_string(version) + " is not one this clusterlab reads (" +
+                               std::to_string(kResultsSchemaVersion) + ")");
   if(std::adjacent_find(versions.begin(), versions.end(), std::not_equal_to<>()) != versions.end())
     throw std::runtime_error("BASE and NEW mix schema versions; compare results of one schema");
   if(result.matched == 0)
@@ -42,7 +69,8 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
     const std::map<std::string, double> tolerances = gatedBy(tolerancesWith(options.tolerances), options.gate);
     const PointSet                      base       = loadPoints(options.base);
     const PointSet                      fresh      = loadPoints(options.fresh);
-    const Comparison                    result     = compareSets(base, fresh, tolerances, !options.ignoreConfig);
+    Comparison                          result     = compareSets(base, fresh, tolerances, !options.ignoreConfig);
+    result.missingAllowed                          = options.allowMissing;
     checkUsable(base, fresh, result);
     out << compareText(result, options.base, options.fresh);
     // Only where asked: NEW may be a complete results folder, which a
@@ -51,7 +79,11 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
       writeFile(options.jsonFile, compareJson(result, options.base, options.fresh, tolerances));
     if(!options.markdownFile.empty())
       writeFile(options.markdownFile, compareMarkdown(result, options.base, options.fresh));
-    return result.regressed() ? 1 : 0;
+    if(result.missingFails())  // the table is on `out`; the reason goes where errors go, too
+      err << "clusterlab compare: " << result.onlyInBase.size()
+          << " point(s) of BASE missing in NEW (the first: " << result.onlyInBase.front()
+          << "); --allow-missing if a subset is meant\n";
+    return result.failed() ? 1 : 0;
   }
   catch(const std::exception& e)
   {

@@ -1,6 +1,7 @@
 // `clusterlab compare BASE NEW`: matches the points of two result sets and
 // judges each metric of compare_metrics.hpp's table. Exit codes: 0 nothing
-// regressed, 1 a gated metric regressed, 2 unusable input.
+// regressed, 1 a gated metric regressed or a BASE point is missing in NEW
+// (unless allowMissing), 2 unusable input.
 #pragma once
 
 #include "compare/comparison.hpp"
@@ -19,6 +20,7 @@ struct CompareOptions
   std::string              markdownFile{};        // empty: none
   std::string              jsonFile{};            // empty: none
   bool                     ignoreConfig = false;  // match by scene and method alone
+  bool                     allowMissing = false;  // BASE points NEW lacks are listed, not a failure
 };
 
 // The whole command: loads, compares, prints the table to `out` and writes

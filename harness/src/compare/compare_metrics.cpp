@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 namespace clusterlab {
 
@@ -20,7 +21,7 @@ const std::vector<MetricRule>& compareMetrics()
                         m.better == Better::lower    ? Worse::higher
                         : m.better == Better::higher ? Worse::lower
                                                      : Worse::none,
-                        m.tolerance, m.why});
+                        m.tolerance, m.why, std::string_view(m.unit).rfind("fraction", 0) == 0});
     return list;
   }();
   return rules;

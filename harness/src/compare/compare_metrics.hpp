@@ -23,6 +23,7 @@ struct MetricRule
   Worse       worse;      // which way is worse (gated metrics only)
   double      tolerance;  // relative change allowed in the worse direction
   const char* why;        // one line for the docs and --help
+  bool        fraction;   // its values lie in [0, 1]; every compared metric is >= 0
 };
 
 // Every metric compare reads, gated ones first.

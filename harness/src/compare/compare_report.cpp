@@ -38,8 +38,24 @@ std::string summaryLine(const Comparison& r)
   for(const MetricChange& c : r.changes)
     regressions += c.regressed ? 1 : 0;
   return std::to_string(r.matched) + " point(s) matched, " + std::to_string(regressions) + " regression(s), " +
-         std::to_string(r.onlyInBase.size()) + " only in BASE (skipped), " + std::to_string(r.onlyInNew.size()) +
-         " only in NEW";
+         std::to_string(r.onlyInBase.size()) + (r.missingAllowed ? " only in BASE (allowed), " : " missing in NEW, ") +
+         std::to_string(r.onlyInNew.size()) + " only in NEW";
+}
+
+// How an unmatched BASE point is listed.
+std::string missingLabel(const Comparison& r)
+{
+  return r.missingAllowed ? "only in BASE (allowed by --allow-missing)" : "missing in NEW";
+}
+
+std::string resultLine(const Comparison& r)
+{
+  if(r.regressed())
+    return "regressed";
+  if(r.missingFails())
+    return "failed: " + std::to_string(r.onlyInBase.size()) +
+           " point(s) of BASE missing in NEW (--allow-missing if a subset is meant)";
+  return "no regression";
 }
 
 }  // namespace
@@ -107,10 +123,10 @@ std::string compareText(const Comparison& result, const std::string& base, const
   for(const std::string& note : result.notes)
     text += "note: " + note + "\n";
   for(const std::string& key : result.onlyInBase)
-    text += "only in BASE (skipped): " + key + "\n";
+    text += missingLabel(result) + ": " + key + "\n";
   for(const std::string& key : result.onlyInNew)
     text += "only in NEW: " + key + "\n";
-  return text + (result.regressed() ? "RESULT: regressed\n" : "RESULT: no regression\n");
+  return text + "RESULT: " + resultLine(result) + "\n";
 }
 
 // A path for a document others read: relative to the working folder, and
@@ -134,7 +150,9 @@ std::string compareMarkdown(const Comparison& result, const std::string& baseGiv
 {
   const std::string base = shownPath(baseGiven), fresh = shownPath(freshGiven);
   std::string md = "# clusterlab compare\n\n`" + base + "` against `" + fresh + "`: " + summaryLine(result) + ".\n\n" +
-                   (result.regressed() ? "**Regressed.**\n\n" : "**No regression.**\n\n");
+                   (result.regressed()      ? "**Regressed.**\n\n"
+                    : result.missingFails() ? "**Failed: points of BASE are missing in NEW.**\n\n"
+                                            : "**No regression.**\n\n");
   if(!result.changes.empty())
     md += "| verdict | metric | base | new | change | tolerance | point |\n|---|---|---|---|---|---|---|\n";
   for(const MetricChange& c : result.changes)
@@ -145,7 +163,7 @@ std::string compareMarkdown(const Comparison& result, const std::string& baseGiv
   if(!result.onlyInBase.empty() || !result.onlyInNew.empty())
     md += "\n## Unmatched points\n\n";
   for(const std::string& key : result.onlyInBase)
-    md += "- only in BASE (skipped): `" + key + "`\n";
+    md += "- " + missingLabel(result) + ": `" + key + "`\n";
   for(const std::string& key : result.onlyInNew)
     md += "- only in NEW: `" + key + "`\n";
   return md;
@@ -179,6 +197,8 @@ std::string compareJson(const Comparison& result, const std::string& base, const
                  {"new", fresh},
                  {"matched", result.matched},
                  {"regressed", result.regressed()},
+                 {"failed", result.failed()},
+                 {"missing_allowed", result.missingAllowed},
                  {"tolerances", tolerances},
                  {"changes", changes},
                  {"only_in_base", result.onlyInBase},

@@ -6,11 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
-#include <set>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace clusterlab {
 namespace {
@@ -70,13 +68,38 @@ std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& ba
   return change;
 }
 
-// Throws when two points of one side would match the same point.
-void checkUnique(const PointSet& set, bool withConfig)
+// Each point's key once, by its index; throws when two points of one side
+// would match the same point.
+std::unordered_map<std::string, size_t> indexByKey(const PointSet& set, bool withConfig)
 {
-  std::set<std::string> keys;
-  for(const ComparePoint& point : set.points)
-    if(!keys.insert(point.key(withConfig)).second)
+  std::unordered_map<std::string, size_t> index;
+  index.reserve(set.points.size());
+  for(size_t k = 0; k < set.points.size(); ++k)
+  {
+    const ComparePoint& point = set.points[k];
+    if(!index.emplace(point.key(withConfig), k).second)
       throw std::runtime_error(point.origin + ": a second point " + point.key(withConfig) + " on the same side");
+  }
+  return index;
+}
+
+// Throws for a gated metric that no measurement could give: a gate that read
+// it would judge nonsense (a negative pierced count "improves" forever).
+void checkDomain(const ComparePoint& point, const char* side)
+{
+  for(const MetricRule& rule : compareMetrics())
+  {
+    if(!rule.gated || !point.fields.contains(rule.name))
+      continue;
+    const nlohmann::json& value = point.fields[rule.name];
+    if(value.is_null() && std::string(side) == "BASE")
+      throw std::runtime_error(point.origin + ": " + rule.name +
+                               " is null in BASE, so nothing can be judged against it");
+    if(!value.is_number())
+      continue;  // NEW lost it: judged as a regression
+    if(const std::optional<std::string> why = outsideDomain(rule, value.get<double>()))
+      throw std::runtime_error(point.origin + ": " + rule.name + " " + *why + " (" + side + ")");
+  }
 }
 
 int changeRank(const MetricChange& c)
@@ -86,34 +109,49 @@ int changeRank(const MetricChange& c)
 
 }  // namespace
 
+std::optional<std::string> outsideDomain(const MetricRule& rule, double value)
+{
+  if(!std::isfinite(value))
+    return "is not a finite number";
+  if(value < 0.0)
+    return "is negative (" + shortestFloatText(value) + "), which no measurement gives";
+  if(rule.fraction && value > 1.0)
+    return "is " + shortestFloatText(value) + ", above 1, but it is a fraction";
+  return std::nullopt;
+}
+
 Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::map<std::string, double>& tolerances,
                        bool withConfig)
 {
-  checkUnique(base, withConfig);
-  checkUnique(fresh, withConfig);
+  const std::unordered_map<std::string, size_t> baseIndex  = indexByKey(base, withConfig);
+  const std::unordered_map<std::string, size_t> freshIndex = indexByKey(fresh, withConfig);
+  for(const ComparePoint& b : base.points)
+    checkDomain(b, "BASE");
+  for(const ComparePoint& f : fresh.points)
+    checkDomain(f, "NEW");
   Comparison result;
   for(const ComparePoint& b : base.points)
   {
-    const auto match = std::find_if(fresh.points.begin(), fresh.points.end(),
-                                    [&](const ComparePoint& f) { return f.key(withConfig) == b.key(withConfig); });
-    if(match == fresh.points.end())
+    const std::string key   = b.key(withConfig);
+    const auto        found = freshIndex.find(key);
+    if(found == freshIndex.end())
     {
-      result.onlyInBase.push_back(b.key(withConfig));
+      result.onlyInBase.push_back(key);
       continue;
     }
+    const ComparePoint* match = &fresh.points[found->second];
     ++result.matched;
     if(!withConfig && b.config != match->config)
       result.notes.push_back(b.key(false) + ": BASE " + configText(b.config) + "; NEW " + configText(match->config));
     if(!b.conditions.is_null() && !match->conditions.is_null() && b.conditions != match->conditions)
-      result.notes.push_back(b.key(withConfig) + ": measured differently, BASE " + b.conditions.dump() + ", NEW " +
+      result.notes.push_back(key + ": measured differently, BASE " + b.conditions.dump() + ", NEW " +
                              match->conditions.dump());
     for(const MetricRule& rule : compareMetrics())
       if(std::optional<MetricChange> change = judge(rule, b, *match, tolerances, withConfig))
         result.changes.push_back(*change);
   }
   for(const ComparePoint& f : fresh.points)
-    if(std::none_of(base.points.begin(), base.points.end(),
-                    [&](const ComparePoint& b) { return b.key(withConfig) == f.key(withConfig); }))
+    if(!baseIndex.count(f.key(withConfig)))
       result.onlyInNew.push_back(f.key(withConfig));
   std::stable_sort(result.changes.begin(), result.changes.end(),
                    [](const MetricChange& a, const MetricChange& b) { return changeRank(a) < changeRank(b); });
