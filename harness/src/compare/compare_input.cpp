@@ -2,6 +2,7 @@
 
 #include "base/float_text.hpp"
 #include "base/json_file.hpp"
+#include "base/parallel_for.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -25,12 +26,14 @@ void noteSchema(PointSet& set, const json& holder, const std::string& origin)
     set.schemaVersions.push_back(version);
 }
 
-ComparePoint pointFrom(const json& fields, const std::string& scene, const std::string& origin)
+ComparePoint pointFrom(json fields, const std::string& scene, const std::string& origin)
 {
   if(!fields.is_object() || !fields.contains("method") || !fields["method"].is_string() || !fields.contains("config") ||
      !fields["config"].is_object())
     throw std::runtime_error(origin + ": a point without method or config");
-  return {scene, fields["method"].get<std::string>(), fields["config"], fields, nullptr, origin};
+  std::string method = fields["method"].get<std::string>();
+  json        config = fields["config"];
+  return {scene, std::move(method), std::move(config), std::move(fields), nullptr, origin};
 }
 
 // A run's triangle count and trace settings, which two matched points
@@ -72,23 +75,54 @@ void addRunJson(PointSet& set, const fs::path& file)
 
 void addPointsJsonl(PointSet& set, const fs::path& file)
 {
-  const std::string text   = readOutsideFile(file, kMaxPointsFileBytes);
+  const std::string text = readOutsideFile(file, kMaxPointsFileBytes);
+  // The lines that hold something, parsed in parallel (a 70,000-point sweep
+  // is some 250 MB of JSON), then checked in file order so that the first
+  // bad line is the one reported whatever the thread count.
+  struct Line
+  {
+    size_t      start = 0, end = 0, number = 0;
+    json        point;
+    std::string error;
+  };
+  std::vector<Line> lines;
   size_t            number = 0;
   for(size_t start = 0; start < text.size();)
   {
-    const size_t      end    = std::min(text.find('\n', start), text.size());
-    const std::string line   = text.substr(start, end - start);
-    const std::string origin = file.string() + ":" + std::to_string(++number);
-    start                    = end + 1;
-    if(line.find_first_not_of(" \t\r") == std::string::npos)
-      continue;
-    const json point = parseJsonText(line, origin);
+    const size_t end = std::min(text.find('\n', start), text.size());
+    ++number;
+    const size_t content = text.find_first_not_of(" \t\r", start);
+    if(content != std::string::npos && content < end)
+      lines.push_back({start, end, number, {}, {}});
+    start = end + 1;
+  }
+  const std::string name = file.string();
+  parallelFor(lines.size(), [&](size_t k) {
+    Line& line = lines[k];
+    try
+    {
+      line.point =
+          parseJsonText(text.substr(line.start, line.end - line.start), name + ":" + std::to_string(line.number));
+    }
+    catch(const std::exception& e)
+    {
+      line.error = e.what();
+    }
+  });
+  set.points.reserve(set.points.size() + lines.size());
+  for(Line& line : lines)
+  {
+    const std::string origin = name + ":" + std::to_string(line.number);
+    if(!line.error.empty())
+      throw std::runtime_error(line.error);
+    json& point = line.point;
     if(point.is_discarded() || !point.is_object() || !point.contains("scene") || !point["scene"].is_string())
       throw std::runtime_error(origin + ": not a JSON object with a scene name");
     noteSchema(set, point, origin);
-    set.points.push_back(pointFrom(point, point["scene"].get<std::string>(), origin));
-    if(point.contains("settings"))
-      set.points.back().conditions = conditionsOf(point);
+    json              conditions = point.contains("settings") ? conditionsOf(point) : json();
+    const std::string scene      = point["scene"].get<std::string>();
+    set.points.push_back(pointFrom(std::move(point), scene, origin));
+    set.points.back().conditions = std::move(conditions);
   }
 }
 

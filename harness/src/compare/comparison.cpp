@@ -43,10 +43,9 @@ std::optional<std::pair<double, double>> rangeOf(const nlohmann::json& fields, c
 
 // The change of one metric, or nothing when the values are the same.
 std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& base, const ComparePoint& fresh,
-                                  const std::map<std::string, double>& tolerances, bool withConfig)
+                                  const std::map<std::string, double>& tolerances, const std::string& key)
 {
-  MetricChange change{base.key(withConfig), rule.name, numberField(base.fields, rule.name),
-                      numberField(fresh.fields, rule.name)};
+  MetricChange change{key, rule.name, numberField(base.fields, rule.name), numberField(fresh.fields, rule.name)};
   // A gated metric decides unless --gate chose others: then it is reported.
   change.gated = rule.gated && tolerances.count(rule.name) > 0;
   if(change.gated)
@@ -68,18 +67,25 @@ std::optional<MetricChange> judge(const MetricRule& rule, const ComparePoint& ba
   return change;
 }
 
-// Each point's key once, by its index; throws when two points of one side
-// would match the same point.
-std::unordered_map<std::string, size_t> indexByKey(const PointSet& set, bool withConfig)
+// Each point's key, made once (configText is not free at 70,000 points).
+std::vector<std::string> keysOf(const PointSet& set, bool withConfig)
+{
+  std::vector<std::string> keys;
+  keys.reserve(set.points.size());
+  for(const ComparePoint& point : set.points)
+    keys.push_back(point.key(withConfig));
+  return keys;
+}
+
+// The index of each key; throws when two points of one side would match the
+// same point.
+std::unordered_map<std::string, size_t> indexByKey(const PointSet& set, const std::vector<std::string>& keys)
 {
   std::unordered_map<std::string, size_t> index;
-  index.reserve(set.points.size());
-  for(size_t k = 0; k < set.points.size(); ++k)
-  {
-    const ComparePoint& point = set.points[k];
-    if(!index.emplace(point.key(withConfig), k).second)
-      throw std::runtime_error(point.origin + ": a second point " + point.key(withConfig) + " on the same side");
-  }
+  index.reserve(keys.size());
+  for(size_t k = 0; k < keys.size(); ++k)
+    if(!index.emplace(keys[k], k).second)
+      throw std::runtime_error(set.points[k].origin + ": a second point " + keys[k] + " on the same side");
   return index;
 }
 
@@ -123,36 +129,38 @@ std::optional<std::string> outsideDomain(const MetricRule& rule, double value)
 Comparison compareSets(const PointSet& base, const PointSet& fresh, const std::map<std::string, double>& tolerances,
                        bool withConfig)
 {
-  const std::unordered_map<std::string, size_t> baseIndex  = indexByKey(base, withConfig);
-  const std::unordered_map<std::string, size_t> freshIndex = indexByKey(fresh, withConfig);
+  const std::vector<std::string> baseKeys = keysOf(base, withConfig), freshKeys = keysOf(fresh, withConfig);
+  const std::unordered_map<std::string, size_t> baseIndex  = indexByKey(base, baseKeys);
+  const std::unordered_map<std::string, size_t> freshIndex = indexByKey(fresh, freshKeys);
   for(const ComparePoint& b : base.points)
     checkDomain(b, "BASE");
   for(const ComparePoint& f : fresh.points)
     checkDomain(f, "NEW");
   Comparison result;
-  for(const ComparePoint& b : base.points)
+  for(size_t k = 0; k < base.points.size(); ++k)
   {
-    const std::string key   = b.key(withConfig);
-    const auto        found = freshIndex.find(key);
+    const ComparePoint& b     = base.points[k];
+    const std::string&  key   = baseKeys[k];
+    const auto          found = freshIndex.find(key);
     if(found == freshIndex.end())
     {
       result.onlyInBase.push_back(key);
       continue;
     }
-    const ComparePoint* match = &fresh.points[found->second];
+    const ComparePoint& match = fresh.points[found->second];
     ++result.matched;
-    if(!withConfig && b.config != match->config)
-      result.notes.push_back(b.key(false) + ": BASE " + configText(b.config) + "; NEW " + configText(match->config));
-    if(!b.conditions.is_null() && !match->conditions.is_null() && b.conditions != match->conditions)
+    if(!withConfig && b.config != match.config)
+      result.notes.push_back(key + ": BASE " + configText(b.config) + "; NEW " + configText(match.config));
+    if(!b.conditions.is_null() && !match.conditions.is_null() && b.conditions != match.conditions)
       result.notes.push_back(key + ": measured differently, BASE " + b.conditions.dump() + ", NEW " +
-                             match->conditions.dump());
+                             match.conditions.dump());
     for(const MetricRule& rule : compareMetrics())
-      if(std::optional<MetricChange> change = judge(rule, b, *match, tolerances, withConfig))
+      if(std::optional<MetricChange> change = judge(rule, b, match, tolerances, key))
         result.changes.push_back(*change);
   }
-  for(const ComparePoint& f : fresh.points)
-    if(!baseIndex.count(f.key(withConfig)))
-      result.onlyInNew.push_back(f.key(withConfig));
+  for(size_t k = 0; k < fresh.points.size(); ++k)
+    if(!baseIndex.count(freshKeys[k]))
+      result.onlyInNew.push_back(freshKeys[k]);
   std::stable_sort(result.changes.begin(), result.changes.end(),
                    [](const MetricChange& a, const MetricChange& b) { return changeRank(a) < changeRank(b); });
   return result;
