@@ -7,8 +7,8 @@ find_package(nlohmann_json REQUIRED)
 # the benchmarks and clusterlib's scene tests. The root CMakeLists.txt adds
 # this folder for any of them; the rest needs the harness.
 add_library(clusterlab_scene STATIC
-  # base/: JSON nesting limits, the bounded reader of outside files
-  src/base/json_depth.cpp src/base/outside_file.cpp
+  # base/: JSON nesting limits, the bounded reader of outside files, the checked writer
+  src/base/json_depth.cpp src/base/outside_file.cpp src/base/checked_write.cpp
   # scene/: built-in scenes, glTF files, the shared scenes
   src/scene/mesh.cpp src/scene/procedural.cpp src/scene/gltf_loader.cpp src/scene/gltf_file.cpp
   src/scene/gltf_references.cpp src/scene/shared_scenes.cpp src/scene/scene_lookup.cpp
@@ -34,21 +34,36 @@ if(CLUSTERLAB_BUILD_TESTS)
   gtest_discover_tests(gltf_loader_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 
-# The fuzz targets of the scene readers: the glTF loader and the .clu reader,
-# no Embree (scripts/fuzz.sh runs them; the seeds are in fuzz/corpus/).
+# clusterlab_records: the result files the commands read back and compare
+# (points.jsonl, sweep.json, run.json as compare reads it) and the comparison
+# itself; no Embree, no OpenImageIO. Linked by the harness and by the fuzz
+# targets of those readers.
+if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_LIBFUZZER)
+  add_library(clusterlab_records STATIC
+    src/base/json_file.cpp src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/folder_lock.cpp
+    src/sweep/record_key.cpp src/sweep/grid_lists.cpp src/sweep/sweep_points.cpp src/sweep/sweep_folder.cpp
+    src/compare/compare_input.cpp src/compare/compare_metrics.cpp src/compare/comparison.cpp)
+  target_link_libraries(clusterlab_records PUBLIC clusterlab_scene nlohmann_json::nlohmann_json TBB::tbb)
+  target_include_directories(clusterlab_records PRIVATE ${PROJECT_SOURCE_DIR}/common)
+  clusterlab_set_warnings(clusterlab_records)
+endif()
+
+# The fuzz targets of the readers: the glTF loader, the .clu reader, the
+# sweep files (points.jsonl, sweep.json: resume and merge) and compare's
+# input, no Embree (scripts/fuzz.sh runs them; the seeds are in fuzz/corpus/).
 if(CLUSTERLAB_LIBFUZZER)
   add_library(clusterlab_fuzz_support STATIC fuzz/fuzz_files.cpp fuzz/scene_guarantees.cpp)
   target_link_libraries(clusterlab_fuzz_support PUBLIC clusterlab_scene)
   clusterlab_set_warnings(clusterlab_fuzz_support)
-  foreach(reader gltf_glb gltf_text clu)
+  foreach(reader gltf_glb gltf_text clu points compare_input)
     add_executable(${reader}_fuzz fuzz/fuzz_${reader}.cpp)
-    target_link_libraries(${reader}_fuzz PRIVATE clusterlab_fuzz_support)
+    target_link_libraries(${reader}_fuzz PRIVATE clusterlab_fuzz_support clusterlab_records)
     target_link_options(${reader}_fuzz PRIVATE -fsanitize=fuzzer)
     clusterlab_set_warnings(${reader}_fuzz)
   endforeach()
   # Writes the seed corpus of every fuzz target (fuzz/corpus/, committed).
   add_executable(make_fuzz_seeds fuzz/make_fuzz_seeds.cpp)
-  target_link_libraries(make_fuzz_seeds PRIVATE clusterlab_scene nlohmann_json::nlohmann_json)
+  target_link_libraries(make_fuzz_seeds PRIVATE clusterlab_records nlohmann_json::nlohmann_json)
   clusterlab_set_warnings(make_fuzz_seeds)
 endif()
 
@@ -72,8 +87,8 @@ if(CLUSTERLAB_BUILD_HARNESS)
   # same code.
   set(CLUSTERLAB_HARNESS_SOURCES
     # base/: no harness dependencies
-    src/base/interrupt.cpp src/base/json_file.cpp src/base/progress.cpp src/base/rank_correlation.cpp
-    src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/spread.cpp src/base/machine_load.cpp src/base/cpu_pin.cpp src/base/folder_lock.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
+    src/base/interrupt.cpp src/base/progress.cpp src/base/rank_correlation.cpp
+    src/base/spread.cpp src/base/machine_load.cpp src/base/cpu_pin.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
     # cluster/: the method table and the metrics that need the whole clustering
     src/cluster/methods.cpp src/cluster/cluster_metrics.cpp
     # trace/: Embree and the rays
@@ -87,12 +102,12 @@ if(CLUSTERLAB_BUILD_HARNESS)
     # report/: what a run writes and reads back
     src/report/run_report.cpp src/report/pictures.cpp src/report/images.cpp src/report/replay.cpp src/report/plots.cpp
     # sweep/, tune/, compare/: the commands' work, without the command line
-    src/sweep/sweep.cpp src/sweep/calibrate.cpp src/sweep/sweep_folder.cpp src/sweep/sweep_grid.cpp src/sweep/sweep_points.cpp
+    src/sweep/sweep.cpp src/sweep/calibrate.cpp src/sweep/sweep_grid.cpp
     src/sweep/sweep_sheet.cpp src/sweep/sweep_summary.cpp src/sweep/merge.cpp
     src/tune/tune.cpp src/tune/tune_objective.cpp src/tune/verification.cpp src/tune/tune_report.cpp
-    src/compare/compare.cpp src/compare/comparison.cpp src/compare/compare_input.cpp src/compare/compare_metrics.cpp src/compare/compare_report.cpp)
+    src/compare/compare.cpp src/compare/compare_report.cpp)
   add_library(clusterlab_harness STATIC ${CLUSTERLAB_HARNESS_SOURCES})
-  target_link_libraries(clusterlab_harness PUBLIC clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
+  target_link_libraries(clusterlab_harness PUBLIC clusterlab_records clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
                                                   ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
   target_include_directories(clusterlab_harness PRIVATE ${PROJECT_SOURCE_DIR}/common)
   target_compile_definitions(clusterlab_harness PRIVATE CLUSTERLAB_GIT_COMMIT="${CLUSTERLAB_GIT_COMMIT}"

@@ -5,22 +5,23 @@
 # build/fuzz/corpus/NAME. A crash, leak, timeout or broken guarantee fails the
 # script; the reproducer is build/fuzz/crashes/NAME-crash-... (rerun it with
 # `build/fuzz/.../NAME_fuzz FILE`, then make it a regression test).
-#   scripts/fuzz.sh [SECONDS] [NAME...]    NAME: clusterlib gltf_glb gltf_text clu
+#   scripts/fuzz.sh [SECONDS] [NAME...]    NAME: clusterlib gltf_glb gltf_text clu points compare_input
 # Prints one line per target: executions, executions per second, coverage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(clusterlib gltf_glb gltf_text clu)
+[ ${#names[@]} -eq 0 ] && names=(clusterlib gltf_glb gltf_text clu points compare_input)
 declare -A binary=([clusterlib]=build/fuzz/clusterlib/clusterlib_fuzz [gltf_glb]=build/fuzz/harness/gltf_glb_fuzz
-                   [gltf_text]=build/fuzz/harness/gltf_text_fuzz [clu]=build/fuzz/harness/clu_fuzz)
+                   [gltf_text]=build/fuzz/harness/gltf_text_fuzz [clu]=build/fuzz/harness/clu_fuzz
+                   [points]=build/fuzz/harness/points_fuzz [compare_input]=build/fuzz/harness/compare_input_fuzz)
 declare -A dict=([gltf_glb]=harness/fuzz/gltf.dict [gltf_text]=harness/fuzz/gltf.dict)
 mkdir -p build/fuzz/crashes
 status=0
 for name in "${names[@]}"; do
   exe=${binary[$name]:-}
-  [ -n "$exe" ] || { echo "fuzz.sh: unknown target '$name' (clusterlib gltf_glb gltf_text clu)" >&2; exit 2; }
+  [ -n "$exe" ] || { echo "fuzz.sh: unknown target '$name' (clusterlib gltf_glb gltf_text clu points compare_input)" >&2; exit 2; }
   [ -x "$exe" ] || { echo "fuzz.sh: $exe is missing: run scripts/build.sh fuzz" >&2; exit 2; }
   work=build/fuzz/corpus/$name
   mkdir -p "$work"

@@ -20,7 +20,8 @@ script finds which config keys vary across the points and draws, into FOLDER:
                  table measures, pictured)
 and plots.json, which lists every picture and, for a heatmap, its grid, so
 that tests can check each point's cell. Exit codes: 0 done, 2 unusable input,
-3 matplotlib missing (Debian's python3-matplotlib; use /usr/bin/python3).
+3 matplotlib missing (Debian's python3-matplotlib; use /usr/bin/python3),
+4 an output file could not be written (a full disk).
 
 Unusable input is refused with one line on stderr, naming the file (and the
 line of points.jsonl) and what is wrong, before any picture is drawn:
@@ -87,6 +88,12 @@ KNOB_ORDER = ("cost_underfill", "cost_overlap", "min_size", "max_size", "prespli
 
 class InputError(Exception):
     """Unusable input: one line for the user."""
+
+
+class OutputError(InputError):
+    """A picture or plots.json could not be written (a full disk): exit 4,
+    which clusterlab treats as a failure of the whole sweep or tune, where
+    unusable input (exit 2) only skips the pictures."""
 
 
 # Limits on the input (the module docstring says why).
@@ -723,7 +730,7 @@ def write_output(path, data):
                 raise InputError(f"{path}: {kind}, not a regular file")
             file.write(data)
     except OSError as error:
-        raise InputError(f"{path}: cannot write ({error.strerror})") from None
+        raise OutputError(f"{path}: cannot write ({error.strerror})") from None
 
 
 def save(figure, folder, name):
@@ -838,8 +845,11 @@ def main():
     parser.add_argument("--metrics", help="the metric catalogue (default: FOLDER/metrics.json, which clusterlab "
                                           "writes; `clusterlab metrics --json` prints it)")
     arguments = parser.parse_args()
+    code = 2
     try:
         return run(arguments)
+    except OutputError as error:
+        message, code = str(error), 4
     except InputError as error:
         message = str(error)
     except Exception as error:  # pylint: disable=broad-except
@@ -849,7 +859,7 @@ def main():
         message = f"{arguments.folder}: unexpected {type(error).__name__}: {error}"
     # One line whatever the names in it hold.
     print("plot_sweep: " + message.replace("\n", "\\n").replace("\r", "\\r"), file=sys.stderr)
-    return 2
+    return code
 
 
 if __name__ == "__main__":

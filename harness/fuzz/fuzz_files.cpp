@@ -69,4 +69,15 @@ void requireClearMessage(const std::string& message, const std::string& path, co
   require(clear, "a failure is one line that starts with the path");
 }
 
+void requireClearLineMessage(const std::string& message, const std::string& path, const uint8_t* input, size_t size)
+{
+  // "PATH:12: reason" is checked as "PATH: reason".
+  size_t digits = path.size() + 1;
+  while(message.rfind(path + ":", 0) == 0 && digits < message.size() && message[digits] >= '0' &&
+        message[digits] <= '9')
+    ++digits;
+  const bool numbered = digits > path.size() + 1 && digits < message.size() && message[digits] == ':';
+  requireClearMessage(numbered ? path + ":" + message.substr(digits + 1) : message, path, input, size);
+}
+
 }  // namespace clusterlab::fuzz

@@ -25,4 +25,8 @@ void require(bool condition, const char* what);
 // that the input itself does not hold: a parser's message may quote the file.
 void requireClearMessage(const std::string& message, const std::string& path, const uint8_t* input, size_t size);
 
+// The same for readers of line-based files, whose messages may start with
+// "PATH:LINE: " instead.
+void requireClearLineMessage(const std::string& message, const std::string& path, const uint8_t* input, size_t size);
+
 }  // namespace clusterlab::fuzz

@@ -3,8 +3,12 @@
 // scripts/make-fuzz-seeds.sh; its output is committed in harness/fuzz/corpus/.
 // Each seed is checked to load before it is written.
 #include "cluster/clu_file.hpp"
+#include "compare/compare_input.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/mesh.hpp"
+#include "sweep/grid_lists.hpp"
+#include "sweep/sweep_folder.hpp"
+#include "sweep/sweep_points.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -240,6 +244,44 @@ int main(int argc, char** argv)
     write(root / "clu" / "empty.clu", clu(none));
     write(root / "clu" / "one_cluster.clu", clu({"file", {{0, 1}}, {0}}));
     clusterlab::readClu((root / "clu" / "two_clusters.clu").string(), 5);
+
+    // Result files as the harness writes them, small: a sweep's records
+    // and sweep.json (points), and a run.json (compare_input), each checked
+    // to be accepted by its reader.
+    const std::string record =
+        R"({"scene":"terrain","method":"clusterlib","config":{"max_size":128,"min_size":32,"cost_underfill":0.1,)"
+        R"("cost_overlap":0.1},"schema_version":1,"cluster_count":200,"fill":0.8,"sa_ratio":3.5,)"
+        R"("pierced_per_ao_ray":1.5,"hit_agreement":0.999,"clustering_seconds":0.01,"settings":{"width":16,)"
+        R"("height":12,"cameras":[{"camera":"0,0,5,0,0,0,0,1,0,45","hit_fraction":0.5}]},"scene_triangles":2000,)"
+        R"("spread":{"clustering_seconds":{"n":3,"min":0.01,"max":0.02}}})";
+    const std::string other  = R"({"scene":"terrain","method":"morton","config":{"max_size":64},"schema_version":1,)"
+                               R"("cluster_count":40,"fill":0.9,"sa_ratio":2.5,"pierced_per_ao_ray":2.0})";
+    const std::string points = record + "\n" + other + "\n";
+    const std::string sweep =
+        R"({"schema_version":1,"kind":"sweep","status":"complete","command_line":"clusterlab sweep",)"
+        R"("environment":{"cpu":"a CPU","embree_isa":"AVX2"},"shard":{"index":0,"count":1},"grid":{)"
+        R"("scenes":["terrain"],"methods":["clusterlib","morton"],"max_size":[64,128],"min_size":[32],)"
+        R"("cost_underfill":[0.1],"cost_overlap":[0.1],"presplit_threshold":[0],"max_vertices":[0],)"
+        R"("cost_underfill_vertices":[0],"adjacency":["none"],"clusters":[{"name":"mine","path":"a.clu",)"
+        R"("hash":"fnv1a64:0000000000000000"}]}})";
+    const std::string run = R"({"schema_version":1,"tool":"clusterlab","scene":{"name":"terrain","triangles":2000},)"
+                            R"("settings":{"width":16,"height":12},"methods":[)" +
+                            record + "," + other + "]}";
+    const auto asBytes = [](const std::string& t) { return Bytes(t.begin(), t.end()); };
+    fs::create_directories(root / "points" / "folder");
+    write(root / "points" / "points.jsonl", asBytes(points));
+    write(root / "points" / "sweep.json", asBytes(sweep));
+    write(root / "compare_input" / "points.jsonl", asBytes(points));
+    write(root / "compare_input" / "run.json", asBytes(run));
+    if(clusterlab::readPointLines((root / "points" / "points.jsonl").string(), clusterlab::LastLine::mustBeWhole)
+           .records.size() != 2)
+      throw std::runtime_error("the points seed is not read back whole");
+    write(root / "points" / "folder" / "sweep.json", asBytes(sweep));
+    clusterlab::listsFromGridJson(clusterlab::readSweepJson((root / "points" / "folder").string())["grid"]);
+    fs::remove_all(root / "points" / "folder");
+    if(clusterlab::loadPoints((root / "compare_input" / "run.json").string()).points.size() != 2 ||
+       clusterlab::loadPoints((root / "compare_input" / "points.jsonl").string()).points.size() != 2)
+      throw std::runtime_error("the compare seeds are not read back");
 
     for(const uint32_t size : {16u, 64u, 256u, 1024u})
       write(root / "clusterlib" / ("bytes_" + std::to_string(size)), pseudoRandom(size, size));

@@ -73,6 +73,10 @@ add_test(NAME sweep.clusters_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swee
          ${CMAKE_CURRENT_BINARY_DIR}/sweep_clusters)
 add_test(NAME sweep.kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:clusterlab>
                                             ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume)
+# A full disk (a small tmpfs; needs root and mount, else skipped): run, sweep and tune exit 1, leaving nothing complete.
+add_test(NAME harness.disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:clusterlab>
+                                        ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
+set_tests_properties(harness.disk_full PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # One writer per sweep folder: a second sweep on a running sweep's folder is refused at once.
 add_test(NAME sweep.one_writer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_lock.sh $<TARGET_FILE:clusterlab>
                                       ${CMAKE_CURRENT_BINARY_DIR}/sweep_lock)

@@ -175,7 +175,6 @@ REFUSED = [
     ("tune.json default knob a list", "tune.json",
      json_text('{"default": {"config": {"cost_overlap": [0.1]}}}'),
      "tune.json: default.config.cost_overlap is a list"),
-    ("plots.json a FIFO", "plots.json", fifo, "plots.json: cannot write"),
 ]
 
 LONG_SCENE = "s" * 10000
@@ -233,6 +232,18 @@ class Hostile(unittest.TestCase):
                 self.assertIn(name, stderr)
                 self.assertIn(fragment, stderr)
                 self.assertLess(len(stderr), 600, "a message line of bounded length")
+
+    def test_unwritable_output_is_exit_4(self):
+        # An output that cannot be written (here a FIFO as plots.json, as a
+        # full disk would) is exit 4, which clusterlab turns into a failed
+        # sweep or tune; unusable input (exit 2) only skips the pictures.
+        folder = fresh_folder("plots.json a FIFO")
+        fifo(folder, "plots.json")
+        code, stderr = run(folder)
+        self.assertNotIn("Traceback", stderr)
+        self.assertEqual(code, 4, stderr[-2000:])
+        self.assertEqual(len(stderr.splitlines()), 1, stderr[-2000:])
+        self.assertIn("plots.json: cannot write", stderr)
 
     def test_odd_names_are_drawn(self):
         for case, points in DRAWN:

@@ -1,5 +1,6 @@
 #include "base/metric_catalogue.hpp"
 
+#include "base/checked_write.hpp"
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -163,10 +164,7 @@ std::string metricCatalogueTable()
 void writeMetricCatalogue(const std::string& folder)
 {
   const std::filesystem::path path = std::filesystem::path(folder) / "metrics.json";
-  std::ofstream               file(path);
-  file << metricCatalogueJson();
-  if(!file.flush())
-    throw std::runtime_error(path.string() + ": cannot write");
+  writeFileChecked(path, metricCatalogueJson());
 }
 
 }  // namespace clusterlab

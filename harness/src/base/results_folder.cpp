@@ -5,12 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <fcntl.h>
 #include <fstream>
+#include <regex>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <vector>
@@ -47,6 +49,22 @@ void checkDestination(const fs::path& out)
     throw std::runtime_error("--out " + out.string() +
                              ": a folder that is neither empty nor a clusterlab results folder (no run.json of "
                              "clusterlab); refusing to mix results into it");
+}
+
+// The temporary folders of other runs, tunes and merges in `own`'s parent:
+// ".NAME.WHAT-XXXXXX" as makeSiblingFolder names them.
+std::vector<std::string> strayFoldersBeside(const fs::path& own)
+{
+  static const std::regex  pattern(R"(\..+\.(tmp|old|merge)-[A-Za-z0-9]{6})");
+  std::vector<std::string> strays;
+  std::error_code          ec;
+  for(const fs::directory_entry& entry : fs::directory_iterator(own.parent_path(), ec))
+    if(entry.path() != own && entry.is_directory(ec) && std::regex_match(entry.path().filename().string(), pattern))
+      strays.push_back(entry.path().string() +
+                       ": a temporary folder of a run, tune or merge that was killed (or is running now); remove it "
+                       "if none is running");
+  std::sort(strays.begin(), strays.end());
+  return strays;
 }
 
 void removeQuietly(const fs::path& folder)
@@ -115,6 +133,7 @@ ResultsFolder::ResultsFolder(const std::string& out, const std::string& sceneNam
       throw std::runtime_error(parent.string() + ": cannot create the results folder's parent: " + ec.message());
   }
   m_temporary = makeSiblingFolder(m_destination, "tmp");
+  m_strays    = strayFoldersBeside(m_temporary);
 }
 
 ResultsFolder::~ResultsFolder()

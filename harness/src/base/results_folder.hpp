@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace clusterlab {
 
@@ -33,13 +34,19 @@ public:
   std::string inside(const std::string& path) const;
   // Moves the folder into place and returns its final path.
   std::filesystem::path commit();
+  // One warning per temporary folder of another run or tune found beside
+  // this one (".NAME.tmp-XXXXXX", ".NAME.old-XXXXXX"): left by one that was
+  // killed, or in use by one running now, which is why they are reported,
+  // not removed.
+  const std::vector<std::string>& strayTemporaries() const { return m_strays; }
 
 private:
   std::filesystem::path commitDefault();
   std::filesystem::path commitReplacing();
 
-  std::filesystem::path m_destination, m_temporary;
-  bool                  m_default = false, m_committed = false;
+  std::filesystem::path    m_destination, m_temporary;
+  bool                     m_default = false, m_committed = false;
+  std::vector<std::string> m_strays;
 };
 
 // Whether `folder` holds a run.json or tune.json written by clusterlab.

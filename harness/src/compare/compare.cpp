@@ -1,49 +1,15 @@
 #include "compare/compare.hpp"
 
+#include "base/checked_write.hpp"
 #include "compare/compare_metrics.hpp"
 #include "compare/compare_report.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <stdexcept>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace clusterlab {
 namespace {
-
-// Written beside its place and renamed in: a symlink or a FIFO at `path` is
-// replaced, never written through (a symlink named compare.json in NEW
-// overwrote another run's run.json), and a full disk leaves no torn file.
-void writeFile(const std::string& path, const std::string& text)
-{
-  std::string temporary = path + ".tmp-XXXXXX";
-  const int   fd        = ::mkstemp(temporary.data());
-  if(fd < 0)
-    throw std::runtime_error(path + ": cannot be written (" + std::strerror(errno) + ")");
-  bool written = ::fchmod(fd, 0644) == 0;
-  for(size_t done = 0; written && done < text.size();)
-  {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if(n < 0 && errno == EINTR)
-      continue;
-    written = n > 0;
-    done += written ? size_t(n) : 0;
-  }
-  const int error = errno;
-  written         = ::fsync(fd) == 0 && written;
-  written         = ::close(fd) == 0 && written;
-  if(!written || std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    const std::string reason = std::strerror(written ? errno : error);
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot be written (" + reason + ")");
-  }
-}
 
 // Throws for input that cannot be compared: mixed schema versions, no match.
 void checkUsable(const PointSet& base, const PointSet& fresh, const Comparison& result)
@@ -76,9 +42,9 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
     // Only where asked: NEW may be a complete results folder, which a
     // comparison must not change.
     if(!options.jsonFile.empty())
-      writeFile(options.jsonFile, compareJson(result, options.base, options.fresh, tolerances));
+      replaceFileChecked(options.jsonFile, compareJson(result, options.base, options.fresh, tolerances));
     if(!options.markdownFile.empty())
-      writeFile(options.markdownFile, compareMarkdown(result, options.base, options.fresh));
+      replaceFileChecked(options.markdownFile, compareMarkdown(result, options.base, options.fresh));
     if(result.missingFails())  // the table is on `out`; the reason goes where errors go, too
       err << "clusterlab compare: " << result.onlyInBase.size()
           << " point(s) of BASE missing in NEW (the first: " << result.onlyInBase.front()

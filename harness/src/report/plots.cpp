@@ -79,6 +79,8 @@ std::string drawSweepPlots(const std::string& folder, const std::string& metric)
   if(access(kPython, X_OK) != 0 || runProgram({kPython, "-c", "import matplotlib"}, true) != 0)
     return std::string("pictures skipped: ") + kPython + " with matplotlib is missing (Debian's python3-matplotlib)";
   const int code = runProgram({kPython, script, folder, "--metric", metric, "--quiet"}, false);
+  if(code == 4)  // an output could not be written: the folder is not complete
+    throw std::runtime_error(folder + ": plot_sweep.py could not write its pictures (its line above says which)");
   if(code != 0)
     return "pictures skipped: plot_sweep.py failed (exit code " + std::to_string(code) + ")";
   return "";

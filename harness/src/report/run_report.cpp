@@ -1,5 +1,6 @@
 #include "report/run_report.hpp"
 
+#include "base/checked_write.hpp"
 #include "trace/views.hpp"
 
 #include <nlohmann/json.hpp>
@@ -348,14 +349,9 @@ std::string summaryTable(const RunRecord& r)
 std::string writeReport(const std::string& folder, const RunRecord& record)
 {
   const fs::path out = folder;
-  {
-    std::ofstream file(out / "run.json");
-    file << runJson(record);
-    if(!file)
-      throw std::runtime_error((out / "run.json").string() + ": cannot write");
-  }
+  writeFileChecked(out / "run.json", runJson(record));
   const std::string table = summaryTable(record);
-  std::ofstream(out / "summary.txt") << table << "command: " << record.commandLine << "\n";
+  writeFileChecked(out / "summary.txt", table + "command: " + record.commandLine + "\n");
   return table;
 }
 

@@ -45,7 +45,8 @@ std::string runClusterlab(const RunOptions& options, std::ostream& out, std::ost
   const CheckedOptions checked = validateOptions(options);
   printWarnings(err, checked.warnings);
   ResultsFolder folder(options.out, sceneNameOf(options.scene));
-  RunOptions    run  = options;
+  printWarnings(err, folder.strayTemporaries());
+  RunOptions run     = options;
   run.exportClusters = folder.inside(options.exportClusters);
   prepareExportFolder(run);
   const CpuPin      pin(options.pinCpus);

@@ -325,12 +325,14 @@ std::string runSweep(const SweepOptions& o, std::ostream& out, std::ostream& err
                                       std::to_string(state.mine.size()) + " points kept in " + o.base.out +
                                       "/points.jsonl (--resume continues)");
   }
-  finishSweep(out, o, state, sweep, secondsSince(start));
   // The plots of the whole grid (plot_sweep.py): unsharded sweeps, as the
-  // sheets; a merged folder gets them from `sweep --resume` on it.
+  // sheets; a merged folder gets them from `sweep --resume` on it. Drawn
+  // before sweep.json says "complete", which a plot that could not be
+  // written (a full disk) must not let it say.
   if(o.base.images && o.shard.count == 1)
     if(const std::string skipped = drawSweepPlots(o.base.out, o.metric); !skipped.empty())
       printWarnings(err, {skipped});
+  finishSweep(out, o, state, sweep, secondsSince(start));
   return o.base.out;
 }
 

@@ -1,5 +1,6 @@
 #include "sweep/sweep_folder.hpp"
 
+#include "base/checked_write.hpp"
 #include "base/json_file.hpp"
 
 #include <cstdio>
@@ -77,12 +78,7 @@ PointLines openSweepFolder(const std::string& folder, const json& grid, const js
 void writeSweepJson(const std::string& folder, const json& sweep)
 {
   const fs::path file = fs::path(folder) / "sweep.json", temporary = fs::path(folder) / ".sweep.json.tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << sweep.dump(2) << "\n";
-    if(!out)
-      throw std::runtime_error(temporary.string() + ": cannot write");
-  }
+  writeFileChecked(temporary, sweep.dump(2) + "\n");
   std::error_code ec;
   fs::rename(temporary, file, ec);
   if(ec)

@@ -6,7 +6,9 @@
 
 #include "cluster/methods.hpp"
 #include "measure/run_options.hpp"
+#include "sweep/grid_lists.hpp"
 #include "sweep/knob_lists.hpp"
+#include "sweep/record_key.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -47,11 +49,6 @@ uint64_t gridPointBound(const KnobLists& lists);
 std::vector<SweepPoint> expandGrid(const KnobLists& lists, uint64_t maxPoints = kDefaultMaxGridPoints,
                                    const std::string& origin = "the grid");
 
-// The key of a record read back (points.jsonl): the same text as
-// SweepPoint::key for the point that made it. Throws std::runtime_error when
-// the record has no scene, method or config.
-std::string recordKey(const nlohmann::json& record);
-
 // "i/n" of --shard; throws std::runtime_error unless 0 <= i < n.
 struct Shard
 {
@@ -65,8 +62,6 @@ Shard parseShard(const std::string& text);
 // packets, Embree's configuration). Not the threads, which change only
 // timing.
 nlohmann::json gridJson(const KnobLists& lists, const RunOptions& options);
-// The lists back from gridJson's text. Throws std::runtime_error.
-KnobLists listsFromGridJson(const nlohmann::json& grid);
 
 // The options of one point: `base` with the point's scene, method and
 // settings.

@@ -1,8 +1,9 @@
 #include "sweep/sweep_points.hpp"
 
+#include "base/checked_write.hpp"
 #include "base/json_depth.hpp"
 #include "base/outside_file.hpp"
-#include "sweep/sweep_grid.hpp"
+#include "sweep/record_key.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -170,10 +171,7 @@ std::string pointsCsv(const std::vector<json>& records)
 
 void writePointsCsv(const std::string& path, const std::vector<json>& records)
 {
-  std::ofstream out(path, std::ios::binary);
-  out << pointsCsv(records);
-  if(!out)
-    throw std::runtime_error(path + ": cannot write");
+  writeFileChecked(path, pointsCsv(records));
 }
 
 }  // namespace clusterlab

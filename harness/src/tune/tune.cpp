@@ -325,19 +325,23 @@ std::string runTune(const TuneOptions& options, const std::string& out, std::ost
   const InterruptGuard interrupts;
   const ProgressLine   progressLine;
   printWarnings(err, validateTuneOptions(options));
-  ResultsFolder     folder(out, options.scenes.size() == 1 ? "tune-" + sceneNameOf(options.scenes[0]) : "tune");
+  ResultsFolder folder(out, options.scenes.size() == 1 ? "tune-" + sceneNameOf(options.scenes[0]) : "tune");
+  printWarnings(err, folder.strayTemporaries());
   const CpuPin      pin(options.run.pinCpus);
   const ThreadLimit threadLimit(options.run.trace.threads);
   if(const auto busy = busyMachineWarning(loadBeforeRun(), usedThreads()))
     printWarnings(err, {*busy});
   std::ofstream   points(folder.temporary() / "points.jsonl");
-  const PointSink sink = [&points](const std::string& scene, const MethodResult& result, const FlatFigures& flat) {
+  const PointSink sink = [&points, &folder](const std::string& scene, const MethodResult& result,
+                                            const FlatFigures& flat) {
     points << pointJson(scene, result, flat) << "\n" << std::flush;  // a whole line at a time
     if(!points)
-      throw std::runtime_error("points.jsonl: cannot write");
+      throw std::runtime_error((folder.temporary() / "points.jsonl").string() + ": cannot write");
   };
   const TuneOutcome outcome = tuneScenes(options, sink);
   points.close();
+  if(!points)
+    throw std::runtime_error((folder.temporary() / "points.jsonl").string() + ": cannot write");
   text << writeTuneReport(folder.temporary().string(), options, outcome);
   writeMetricCatalogue(folder.temporary().string());
   if(options.pictures)

@@ -1,5 +1,6 @@
 #include "tune/tune_report.hpp"
 
+#include "base/checked_write.hpp"
 #include "measure/run_arguments.hpp"
 
 #include "cluster/methods.hpp"
@@ -297,10 +298,7 @@ std::string writeTuneReport(const std::string& folder, const TuneOptions& option
   for(const auto& [name, text] :
       {std::pair{"tune.json", tuneJson(options, outcome)}, std::pair{"summary.txt", summary}})
   {
-    std::ofstream file(fs::path(folder) / name);
-    file << text;
-    if(!file.flush())
-      throw std::runtime_error(std::string(name) + ": cannot write into " + folder);
+    writeFileChecked(fs::path(folder) / name, text);
   }
   return summary;
 }
