@@ -341,6 +341,9 @@ cmd 2 "tune: --budget -1" tune --scene terrain "${tune_small[@]}" --budget -1 --
 cmd 1 "tune: ./good.glb and good.glb" tune --scene ./good.glb,good.glb "${tune_small[@]}" --out t2
 cmd 1 "tune: good.glb and elsewhere/good.glb" tune --scene good.glb,elsewhere/good.glb "${tune_small[@]}" --out t3
 cmd 1 "tune: the built-in terrain and terrain.glb" tune --scene terrain,terrain.glb "${tune_small[@]}" --out t4
+ln -sfn loop.glb loop.glb
+cmd 1 "run: --scene a symlink to itself" run --scene loop.glb --method morton "${small[@]}" --out lp1
+cmd 1 "run: --clusters a symlink to itself" run --scene good.glb --clusters a=loop.glb "${small[@]}" --out lp2
 mkdir -p beside && mkdir -p beside/.old.tmp-AbC123
 cmd 0 "run: a temporary folder a killed run left beside --out (reported)" run --triangles 2000 --method morton "${small[@]}" --out beside/run
 cmd 1 "sweep: ./good.glb and good.glb" sweep --scene ./good.glb,good.glb --method morton "${small[@]}" --out sw_twice

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(harness_tests test_structures.cpp test_images.cpp test_timing_protocol.cpp test_traversal_cost.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp
                              test_pierce.cpp test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp
-                             test_sweep.cpp test_tune.cpp)
+                             test_sweep.cpp test_tune.cpp test_files.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
 target_compile_definitions(harness_tests PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(harness_tests)

@@ -11,6 +11,16 @@
 #include <iostream>
 
 namespace clusterlab {
+namespace {
+
+bool isRegularFile(const std::string& path)
+{
+  std::error_code ec;  // a symlink loop is no regular file, not an exception
+  return std::filesystem::is_regular_file(path, ec);
+}
+
+}  // namespace
+
 struct SweepCommand::Text
 {
   SweepOptions sweep;
@@ -62,7 +72,7 @@ int SweepCommand::runIfChosen(int argc, char** argv) const
     options.lists.methods = options.base.methods;
     for(const NamedClusters& file : options.base.clusterFiles)
       options.lists.clusters.push_back(  // a missing file is refused by the grid's check, with its name
-          {file.name, file.path, std::filesystem::is_regular_file(file.path) ? cluFileHash(file.path) : ""});
+          {file.name, file.path, isRegularFile(file.path) ? cluFileHash(file.path) : ""});
     options.shard = parseShard(m_text->shard);
     return runSweep(options, std::cout, std::cerr);
   });

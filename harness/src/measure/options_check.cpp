@@ -168,9 +168,10 @@ CheckedOptions validateOptions(const RunOptions& options)
     for(size_t j = 0; j < k; ++j)
       if(options.clusterFiles[j].name == file.name)
         throw std::runtime_error(what + ": the name '" + file.name + "' is given twice");
-    if(!fs::is_regular_file(file.path))
+    std::error_code ec;
+    if(!fs::exists(fs::symlink_status(file.path, ec)))
       throw std::runtime_error(what + ": no file named '" + file.path + "'");
-    checkCluFile(file.path);
+    checkCluFile(file.path);  // a FIFO, a device, a folder or a symlink loop is refused by name
     methods.push_back(findMethod("file"));
   }
   if(options.trianglesGiven && !isBuiltinScene(options.scene))

@@ -35,7 +35,8 @@ LoadedScene loadScene(const std::string& scene, uint32_t triangles)
     loaded.mesh   = builtin->make(triangles);
     return loaded;
   }
-  if(!std::filesystem::exists(scene))
+  std::error_code ec;  // a symlink loop is "something there", which the glTF reader refuses by name
+  if(!std::filesystem::exists(std::filesystem::symlink_status(scene, ec)))
     throw std::runtime_error("no built-in scene or file named '" + scene + "' (clusterlab scenes lists the built-ins)");
   GltfScene gltf = loadGltf(scene);
   if(gltf.mesh.triangles.empty())
