@@ -6,7 +6,8 @@
 # conflict and paths that are not regular files; then the files the other
 # commands read back (sweep folders for merge and --resume, compare's
 # inputs and output, replayed run.json files, tune's scene lists) damaged in
-# every way we know. Each runs the command on something small, so a case
+# every way we know, and scripts/plot_sweep.py on damaged sweep folders.
+# Each runs the command on something small, so a case
 # that is accepted is quick, and the script prints a Markdown table: input | exit code | message
 # (the first line the command printed on stderr that is not a warning, or
 # "(runs)" for accepted ones).
@@ -127,11 +128,13 @@ row() {
   timeout -k 5 60 "$@" > stdout.txt 2> stderr.txt < /dev/null
   local code=$?
   local message
-  # The first line that is not a warning (a warning alone when nothing else).
-  message=$(grep -v '^$' stderr.txt | grep -v '^clusterlab: warning:' | head -1)
-  [ -z "$message" ] && message=$(grep -v '^$' stderr.txt | head -1)
+  # The first line that is not a warning (a warning alone when nothing else;
+  # never the busy-machine one, which depends on what else runs).
+  grep -v 'warning: the machine is busy' stderr.txt > stderr_kept.txt
+  message=$(grep -v '^$' stderr_kept.txt | grep -v '^clusterlab: warning:' | head -1)
+  [ -z "$message" ] && message=$(grep -v '^$' stderr_kept.txt | head -1)
   [ -z "$message" ] && message="(runs; $(grep -c . stdout.txt) lines of output)"
-  [ "$code" -eq 0 ] && [ -z "$(grep -v '^$' stderr.txt)" ] && message="(runs)"
+  [ "$code" -eq 0 ] && [ -z "$(grep -v '^$' stderr_kept.txt)" ] && message="(runs)"
   message=${message//$work\//}
   message=${message//|/\\|}
   local mark=""
@@ -347,4 +350,30 @@ cmd 1 "run: --clusters a symlink to itself" run --scene good.glb --clusters a=lo
 mkdir -p beside && mkdir -p beside/.old.tmp-AbC123
 cmd 0 "run: a temporary folder a killed run left beside --out (reported)" run --triangles 2000 --method morton "${small[@]}" --out beside/run
 cmd 1 "sweep: ./good.glb and good.glb" sweep --scene ./good.glb,good.glb --method morton "${small[@]}" --out sw_twice
+# --- scripts/plot_sweep.py on damaged sweep folders (with matplotlib) --------
+plot=$root/scripts/plot_sweep.py
+if /usr/bin/python3 -c 'import matplotlib' 2> /dev/null; then
+  # p EXPECTED LABEL FOLDER: the script on FOLDER, its row.
+  p() { n=$((n + 1)); row "$1" "plot_sweep.py: $2" /usr/bin/python3 "$plot" "$3" --quiet; }
+  copy pl_utf8 && printf '{"scene": "\xff"}\n' >> pl_utf8/points.jsonl
+  copy pl_deep && /usr/bin/python3 -c "open('pl_deep/points.jsonl', 'a').write('[' * 200000 + ']' * 200000 + '\n')"
+  copy pl_digits && /usr/bin/python3 -c "
+import json; r = json.loads(open('pl_digits/points.jsonl').readline())
+open('pl_digits/points.jsonl', 'a').write(json.dumps(r).replace('\"fill\": ', '\"fill\": ' + '9' * 5000 + ', \"x\": ', 1) + '\n')"
+  copy pl_list && /usr/bin/python3 -c "
+import json; l = [json.loads(x) for x in open('pl_list/points.jsonl')]; l[0]['config']['cost_overlap'] = [0.1]
+open('pl_list/points.jsonl', 'w').write(''.join(json.dumps(x) + '\n' for x in l))"
+  copy pl_no_config && /usr/bin/python3 -c "
+import json; l = [json.loads(x) for x in open('pl_no_config/points.jsonl')]; del l[1]['config']
+open('pl_no_config/points.jsonl', 'w').write(''.join(json.dumps(x) + '\n' for x in l))"
+  copy pl_fifo && rm -f pl_fifo/metrics.json && mkfifo pl_fifo/metrics.json
+  copy pl_plots_fifo && mkfifo pl_plots_fifo/plots.json
+  p 2 "a points.jsonl line that is not UTF-8" pl_utf8
+  p 2 "a points.jsonl line nested 200,000 levels deep" pl_deep
+  p 2 "a 5,000-digit integer" pl_digits
+  p 2 "a list as a knob value" pl_list
+  p 2 "a point without config" pl_no_config
+  p 2 "a FIFO as metrics.json" pl_fifo
+  p 4 "a FIFO as plots.json (an output it cannot write)" pl_plots_fifo
+fi
 exit $status
