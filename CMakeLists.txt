@@ -16,7 +16,8 @@ option(CLUSTERLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(CLUSTERLAB_TSAN "Build with ThreadSanitizer" OFF)
 option(CLUSTERLAB_WERROR "Treat compiler warnings as errors" OFF)
 # The libFuzzer targets (clang only; scripts/build.sh fuzz, scripts/fuzz.sh):
-# clusterlib_fuzz, and the harness's readers gltf_glb_fuzz, gltf_text_fuzz, clu_fuzz.
+# clusterlib_fuzz, and the harness's readers gltf_glb_fuzz, gltf_text_fuzz, clu_fuzz, points_fuzz,
+# compare_input_fuzz.
 option(CLUSTERLAB_LIBFUZZER "Build the libFuzzer targets (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES AND PROJECT_IS_TOP_LEVEL)

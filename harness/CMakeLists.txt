@@ -77,11 +77,16 @@ if(CLUSTERLAB_BUILD_HARNESS)
   find_package(CLI11 REQUIRED)
   find_library(MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
 
-  execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE CLUSTERLAB_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(NOT CLUSTERLAB_GIT_COMMIT)
-    set(CLUSTERLAB_GIT_COMMIT unknown)
-  endif()
+  # The commit and whether the tree was dirty, taken at every build into a
+  # generated header (cmake/BuildIdentity.cmake), which changes only when
+  # HEAD or the tree's state does: `clusterlab --version` and run.json say
+  # what was built, not what was configured.
+  set(CLUSTERLAB_IDENTITY_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/build_identity.hpp)
+  add_custom_target(clusterlab_build_identity
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CLUSTERLAB_IDENTITY_HEADER}
+            -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/BuildIdentity.cmake
+    BYPRODUCTS ${CLUSTERLAB_IDENTITY_HEADER}
+    COMMENT "" VERBATIM)
 
   # Everything of the command but main(), so tests and benchmarks link the
   # same code.
@@ -109,9 +114,9 @@ if(CLUSTERLAB_BUILD_HARNESS)
   add_library(clusterlab_harness STATIC ${CLUSTERLAB_HARNESS_SOURCES})
   target_link_libraries(clusterlab_harness PUBLIC clusterlab_records clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
                                                   ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
-  target_include_directories(clusterlab_harness PRIVATE ${PROJECT_SOURCE_DIR}/common)
-  target_compile_definitions(clusterlab_harness PRIVATE CLUSTERLAB_GIT_COMMIT="${CLUSTERLAB_GIT_COMMIT}"
-                                                        CLUSTERLAB_VERSION="${PROJECT_VERSION}")
+  target_include_directories(clusterlab_harness PRIVATE ${PROJECT_SOURCE_DIR}/common
+                                                        ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_dependencies(clusterlab_harness clusterlab_build_identity)
   clusterlab_set_warnings(clusterlab_harness)
   # plot_sweep.py is found in the source tree when no copy sits next to the executable.
   set_source_files_properties(src/report/plots.cpp PROPERTIES COMPILE_DEFINITIONS CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -122,7 +127,16 @@ if(CLUSTERLAB_BUILD_HARNESS)
   add_executable(clusterlab src/cli/main.cpp src/cli/terminal.cpp src/cli/compare_command.cpp src/cli/run_command.cpp
                             src/cli/sweep_command.cpp src/cli/tune_command.cpp)
   target_link_libraries(clusterlab PRIVATE clusterlab_harness CLI11::CLI11)
+  target_include_directories(clusterlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_dependencies(clusterlab clusterlab_build_identity)
   clusterlab_set_warnings(clusterlab)
+
+  # `cmake --install`: the command, plot_sweep.py beside it (where the
+  # command looks first) and the Slurm job script.
+  include(GNUInstallDirs)
+  install(TARGETS clusterlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/sweep-array.sbatch DESTINATION ${CMAKE_INSTALL_DATADIR}/clusterlab)
 
   if(CLUSTERLAB_BUILD_TESTS)
     add_subdirectory(tests)

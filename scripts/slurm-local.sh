@@ -4,7 +4,8 @@
 # shards of a sweep, then a merge job that depends on them), checks that the merged sweep equals an
 # unsharded one, and stops the daemons it started.
 #   sudo bash scripts/slurm-local.sh [WORKDIR]      (default: build/slurm-local)
-# Needs build/release/harness/clusterlab (scripts/build.sh release).
+# Needs build/release (scripts/build.sh release); installs it into WORKDIR/prefix and runs the installed
+# command from PATH, as a cluster would, with an array that starts at 1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
@@ -12,6 +13,7 @@ clusterlab=$repo/build/release/harness/clusterlab
 work=$(realpath -m "${1:-build/slurm-local}")
 [ "$(id -u)" -eq 0 ] || { echo "slurm-local: run as root (it installs packages and starts daemons)" >&2; exit 1; }
 [ -x "$clusterlab" ] || { echo "slurm-local: build first: bash scripts/build.sh release" >&2; exit 1; }
+# (the built binary is only checked for; the jobs run the installed one)
 
 for p in slurm-wlm munge jq; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -85,9 +87,13 @@ echo "slurm-local: $(sinfo -h -o '%P %D node(s) %T, %c CPUs' )"
 # doc/sweep.md's example: the job array, then the merge as a job that depends on it.
 grid=(--scene terrain --triangles 20000 --width 64 --height 48 --ao-samples 2 --method clusterlib,morton
       --underfill 0,0.25,1 --overlap 0,1 --no-images)
+cmake --install "$repo/build/release" --prefix "$work/prefix" > /dev/null
+export PATH=$work/prefix/bin:$PATH
+unset CLUSTERLAB
+clusterlab=clusterlab  # from PATH, as the job script takes it
 cd "$work/sweep"
-export CLUSTERLAB=$clusterlab
-jobid=$(sbatch --parsable --array=0-3 "$repo/scripts/sweep-array.sbatch" "$work/sweep/out" "${grid[@]}")
+jobid=$(sbatch --parsable --export=ALL --array=1-4 "$work/prefix/share/clusterlab/sweep-array.sbatch" "$work/sweep/out" \
+          "${grid[@]}")
 echo "slurm-local: submitted array job $jobid"
 sbatch --parsable --wait --dependency=afterok:"$jobid" --output="$work/sweep/merge.out" \
   --wrap "$clusterlab merge $work/sweep/out/shard-* --out $work/sweep/out/all" > /dev/null

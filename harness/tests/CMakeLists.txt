@@ -77,6 +77,13 @@ add_test(NAME sweep.kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/swe
 add_test(NAME harness.disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:clusterlab>
                                         ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
 set_tests_properties(harness.disk_full PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# cmake --install into a temporary prefix: the installed command's --version and run.json name HEAD; the
+# build-time identity header follows new commits and edits.
+add_test(NAME harness.install_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_identity.sh ${CMAKE_BINARY_DIR}
+                                               ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_identity)
+# The Slurm job script's shard numbering from any array range, run without Slurm.
+add_test(NAME sweep.slurm_array_numbering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh ${PROJECT_SOURCE_DIR}
+                                                  ${CMAKE_CURRENT_BINARY_DIR}/slurm_array)
 # One writer per sweep folder: a second sweep on a running sweep's folder is refused at once.
 add_test(NAME sweep.one_writer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_lock.sh $<TARGET_FILE:clusterlab>
                                       ${CMAKE_CURRENT_BINARY_DIR}/sweep_lock)

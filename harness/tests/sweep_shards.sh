@@ -64,6 +64,18 @@ grep -q "measured in 2 environments" mixed.txt || fail "merge did not warn of mi
 [ "$(jq '[.correlation[] | select(.environment)] | length' mixed/sweep.json)" -gt 1 ] \
   || fail "the correlations are not per environment"
 
+[ "$(jq '.mixed_environments | length' mixed/sweep.json)" = 2 ] || fail "sweep.json does not record the environments"
+# A shard measured by another commit, or with another Embree, is another environment too.
+for field in git_commit embree_version; do
+  rm -rf "other_$field" && cp -r shards/1 "other_$field"
+  jq ".environment.$field = \"0123456789abcdef\"" shards/1/sweep.json > "other_$field/sweep.json"
+  "$clusterlab" merge shards/0 "other_$field" shards/2 --out "mixed_$field" > "mixed_$field.txt" \
+    || fail "merge of shards of two ${field}s failed"
+  grep -q "measured in 2 environments" "mixed_$field.txt" || fail "merge did not warn of two ${field}s"
+  jq -e '.mixed_environments | length == 2' "mixed_$field/sweep.json" > /dev/null \
+    || fail "sweep.json does not record the two ${field}s"
+done
+
 # The merged folder is the unsharded sweep's: --resume finds every point and makes the sheets.
 "$clusterlab" sweep "${grid[@]}" --resume --out merged > resumed.txt || fail "sweep --resume on the merged folder failed"
 grep -q "points measured" resumed.txt && fail "--resume on a complete folder measured points again"

@@ -2,6 +2,7 @@
 // only: it fills RunOptions; measure/options_check.cpp checks them and
 // run/run.cpp runs.
 #include "base/metric_catalogue.hpp"
+#include "build_identity.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/sweep_command.hpp"
@@ -26,6 +27,9 @@ int main(int argc, char** argv)
       "cost a ray tracer against no clustering (flat) and naive clusterings."};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help for every subcommand");
+  // Taken when the binary was built (a generated header), as run.json records it.
+  app.set_version_flag("--version", std::string("clusterlab ") + build::kVersion + ", commit " + build::kCommit +
+                                        (build::kDirty ? " (tracked files modified)" : " (clean tree)"));
 
   RunOptions options;
   RunText    text;

@@ -237,7 +237,8 @@ json environmentJson(const Environment& env, int threads)
           {"embree_isa", env.embreeIsa},
           {"embree_kernel", env.embreeKernel},
           {"compiler", env.compiler},
-          {"git_commit", env.gitCommit}};
+          {"git_commit", env.gitCommit},
+          {"git_dirty", env.gitDirty}};
 }
 
 std::string runJson(const RunRecord& r)

@@ -94,12 +94,19 @@ void checkShardSet(const std::vector<ShardFolder>& shards)
       throw std::runtime_error("shard " + shardName(i, first.count) + " is missing");
 }
 
-// Where a shard was measured, as far as its timings depend on it: the CPU
-// and the ISA Embree ran.
+// Where a shard was measured, as far as its figures may depend on it: the
+// CPU, the ISA and version of Embree (its visits), and the commit of the
+// clusterlab that measured it (a modified tree is another build).
 std::string environmentKey(const ShardFolder& s)
 {
-  const json& e = s.sweep["environment"];
-  return e.value("cpu", std::string("unknown CPU")) + " " + e.value("embree_isa", std::string("unknown ISA"));
+  const json& e    = s.sweep["environment"];
+  const auto  text = [&](const char* key, const char* otherwise) {
+    return e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string(otherwise);
+  };
+  const bool dirty = e.contains("git_dirty") && e["git_dirty"].is_boolean() && e["git_dirty"].get<bool>();
+  return text("cpu", "unknown CPU") + " " + text("embree_isa", "unknown ISA") + ", Embree " +
+         text("embree_version", "unknown") + ", commit " + text("git_commit", "unknown").substr(0, 12) +
+         (dirty ? " (modified)" : "");
 }
 
 // The records of every shard by key, each checked against its slice; each
@@ -184,6 +191,8 @@ std::string mergeSweeps(const std::vector<std::string>& folders, const std::stri
                     {"environment", s.sweep["environment"]},
                     {"timings", s.sweep.value("timings", json())}});
   sweep["merged_from"] = from;
+  if(environments.size() > 1)  // recorded, not only warned: the merged folder says it was pooled
+    sweep["mixed_environments"] = std::vector<std::string>(environments.begin(), environments.end());
   sweep.erase("timings");
 
   // Written beside its place, renamed in when whole.
@@ -216,8 +225,9 @@ std::string mergeSweeps(const std::vector<std::string>& folders, const std::stri
     for(const std::string& e : environments)
       list += (list.empty() ? "" : "; ") + e;
     text << "merge: warning: the shards were measured in " << environments.size() << " environments (" << list
-         << "): their timings are not comparable, so the correlations are computed per environment and each point "
-            "records its environment_key\n";
+         << "): their timings, and Embree's visits across ISAs or versions, are not comparable, so the correlations "
+            "are computed per environment, each point records its environment_key and sweep.json lists them as "
+            "mixed_environments\n";
   }
   text << "merge: " << shards.size() << " shards, " << ordered.size() << " points\n"
        << correlationTable(sweep["correlation"]);

@@ -1,5 +1,7 @@
 #include "trace/environment.hpp"
 
+#include "build_identity.hpp"  // generated at build time (cmake/BuildIdentity.cmake)
+
 #include "base/cpu_pin.hpp"
 #include "trace/embree_device.hpp"
 #include "trace/structures.hpp"
@@ -12,13 +14,6 @@
 #include <stdexcept>
 #include <thread>
 #include <unistd.h>
-
-#ifndef CLUSTERLAB_GIT_COMMIT
-#define CLUSTERLAB_GIT_COMMIT "unknown"
-#endif
-#ifndef CLUSTERLAB_VERSION
-#define CLUSTERLAB_VERSION "unknown"
-#endif
 
 namespace clusterlab {
 namespace {
@@ -147,8 +142,9 @@ Environment currentEnvironment(const std::string& embreeConfig)
 #else
   e.compiler = "unknown";
 #endif
-  e.gitCommit = CLUSTERLAB_GIT_COMMIT;
-  e.version   = CLUSTERLAB_VERSION;
+  e.gitCommit = build::kCommit;
+  e.gitDirty  = build::kDirty;
+  e.version   = build::kVersion;
   return e;
 }
 

@@ -28,7 +28,8 @@ struct Environment
   std::string embreeIsa;     // what Embree chose with the run's configuration (probeEmbree)
   std::string embreeKernel;  // its single-ray triangle kernel, which names the BVH width
   std::string compiler;
-  std::string gitCommit;
+  std::string gitCommit;         // of the build (git rev-parse HEAD when it was built), or "unknown"
+  bool        gitDirty = false;  // tracked files differed from that commit
   std::string version;
 };
 
