@@ -40,7 +40,7 @@ endif()
 # targets of those readers.
 if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_LIBFUZZER)
   add_library(clusterlab_records STATIC
-    src/base/json_file.cpp src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/folder_lock.cpp
+    src/base/json_file.cpp src/base/json_csv.cpp src/base/float_text.cpp src/base/metric_catalogue.cpp src/base/folder_lock.cpp
     src/sweep/record_key.cpp src/sweep/grid_lists.cpp src/sweep/sweep_points.cpp src/sweep/sweep_folder.cpp
     src/compare/compare_input.cpp src/compare/compare_metrics.cpp src/compare/comparison.cpp)
   target_link_libraries(clusterlab_records PUBLIC clusterlab_scene nlohmann_json::nlohmann_json TBB::tbb)

@@ -39,12 +39,26 @@ TEST(EndToEnd, RunWritesEveryDocumentedField)
     EXPECT_TRUE(run.contains(key)) << key;
   for(const char* key : {"name", "triangles", "bounds"})
     EXPECT_TRUE(run["scene"].contains(key)) << key;
-  for(const char* key : {"cpu", "threads", "embree_version", "embree_isa", "embree_kernel", "compiler", "git_commit"})
+  for(const char* key :
+      {"cpu", "threads", "embree_version", "embree_isa", "embree_kernel", "compiler", "git_commit", "git_dirty"})
     EXPECT_TRUE(run["environment"].contains(key)) << key;
+  EXPECT_TRUE(run["environment"]["git_dirty"].is_boolean());
+  EXPECT_EQ(run["environment"]["git_commit"].get<std::string>().size(), 40u);  // the full hash of the build
   EXPECT_NE(run["environment"]["embree_isa"], "unknown");
   EXPECT_NE(run["environment"]["embree_kernel"], "unknown");
   EXPECT_EQ(run["settings"]["embree_config"], "");
   ASSERT_EQ(run["methods"].size(), 3u);
+  // run.csv: one row per method, scene and method first, the methods' configs among the columns.
+  std::ifstream            csv(fs::path(o.out) / "run.csv");
+  std::vector<std::string> rows;
+  for(std::string line; std::getline(csv, line);)
+    rows.push_back(line);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].rfind("scene,method,", 0), 0u) << rows[0];
+  EXPECT_NE(rows[0].find(",config.max_size,"), std::string::npos) << rows[0];
+  EXPECT_NE(rows[0].find(",pierced_per_ao_ray,"), std::string::npos) << rows[0];
+  EXPECT_EQ(rows[1].rfind("spheres,clusterlib,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[3].rfind("spheres,flat,", 0), 0u) << rows[3];
   for(const auto& m : run["methods"])
     for(const char* key : {"method", "config", "cluster_count", "fill", "sa_ratio", "overlap_ratio", "sah_cost_ratio",
                            "visits_per_primary_ray", "visits_per_ao_ray", "pierced_per_primary_ray",

@@ -2,6 +2,7 @@
 // points.csv, the rank correlation, the sheet's rows. The sweep itself
 // (measuring, shards through GNU parallel, merge, kill and resume) is tested
 // by sweep_shards.sh and sweep_resume.sh.
+#include "base/json_csv.hpp"
 #include "base/rank_correlation.hpp"
 #include "base/spread.hpp"
 #include "sweep/calibrate.hpp"
@@ -315,9 +316,9 @@ TEST(SweepPoints, CsvFlattensNestedFieldsAndQuotes)
   const std::vector<json> records{
       {{"scene", "a"}, {"method", "m"}, {"config", {{"k", 1}}}, {"h", {1, 2}}, {"note", "x,y"}, {"n", nullptr}},
       {{"scene", "b"}, {"method", "m"}, {"config", {{"k", 2}}}, {"extra", 3.5}}};
-  EXPECT_EQ(pointsCsv(records), "scene,method,config.k,h,n,note,extra\n"
-                                "a,m,1,1;2,,\"x,y\",\n"
-                                "b,m,2,,,,3.5\n");
+  EXPECT_EQ(recordsCsv(records), "scene,method,config.k,h,n,note,extra\n"
+                                 "a,m,1,1;2,,\"x,y\",\n"
+                                 "b,m,2,,,,3.5\n");
 }
 
 // The calibration's least squares (sweep/calibrate.hpp) recovers weights it

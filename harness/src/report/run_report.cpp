@@ -1,6 +1,7 @@
 #include "report/run_report.hpp"
 
 #include "base/checked_write.hpp"
+#include "base/json_csv.hpp"
 #include "trace/views.hpp"
 
 #include <nlohmann/json.hpp>
@@ -287,12 +288,17 @@ std::string runJson(const RunRecord& r)
   return run.dump(2) + "\n";
 }
 
-std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat)
+json pointRecord(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat)
 {
   json point              = methodRecordJson(result, flat);
   point["scene"]          = sceneName;
   point["schema_version"] = 1;
-  return point.dump();
+  return point;
+}
+
+std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat)
+{
+  return pointRecord(sceneName, result, flat).dump();
 }
 
 namespace {
@@ -353,6 +359,12 @@ std::string writeReport(const std::string& folder, const RunRecord& record)
   writeFileChecked(out / "run.json", runJson(record));
   const std::string table = summaryTable(record);
   writeFileChecked(out / "summary.txt", table + "command: " + record.commandLine + "\n");
+  // One flat row per method, the columns of a sweep's points.csv: a run
+  // loads into pandas like a sweep does.
+  std::vector<json> rows;
+  for(const MethodResult& method : record.methods)
+    rows.push_back(pointRecord(record.sceneName, method, record.flat));
+  writeFileChecked(out / "run.csv", recordsCsv(rows));
   return table;
 }
 

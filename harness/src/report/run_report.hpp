@@ -19,8 +19,10 @@ nlohmann::json methodRecordJson(const MethodResult& result, const FlatFigures& f
 
 // One line of a sweep's points.jsonl (no newline): the run.json `methods`
 // entry of `result` plus "scene" and "schema_version", which is what
-// `clusterlab compare` reads. A sweep and a tune write their points with it.
-std::string pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat);
+// `clusterlab compare` reads. A sweep and a tune write their points with it;
+// pointRecord is the same record as a JSON object (run.csv's rows).
+nlohmann::json pointRecord(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat);
+std::string    pointJson(const std::string& sceneName, const MethodResult& result, const FlatFigures& flat);
 
 // A timed figure's spread over the repeats, as run.json gives it next to the
 // figure (its median): n, median, min, max, q1, q3, iqr and the samples.

@@ -48,13 +48,8 @@ private:
   int         m_fd = -1;
 };
 
-// points.csv: a header row, then one row per record; columns are scene,
-// method, then every other field in the first record's order (nested keys
-// joined with '.', arrays joined with ';'), then fields only later records
-// have. Throws std::runtime_error when the file cannot be written.
+// points.csv: the records as one table (base/json_csv.hpp). Throws
+// std::runtime_error when the file cannot be written.
 void writePointsCsv(const std::string& path, const std::vector<nlohmann::json>& records);
-
-// The CSV text itself, for tests.
-std::string pointsCsv(const std::vector<nlohmann::json>& records);
 
 }  // namespace clusterlab
