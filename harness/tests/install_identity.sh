@@ -19,7 +19,8 @@ done
 version=$("$work/prefix/bin/clusterlab" --version) || fail "--version failed"
 echo "install_identity: $version"
 if head=$(git -C "$source" rev-parse HEAD 2> /dev/null); then
-  [[ $version == *"commit $head"* ]] || fail "--version does not name HEAD $head: $version"
+  [[ $version == *"commit $head"* ]] \
+    || fail "--version does not name HEAD $head (a binary built before the last commit? build again): $version"
 fi
 "$work/prefix/bin/clusterlab" run --triangles 2000 --method morton --width 16 --height 12 --ao-samples 1 --no-images \
   --out "$work/run" > /dev/null || fail "a run of the installed command failed"

@@ -6,13 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <fcntl.h>
 #include <fstream>
-#include <regex>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <vector>
@@ -51,15 +51,35 @@ void checkDestination(const fs::path& out)
                              "clusterlab); refusing to mix results into it");
 }
 
-// The temporary folders of other runs, tunes and merges in `own`'s parent:
-// ".NAME.WHAT-XXXXXX" as makeSiblingFolder names them.
+// Whether `name` is ".NAME.WHAT-XXXXXX" as makeSiblingFolder makes it, WHAT
+// one of tmp, old and merge. (std::regex would do it in a line, but GCC 12
+// warns inside its headers under the sanitizers.)
+bool isSiblingFolderName(const std::string& name)
+{
+  if(name.size() < 2 || name[0] != '.')
+    return false;
+  const size_t dash = name.rfind('-');
+  if(dash == std::string::npos || name.size() - dash - 1 != 6)
+    return false;
+  for(size_t k = dash + 1; k < name.size(); ++k)
+    if(!std::isalnum(static_cast<unsigned char>(name[k])))
+      return false;
+  for(const char* what : {".tmp", ".old", ".merge"})
+  {
+    const std::string tag = what;
+    if(dash > tag.size() && name.compare(dash - tag.size(), tag.size(), tag) == 0)
+      return true;
+  }
+  return false;
+}
+
+// The temporary folders of other runs, tunes and merges in `own`'s parent.
 std::vector<std::string> strayFoldersBeside(const fs::path& own)
 {
-  static const std::regex  pattern(R"(\..+\.(tmp|old|merge)-[A-Za-z0-9]{6})");
   std::vector<std::string> strays;
   std::error_code          ec;
   for(const fs::directory_entry& entry : fs::directory_iterator(own.parent_path(), ec))
-    if(entry.path() != own && entry.is_directory(ec) && std::regex_match(entry.path().filename().string(), pattern))
+    if(entry.path() != own && entry.is_directory(ec) && isSiblingFolderName(entry.path().filename().string()))
       strays.push_back(entry.path().string() +
                        ": a temporary folder of a run, tune or merge that was killed (or is running now); remove it "
                        "if none is running");
