@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# How compare's time grows with the number of points (issue 22: it was
-# quadratic, 68 s for 5,000 points against themselves). Makes one real
+# How compare's time grows with the number of points (it must grow
+# linearly: a quadratic match took 68 s for 5,000 points against themselves). Makes one real
 # record with a tiny sweep, writes POINTS copies of it with distinct configs
 # (max_size 1..POINTS) as a points.jsonl, and times `clusterlab compare` of
 # that file against itself, REPEATS times; prints each time, then the median.

@@ -1,6 +1,6 @@
 #include "base/results_folder.hpp"
 
-#include "base/json_depth.hpp"
+#include "base/json_file.hpp"
 #include "base/outside_file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -105,9 +105,9 @@ bool isResultsFolder(const fs::path& folder)
     try
     {
       const std::optional<std::string> text = readOutsideFileIfPresent(folder / name, kMaxRecordFileBytes);
-      if(!text || jsonNestedDeeperThan(*text, kMaxJsonDepth))
+      if(!text)
         continue;
-      const nlohmann::json run = nlohmann::json::parse(*text, nullptr, false);
+      const nlohmann::json run = parseJsonText(*text, (folder / name).string());  // throws when nested too deep
       if(run.is_object() && run.contains("tool") && run["tool"] == "clusterlab")
         return true;
     }

@@ -53,9 +53,7 @@ public:
     if constexpr(std::is_integral_v<T>)
     {
       if(!(value >= double(std::numeric_limits<T>::min()) && value <= double(std::numeric_limits<T>::max())) ||
-         std::floor(value) != value ||
-         (parent[key].is_number_integer() && !parent[key].is_number_unsigned() && std::is_unsigned_v<T> &&
-          parent[key].get<int64_t>() < 0))
+         std::floor(value) != value)
         throw bad(where + key + " is " + parent[key].dump() + ", not an integer from " +
                   std::to_string(std::numeric_limits<T>::min()) + " to " +
                   std::to_string(std::numeric_limits<T>::max()));
