@@ -13,9 +13,12 @@ add_library(clusterlab_scene STATIC
   src/scene/mesh.cpp src/scene/procedural.cpp src/scene/gltf_loader.cpp src/scene/gltf_file.cpp
   src/scene/gltf_references.cpp src/scene/shared_scenes.cpp src/scene/scene_lookup.cpp
   # cluster/: clusterings and what needs no Embree
-  src/cluster/cluster_stats.cpp src/cluster/clusterlib_input.cpp src/cluster/clustering.cpp src/cluster/clu_file.cpp
+  src/cluster/cluster_stats.cpp src/cluster/clusterlib_input.cpp src/cluster/clusterlib_clustering.cpp src/cluster/clustering.cpp src/cluster/clu_file.cpp
   src/cluster/knobs.cpp)
 target_include_directories(clusterlab_scene PUBLIC src)
+# Position-independent, as clusterlib is: the Python module links both into
+# a shared object.
+set_target_properties(clusterlab_scene PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(clusterlab_scene PUBLIC clusterlib PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(clusterlab_scene PRIVATE CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clusterlab_set_warnings(clusterlab_scene)
@@ -95,7 +98,7 @@ if(CLUSTERLAB_BUILD_HARNESS)
     src/base/interrupt.cpp src/base/progress.cpp src/base/rank_correlation.cpp
     src/base/spread.cpp src/base/machine_load.cpp src/base/cpu_pin.cpp src/base/results_folder.cpp src/base/thread_limit.cpp
     # cluster/: the method table and the metrics that need the whole clustering
-    src/cluster/methods.cpp src/cluster/cluster_metrics.cpp
+    src/cluster/methods.cpp src/cluster/cluster_metrics.cpp src/cluster/cluster_table.cpp
     # trace/: Embree and the rays
     src/trace/embree_device.cpp src/trace/structures.cpp src/trace/environment.cpp src/trace/pierce.cpp src/trace/reference_bvh.cpp src/trace/traversal_cost.cpp src/trace/traceable_scene.cpp
     src/trace/tracing.cpp src/trace/views.cpp

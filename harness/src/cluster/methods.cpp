@@ -1,9 +1,7 @@
 #include "cluster/methods.hpp"
 
 #include "base/timing.hpp"
-
-#include <nvcluster/nvcluster.h>
-#include <nvcluster/nvcluster_storage.hpp>
+#include "cluster/clusterlib_clustering.hpp"
 
 #include <meshoptimizer.h>
 
@@ -93,31 +91,10 @@ Clustering randomChunks(uint32_t count, uint32_t size)
 
 Clustering clusterlibClusters(const MethodInput& in)
 {
-  const ClusterSettings& s = in.settings;
-  nvcluster_Config       config{};
-  config.minClusterSize                   = s.minSize;
-  config.maxClusterSize                   = s.maxSize;
-  config.costUnderfill                    = s.underfill;
-  config.costOverlap                      = s.overlap;
-  config.preSplitThreshold                = s.presplit;
-  config.maxClusterVertices               = s.maxVertices == 0 ? ~0u : s.maxVertices;
-  config.costUnderfillVertices            = s.underfillVertices;
-  const bool                  vertexLimit = s.maxVertices != 0;
+  const ClusterSettings&      s = in.settings;
   const std::vector<uint32_t> indices =
-      s.adjacency != Adjacency::none || vertexLimit ? flattenIndices(in.mesh) : std::vector<uint32_t>();
-  const ClusterlibInput input =
-      makeClusterlibInput(in.items, indices, uint32_t(in.mesh.positions.size()), s.adjacency, vertexLimit);
-  nvcluster_ContextCreateInfo info{};
-  info.parallelize          = in.parallel ? NVCLUSTER_TRUE : NVCLUSTER_FALSE;
-  nvcluster_Context context = nullptr;
-  if(nvcluster_Result r = nvclusterCreateContext(&info, &context); r != NVCLUSTER_SUCCESS)
-    throw std::runtime_error(std::string("clusterlib: ") + nvclusterResultString(r));
-  nvcluster::ClusterStorage storage;
-  const nvcluster_Result    result = nvcluster::generateClusters(context, config, input.input, storage);
-  nvclusterDestroyContext(context);
-  if(result != NVCLUSTER_SUCCESS)
-    throw std::runtime_error(std::string("clusterlib: ") + nvclusterResultString(result));
-  return Clustering{"clusterlib", std::move(storage.clusterItemRanges), std::move(storage.items)};
+      s.adjacency != Adjacency::none || s.maxVertices != 0 ? flattenIndices(in.mesh) : std::vector<uint32_t>();
+  return clusterTriangles(in.items, indices, uint32_t(in.mesh.positions.size()), s, in.parallel);
 }
 
 // meshoptimizer's bounds: triangles in multiples of 4 up to 512, at most 255

@@ -6,6 +6,7 @@
 #include "base/machine_load.hpp"
 #include "base/spread.hpp"
 #include "cluster/cluster_metrics.hpp"
+#include "cluster/cluster_table.hpp"
 #include "cluster/methods.hpp"
 #include "scene/scene_lookup.hpp"
 #include "trace/environment.hpp"
@@ -130,8 +131,9 @@ struct MethodResult
   std::string                   source;    // the .clu a clustering was read from
   RayTotals                     twoLevel;  // the first repeat's (its mean AO); for flat the flat reference's
   TimedSamples                  timing;
-  std::optional<ClusterFigures> clusters;  // none for flat
-  std::optional<MethodPictures> pictures;  // when the run makes pictures
+  std::optional<ClusterFigures> clusters;      // none for flat
+  std::vector<ClusterRow>       clusterTable;  // per cluster (METHOD_clusters.csv); empty for flat
+  std::optional<MethodPictures> pictures;      // when the run makes pictures
 
   // The reported figures: the medians of the repeats; flat against itself
   // is 1, and a flat method reports the flat reference's own pass.

@@ -4,6 +4,7 @@
 #include "base/progress.hpp"
 #include "base/thread_limit.hpp"
 #include "cluster/clu_file.hpp"
+#include "cluster/cluster_table.hpp"
 #include "measure/timing_protocol.hpp"
 #include "trace/ray_queries.hpp"
 #include "trace/structures.hpp"
@@ -51,6 +52,7 @@ struct MethodTraces
   uint64_t                      primaryVisits = 0, aoVisits = 0, primaryRays = 0, aoRays = 0;
   uint64_t                      primaryPierced = 0, aoPierced = 0;
   TraversalCounts               primaryCost, aoCost;
+  ClusterRayCounts              perCluster;
   std::optional<MethodPictures> pictures;
 };
 
@@ -149,12 +151,13 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
   MethodTraces   result;
   const uint32_t viewCount = uint32_t(scene.views.size());
   result.totals            = timed.firstTotals;
+  result.perCluster        = ClusterRayCounts(structures.clustering().ranges.size());
   for(uint32_t v = 0; v < viewCount; ++v)
   {
     checkInterrupt();
     const TracedView& traced = timed.firstPass[v];
     progress(name + ": counting cluster visits, view " + std::to_string(v + 1) + "/" + std::to_string(viewCount));
-    const VisitView visits = countVisits(structures, scene.views[v], v, scene.bounds, trace);
+    const VisitView visits = countVisits(structures, scene.views[v], v, scene.bounds, trace, &result.perCluster);
     // A millionth of the scene's diagonal: a few float steps of its
     // coordinates, far below a pixel's footprint.
     const EdgeTest onEdge = primaryEdgeTest(scene.loaded.mesh, scene.views[v], trace.width, trace.height,
@@ -162,9 +165,9 @@ MethodTraces traceMethod(const ClusteredStructures& structures, const PierceStru
     addAgreement(result.twoLevel, compareHits(flat.views[v].primary, traced.primary, onEdge));
     addAgreement(result.counting, compareHits(flat.views[v].primary, visits.primary, onEdge));
     progress(name + ": counting pierced cluster boxes and the traversal cost, view " + std::to_string(v + 1));
-    const ClusteredView exact =
-        countClusteredView(pierce, costReference, flat.views[v].primary, flat.exact[v], scene.bounds, trace);
-    const PiercedView& pierced = exact.pierced;
+    const ClusteredView exact   = countClusteredView(pierce, costReference, flat.views[v].primary, flat.exact[v],
+                                                     scene.bounds, trace, &result.perCluster);
+    const PiercedView&  pierced = exact.pierced;
     result.primaryCost.add(exact.cost.primary);
     result.aoCost.add(exact.cost.ao);
     result.primaryVisits += sum(visits.primaryVisits);
@@ -304,7 +307,16 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   figures.countingTop             = structures.countingStats();
   result.twoLevel                 = traces.totals;
   result.clusters                 = std::move(figures);
-  result.pictures                 = std::move(traces.pictures);
+  result.clusterTable             = clusterShapes(mesh, scene.items, structures.clustering());
+  for(size_t c = 0; c < result.clusterTable.size(); ++c)
+  {
+    ClusterRow& row    = result.clusterTable[c];
+    row.primaryPierced = traces.perCluster.primaryPierced[c];
+    row.aoPierced      = traces.perCluster.aoPierced[c];
+    row.primaryVisits  = traces.perCluster.primaryVisits[c];
+    row.aoVisits       = traces.perCluster.aoVisits[c];
+  }
+  result.pictures = std::move(traces.pictures);
   return result;
 }
 

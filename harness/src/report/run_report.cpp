@@ -365,6 +365,9 @@ std::string writeReport(const std::string& folder, const RunRecord& record)
   for(const MethodResult& method : record.methods)
     rows.push_back(pointRecord(record.sceneName, method, record.flat));
   writeFileChecked(out / "run.csv", recordsCsv(rows));
+  for(const MethodResult& method : record.methods)
+    if(method.clusters)
+      writeFileChecked(out / (method.method + "_clusters.csv"), clusterTableCsv(method.clusterTable));
   return table;
 }
 

@@ -14,26 +14,43 @@ nvcluster_Input ClusterItems::input() const
   return in;
 }
 
-ClusterItems triangleItems(const TriangleMesh& mesh)
+namespace {
+
+// coordinate(t, corner, axis) is the coordinate of triangle t's vertex `corner`.
+template <class Coordinate> ClusterItems itemsOf(size_t triangles, const Coordinate& coordinate)
 {
   ClusterItems items;
-  items.boxes.resize(mesh.triangles.size());
-  items.centroids.resize(mesh.triangles.size());
-  for(size_t t = 0; t < mesh.triangles.size(); ++t)
+  items.boxes.resize(triangles);
+  items.centroids.resize(triangles);
+  for(size_t t = 0; t < triangles; ++t)
   {
     nvcluster_AABB& b = items.boxes[t];
-    for(int k = 0; k < 3; ++k)
+    for(uint32_t k = 0; k < 3; ++k)
     {
-      const float a = mesh.positions[mesh.triangles[t][0]][size_t(k)];
-      const float c = mesh.positions[mesh.triangles[t][1]][size_t(k)];
-      const float d = mesh.positions[mesh.triangles[t][2]][size_t(k)];
-      b.bboxMin[k]  = std::min({a, c, d});
-      b.bboxMax[k]  = std::max({a, c, d});
+      const float a = coordinate(t, 0, k), c = coordinate(t, 1, k), d = coordinate(t, 2, k);
+      b.bboxMin[k] = std::min({a, c, d});
+      b.bboxMax[k] = std::max({a, c, d});
     }
     items.centroids[t] = {(b.bboxMin[0] + b.bboxMax[0]) * 0.5f, (b.bboxMin[1] + b.bboxMax[1]) * 0.5f,
                           (b.bboxMin[2] + b.bboxMax[2]) * 0.5f};
   }
   return items;
+}
+
+}  // namespace
+
+ClusterItems triangleItems(const TriangleMesh& mesh)
+{
+  return itemsOf(mesh.triangles.size(), [&](size_t t, uint32_t corner, uint32_t axis) {
+    return mesh.positions[mesh.triangles[t][corner]][axis];
+  });
+}
+
+ClusterItems triangleItems(std::span<const float> positions, std::span<const uint32_t> indices)
+{
+  return itemsOf(indices.size() / 3, [&](size_t t, uint32_t corner, uint32_t axis) {
+    return positions[size_t(indices[t * 3 + corner]) * 3 + axis];
+  });
 }
 
 std::vector<uint32_t> flattenIndices(const TriangleMesh& mesh)

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ struct ClusterItems
 };
 
 ClusterItems triangleItems(const TriangleMesh& mesh);
+// The same of triangles given as flat arrays: `positions` 3 floats per
+// vertex, `indices` 3 per triangle, each below positions.size() / 3 (the
+// caller checks).
+ClusterItems triangleItems(std::span<const float> positions, std::span<const uint32_t> indices);
 
 // Built-in procedural scenes (procedural.cpp), deterministic, of about
 // `triangles` triangles.

@@ -38,12 +38,14 @@ inline void toHit(const TraceTarget& target, const RTCRayHit& rh, Hit& hit)
 }
 
 // Closest hit of one ray; for the counting structure `visits` receives the
-// cluster boxes entered. Inline: it is the inner loop of every trace.
+// cluster boxes entered, and `clusterVisits` (per cluster) has each of them
+// added. Inline: it is the inner loop of every trace.
 inline void intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar, Hit& hit,
-                      uint32_t* visits = nullptr)
+                      uint32_t* visits = nullptr, uint64_t* clusterVisits = nullptr)
 {
   RTCRayHit       rh = makeRayHit(origin, direction, 0.0f, tfar);
   CountingContext ctx;
+  ctx.clusterVisits = clusterVisits;
   rtcInitIntersectContext(&ctx.context);
   rtcIntersect1(target.scene, &ctx.context, &rh);
   if(visits)
@@ -70,10 +72,10 @@ private:
 };
 
 inline Hit intersect(const TraceTarget& target, const float origin[3], const float direction[3], float tfar,
-                     uint32_t* visits = nullptr)
+                     uint32_t* visits = nullptr, uint64_t* clusterVisits = nullptr)
 {
   Hit hit;
-  intersect(target, origin, direction, tfar, hit, visits);
+  intersect(target, origin, direction, tfar, hit, visits, clusterVisits);
   return hit;
 }
 
@@ -88,9 +90,10 @@ inline RayEnd closestFlatHit(const FlatStructure& flat, const float origin[3], c
 }
 
 // Whether anything blocks the ray between tnear and tfar; for the counting
-// structure `visits` receives the cluster boxes entered.
+// structure `visits` receives the cluster boxes entered (and
+// `clusterVisits` each of them, as intersect).
 inline bool occluded(const TraceTarget& target, const float origin[3], const float direction[3], float tnear,
-                     float tfar, uint32_t* visits = nullptr)
+                     float tfar, uint32_t* visits = nullptr, uint64_t* clusterVisits = nullptr)
 {
   RTCRay ray{};
   ray.org_x = origin[0], ray.org_y = origin[1], ray.org_z = origin[2];
@@ -99,6 +102,7 @@ inline bool occluded(const TraceTarget& target, const float origin[3], const flo
   ray.tfar  = tfar;
   ray.mask  = 0xffffffffu;
   CountingContext ctx;
+  ctx.clusterVisits = clusterVisits;
   rtcInitIntersectContext(&ctx.context);
   rtcOccluded1(target.scene, &ctx.context, &ray);
   if(visits)

@@ -100,6 +100,7 @@ void clusterIntersect(const RTCIntersectFunctionNArguments* args)
   auto*       rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
   const float before = rayhit->ray.tfar;
   ++ctx->visits;
+  tallyOne(ctx->clusterVisits, args->geomID);  // geometry c is cluster c
   RTCRayHit inner  = *rayhit;
   inner.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   RTCIntersectContext plain;
@@ -121,6 +122,7 @@ void clusterOccluded(const RTCOccludedFunctionNArguments* args)
   auto* ctx  = reinterpret_cast<CountingContext*>(args->context);
   auto* ray  = reinterpret_cast<RTCRay*>(args->ray);
   ++ctx->visits;
+  tallyOne(ctx->clusterVisits, args->geomID);
   RTCIntersectContext plain;
   rtcInitIntersectContext(&plain);
   rtcOccluded1(data->bottom, &plain, ray);
@@ -134,6 +136,7 @@ struct PierceContext
   const Segment*                     segment = nullptr;
   const std::vector<nvcluster_AABB>* boxes   = nullptr;
   uint32_t                           count   = 0;
+  uint64_t*                          perBox  = nullptr;
 };
 
 void pierceBounds(const RTCBoundsFunctionArguments* args)
@@ -156,7 +159,11 @@ void pierceIntersect(const RTCIntersectFunctionNArguments* args)
   if(args->N != 1 || args->valid[0] != -1)
     return;
   auto* ctx = reinterpret_cast<PierceContext*>(args->context);
-  ctx->count += pierces(*ctx->segment, (*ctx->boxes)[args->primID]) ? 1 : 0;
+  if(pierces(*ctx->segment, (*ctx->boxes)[args->primID]))
+  {
+    ++ctx->count;
+    tallyOne(ctx->perBox, args->primID);
+  }
 }
 
 }  // namespace
@@ -256,7 +263,7 @@ PierceStructure::PierceStructure(EmbreeDevice& device, std::vector<nvcluster_AAB
   });
 }
 
-uint32_t PierceStructure::count(const RayCount& ray) const
+uint32_t PierceStructure::count(const RayCount& ray, uint64_t* perBox) const
 {
   const Segment& segment = ray.tested;
   uint32_t       count   = 0;
@@ -269,10 +276,14 @@ uint32_t PierceStructure::count(const RayCount& ray) const
     rtcInitIntersectContext(&ctx.context);
     ctx.segment = &segment;
     ctx.boxes   = &m_boxes;
+    ctx.perBox  = perBox;
     rtcIntersect1(m_scene.handle(), &ctx.context, &rh);
     count = ctx.count;
   }
-  return count + hitBoxShare(ray, m_boxes);
+  const uint32_t share = hitBoxShare(ray, m_boxes);
+  if(share)
+    tallyOne(perBox, ray.hitBox);
+  return count + share;
 }
 
 }  // namespace clusterlab

@@ -30,6 +30,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -99,11 +100,23 @@ private:
   BuildStats          m_stats;
 };
 
-// Per-ray data of the counting structure, carried in the intersect context.
+// One more for entry `index` of a per-cluster tally that many threads add
+// to; nothing without a tally. A relaxed atomic add: the tally is a sum, so
+// its value does not depend on the order of the rays.
+inline void tallyOne(uint64_t* tally, uint32_t index)
+{
+  if(tally)
+    std::atomic_ref<uint64_t>(tally[index]).fetch_add(1, std::memory_order_relaxed);
+}
+
+// Per-ray data of the counting structure, carried in the intersect context:
+// the ray's visits, and when `clusterVisits` is set each visit also counted
+// at its cluster.
 struct CountingContext
 {
   RTCIntersectContext context;  // first: Embree passes this pointer back
-  uint32_t            visits = 0;
+  uint32_t            visits        = 0;
+  uint64_t*           clusterVisits = nullptr;
 };
 
 // The two-level and counting structures of one clustering. They share
@@ -157,7 +170,9 @@ class PierceStructure
 {
 public:
   PierceStructure(EmbreeDevice& device, std::vector<nvcluster_AABB> boxes);
-  uint32_t          count(const RayCount& ray) const;
+  // With `perBox`, each box the count includes is also added there (one
+  // entry per box, tallyOne).
+  uint32_t          count(const RayCount& ray, uint64_t* perBox = nullptr) const;
   const BuildStats& stats() const { return m_stats; }
 
 private:

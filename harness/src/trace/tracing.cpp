@@ -363,8 +363,10 @@ void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewInd
 }
 
 VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex,
-                      const Bounds& bounds, const TraceSettings& s)
+                      const Bounds& bounds, const TraceSettings& s, ClusterRayCounts* perCluster)
 {
+  uint64_t* primaryTally = perCluster ? perCluster->primaryVisits.data() : nullptr;
+  uint64_t* aoTally      = perCluster ? perCluster->aoVisits.data() : nullptr;
   VisitView out;
   out.primary.width   = s.width;
   out.primary.height  = s.height;
@@ -378,7 +380,7 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
     const uint32_t pixel = y * s.width + x;
     float          d[3];
     rays.direction(x, y, d);
-    const Hit hit           = intersect(counting, rays.origin(), d, kHuge, &out.primaryVisits[pixel]);
+    const Hit hit           = intersect(counting, rays.origin(), d, kHuge, &out.primaryVisits[pixel], primaryTally);
     out.primary.hits[pixel] = hit;
     if(hit.triangle == kNoHit)
       return;
@@ -386,7 +388,7 @@ VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera,
     forEachAoRay(frame.point, frame.normal, viewIndex, pixel, bounds, s,
                  [&](uint32_t, const float o[3], const float a[3], float tnear, float tfar) {
                    uint32_t visits = 0;
-                   occluded(counting, o, a, tnear, tfar, &visits);
+                   occluded(counting, o, a, tnear, tfar, &visits, aoTally);
                    out.aoVisits[pixel] += visits;
                  });
   });
@@ -474,8 +476,10 @@ ViewCost summed(const std::vector<TraversalCounts>& primary, const std::vector<T
 
 ClusteredView countClusteredView(const PierceStructure& boxes, const TwoLevelReference& reference,
                                  const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds,
-                                 const TraceSettings& s)
+                                 const TraceSettings& s, ClusterRayCounts* perCluster)
 {
+  uint64_t*                    primaryTally = perCluster ? perCluster->primaryPierced.data() : nullptr;
+  uint64_t*                    aoTally      = perCluster ? perCluster->aoPierced.data() : nullptr;
   ClusteredView                out;
   const size_t                 pixels = size_t(s.width) * s.height;
   std::vector<TraversalCounts> primaryCost(pixels), aoCost(pixels);
@@ -485,7 +489,7 @@ ClusteredView countClusteredView(const PierceStructure& boxes, const TwoLevelRef
     (isAo ? aoCost : primaryCost)[pixel].add(twoLevelRayCost(reference, ray));
     RayCount toCluster = ray;  // the pierced count ends on the hit's cluster box
     toCluster.hitBox   = ray.hitBox == kNoBox ? kNoBox : reference.clusterOfTriangle[ray.hitBox];
-    (isAo ? out.pierced.ao : out.pierced.primary)[pixel] += boxes.count(toCluster);
+    (isAo ? out.pierced.ao : out.pierced.primary)[pixel] += boxes.count(toCluster, isAo ? aoTally : primaryTally);
   });
   out.pierced.aoRays = aoRaysOf(flatHits, s);
   out.cost           = summed(primaryCost, aoCost);

@@ -98,9 +98,26 @@ TracedView traceView(const TraceTarget& target, const Camera& camera, uint32_t v
 void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
                const TraceSettings& settings, TracedView& out);
 
+// Per cluster, summed over every ray of a method's views: the boxes its
+// exact counts include (PiercedView's, attributed to the box pierced) and
+// the counting structure's visits, for primary and AO rays apart. Each
+// vector holds one entry per cluster; the sums over clusters are the sums
+// over pixels of PiercedView and VisitView. What METHOD_clusters.csv lists.
+struct ClusterRayCounts
+{
+  std::vector<uint64_t> primaryPierced, aoPierced, primaryVisits, aoVisits;
+
+  ClusterRayCounts() = default;
+  explicit ClusterRayCounts(size_t clusters)
+      : primaryPierced(clusters, 0), aoPierced(clusters, 0), primaryVisits(clusters, 0), aoVisits(clusters, 0)
+  {
+  }
+};
+
 // Cluster visits of every primary ray and the sum over each pixel's AO rays,
 // through the counting structure; also its primary hits, for the agreement
-// check. Deterministic.
+// check. Deterministic. With `perCluster`, each visit is also added at its
+// cluster (primaryVisits, aoVisits).
 struct VisitView
 {
   PrimaryFrame          primary;
@@ -109,7 +126,7 @@ struct VisitView
   uint64_t              aoRays = 0;
 };
 VisitView countVisits(const ClusteredStructures& clusters, const Camera& camera, uint32_t viewIndex,
-                      const Bounds& bounds, const TraceSettings& settings);
+                      const Bounds& bounds, const TraceSettings& settings, ClusterRayCounts* perCluster = nullptr);
 
 // Where a flat hit's AO rays start: the primary ray's distance to the hit
 // triangle's plane, the point there and the plane's normal facing the
@@ -161,7 +178,9 @@ struct ViewCost
 
 // A clustering's two exact counts, made in one pass over the view's rays:
 // the cluster boxes pierced (`boxes`, the hit's cluster from
-// reference.clusterOfTriangle) and the two-level traversal cost.
+// reference.clusterOfTriangle) and the two-level traversal cost. With
+// `perCluster`, each pierced box is also added at its cluster
+// (primaryPierced, aoPierced).
 struct ClusteredView
 {
   PiercedView pierced;
@@ -169,7 +188,7 @@ struct ClusteredView
 };
 ClusteredView countClusteredView(const PierceStructure& boxes, const TwoLevelReference& reference,
                                  const PrimaryFrame& flatHits, const FlatView& view, const Bounds& bounds,
-                                 const TraceSettings& settings);
+                                 const TraceSettings& settings, ClusterRayCounts* perCluster = nullptr);
 
 ViewCost countFlatCost(const ReferenceBvh& flat, const PrimaryFrame& flatHits, const FlatView& view,
                        const Bounds& bounds, const TraceSettings& settings);

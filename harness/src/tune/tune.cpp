@@ -1,7 +1,9 @@
 #include "tune/tune.hpp"
 
+#include "base/checked_write.hpp"
 #include "base/cpu_pin.hpp"
 #include "base/interrupt.hpp"
+#include "base/json_csv.hpp"
 #include "base/machine_load.hpp"
 #include "base/messages.hpp"
 #include "base/metric_catalogue.hpp"
@@ -331,10 +333,12 @@ std::string runTune(const TuneOptions& options, const std::string& out, std::ost
   const ThreadLimit threadLimit(options.run.trace.threads);
   if(const auto busy = busyMachineWarning(loadBeforeRun(), usedThreads()))
     printWarnings(err, {*busy});
-  std::ofstream   points(folder.temporary() / "points.jsonl");
-  const PointSink sink = [&points, &folder](const std::string& scene, const MethodResult& result,
-                                            const FlatFigures& flat) {
-    points << pointJson(scene, result, flat) << "\n" << std::flush;  // a whole line at a time
+  std::ofstream               points(folder.temporary() / "points.jsonl");
+  std::vector<nlohmann::json> records;  // points.csv's rows, as a sweep writes them
+  const PointSink             sink = [&points, &records, &folder](const std::string& scene, const MethodResult& result,
+                                                      const FlatFigures& flat) {
+    records.push_back(pointRecord(scene, result, flat));
+    points << records.back().dump() << "\n" << std::flush;  // a whole line at a time
     if(!points)
       throw std::runtime_error((folder.temporary() / "points.jsonl").string() + ": cannot write");
   };
@@ -342,6 +346,7 @@ std::string runTune(const TuneOptions& options, const std::string& out, std::ost
   points.close();
   if(!points)
     throw std::runtime_error((folder.temporary() / "points.jsonl").string() + ": cannot write");
+  writeFileChecked(folder.temporary() / "points.csv", recordsCsv(records));
   text << writeTuneReport(folder.temporary().string(), options, outcome);
   writeMetricCatalogue(folder.temporary().string());
   if(options.pictures)
