@@ -11,6 +11,9 @@ option(CLUSTERLAB_BUILD_HARNESS "Build the clusterlab command in harness/" ${PRO
 option(CLUSTERLAB_BUILD_SCENE_TESTS
        "With the tests, also build clusterlib_scene_tests: the library tests on the glTF scenes of ../shared/scenes, which link the scene loader of harness/ (tinygltf). Defaults to CLUSTERLAB_BUILD_HARNESS; the sanitizer build (scripts/build.sh sanitize) turns it on"
        ${CLUSTERLAB_BUILD_HARNESS})
+option(CLUSTERLAB_BUILD_PYTHON
+       "With the harness, build the Python module clusterlab (python/) when python3-dev and python3-pybind11 are found"
+       ${PROJECT_IS_TOP_LEVEL})
 option(NVCLUSTER_BUILDER_SHARED "Build clusterlib as a shared library" OFF)
 option(CLUSTERLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CLUSTERLAB_TSAN "Build with ThreadSanitizer" OFF)
@@ -41,4 +44,7 @@ if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_BUILD_BENCH OR (CLUSTERLAB_BUILD_TESTS
 endif()
 if(CLUSTERLAB_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(CLUSTERLAB_BUILD_PYTHON AND CLUSTERLAB_BUILD_HARNESS)
+  add_subdirectory(python)
 endif()

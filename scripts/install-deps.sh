@@ -23,6 +23,11 @@ packages=(
   clang-14              # the libFuzzer targets (scripts/build.sh fuzz)
   libclang-rt-14-dev    # libFuzzer and the sanitizer runtimes for clang-14
   python3-matplotlib    # sweep and tune pictures (scripts/plot_sweep.py, with /usr/bin/python3)
+  python3-dev           # the Python module (python/): headers of /usr/bin/python3
+  python3-pybind11      # the Python module: bindings
+  python3-numpy         # the Python module: arrays in and out
+  python3-pandas        # the Python module: clusterlab.read() returns DataFrames
+  python3-pytest        # tests of the Python module
 )
 
 missing=()
