@@ -14,6 +14,9 @@ option(CLUSTERLAB_BUILD_SCENE_TESTS
 option(CLUSTERLAB_BUILD_PYTHON
        "With the harness, build the Python module clusterlab (python/) when python3-dev and python3-pybind11 are found"
        ${PROJECT_IS_TOP_LEVEL})
+# OFF: a command without OpenImageIO (and its ~250 shared libraries) for
+# compute nodes that lack it; it runs with --no-images only (base/build_features.hpp).
+option(CLUSTERLAB_IMAGES "The clusterlab command writes images (needs OpenImageIO)" ON)
 option(NVCLUSTER_BUILDER_SHARED "Build clusterlib as a shared library" OFF)
 option(CLUSTERLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CLUSTERLAB_TSAN "Build with ThreadSanitizer" OFF)

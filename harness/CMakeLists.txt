@@ -74,8 +74,16 @@ if(CLUSTERLAB_BUILD_HARNESS)
   find_package(embree 3 REQUIRED)
   find_package(PkgConfig REQUIRED)
   # Debian 12's OpenImageIO CMake config is broken (missing OpenCV headers):
-  # pkg-config finds it instead.
-  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  # pkg-config finds it instead. Without it (CLUSTERLAB_IMAGES=OFF) the
+  # image functions throw and the command refuses to run without --no-images.
+  if(CLUSTERLAB_IMAGES)
+    pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+    set(CLUSTERLAB_IMAGE_SOURCES src/report/images.cpp)
+    set(CLUSTERLAB_IMAGE_LIBRARIES PkgConfig::OIIO)
+  else()
+    set(CLUSTERLAB_IMAGE_SOURCES src/report/images_unavailable.cpp)
+    set(CLUSTERLAB_IMAGE_LIBRARIES)
+  endif()
   find_package(nlohmann_json REQUIRED)
   find_package(CLI11 REQUIRED)
   find_library(MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
@@ -108,18 +116,19 @@ if(CLUSTERLAB_BUILD_HARNESS)
     # run/: the run command's work
     src/run/run.cpp
     # report/: what a run writes and reads back
-    src/report/run_report.cpp src/report/pictures.cpp src/report/images.cpp src/report/replay.cpp src/report/plots.cpp
+    src/report/run_report.cpp src/report/pictures.cpp ${CLUSTERLAB_IMAGE_SOURCES} src/report/replay.cpp src/report/plots.cpp
     # sweep/, tune/, compare/: the commands' work, without the command line
     src/sweep/sweep.cpp src/sweep/calibrate.cpp src/sweep/sweep_grid.cpp
     src/sweep/sweep_sheet.cpp src/sweep/sweep_summary.cpp src/sweep/merge.cpp
     src/tune/tune.cpp src/tune/tune_objective.cpp src/tune/verification.cpp src/tune/tune_report.cpp
     src/compare/compare.cpp src/compare/compare_report.cpp)
   add_library(clusterlab_harness STATIC ${CLUSTERLAB_HARNESS_SOURCES})
-  target_link_libraries(clusterlab_harness PUBLIC clusterlab_records clusterlab_scene embree PkgConfig::OIIO nlohmann_json::nlohmann_json
+  target_link_libraries(clusterlab_harness PUBLIC clusterlab_records clusterlab_scene embree ${CLUSTERLAB_IMAGE_LIBRARIES} nlohmann_json::nlohmann_json
                                                   ${MESHOPTIMIZER_LIBRARY} TBB::tbb)
   target_include_directories(clusterlab_harness PRIVATE ${PROJECT_SOURCE_DIR}/common
                                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
   add_dependencies(clusterlab_harness clusterlab_build_identity)
+  target_compile_definitions(clusterlab_harness PUBLIC CLUSTERLAB_IMAGES=$<BOOL:${CLUSTERLAB_IMAGES}>)
   clusterlab_set_warnings(clusterlab_harness)
   # plot_sweep.py is found in the source tree when no copy sits next to the executable.
   set_source_files_properties(src/report/plots.cpp PROPERTIES COMPILE_DEFINITIONS CLUSTERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #                                    test that needs no sanitizer build
 #                                    (ctest -j2): the answer a contributor waits for
 #   bash scripts/run-tests.sh --all  that, then the library alone and its tests,
+#                                    the build without OpenImageIO and its tests,
 #                                    the ASan+UBSan build and every test, and the
 #                                    ThreadSanitizer build with the parallel tests
 #                                    (what CI runs, .ci/run)
@@ -28,7 +29,10 @@ ctest --test-dir build/release --output-on-failure --timeout 900 -j"$jobs"
 echo "== clusterlib alone (no harness dependencies) and its tests"
 bash scripts/build.sh library
 ctest --test-dir build/library --output-on-failure --timeout 900 -j"$jobs"
-echo "== ASan+UBSan build and every test (library, scenes, harness, the command)"
+echo "== without OpenImageIO: the --no-images-only command and its tests"
+bash scripts/build.sh noimages
+ctest --test-dir build/noimages --output-on-failure --timeout 900 -j"$jobs"
+echo "== ASan+UBSan build and every test (library, scenes, harness, the command, the Python module)"
 bash scripts/build.sh sanitize
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure --timeout 1800 -j"$jobs"

@@ -1,5 +1,12 @@
 find_package(GTest REQUIRED)
-add_executable(harness_tests test_structures.cpp test_images.cpp test_timing_protocol.cpp test_traversal_cost.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp
+# The build without OpenImageIO runs the command with --no-images only: the
+# tests that need its images are left out of it (they run in the others),
+# and the small run passes the flag.
+set(CLUSTERLAB_TEST_NO_IMAGES)
+if(NOT CLUSTERLAB_IMAGES)
+  set(CLUSTERLAB_TEST_NO_IMAGES --no-images)
+endif()
+add_executable(harness_tests test_structures.cpp $<$<BOOL:${CLUSTERLAB_IMAGES}>:test_images.cpp> test_timing_protocol.cpp test_traversal_cost.cpp test_clu.cpp test_run.cpp test_metrics.cpp test_views.cpp test_replay.cpp
                              test_pierce.cpp test_traceable.cpp test_compare.cpp test_results.cpp test_checks.cpp
                              test_sweep.cpp test_tune.cpp test_files.cpp)
 target_link_libraries(harness_tests PRIVATE clusterlab_harness GTest::gtest_main)
@@ -10,7 +17,8 @@ gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # The command itself: --help, a small run, and clear errors for a bad scene and a bad value.
 add_test(NAME harness.help COMMAND clusterlab --help)
-add_test(NAME harness.run_small COMMAND clusterlab run --triangles 20000 --width 64 --height 48 --out ${CMAKE_CURRENT_BINARY_DIR}/run_small)
+add_test(NAME harness.run_small COMMAND clusterlab run --triangles 20000 --width 64 --height 48 ${CLUSTERLAB_TEST_NO_IMAGES}
+                                         --out ${CMAKE_CURRENT_BINARY_DIR}/run_small)
 add_test(NAME harness.bad_scene COMMAND clusterlab run --scene no-such-file.glb --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad)
 set_tests_properties(harness.bad_scene PROPERTIES WILL_FAIL TRUE)
 # A value out of range is refused by validateOptions, before any work.
@@ -49,8 +57,10 @@ assert forward[2] < -0.999 * sum(f * f for f in forward) ** 0.5, forward
 # deliberately worse clustering, and passes with the shared scenes absent.
 add_test(NAME gate.catches_worse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_catches_worse.sh
                                          $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/gate_worse)
-add_test(NAME gate.without_shared_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_without_shared.sh
-                                                 ${CMAKE_CURRENT_BINARY_DIR}/gate_no_shared $<TARGET_FILE:clusterlab>)
+if(CLUSTERLAB_IMAGES)  # writes images
+  add_test(NAME gate.without_shared_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_without_shared.sh
+                                                   ${CMAKE_CURRENT_BINARY_DIR}/gate_no_shared $<TARGET_FILE:clusterlab>)
+endif()
 # Ctrl-C and SIGTERM stop a run cleanly: exit 130 or 143, one line, nothing left behind.
 add_test(NAME harness.interrupt_int COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_run.sh $<TARGET_FILE:clusterlab>
                                             ${CMAKE_CURRENT_BINARY_DIR}/interrupt_int INT 130)
@@ -67,16 +77,20 @@ set_tests_properties(harness.memory_estimate PROPERTIES PASS_REGULAR_EXPRESSION 
 # clusterlab sweep: shards through GNU parallel merged equal the unsharded sweep, merge refuses bad
 # shard sets; a killed or interrupted sweep resumed equals an uninterrupted one; a bad grid point is
 # refused before any work.
-add_test(NAME sweep.shards_parallel_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh
-                                                  $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_shards)
+if(CLUSTERLAB_IMAGES)  # writes images
+  add_test(NAME sweep.shards_parallel_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh
+                                                    $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/sweep_shards)
+endif()
 add_test(NAME sweep.clusters_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_clusters.sh $<TARGET_FILE:clusterlab>
          ${CMAKE_CURRENT_BINARY_DIR}/sweep_clusters)
 add_test(NAME sweep.kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:clusterlab>
                                             ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume)
 # A full disk (a small tmpfs; needs root and mount, else skipped): run, sweep and tune exit 1, leaving nothing complete.
-add_test(NAME harness.disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:clusterlab>
-                                        ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
-set_tests_properties(harness.disk_full PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+if(CLUSTERLAB_IMAGES)  # writes images
+  add_test(NAME harness.disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:clusterlab>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
+  set_tests_properties(harness.disk_full PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
 # cmake --install into a temporary prefix: the installed command's --version and run.json name HEAD; the
 # build-time identity header follows new commits and edits.
 add_test(NAME harness.install_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_identity.sh ${CMAKE_BINARY_DIR}
@@ -97,10 +111,12 @@ set_tests_properties(sweep.bad_grid_point_reason PROPERTIES PASS_REGULAR_EXPRESS
 
 # Every built-in scene and every shared scene present, small (in the sanitizer
 # build: the command under ASan+UBSan, scripts/build.sh sanitize).
-add_test(NAME harness.every_scene_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/every_scene_small.sh
-                                                $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/every_scene
-                                                ${PROJECT_SOURCE_DIR}/../shared/scenes)
-set_tests_properties(harness.every_scene_small PROPERTIES TIMEOUT 1200)
+if(CLUSTERLAB_IMAGES)  # writes images
+  add_test(NAME harness.every_scene_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/every_scene_small.sh
+                                                  $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/every_scene
+                                                  ${PROJECT_SOURCE_DIR}/../shared/scenes)
+  set_tests_properties(harness.every_scene_small PROPERTIES TIMEOUT 1200)
+endif()
 # The catalogue of bad inputs (scripts/hostile-inputs.sh): each is refused with
 # its exit code and one line, none ends by a signal.
 add_test(NAME harness.hostile_inputs COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/hostile-inputs.sh
@@ -158,3 +174,22 @@ for key in ('cluster_count', 'pierced_per_primary_ray', 'pierced_per_ao_ray', 'c
 assert m[1]['config']['clusters_hash'].startswith('fnv1a64:'), m[1]['config']
 " "$out/run/run.json" || exit 1
   ]=] $<TARGET_FILE:clusterlab> ${PROJECT_SOURCE_DIR}/doc/clu-format.md ${CMAKE_CURRENT_BINARY_DIR})
+
+# The build without OpenImageIO (scripts/build.sh noimages): a run that asks for images is refused
+# with the reason before any work, nothing written; with --no-images it runs; --version says so; the
+# command links no OpenImageIO.
+if(NOT CLUSTERLAB_IMAGES)
+  add_test(NAME harness.images_not_built COMMAND bash -c [=[
+    out=$1/run_noimages; rm -rf "$out" "$out-refused"
+    err=$("$0" run --triangles 2000 --width 16 --height 12 --out "$out-refused" 2>&1)
+    [ $? -eq 1 ] && [[ $err == *"built without OpenImageIO"*"pass --no-images"* ]] && [ ! -e "$out-refused" ] \
+      || { echo "refusal: $err"; exit 1; }
+    err=$("$0" sweep --triangles 2000 --width 16 --height 12 --underfill 0,1 --out "$out-refused" 2>&1)
+    [ $? -eq 1 ] && [[ $err == *"built without OpenImageIO"* ]] && [ ! -e "$out-refused" ] \
+      || { echo "sweep refusal: $err"; exit 1; }
+    "$0" run --triangles 2000 --width 16 --height 12 --no-images --out "$out" > /dev/null || exit 1
+    [ -s "$out/run.json" ] && [ -s "$out/clusterlib_clusters.csv" ] && ! ls "$out"/*.png 2> /dev/null || exit 1
+    "$0" --version | grep -q "without OpenImageIO" || { echo "--version does not say so"; exit 1; }
+    ! ldd "$0" | grep -i openimageio
+    ]=] $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
+endif()

@@ -98,7 +98,8 @@ TEST(MemoryEstimate, GrowsWithTrianglesPixelsAndSamples)
 
 TEST(MemoryEstimate, RefusesWhatCannotFitUnlessTold)
 {
-  RunOptions     o;  // 1024x768, 8 AO samples, 1 view
+  RunOptions o;              // 1024x768, 8 AO samples, 1 view
+  o.images          = true;  // with the pictures, in every build
   const uint64_t gb = 1'000'000'000;
   EXPECT_NO_THROW(checkMemoryEstimate(1'000'000, o, 4 * gb));
   EXPECT_NO_THROW(checkMemoryEstimate(100'000'000, o, 0));  // memory unknown: no check

@@ -1,4 +1,5 @@
 // A run end to end through runClusterlab, and its clear errors.
+#include "base/build_features.hpp"
 #include "cluster/clu_file.hpp"
 #include "cluster/methods.hpp"
 #include "compare/compare.hpp"
@@ -68,35 +69,38 @@ TEST(EndToEnd, RunWritesEveryDocumentedField)
   EXPECT_GT(run["methods"][0]["cluster_count"].get<int>(), 0);
   EXPECT_GT(run["methods"][0]["visits_per_primary_ray"].get<double>(), 0.0);
   EXPECT_GT(run["methods"][0]["pierced_per_primary_ray"].get<double>(), 0.0);
-  EXPECT_EQ(run["images"]["clusterlib"]["pierced"], "clusterlib_pierced.png");
-  EXPECT_TRUE(fs::exists(fs::path(o.out) / "clusterlib_pierced.exr"));
-  for(const char* image : {"ao.png", "clusterlib_clusters.png", "clusterlib_visits.png", "clusterlib_pierced.png",
-                           "clusterlib_time.png", "comparison.png"})
+  if(kImagesBuilt)  // a build without OpenImageIO writes none (harness.images_not_built)
   {
-    uint32_t w = 0, h = 0;
-    bool     varies = false;
-    ASSERT_TRUE(readImageInfo((fs::path(o.out) / image).string(), w, h, varies)) << image;
-    EXPECT_TRUE(varies) << image << " is constant";
-    if(std::string(image) != "comparison.png")  // each picture: the trace's size in its title and bar frame
+    EXPECT_EQ(run["images"]["clusterlib"]["pierced"], "clusterlib_pierced.png");
+    EXPECT_TRUE(fs::exists(fs::path(o.out) / "clusterlib_pierced.exr"));
+    for(const char* image : {"ao.png", "clusterlib_clusters.png", "clusterlib_visits.png", "clusterlib_pierced.png",
+                             "clusterlib_time.png", "comparison.png"})
     {
-      EXPECT_EQ(w, 120u) << image;
-      EXPECT_EQ(h, framedHeight(90u)) << image;
-      EXPECT_GT(framedHeight(90u), 90u);
+      uint32_t w = 0, h = 0;
+      bool     varies = false;
+      ASSERT_TRUE(readImageInfo((fs::path(o.out) / image).string(), w, h, varies)) << image;
+      EXPECT_TRUE(varies) << image << " is constant";
+      if(std::string(image) != "comparison.png")  // each picture: the trace's size in its title and bar frame
+      {
+        EXPECT_EQ(w, 120u) << image;
+        EXPECT_EQ(h, framedHeight(90u)) << image;
+        EXPECT_GT(framedHeight(90u), 90u);
+      }
     }
-  }
-  // One sheet per view, each with six columns of 120-pixel cells after the
-  // 240-pixel row labels: clusters, visits and pierced of primary and of AO
-  // rays, trace time.
-  const std::vector<std::string> sheets{"comparison.png", "comparison-view2.png", "comparison-view3.png"};
-  EXPECT_EQ(run["images"]["comparisons"], sheets);
-  EXPECT_EQ(run["images"]["comparison"], "comparison.png");
-  for(const std::string& sheet : sheets)
-  {
-    uint32_t w = 0, h = 0;
-    bool     varies = false;
-    ASSERT_TRUE(readImageInfo((fs::path(o.out) / sheet).string(), w, h, varies)) << sheet;
-    EXPECT_TRUE(varies) << sheet;
-    EXPECT_EQ(w, 240u + 6u * (120u + 6u)) << sheet;
+    // One sheet per view, each with six columns of 120-pixel cells after the
+    // 240-pixel row labels: clusters, visits and pierced of primary and of AO
+    // rays, trace time.
+    const std::vector<std::string> sheets{"comparison.png", "comparison-view2.png", "comparison-view3.png"};
+    EXPECT_EQ(run["images"]["comparisons"], sheets);
+    EXPECT_EQ(run["images"]["comparison"], "comparison.png");
+    for(const std::string& sheet : sheets)
+    {
+      uint32_t w = 0, h = 0;
+      bool     varies = false;
+      ASSERT_TRUE(readImageInfo((fs::path(o.out) / sheet).string(), w, h, varies)) << sheet;
+      EXPECT_TRUE(varies) << sheet;
+      EXPECT_EQ(w, 240u + 6u * (120u + 6u)) << sheet;
+    }
   }
   EXPECT_TRUE(fs::exists(fs::path(o.exportClusters) / "clusterlib.clu"));
   // The exported clustering evaluates again through --clusters, with the same

@@ -1,6 +1,7 @@
 // clusterlab: measure what clusterings cost a ray tracer. The command line
 // only: it fills RunOptions; measure/options_check.cpp checks them and
 // run/run.cpp runs.
+#include "base/build_features.hpp"
 #include "base/metric_catalogue.hpp"
 #include "build_identity.hpp"
 #include "cli/compare_command.hpp"
@@ -29,7 +30,8 @@ int main(int argc, char** argv)
   app.set_help_all_flag("--help-all", "Help for every subcommand");
   // Taken when the binary was built (a generated header), as run.json records it.
   app.set_version_flag("--version", std::string("clusterlab ") + build::kVersion + ", commit " + build::kCommit +
-                                        (build::kDirty ? " (tracked files modified)" : " (clean tree)"));
+                                        (build::kDirty ? " (tracked files modified)" : " (clean tree)") +
+                                        (kImagesBuilt ? "" : ", without OpenImageIO (--no-images only)"));
 
   RunOptions options;
   RunText    text;

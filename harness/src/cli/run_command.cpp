@@ -1,5 +1,6 @@
 #include "cli/run_command.hpp"
 
+#include "base/build_features.hpp"
 #include "base/cpu_pin.hpp"
 #include "cli/terminal.hpp"
 
@@ -186,7 +187,12 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
                      run ? "Results folder (default: results/runs/SCENE-TIME); if it exists, empty or a previous "
                            "results folder, which is replaced"
                          : "The sweep's folder (required): absent or empty, or with --resume a sweep of the same grid");
-  command.add_flag("!--no-images", options.images, "Skip the images");
+  // The command writes images unless told not to, in every build: one
+  // without OpenImageIO refuses to run without --no-images, and says why.
+  options.images = true;
+  command.add_flag("!--no-images", options.images,
+                   kImagesBuilt ? "Skip the images"
+                                : "Skip the images; required: this build has no OpenImageIO (CLUSTERLAB_IMAGES=OFF)");
   if(run)
     command.add_option("--replay", text.replay,
                        "Rerun what this run.json recorded (scene, methods, knobs, cameras, rays, threads); only --out, "

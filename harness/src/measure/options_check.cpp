@@ -1,5 +1,6 @@
 #include "measure/options_check.hpp"
 
+#include "base/build_features.hpp"
 #include "cluster/clu_file.hpp"
 #include "scene/scene_lookup.hpp"
 
@@ -219,6 +220,9 @@ CheckedOptions validateOptions(const RunOptions& options)
   checkExportFolder(options.exportClusters);
   if(isBuiltinScene(options.scene))
     checkMemoryEstimate(options.triangles, options, physicalMemoryBytes());
+  // Last: every other mistake in the options is worth fixing first.
+  if(options.images && !kImagesBuilt)
+    throw std::runtime_error(kImagesNotBuilt);
   return checked;
 }
 

@@ -3,6 +3,7 @@
 // in and the constants of the memory estimate.
 #pragma once
 
+#include "base/build_features.hpp"
 #include "cluster/methods.hpp"
 #include "scene/mesh.hpp"
 #include "trace/traceable_scene.hpp"
@@ -44,8 +45,10 @@ struct RunOptions
   UpAxis              up = UpAxis::y;      // --up: the scene's up axis for the automatic views
   std::string         embreeConfig;        // appended to Embree's device configuration
   std::string         out;                 // results folder; default results/runs/SCENE-TIME
-  bool                images               = true;
-  bool                ignoreMemoryEstimate = false;  // run even when the estimate exceeds the memory
+  // A run's images; off by default in a build without OpenImageIO, whose
+  // command line asks for them unless --no-images (validateOptions refuses).
+  bool images               = kImagesBuilt;
+  bool ignoreMemoryEstimate = false;  // run even when the estimate exceeds the memory
   // Whether --method and --triangles were given (the command line sets
   // them): --method with --clusters is refused, --triangles with a glTF
   // scene is warned about.
