@@ -3,6 +3,12 @@
 # BUILD/python/clusterlab/, so that PYTHONPATH=BUILD/python imports it.
 # Built for /usr/bin/python3 when it exists (Debian's, the interpreter with
 # numpy and pandas); -DPython3_EXECUTABLE=... picks another.
+# Under ThreadSanitizer the interpreter would have to load the TSan runtime
+# first, and its uninstrumented threads would drown the reports: not built.
+if(CLUSTERLAB_TSAN)
+  message(STATUS "clusterlab: the Python module is not built under ThreadSanitizer")
+  return()
+endif()
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
@@ -34,9 +40,20 @@ endforeach()
 if(CLUSTERLAB_BUILD_TESTS)
   # pytest over tests/, with the module from the build folder and the
   # command (for the .clu and results comparisons) from harness/.
+  set(CLUSTERLAB_PYTHON_TEST_ENVIRONMENT
+      "PYTHONPATH=${CLUSTERLAB_PYTHON_DIR};CLUSTERLAB=$<TARGET_FILE:clusterlab>;CLUSTERLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(CLUSTERLAB_SANITIZE)
+    # The interpreter is not instrumented: the ASan and UBSan runtimes are
+    # preloaded so the module can load, and leak detection is off (the
+    # interpreter's own allocations at exit are not leaks of ours).
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE CLUSTERLAB_ASAN_RUNTIME
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE CLUSTERLAB_UBSAN_RUNTIME
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND CLUSTERLAB_PYTHON_TEST_ENVIRONMENT "LD_PRELOAD=${CLUSTERLAB_ASAN_RUNTIME}:${CLUSTERLAB_UBSAN_RUNTIME}"
+         "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   add_test(NAME python.module
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python.module PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CLUSTERLAB_PYTHON_DIR};CLUSTERLAB=$<TARGET_FILE:clusterlab>;CLUSTERLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    TIMEOUT 600)
+  set_tests_properties(python.module PROPERTIES ENVIRONMENT "${CLUSTERLAB_PYTHON_TEST_ENVIRONMENT}" TIMEOUT 900)
 endif()
