@@ -71,7 +71,8 @@ private:
   void             processNode(Node node);
   Split            findBestSplit(const Node& node);
   Split            sweep(const Node& node, bool relaxed);
-  std::vector<SweepRun> sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed);
+  std::vector<SweepRun> sweepRuns(const Node& node, bool parallel, float costUnderfill, float maxAbsCoordinate,
+                                  Split& seed);
   Aabb                  unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
   void                  applySplit(const Node& node, uint32_t axis, uint32_t position);
   void                  markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint32_t position);
@@ -319,7 +320,8 @@ Aabb Bisection::unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end)
 // The runs of a node's sweep: every position of every axis for a small node;
 // for a larger one, the positions its plan (sweep_plan.hpp) could not rule out,
 // and the plan's seed, the cheapest block boundary.
-std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, float costUnderfill, Split& seed)
+std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, float costUnderfill, float maxAbsCoordinate,
+                                           Split& seed)
 {
   const uint32_t n = node.count;
   NVCLUSTER_ASSERT(n >= 2);  // complete nodes are never split
@@ -354,15 +356,16 @@ std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, floa
   const SweepPlanInput input{.boxes     = m_boxes.data(),
                              .lists     = {m_lists[0] + node.begin, m_lists[1] + node.begin, m_lists[2] + node.begin},
                              .nodeCount = n,
-                             .firstBlockSize = firstBlockSize,
-                             .storedBlocks   = stored,
-                             .validBegin     = validBegin,
-                             .validEnd       = validEnd,
-                             .nodeHalfArea   = halfArea(node.box),
-                             .underfill      = m_underfill.data() + node.begin,
-                             .costUnderfill  = costUnderfill,
-                             .costOverlap    = m_config.costOverlap,
-                             .extra          = {extraCosts ? m_connectionCosts.costs(0, node) : nullptr,
+                             .firstBlockSize   = firstBlockSize,
+                             .storedBlocks     = stored,
+                             .validBegin       = validBegin,
+                             .validEnd         = validEnd,
+                             .nodeHalfArea     = halfArea(node.box),
+                             .maxAbsCoordinate = maxAbsCoordinate,
+                             .underfill        = m_underfill.data() + node.begin,
+                             .costUnderfill    = costUnderfill,
+                             .costOverlap      = m_config.costOverlap,
+                             .extra            = {extraCosts ? m_connectionCosts.costs(0, node) : nullptr,
                                        extraCosts ? m_connectionCosts.costs(1, node) : nullptr,
                                        extraCosts ? m_connectionCosts.costs(2, node) : nullptr}};
   SweepPlan            plan = planSweep(parallel, input);
@@ -389,14 +392,14 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   const bool extraCosts = m_connectionCosts.addsCosts();
   if(extraCosts)
     m_connectionCosts.compute(parallel, node, m_lists);
-  const float           costUnderfill = m_connectionCosts.replacesItemUnderfill() ? 0.0f : m_config.costUnderfill;
-  Split                 seed;
-  std::vector<SweepRun> runs = sweepRuns(node, parallel, costUnderfill, seed);
-
+  const float costUnderfill    = m_connectionCosts.replacesItemUnderfill() ? 0.0f : m_config.costUnderfill;
   const float nodeHalfArea     = halfArea(node.box);
   float       maxAbsCoordinate = 0.0f;
   for(int a = 0; a < 3; ++a)
     maxAbsCoordinate = std::max({maxAbsCoordinate, std::fabs(node.box.lo[a]), std::fabs(node.box.hi[a])});
+  Split                 seed;
+  std::vector<SweepRun> runs = sweepRuns(node, parallel, costUnderfill, maxAbsCoordinate, seed);
+
   auto sweepOne = [&](const SweepRun& run, float bound) {
     const SweepInput  input{.boxes            = m_boxes.data(),
                             .items            = m_lists[run.axis] + node.begin + run.begin,

@@ -136,8 +136,24 @@ std::vector<uint32_t> blockMinUnderfill(const SweepPlanInput& in, uint32_t block
 // minUnderfill its smallest underfill). For i in [a, b) the left box contains
 // the boxes [0, a) and the right box those [b - 1, n) and so [b, n); float
 // rounding is monotone, so with non-negative cost weights each term is at
-// least its value for those boxes and counts, the overlap term at least 0,
-// and the extra costs at least their minimum over the block.
+// least its value for those boxes and counts, added in the cost's order, and
+// the extra costs at least their minimum over the block.
+//
+// The overlap term is at least that of the overlap of those two boxes, which
+// holds in the overlap of the children at every position of the block:
+//
+//     0        a             b         n
+//     |[0, a)  |  block k    |[b, n)   |      L(i) contains [0, a)
+//     |<------ L(i) ------>| |          |      R(i) contains [b, n)
+//                          |<-- R(i) ->|      L(i) and R(i) overlap in at least
+//                                             [0, a) and [b, n)'s overlap
+//
+// The sweep measures an overlap extent as (lo + d) - lo, which can round
+// below d by a few ulps of the coordinates, so the bound's extents take off
+// 8 ulps of the node's largest coordinate, as the sweep's own block bound
+// does (split_sweep.cpp). At high overlap costs this prunes the middle of
+// a node whose best cut peels a small piece off one end, where a bound
+// without it let every block through.
 float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t axis, uint32_t k, uint32_t minUnderfill)
 {
   const uint32_t n = in.nodeCount, a = planBlockStart(k, in.firstBlockSize);
@@ -146,6 +162,21 @@ float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t ax
   const float    right = end == n ? 0.0f : halfArea(b.suffix[axis][k + 1]) * float(n - (end - 1));
   float          bound = left + right;
   bound += in.nodeHalfArea * float(minUnderfill) * in.costUnderfill;
+  if(in.costOverlap > 0.0f && a > 0 && end < n)
+  {
+    const Aabb& before = b.prefix[axis][k];
+    const Aabb& after  = b.suffix[axis][k + 1];
+    const float slack  = 8.0f * std::numeric_limits<float>::epsilon() * in.maxAbsCoordinate;
+    float       extent[3];
+    for(int j = 0; j < 3; ++j)
+    {
+      const float lo    = std::max(before.lo[j], after.lo[j]);
+      const float hiMin = std::min(before.hi[j], after.hi[j]);
+      extent[j]         = std::max((hiMin - lo) - slack, 0.0f);
+    }
+    const float overlapHalfArea = extent[0] * (extent[1] + extent[2]) + extent[1] * extent[2];
+    bound += overlapHalfArea * float(n) * in.costOverlap;
+  }
   if(in.extra[axis])
     bound += *std::min_element(in.extra[axis] + std::max(a, 1u), in.extra[axis] + end);
   return bound;

@@ -75,7 +75,8 @@ struct SweepPlanInput
   std::array<uint32_t, 3>     validBegin;
   std::array<uint32_t, 3>     validEnd;
   float                       nodeHalfArea;
-  const int32_t*              underfill;  // per position; see kNotAdmissible
+  float                       maxAbsCoordinate;  // of the node's box: the overlap bound's rounding slack
+  const int32_t*              underfill;         // per position; see kNotAdmissible
   float                       costUnderfill;
   float                       costOverlap;
   std::array<const float*, 3> extra;  // per-position costs added last, per axis, or null

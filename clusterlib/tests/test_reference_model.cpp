@@ -170,6 +170,39 @@ TEST(ReferenceModel, PlannedSweepsKeepTheFirstOfEqualCosts)
   }
 }
 
+TEST(ReferenceModel, PlannedSweepsAtHighOverlapCosts)
+{
+  // A high overlap cost makes the best cut of a large node peel a small piece
+  // off one end; the plan then prunes the middle blocks with a lower bound of
+  // their overlap term (sweep_plan.cpp), which must never drop the cheapest
+  // position. Far from the origin the bound's rounding slack matters: the
+  // same boxes shifted by 10^4 and 10^6 must give the unpruned model's result.
+  Items          clustered;
+  const uint32_t columns = 12;
+  for(uint32_t i = 0; i < 12000; ++i)
+  {
+    // Thin rods in columns: the boxes of most cuts overlap.
+    const float x = float(i % columns) * 3.0f, z = float(i / columns) * 0.05f;
+    clustered.add(box({x, 0.0f, z}, {x + 0.5f, 8.0f + float(i % 7), z + 0.5f}));
+  }
+  for(const float shift : {0.0f, 1e4f, 1e6f})
+  {
+    Items shifted;
+    for(nvcluster_AABB b : clustered.boxes)
+    {
+      for(int k = 0; k < 3; ++k)
+        b.bboxMin[k] += shift, b.bboxMax[k] += shift;
+      shifted.add(b);
+    }
+    SCOPED_TRACE("shift " + std::to_string(shift));
+    for(const nvcluster_Config& config :
+        {makeConfig(32, 128, 0.015f, 1.75f), makeConfig(32, 128, 0.0f, 1.0f), makeConfig(16, 64, 1.0f, 1.75f)})
+      expectSameAsNaive(shifted, config);
+  }
+  expectSameAsNaive(randomBoxes(20000, 51, 2.0f), makeConfig(32, 128, 0.015f, 1.75f));
+  expectSameAsNaive(gridMesh(120, 110).items(), makeConfig(32, 128, 0.0f, 1.75f));
+}
+
 TEST(ReferenceModel, NegativeCostWeightsDisablePruningOnly)
 {
   // The C API refuses negative weights (NVCLUSTER_ERROR_INVALID_COST), but the
