@@ -163,23 +163,28 @@ template <class Work> Clustering runReleased(int64_t threads, const Work& work)
   return clustering;
 }
 
-// A vector handed to numpy: the array owns it through a capsule.
-template <class T> py::array_t<T> toNumpy(std::vector<T>&& values, std::vector<py::ssize_t> shape)
+// A vector handed to numpy without a copy: the array owns it through a
+// capsule. Element is Scalar or a plain row of Scalars (std::array<float, 3>,
+// nvcluster_Range), laid out as `columns` Scalars; the array's shape is
+// (rows, columns), or (rows,) for one column.
+template <class Scalar, class Element> py::array_t<Scalar> toNumpy(std::vector<Element>&& values)
 {
-  auto*             owned = new std::vector<T>(std::move(values));
-  const py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
-  return py::array_t<T>(shape, owned->data(), owner);
+  static_assert(sizeof(Element) % sizeof(Scalar) == 0 && alignof(Element) == alignof(Scalar));
+  constexpr py::ssize_t columns = sizeof(Element) / sizeof(Scalar);
+  auto*                 owned   = new std::vector<Element>(std::move(values));
+  const py::capsule     owner(owned, [](void* p) { delete static_cast<std::vector<Element>*>(p); });
+  const py::ssize_t     rows = py::ssize_t(owned->size());
+  const auto*           data = reinterpret_cast<const Scalar*>(owned->data());
+  if constexpr(columns == 1)
+    return py::array_t<Scalar>({rows}, data, owner);
+  else
+    return py::array_t<Scalar>({rows, columns}, data, owner);
 }
 
 py::tuple toArrays(Clustering&& clustering)
 {
-  std::vector<uint32_t> ranges;
-  ranges.reserve(clustering.ranges.size() * 2);
-  for(const nvcluster_Range& r : clustering.ranges)
-    ranges.insert(ranges.end(), {r.offset, r.count});
-  const py::ssize_t clusters = py::ssize_t(clustering.ranges.size());
-  const py::ssize_t items    = py::ssize_t(clustering.items.size());
-  return py::make_tuple(toNumpy(std::move(ranges), {clusters, 2}), toNumpy(std::move(clustering.items), {items}));
+  return py::make_tuple(toNumpy<uint32_t>(std::move(clustering.ranges)),
+                        toNumpy<uint32_t>(std::move(clustering.items)));
 }
 
 py::tuple clusterTrianglesPy(const py::object& positionsArgument, const py::object& trianglesArgument, int64_t minSize,
@@ -236,18 +241,8 @@ py::tuple loadScenePy(const std::string& scene, int64_t triangles)
     py::gil_scoped_release released;
     loaded = loadScene(scene, budget);
   }
-  std::vector<float>    positions;
-  std::vector<uint32_t> indices;
-  positions.reserve(loaded.mesh.positions.size() * 3);
-  for(const Vec3& p : loaded.mesh.positions)
-    positions.insert(positions.end(), p.begin(), p.end());
-  indices.reserve(loaded.mesh.triangles.size() * 3);
-  for(const Tri& t : loaded.mesh.triangles)
-    indices.insert(indices.end(), t.begin(), t.end());
-  const py::ssize_t vertices = py::ssize_t(loaded.mesh.positions.size());
-  const py::ssize_t tris     = py::ssize_t(loaded.mesh.triangles.size());
-  return py::make_tuple(toNumpy(std::move(positions), {vertices, 3}), toNumpy(std::move(indices), {tris, 3}),
-                        loaded.name);
+  return py::make_tuple(toNumpy<float>(std::move(loaded.mesh.positions)),
+                        toNumpy<uint32_t>(std::move(loaded.mesh.triangles)), loaded.name);
 }
 
 }  // namespace

@@ -145,6 +145,7 @@ ClusterMetrics clusterMetrics(const TriangleMesh& mesh, const ClusterItems& item
     for(uint32_t k = r.offset; k < r.offset + r.count; ++k)
       own.push_back(items.boxes[clustering.items[k]]);
     const uint32_t unique = uniqueVertexCount(indices, r, clustering.items, vertices);
+    m.uniqueVertices.push_back(unique);
     m.meanUniqueVertices += unique;
     m.maxUniqueVertices = std::max(m.maxUniqueVertices, unique);
     if(m.sizeHistogram.size() <= r.count)

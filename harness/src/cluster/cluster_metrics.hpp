@@ -14,8 +14,9 @@ namespace clusterlab {
 
 struct ClusterMetrics
 {
-  ClusterStats          basic;          // count, fill, surface-area ratio
-  std::vector<uint32_t> sizeHistogram;  // sizeHistogram[s] = clusters of s triangles
+  ClusterStats          basic;           // count, fill, surface-area ratio
+  std::vector<uint32_t> sizeHistogram;   // sizeHistogram[s] = clusters of s triangles
+  std::vector<uint32_t> uniqueVertices;  // per cluster, in the clustering's order
   double                meanUniqueVertices = 0.0;
   uint32_t              maxUniqueVertices  = 0;
   double                overlapRatio       = 0.0;  // sum of pairwise box intersection areas / scene box area

@@ -1,7 +1,6 @@
 #include "cluster/cluster_table.hpp"
 
 #include "base/float_text.hpp"
-#include "cluster/cluster_metrics.hpp"
 #include "cluster/cluster_stats.hpp"
 
 #include <cinttypes>
@@ -9,40 +8,25 @@
 
 namespace clusterlab {
 
-std::vector<ClusterRow> clusterShapes(const TriangleMesh& mesh, const ClusterItems& items, const Clustering& clustering)
+std::string clusterTableCsv(const ClusterTable& table)
 {
-  const std::vector<nvcluster_AABB> boxes   = clusterBoxes(items, clustering);
-  const std::vector<uint32_t>       indices = flattenIndices(mesh);
-  std::vector<uint32_t>             scratch;
-  std::vector<ClusterRow>           rows(clustering.ranges.size());
-  for(size_t c = 0; c < rows.size(); ++c)
+  std::string             csv = "cluster,triangles,vertices,min_x,min_y,min_z,max_x,max_y,max_z,surface_area,"
+                                "primary_pierced,ao_pierced,primary_visits,ao_visits\n";
+  char                    line[160];
+  const ClusterRayCounts& rays = table.rays;
+  for(size_t c = 0; c < table.triangles.size(); ++c)
   {
-    rows[c].triangles   = clustering.ranges[c].count;
-    rows[c].vertices    = uniqueVertexCount(indices, clustering.ranges[c], clustering.items, scratch);
-    rows[c].box         = boxes[c];
-    rows[c].surfaceArea = 2.0 * boxHalfArea(boxes[c]);
-  }
-  return rows;
-}
-
-std::string clusterTableCsv(std::span<const ClusterRow> rows)
-{
-  std::string csv = "cluster,triangles,vertices,min_x,min_y,min_z,max_x,max_y,max_z,surface_area,"
-                    "primary_pierced,ao_pierced,primary_visits,ao_visits\n";
-  char        line[160];
-  for(size_t c = 0; c < rows.size(); ++c)
-  {
-    const ClusterRow& r = rows[c];
-    std::snprintf(line, sizeof(line), "%zu,%u,%u", c, r.triangles, r.vertices);
+    std::snprintf(line, sizeof(line), "%zu,%u,%u", c, table.triangles[c], table.vertices[c]);
     csv += line;
-    for(const float* corner : {r.box.bboxMin, r.box.bboxMax})
+    const nvcluster_AABB& box = table.boxes[c];
+    for(const float* corner : {box.bboxMin, box.bboxMax})
       for(int k = 0; k < 3; ++k)
       {
         csv += ',';
         csv += shortestFloatText(double(corner[k]));
       }
-    std::snprintf(line, sizeof(line), ",%.9g,%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 "\n", r.surfaceArea,
-                  r.primaryPierced, r.aoPierced, r.primaryVisits, r.aoVisits);
+    std::snprintf(line, sizeof(line), ",%.9g,%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 "\n", 2.0 * boxHalfArea(box),
+                  rays.primaryPierced[c], rays.aoPierced[c], rays.primaryVisits[c], rays.aoVisits[c]);
     csv += line;
   }
   return csv;

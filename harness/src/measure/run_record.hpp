@@ -132,7 +132,7 @@ struct MethodResult
   RayTotals                     twoLevel;  // the first repeat's (its mean AO); for flat the flat reference's
   TimedSamples                  timing;
   std::optional<ClusterFigures> clusters;      // none for flat
-  std::vector<ClusterRow>       clusterTable;  // per cluster (METHOD_clusters.csv); empty for flat
+  ClusterTable                  clusterTable;  // per cluster (METHOD_clusters.csv); empty for flat
   std::optional<MethodPictures> pictures;      // when the run makes pictures
 
   // The reported figures: the medians of the repeats; flat against itself

@@ -307,16 +307,13 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   figures.countingTop             = structures.countingStats();
   result.twoLevel                 = traces.totals;
   result.clusters                 = std::move(figures);
-  result.clusterTable             = clusterShapes(mesh, scene.items, structures.clustering());
-  for(size_t c = 0; c < result.clusterTable.size(); ++c)
-  {
-    ClusterRow& row    = result.clusterTable[c];
-    row.primaryPierced = traces.perCluster.primaryPierced[c];
-    row.aoPierced      = traces.perCluster.aoPierced[c];
-    row.primaryVisits  = traces.perCluster.primaryVisits[c];
-    row.aoVisits       = traces.perCluster.aoVisits[c];
-  }
-  result.pictures = std::move(traces.pictures);
+  result.pictures                 = std::move(traces.pictures);
+  ClusterTable& table             = result.clusterTable;
+  for(const nvcluster_Range& r : structures.clustering().ranges)
+    table.triangles.push_back(r.count);
+  table.vertices = result.clusters->metrics.uniqueVertices;
+  table.boxes    = boxes;
+  table.rays     = std::move(traces.perCluster);
   return result;
 }
 

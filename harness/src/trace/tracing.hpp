@@ -2,6 +2,7 @@
 // metrics and images are made from.
 #pragma once
 
+#include "cluster/cluster_table.hpp"
 #include "scene/mesh.hpp"
 #include "trace/trace_results.hpp"
 #include "trace/traversal_cost.hpp"
@@ -97,22 +98,6 @@ TracedView traceView(const TraceTarget& target, const Camera& camera, uint32_t v
 // The same into `out`, reusing its storage (no allocation when traced again).
 void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewIndex, const Bounds& bounds,
                const TraceSettings& settings, TracedView& out);
-
-// Per cluster, summed over every ray of a method's views: the boxes its
-// exact counts include (PiercedView's, attributed to the box pierced) and
-// the counting structure's visits, for primary and AO rays apart. Each
-// vector holds one entry per cluster; the sums over clusters are the sums
-// over pixels of PiercedView and VisitView. What METHOD_clusters.csv lists.
-struct ClusterRayCounts
-{
-  std::vector<uint64_t> primaryPierced, aoPierced, primaryVisits, aoVisits;
-
-  ClusterRayCounts() = default;
-  explicit ClusterRayCounts(size_t clusters)
-      : primaryPierced(clusters, 0), aoPierced(clusters, 0), primaryVisits(clusters, 0), aoVisits(clusters, 0)
-  {
-  }
-};
 
 // Cluster visits of every primary ray and the sum over each pixel's AO rays,
 // through the counting structure; also its primary hits, for the agreement
