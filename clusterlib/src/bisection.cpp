@@ -71,14 +71,14 @@ private:
   void             processNode(Node node);
   Split            findBestSplit(const Node& node);
   Split            sweep(const Node& node, bool relaxed);
-  std::vector<SweepRun> sweepRuns(const Node& node, bool parallel, float costUnderfill, float maxAbsCoordinate,
-                                  Split& seed);
-  Aabb                  unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
-  void                  applySplit(const Node& node, uint32_t axis, uint32_t position);
-  void                  markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint32_t position);
-  void                  emit(const Node& node) { m_emitted.local().push_back(node); }
-  bool                  isComplete(const Node& node, uint32_t axis);
-  bool                  isParallel(const Node& node) const { return m_parallel && node.count >= kParallelMinItems; }
+  std::vector<SweepRun>     sweepRuns(const Node& node, bool parallel, float costUnderfill, float maxAbsCoordinate,
+                                      Split& seed);
+  Aabb                      unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
+  std::array<MovedRange, 3> applySplit(const Node& node, uint32_t axis, uint32_t position);
+  void                      markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint32_t position);
+  void                      emit(const Node& node) { m_emitted.local().push_back(node); }
+  bool                      isComplete(const Node& node, uint32_t axis);
+  bool                      isParallel(const Node& node) const { return m_parallel && node.count >= kParallelMinItems; }
 
   bool                             m_parallel;
   BisectionConfig                  m_config;
@@ -248,14 +248,23 @@ void Bisection::processNode(Node node)
   bool complete = isComplete(node, 0);
   while(!complete)
   {
-    const Split split = findBestSplit(node);
-    applySplit(node, split.axis, split.position);
-    // Children of a planned node inherit its block unions along the cut axis.
-    const uint32_t parentAxis = node.count >= kPlanMinItems ? split.axis : kInvalid;
-    const uint32_t parentEnd  = node.begin + node.count;
-    Node           left{node.begin, split.position, node.segment, split.left, parentAxis, parentEnd};
-    Node           right{
-        node.begin + split.position, node.count - split.position, node.segment, split.right, parentAxis, parentEnd};
+    const Split                     split = findBestSplit(node);
+    const std::array<MovedRange, 3> moved = applySplit(node, split.axis, split.position);
+    const uint32_t                  end   = node.begin + node.count;
+    Node                            left{node.begin, split.position, node.segment, split.left};
+    Node right{node.begin + split.position, node.count - split.position, node.segment, split.right};
+    // Children of a planned node inherit its block unions where their lists
+    // kept the parent's order.
+    if(node.count >= kPlanMinItems)
+      for(uint32_t axis = 0; axis < 3; ++axis)
+      {
+        left.keptBegin[axis]  = node.begin;
+        left.keptEnd[axis]    = node.begin + moved[axis].begin;
+        right.keptBegin[axis] = node.begin + moved[axis].end;
+        right.keptEnd[axis]   = end;
+      }
+    if(node.count >= kPlanMinItems)
+      left.parentEnd = right.parentEnd = end;
     const bool leftIsSmaller = left.count < right.count;
     Node&      smaller       = leftIsSmaller ? left : right;
     node                     = leftIsSmaller ? right : left;
@@ -334,22 +343,30 @@ std::vector<SweepRun> Bisection::sweepRuns(const Node& node, bool parallel, floa
     return runs;
   }
   // Blocks are aligned in the whole list; the first one stored is the first
-  // that starts inside the node. Along the parent's cut axis every stored
-  // block is the parent's but the last when the node ends inside it (the cut).
+  // that starts inside the node. A stored block is the node's when it lies in
+  // the part of the list the node kept from its parent and ends where the
+  // parent's block ended: at a block boundary, or at the node's end when that
+  // is the parent's (the last block of a node that ends inside one, at a cut,
+  // is not).
   const uint32_t          firstBlockSize = kPlanBlock - node.begin % kPlanBlock;
   const uint32_t          blockCount     = planBlockCount(n, firstBlockSize);
   const uint32_t          end            = node.begin + n;
   const uint32_t          firstStored    = (node.begin + kPlanBlock - 1) / kPlanBlock;
+  const auto              blockBegin     = [&](uint32_t k) { return node.begin + planBlockStart(k, firstBlockSize); };
+  const auto              blockEnd       = [&](uint32_t k) { return std::min(end, blockBegin(k + 1)); };
   std::array<Aabb*, 3>    stored{};
   std::array<uint32_t, 3> validBegin{}, validEnd{};
   for(uint32_t axis = 0; axis < 3; ++axis)
   {
     stored[axis] = m_blockUnions[axis].data() + firstStored;
-    if(axis == node.parentAxis)
-    {
-      validBegin[axis] = firstBlockSize == kPlanBlock ? 0 : 1;
-      validEnd[axis]   = blockCount - (end % kPlanBlock != 0 && end != node.parentEnd ? 1 : 0);
-    }
+    uint32_t k   = 0;
+    while(k < blockCount && blockBegin(k) < node.keptBegin[axis])
+      ++k;
+    validBegin[axis] = k;
+    while(k < blockCount && blockEnd(k) <= node.keptEnd[axis] &&
+          (blockEnd(k) % kPlanBlock == 0 || end == node.parentEnd))
+      ++k;
+    validEnd[axis] = k;
   }
   const bool extraCosts = m_connectionCosts.addsCosts();
   // Designated: the adjacent float and count pairs cannot swap silently.
@@ -454,20 +471,33 @@ void Bisection::markSides(const uint32_t* list, uint32_t begin, uint32_t end, ui
     sides[list[k]] = k < position ? 1 : 0;
 }
 
-void Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
+// Cuts the node's list along `axis` before `position` and partitions the
+// other two; returns, per axis, the positions that moved (relative to the
+// node; none along `axis`).
+std::array<MovedRange, 3> Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
 {
   const uint32_t* list     = m_lists[axis] + node.begin;
   const bool      parallel = isParallel(node);
   forEachRange(parallel, node.count, kPartitionChunk,
                [&](ChunkRange chunk) { markSides(list, uint32_t(chunk.begin), uint32_t(chunk.end), position); });
+  std::array<MovedRange, 3> moved{};
   for(uint32_t other = 0; other < 3; ++other)
-    if(other != axis)
+  {
+    if(other == axis)
     {
-      [[maybe_unused]] const uint32_t left = stablePartition(parallel, {m_lists[other] + node.begin, node.count},
-                                                             m_sides.data(), {m_temp.data() + node.begin, node.count});
-      // The node's items are the same in every list: each has `position` left.
-      NVCLUSTER_ASSERT(left == position);
+      moved[other] = MovedRange{position, position};
+      continue;
     }
+    uint32_t* const                 items = m_lists[other] + node.begin;
+    const MovedRange                range = movedRange({items, node.count}, m_sides.data());
+    [[maybe_unused]] const uint32_t left =
+        stablePartition(parallel, {items + range.begin, range.end - range.begin}, m_sides.data(),
+                        {m_temp.data() + node.begin + range.begin, range.end - range.begin});
+    // The node's items are the same in every list: each has `position` left.
+    NVCLUSTER_ASSERT(range.begin + left == position);
+    moved[other] = range;
+  }
+  return moved;
 }
 
 }  // namespace

@@ -27,11 +27,15 @@ struct Node
   uint32_t count   = 0;
   uint32_t segment = 0;
   Aabb     box     = kEmptyAabb;  // union of the node's item boxes
-  // The axis the node's parent was cut on when the parent's sweep was planned
-  // (its block unions along that axis are stored, see sweep_plan.hpp), else
-  // kInvalid; and where the parent ended.
-  uint32_t parentAxis = std::numeric_limits<uint32_t>::max();
-  uint32_t parentEnd  = 0;
+  // When the node's parent was planned (its block unions are stored, see
+  // sweep_plan.hpp): per axis, the positions [keptBegin, keptEnd) of the list
+  // that still hold the items the parent had there, so that the stored unions
+  // of the blocks inside them are the node's; and where the parent ended.
+  // Along the cut axis that is the whole node; along the other two, what the
+  // stable partition did not move. Empty otherwise.
+  std::array<uint32_t, 3> keptBegin{};
+  std::array<uint32_t, 3> keptEnd{};
+  uint32_t                parentEnd = 0;
 };
 
 // Cut along `axis` before `position`: [0, position) left, the rest right.

@@ -73,4 +73,15 @@ uint32_t stablePartition(bool parallel, std::span<uint32_t> itemSpan, const uint
   return totalLeft;
 }
 
+MovedRange movedRange(std::span<const uint32_t> items, const uint8_t* sides)
+{
+  const uint32_t n     = uint32_t(items.size());
+  uint32_t       begin = 0, end = n;
+  while(begin < n && sides[items[begin]] == 1)
+    ++begin;
+  while(end > begin && sides[items[end - 1]] == 0)
+    --end;
+  return MovedRange{begin, end};
+}
+
 }  // namespace nvcluster

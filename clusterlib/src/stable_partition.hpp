@@ -13,4 +13,18 @@ namespace nvcluster {
 // same result as the sequential pass. Returns the number of left items.
 uint32_t stablePartition(bool parallel, std::span<uint32_t> items, const uint8_t* sides, std::span<uint32_t> temp);
 
+// The positions [begin, end) of `items` that stablePartition() would move:
+// the left items before begin and the right items from end on are already
+// where it puts them. A split that peels a few items off a large node moves
+// only the part of each list between its first right and its last left item,
+// so partitioning just that part, and keeping the stored block unions of the
+// rest (sweep_plan.hpp), makes a peel cheaper when its items are not spread
+// over the whole list. The scans read only the unmoved items.
+struct MovedRange
+{
+  uint32_t begin;
+  uint32_t end;
+};
+MovedRange movedRange(std::span<const uint32_t> items, const uint8_t* sides);
+
 }  // namespace nvcluster

@@ -15,6 +15,7 @@ add_executable(clusterlib_tests
   test_fuzz.cpp
   ../fuzz/fuzz_api.cpp
   test_reference_model.cpp
+  test_stable_partition.cpp
   test_tie_order.cpp
 )
 target_link_libraries(clusterlib_tests PRIVATE clusterlib_test_util GTest::gtest_main)
