@@ -6,7 +6,8 @@
 //   lists[3]   item indices sorted along x, y, z; lists[0] is the caller's output
 //              items array. Every tree node is the same contiguous range
 //              [begin, begin + count) in all three lists.
-//   sides[n]   per item: 1 if it goes to the left child of the node being split.
+//   sides[n]   per item: 1 while it is on the smaller side of a split being
+//              applied, else 0.
 //   temp[n]    stable-partition scratch, indexed like the lists, so nodes being
 //              split at the same time never share any of it.
 //   underfill[n] per position of the node being split: kNotAdmissible, or the
@@ -75,7 +76,7 @@ private:
                                       Split& seed);
   Aabb                      unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
   std::array<MovedRange, 3> applySplit(const Node& node, uint32_t axis, uint32_t position);
-  void                      markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint32_t position);
+  void                      markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint8_t mark);
   void                      emit(const Node& node) { m_emitted.local().push_back(node); }
   bool                      isComplete(const Node& node, uint32_t axis);
   bool                      isParallel(const Node& node) const { return m_parallel && node.count >= kParallelMinItems; }
@@ -456,30 +457,41 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   return result;
 }
 
-// sides[list[k]] = 1 for k < position, else 0, for k in [begin, end); the
-// prefetching part is a loop of its own, without a bound check per item.
-void Bisection::markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint32_t position)
+// sides[list[k]] = mark for k in [begin, end); the prefetching part is a
+// loop of its own, without a bound check per item.
+void Bisection::markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint8_t mark)
 {
   uint8_t* sides = m_sides.data();
   uint32_t k     = begin;
   for(; k + 64 < end; ++k)
   {
     __builtin_prefetch(&sides[list[k + 64]], 1);
-    sides[list[k]] = k < position ? 1 : 0;
+    sides[list[k]] = mark;
   }
   for(; k < end; ++k)
-    sides[list[k]] = k < position ? 1 : 0;
+    sides[list[k]] = mark;
 }
 
 // Cuts the node's list along `axis` before `position` and partitions the
 // other two; returns, per axis, the positions that moved (relative to the
 // node; none along `axis`).
+//
+// Every item's side is 0 but while its node is split: the split marks its
+// smaller side 1 and clears it again, so a peel marks what it peels, not the
+// whole node.
 std::array<MovedRange, 3> Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
 {
-  const uint32_t* list     = m_lists[axis] + node.begin;
-  const bool      parallel = isParallel(node);
-  forEachRange(parallel, node.count, kPartitionChunk,
-               [&](ChunkRange chunk) { markSides(list, uint32_t(chunk.begin), uint32_t(chunk.end), position); });
+  const uint32_t* list      = m_lists[axis] + node.begin;
+  const bool      parallel  = isParallel(node);
+  const bool      marksLeft = position <= node.count - position;
+  const uint32_t  markBegin = marksLeft ? 0 : position, markEnd = marksLeft ? position : node.count;
+  const uint8_t   leftMark = marksLeft ? 1 : 0;
+  const auto      mark     = [&](uint8_t value) {
+    forEachRange(parallel, markEnd - markBegin, kPartitionChunk, [&](ChunkRange chunk) {
+      markSides(list, markBegin + uint32_t(chunk.begin), markBegin + uint32_t(chunk.end), value);
+    });
+  };
+  mark(1);
   std::array<MovedRange, 3> moved{};
   for(uint32_t other = 0; other < 3; ++other)
   {
@@ -489,14 +501,15 @@ std::array<MovedRange, 3> Bisection::applySplit(const Node& node, uint32_t axis,
       continue;
     }
     uint32_t* const                 items = m_lists[other] + node.begin;
-    const MovedRange                range = movedRange({items, node.count}, m_sides.data());
+    const MovedRange                range = movedRange({items, node.count}, m_sides.data(), leftMark);
     [[maybe_unused]] const uint32_t left =
-        stablePartition(parallel, {items + range.begin, range.end - range.begin}, m_sides.data(),
+        stablePartition(parallel, {items + range.begin, range.end - range.begin}, m_sides.data(), leftMark,
                         {m_temp.data() + node.begin + range.begin, range.end - range.begin});
     // The node's items are the same in every list: each has `position` left.
     NVCLUSTER_ASSERT(range.begin + left == position);
     moved[other] = range;
   }
+  mark(0);
   return moved;
 }
 

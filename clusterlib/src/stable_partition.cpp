@@ -8,9 +8,17 @@
 #include <vector>
 
 namespace nvcluster {
+namespace {
 
-uint32_t stablePartition(bool parallel, std::span<uint32_t> itemSpan, const uint8_t* sides,
-                         std::span<uint32_t> tempSpan)
+// 1 for a left item. The mark is a template argument so that the partition's
+// loops are the same instructions for either mark.
+template <uint8_t LeftMark> uint32_t isLeft(uint8_t side)
+{
+  return LeftMark == 1 ? side : 1u - side;
+}
+
+template <uint8_t LeftMark>
+uint32_t partition(bool parallel, std::span<uint32_t> itemSpan, const uint8_t* sides, std::span<uint32_t> tempSpan)
 {
   uint32_t*      items = itemSpan.data();
   uint32_t*      temp  = tempSpan.data();
@@ -22,7 +30,7 @@ uint32_t stablePartition(bool parallel, std::span<uint32_t> itemSpan, const uint
     // The prefetching part is a loop of its own, without a bound check per item.
     uint32_t   left = 0, right = 0, k = 0;
     const auto place = [&](uint32_t item) {
-      const uint32_t side = sides[item];
+      const uint32_t side = isLeft<LeftMark>(sides[item]);
       items[left]         = item;
       temp[right]         = item;
       left += side;
@@ -44,7 +52,7 @@ uint32_t stablePartition(bool parallel, std::span<uint32_t> itemSpan, const uint
   forEachRange(true, n, kPartitionChunk, [&](ChunkRange chunk) {
     uint32_t count = 0;
     for(size_t k = chunk.begin; k < chunk.end; ++k)
-      count += sides[items[k]];
+      count += isLeft<LeftMark>(sides[items[k]]);
     leftCounts[chunk.index + 1] = count;
   });
   for(size_t c = 0; c < chunkCount; ++c)
@@ -59,7 +67,7 @@ uint32_t stablePartition(bool parallel, std::span<uint32_t> itemSpan, const uint
       if(k + 64 < end)
         __builtin_prefetch(&sides[items[k + 64]]);
       const uint32_t item       = items[k];
-      const uint32_t side       = sides[item];
+      const uint32_t side       = isLeft<LeftMark>(sides[item]);
       temp[side ? left : right] = item;  // a select, not a branch
       left += side;
       right += 1 - side;
@@ -73,13 +81,22 @@ uint32_t stablePartition(bool parallel, std::span<uint32_t> itemSpan, const uint
   return totalLeft;
 }
 
-MovedRange movedRange(std::span<const uint32_t> items, const uint8_t* sides)
+}  // namespace
+
+uint32_t stablePartition(bool parallel, std::span<uint32_t> items, const uint8_t* sides, uint8_t leftMark,
+                         std::span<uint32_t> temp)
+{
+  NVCLUSTER_ASSERT(leftMark <= 1);
+  return leftMark == 1 ? partition<1>(parallel, items, sides, temp) : partition<0>(parallel, items, sides, temp);
+}
+
+MovedRange movedRange(std::span<const uint32_t> items, const uint8_t* sides, uint8_t leftMark)
 {
   const uint32_t n     = uint32_t(items.size());
   uint32_t       begin = 0, end = n;
-  while(begin < n && sides[items[begin]] == 1)
+  while(begin < n && sides[items[begin]] == leftMark)
     ++begin;
-  while(end > begin && sides[items[end - 1]] == 0)
+  while(end > begin && sides[items[end - 1]] != leftMark)
     --end;
   return MovedRange{begin, end};
 }

@@ -7,11 +7,13 @@
 
 namespace nvcluster {
 
-// Reorders `items` so that those with sides[item] == 1 come first, both groups
-// keeping their order; `temp` is scratch of items.size(). With `parallel`,
-// chunks count their left items, then scatter at prefix-summed offsets: the
-// same result as the sequential pass. Returns the number of left items.
-uint32_t stablePartition(bool parallel, std::span<uint32_t> items, const uint8_t* sides, std::span<uint32_t> temp);
+// Reorders `items` so that the left ones, those with sides[item] == leftMark
+// (0 or 1), come first, both groups keeping their order; `temp` is scratch of
+// items.size(). With `parallel`, chunks count their left items, then scatter
+// at prefix-summed offsets: the same result as the sequential pass. Returns
+// the number of left items.
+uint32_t stablePartition(bool parallel, std::span<uint32_t> items, const uint8_t* sides, uint8_t leftMark,
+                         std::span<uint32_t> temp);
 
 // The positions [begin, end) of `items` that stablePartition() would move:
 // the left items before begin and the right items from end on are already
@@ -25,6 +27,6 @@ struct MovedRange
   uint32_t begin;
   uint32_t end;
 };
-MovedRange movedRange(std::span<const uint32_t> items, const uint8_t* sides);
+MovedRange movedRange(std::span<const uint32_t> items, const uint8_t* sides, uint8_t leftMark);
 
 }  // namespace nvcluster
