@@ -117,20 +117,35 @@ Split seedSplit(const SweepPlanInput& in, const BlockBoxes& b)
 // kNotAdmissible is the largest value, so a plain minimum skips it.
 constexpr uint32_t kNoneAdmissible = uint32_t(kNotAdmissible);
 
-std::vector<uint32_t> blockMinUnderfill(const SweepPlanInput& in, uint32_t blockCount)
+uint32_t blockMinUnderfill(const SweepPlanInput& in, uint32_t k)
 {
-  std::vector<uint32_t> result(blockCount);
-  const uint32_t        n = in.nodeCount;
-  for(uint32_t k = 0; k < blockCount; ++k)
-  {
-    const uint32_t end = std::min(n, planBlockStart(k + 1, in.firstBlockSize));
-    uint32_t       low = kNoneAdmissible;
-    for(uint32_t i = std::max(planBlockStart(k, in.firstBlockSize), 1u); i < end; ++i)
-      low = std::min(low, uint32_t(in.underfill[i]));
-    result[k] = low;
-  }
-  return result;
+  const uint32_t end = std::min(in.nodeCount, planBlockStart(k + 1, in.firstBlockSize));
+  uint32_t       low = kNoneAdmissible;
+  for(uint32_t i = std::max(planBlockStart(k, in.firstBlockSize), 1u); i < end; ++i)
+    low = std::min(low, uint32_t(in.underfill[i]));
+  return low;
 }
+
+// Per block, blockMinUnderfill() when first asked for: a block that its
+// bound without the underfill term already prunes on every axis never reads
+// its positions' underfill.
+class BlockMinUnderfill
+{
+public:
+  BlockMinUnderfill(const SweepPlanInput& in, uint32_t blockCount) : m_in(in), m_values(blockCount, kUnknown) {}
+
+  uint32_t operator()(uint32_t k)
+  {
+    if(m_values[k] == kUnknown)
+      m_values[k] = blockMinUnderfill(m_in, k);
+    return m_values[k];
+  }
+
+private:
+  static constexpr uint32_t kUnknown = kNoneAdmissible - 1;  // above every underfill
+  const SweepPlanInput&     m_in;
+  std::vector<uint32_t>     m_values;
+};
 
 // A lower bound of the cost of every admissible position of block k (with
 // minUnderfill its smallest underfill). For i in [a, b) the left box contains
@@ -186,11 +201,11 @@ float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t ax
 
 SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
 {
-  const BlockBoxes            b = blockBoxes(parallel, in);
-  SweepPlan                   plan{seedSplit(in, b), {}};
-  const bool                  prune        = plan.seed.valid() && in.costUnderfill >= 0.0f && in.costOverlap >= 0.0f;
-  const uint32_t              n            = in.nodeCount;
-  const std::vector<uint32_t> minUnderfill = blockMinUnderfill(in, b.blockCount);
+  const BlockBoxes  b = blockBoxes(parallel, in);
+  SweepPlan         plan{seedSplit(in, b), {}};
+  const bool        prune = plan.seed.valid() && in.costUnderfill >= 0.0f && in.costOverlap >= 0.0f;
+  const uint32_t    n     = in.nodeCount;
+  BlockMinUnderfill minUnderfill(in, b.blockCount);
   for(uint32_t axis = 0; axis < 3; ++axis)
   {
     uint32_t runBegin = kInvalid;  // first block of the open run
@@ -204,9 +219,12 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
     };
     for(uint32_t k = 0; k < b.blockCount; ++k)
     {
-      // A block without admissible positions has nothing to sweep.
-      const bool needed = minUnderfill[k] != kNoneAdmissible &&
-                          !(prune && blockLowerBound(in, b, axis, k, minUnderfill[k]) > plan.seed.cost);
+      // A block without admissible positions has nothing to sweep. With
+      // non-negative weights the bound only grows with the underfill term,
+      // so a block that the bound without it prunes is pruned with it.
+      const bool needed = !(prune && blockLowerBound(in, b, axis, k, 0) > plan.seed.cost) &&
+                          minUnderfill(k) != kNoneAdmissible &&
+                          !(prune && blockLowerBound(in, b, axis, k, minUnderfill(k)) > plan.seed.cost);
       if(!needed)
         closeRun(k);
       else
