@@ -26,26 +26,57 @@ uint32_t partition(bool parallel, std::span<uint32_t> itemSpan, const uint8_t* s
   NVCLUSTER_ASSERT(tempSpan.size() >= itemSpan.size());
   if(!parallel)
   {
-    // Branch-free: which side an item goes to is data, not a branch to predict.
-    // The prefetching part is a loop of its own, without a bound check per item.
-    uint32_t   left = 0, right = 0, k = 0;
-    const auto place = [&](uint32_t item) {
-      const uint32_t side = isLeft<LeftMark>(sides[item]);
-      items[left]         = item;
-      temp[right]         = item;
-      left += side;
-      right += 1 - side;
-    };
-    for(; k + 64 < n; ++k)
+    // Branch-free: which side an item goes to is data, not a branch to
+    // predict, so both writes happen and only the counters decide which one
+    // stays. The marked side (1) goes through temp and the other is written
+    // in place: forwards for left items (item k goes to left <= k), backwards
+    // for right ones (to right - 1 >= k). The prefetching part is a loop of
+    // its own, without a bound check per item.
+    if constexpr(LeftMark == 0)
     {
-      __builtin_prefetch(&sides[items[k + 64]]);
-      place(items[k]);
+      uint32_t   left = 0, right = 0, k = 0;
+      const auto place = [&](uint32_t item) {
+        const uint32_t side = isLeft<LeftMark>(sides[item]);
+        items[left]         = item;
+        temp[right]         = item;
+        left += side;
+        right += 1 - side;
+      };
+      for(; k + 64 < n; ++k)
+      {
+        __builtin_prefetch(&sides[items[k + 64]]);
+        place(items[k]);
+      }
+      for(; k < n; ++k)
+        place(items[k]);
+      NVCLUSTER_ASSERT(left + right == n);
+      std::memcpy(items + left, temp, right * sizeof(uint32_t));
+      return left;
     }
-    for(; k < n; ++k)
-      place(items[k]);
-    NVCLUSTER_ASSERT(left + right == n);
-    std::memcpy(items + left, temp, right * sizeof(uint32_t));
-    return left;
+    else
+    {
+      // rightBegin: where the right items placed so far begin; temp holds the
+      // left items seen so far, last first.
+      uint32_t   left = 0, rightBegin = n, k = n;
+      const auto place = [&](uint32_t item) {
+        const uint32_t side   = isLeft<LeftMark>(sides[item]);
+        items[rightBegin - 1] = item;
+        temp[left]            = item;
+        left += side;
+        rightBegin -= 1 - side;
+      };
+      for(; k > 64; --k)
+      {
+        __builtin_prefetch(&sides[items[k - 1 - 64]]);
+        place(items[k - 1]);
+      }
+      for(; k > 0; --k)
+        place(items[k - 1]);
+      NVCLUSTER_ASSERT(left == rightBegin);
+      for(uint32_t j = 0; j < left; ++j)
+        items[j] = temp[left - 1 - j];
+      return left;
+    }
   }
   const size_t          chunkCount = chunkCountOf(n, kPartitionChunk);
   std::vector<uint32_t> leftCounts(chunkCount + 1, 0);

@@ -11,7 +11,8 @@ namespace nvcluster {
 // (0 or 1), come first, both groups keeping their order; `temp` is scratch of
 // items.size(). With `parallel`, chunks count their left items, then scatter
 // at prefix-summed offsets: the same result as the sequential pass. Returns
-// the number of left items.
+// the number of left items. Sequentially, the side marked 1 is copied through
+// temp, so marking the smaller side copies less.
 uint32_t stablePartition(bool parallel, std::span<uint32_t> items, const uint8_t* sides, uint8_t leftMark,
                          std::span<uint32_t> temp);
 
