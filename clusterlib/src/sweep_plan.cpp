@@ -147,12 +147,21 @@ private:
   std::vector<uint32_t>     m_values;
 };
 
+// The smallest extra cost of block k's positions.
+float minExtraCost(const SweepPlanInput& in, uint32_t axis, uint32_t k)
+{
+  const uint32_t a   = planBlockStart(k, in.firstBlockSize),
+                 end = std::min(in.nodeCount, planBlockStart(k + 1, in.firstBlockSize));
+  return *std::min_element(in.extra[axis] + std::max(a, 1u), in.extra[axis] + end);
+}
+
 // A lower bound of the cost of every admissible position of block k (with
-// minUnderfill its smallest underfill). For i in [a, b) the left box contains
-// the boxes [0, a) and the right box those [b - 1, n) and so [b, n); float
-// rounding is monotone, so with non-negative cost weights each term is at
-// least its value for those boxes and counts, added in the cost's order, and
-// the extra costs at least their minimum over the block.
+// minUnderfill its smallest underfill and minExtra its smallest extra cost).
+// For i in [a, b) the left box contains the boxes [0, a) and the right box
+// those [b - 1, n) and so [b, n); float rounding is monotone, so with
+// non-negative cost weights each term is at least its value for those boxes
+// and counts, added in the cost's order, and the extra costs at least their
+// minimum over the block.
 //
 // The overlap term is at least that of the overlap of those two boxes, which
 // holds in the overlap of the children at every position of the block:
@@ -169,7 +178,8 @@ private:
 // does (split_sweep.cpp). At high overlap costs this prunes the middle of
 // a node whose best cut peels a small piece off one end, where a bound
 // without it let every block through.
-float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t axis, uint32_t k, uint32_t minUnderfill)
+float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t axis, uint32_t k, uint32_t minUnderfill,
+                      float minExtra)
 {
   const uint32_t n = in.nodeCount, a = planBlockStart(k, in.firstBlockSize);
   const uint32_t end   = std::min(n, planBlockStart(k + 1, in.firstBlockSize));
@@ -193,7 +203,7 @@ float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t ax
     bound += overlapHalfArea * float(n) * in.costOverlap;
   }
   if(in.extra[axis])
-    bound += *std::min_element(in.extra[axis] + std::max(a, 1u), in.extra[axis] + end);
+    bound += minExtra;
   return bound;
 }
 
@@ -222,9 +232,10 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
       // A block without admissible positions has nothing to sweep. With
       // non-negative weights the bound only grows with the underfill term,
       // so a block that the bound without it prunes is pruned with it.
-      const bool needed = !(prune && blockLowerBound(in, b, axis, k, 0) > plan.seed.cost) &&
+      const float minExtra = prune && in.extra[axis] ? minExtraCost(in, axis, k) : 0.0f;
+      const bool  needed   = !(prune && blockLowerBound(in, b, axis, k, 0, minExtra) > plan.seed.cost) &&
                           minUnderfill(k) != kNoneAdmissible &&
-                          !(prune && blockLowerBound(in, b, axis, k, minUnderfill(k)) > plan.seed.cost);
+                          !(prune && blockLowerBound(in, b, axis, k, minUnderfill(k), minExtra) > plan.seed.cost);
       if(!needed)
         closeRun(k);
       else
