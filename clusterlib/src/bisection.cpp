@@ -75,11 +75,19 @@ private:
   std::vector<SweepRun>     sweepRuns(const Node& node, bool parallel, float costUnderfill, float maxAbsCoordinate,
                                       Split& seed);
   Aabb                      unionOfBoxes(const uint32_t* list, uint32_t begin, uint32_t end) const;
-  std::array<MovedRange, 3> applySplit(const Node& node, uint32_t axis, uint32_t position);
+  std::array<MovedRange, 3> applySplit(const Node& node, uint32_t axis, uint32_t position, bool swept);
   void                      markSides(const uint32_t* list, uint32_t begin, uint32_t end, uint8_t mark);
   void                      emit(const Node& node) { m_emitted.local().push_back(node); }
   bool                      isComplete(const Node& node, uint32_t axis);
-  bool                      isParallel(const Node& node) const { return m_parallel && node.count >= kParallelMinItems; }
+  // Complete whatever its items: at most maxClusterSize of them, and too few
+  // to pass a vertex limit.
+  bool isCompleteBySize(uint32_t count) const
+  {
+    return count <= m_config.maxClusterSize &&
+           (!m_config.hasVertexLimit() ||
+            uint64_t(count) * m_config.itemVertexCount <= uint64_t(m_config.maxClusterVertices));
+  }
+  bool isParallel(const Node& node) const { return m_parallel && node.count >= kParallelMinItems; }
 
   bool                             m_parallel;
   BisectionConfig                  m_config;
@@ -162,7 +170,7 @@ void Bisection::collectRoots(Node node, std::vector<Node>& roots)
   // cuttable at the end of its first piece, and for one that cannot, the
   // relaxed rule admits i = minSize.
   NVCLUSTER_ASSERT(position != kInvalid);
-  applySplit(node, axis, position);
+  applySplit(node, axis, position, false);
   const uint32_t* list = m_lists[axis] + node.begin;
   collectRoots(Node{node.begin, position, node.segment, unionOfBoxes(list, 0, position)}, roots);
   collectRoots(
@@ -250,7 +258,7 @@ void Bisection::processNode(Node node)
   while(!complete)
   {
     const Split                     split = findBestSplit(node);
-    const std::array<MovedRange, 3> moved = applySplit(node, split.axis, split.position);
+    const std::array<MovedRange, 3> moved = applySplit(node, split.axis, split.position, true);
     const uint32_t                  end   = node.begin + node.count;
     Node                            left{node.begin, split.position, node.segment, split.left};
     Node right{node.begin + split.position, node.count - split.position, node.segment, split.right};
@@ -266,9 +274,11 @@ void Bisection::processNode(Node node)
       }
     if(node.count >= kPlanMinItems)
       left.parentEnd = right.parentEnd = end;
-    const bool leftIsSmaller = left.count < right.count;
-    Node&      smaller       = leftIsSmaller ? left : right;
-    node                     = leftIsSmaller ? right : left;
+    left.inheritsConnectionDeltas  = m_connectionCosts.keepsItemDeltas() && !isCompleteBySize(left.count);
+    right.inheritsConnectionDeltas = m_connectionCosts.keepsItemDeltas() && !isCompleteBySize(right.count);
+    const bool leftIsSmaller       = left.count < right.count;
+    Node&      smaller             = leftIsSmaller ? left : right;
+    node                           = leftIsSmaller ? right : left;
     if(isComplete(smaller, split.axis))
       emit(smaller);
     else if(m_parallel && smaller.count >= kTaskMinItems)
@@ -289,8 +299,7 @@ bool Bisection::isComplete(const Node& node, uint32_t axis)
 {
   if(node.count > m_config.maxClusterSize)
     return false;
-  if(!m_config.hasVertexLimit() ||
-     uint64_t(node.count) * m_config.itemVertexCount <= uint64_t(m_config.maxClusterVertices))
+  if(isCompleteBySize(node.count))
     return true;
   return m_connectionCosts.countUniqueVertices(node, m_lists, axis, m_config.maxClusterVertices) <=
          m_config.maxClusterVertices;
@@ -409,7 +418,7 @@ Split Bisection::sweep(const Node& node, bool relaxed)
   fillUnderfillTable({m_underfill.data() + node.begin, n}, minSize, m_config.maxClusterSize, relaxed);
   const bool extraCosts = m_connectionCosts.addsCosts();
   if(extraCosts)
-    m_connectionCosts.compute(parallel, node, m_lists);
+    m_connectionCosts.compute(parallel, node, m_lists, node.inheritsConnectionDeltas);
   const float costUnderfill    = m_connectionCosts.replacesItemUnderfill() ? 0.0f : m_config.costUnderfill;
   const float nodeHalfArea     = halfArea(node.box);
   float       maxAbsCoordinate = 0.0f;
@@ -474,12 +483,13 @@ void Bisection::markSides(const uint32_t* list, uint32_t begin, uint32_t end, ui
 
 // Cuts the node's list along `axis` before `position` and partitions the
 // other two; returns, per axis, the positions that moved (relative to the
-// node; none along `axis`).
+// node; none along `axis`). A swept node (its connection costs computed)
+// also hands its children their connection deltas.
 //
 // Every item's side is 0 but while its node is split: the split marks its
 // smaller side 1 and clears it again, so a peel marks what it peels, not the
 // whole node.
-std::array<MovedRange, 3> Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position)
+std::array<MovedRange, 3> Bisection::applySplit(const Node& node, uint32_t axis, uint32_t position, bool swept)
 {
   const uint32_t* list      = m_lists[axis] + node.begin;
   const bool      parallel  = isParallel(node);
@@ -492,6 +502,13 @@ std::array<MovedRange, 3> Bisection::applySplit(const Node& node, uint32_t axis,
     });
   };
   mark(1);
+  if(swept && m_connectionCosts.keepsItemDeltas())
+  {
+    // Only for the children that will be split: a cluster needs no deltas.
+    const uint32_t begin = isCompleteBySize(position) ? position : 0;
+    const uint32_t end   = isCompleteBySize(node.count - position) ? position : node.count;
+    m_connectionCosts.removeCrossingDeltas(parallel, node, m_lists[axis], m_sides.data(), begin, end);
+  }
   std::array<MovedRange, 3> moved{};
   for(uint32_t other = 0; other < 3; ++other)
   {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -22,6 +23,19 @@ ConnectionCosts::ConnectionCosts(const Connections& connections, size_t itemCoun
   if(m_addsCosts)
     for(std::vector<float>& costs : m_costs)
       costs.resize(itemCount);
+  // Integer weights whose total is at most 2^24: every partial sum the ratio
+  // cut takes, of a delta or of a cut, is an integer of at most that size,
+  // exact in float whatever the order of the additions.
+  double total = 0.0;
+  bool   exact = !connections.weights.empty();
+  for(const float w : connections.weights)
+  {
+    exact = exact && w == std::floor(w);
+    total += double(w);
+  }
+  if(exact && total <= double(1u << 24))
+    for(std::vector<int32_t>& deltas : m_itemDeltas)
+      deltas.resize(itemCount);
 }
 
 void ConnectionCosts::writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp)
@@ -35,12 +49,18 @@ void ConnectionCosts::writePositions(const Node& node, const uint32_t* list, uin
   }
 }
 
-void ConnectionCosts::compute(bool parallel, const Node& node, const SortedLists& lists)
+void ConnectionCosts::compute(bool parallel, const Node& node, const SortedLists& lists, bool inheritsDeltas)
 {
   NVCLUSTER_ASSERT(m_addsCosts);
   const uint32_t stamp = newStamp();
   forEachChunk(parallel, 3, [&](size_t axis) { writePositions(node, lists[axis], uint32_t(axis), stamp); });
-  if(!m_connections.weights.empty())
+  if(keepsItemDeltas())
+  {
+    if(!inheritsDeltas)
+      computeItemDeltas(parallel, node, lists[0] + node.begin, stamp);
+    ratioCutFromItemDeltas(parallel, node, lists);
+  }
+  else if(!m_connections.weights.empty())
     computeRatioCut(parallel, node, lists[0] + node.begin, stamp);
   else
     forEachChunk(parallel, 3, [&](size_t axis) {
@@ -199,6 +219,98 @@ void ConnectionCosts::computeRatioCut(bool parallel, const Node& node, const uin
       cut += delta;
     }
     ratioCutCosts(values, n);
+  });
+}
+
+// The item deltas of every axis, counted: as computeRatioCut()'s, in
+// integers, stored at the item.
+void ConnectionCosts::computeItemDeltas(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp)
+{
+  const nvcluster_Range* ranges  = m_connections.ranges.data();
+  const uint32_t*        targets = m_connections.targets.data();
+  const float*           weights = m_connections.weights.data();
+  const PositionRecord*  records = m_records.data();
+  forEachRange(parallel, node.count, kPartitionChunk, [&](ChunkRange chunk) {
+    const uint32_t end = uint32_t(chunk.end);
+    for(uint32_t kx = uint32_t(chunk.begin); kx < end; ++kx)
+    {
+      if(kx + 8 < end)
+        __builtin_prefetch(&ranges[listX[kx + 8]]);
+      const uint32_t        item = listX[kx];
+      const uint32_t        k[3]{kx, positionOf(records, item, 1, node), positionOf(records, item, 2, node)};
+      int32_t               delta[3]{0, 0, 0};
+      const nvcluster_Range r = ranges[item];
+      for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+      {
+        const uint32_t target = targets[c];
+        if(target == item || !isInNode(records, target, stamp))
+          continue;  // a self-connection, or outside the node
+        const int32_t  w = int32_t(weights[c]);
+        const uint32_t p[3]{positionOf(records, target, 0, node), positionOf(records, target, 1, node),
+                            positionOf(records, target, 2, node)};
+        for(int a = 0; a < 3; ++a)
+          delta[a] += p[a] > k[a] ? w : -w;
+      }
+      for(int a = 0; a < 3; ++a)
+        m_itemDeltas[a][item] = delta[a];
+    }
+  });
+}
+
+// Connections between the two sides of the split node: both ends carry the
+// node's stamp (compute() wrote them) and differ in side. Each item takes
+// its own connections out of its own deltas, so chunks share nothing.
+void ConnectionCosts::removeCrossingDeltas(bool parallel, const Node& node, const uint32_t* list, const uint8_t* sides,
+                                           uint32_t begin, uint32_t end)
+{
+  NVCLUSTER_ASSERT(keepsItemDeltas());
+  const nvcluster_Range* ranges  = m_connections.ranges.data();
+  const uint32_t*        targets = m_connections.targets.data();
+  const float*           weights = m_connections.weights.data();
+  const PositionRecord*  records = m_records.data();
+  const uint32_t*        items   = list + node.begin + begin;
+  forEachRange(parallel, end - begin, kPartitionChunk, [&](ChunkRange chunk) {
+    const uint32_t chunkEnd = uint32_t(chunk.end);
+    for(uint32_t k = uint32_t(chunk.begin); k < chunkEnd; ++k)
+    {
+      if(k + 8 < chunkEnd)
+        __builtin_prefetch(&ranges[items[k + 8]]);
+      const uint32_t item     = items[k];
+      const uint32_t stamp    = std::atomic_ref<const uint32_t>(records[item].stamp).load(std::memory_order_relaxed);
+      const uint8_t  side     = sides[item];
+      const nvcluster_Range r = ranges[item];
+      for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+      {
+        const uint32_t target = targets[c];
+        // The stamp first: the side of an item outside the node may be
+        // written by another thread splitting its own node.
+        if(!isInNode(records, target, stamp) || sides[target] == side)
+          continue;  // outside the node, or on the same side (or itself)
+        const int32_t w = int32_t(weights[c]);
+        for(uint32_t a = 0; a < 3; ++a)
+          m_itemDeltas[a][item] -= positionOf(records, target, a, node) > positionOf(records, item, a, node) ? w : -w;
+      }
+    }
+  });
+}
+
+// cut(k) per axis: the exclusive prefix sum of the item deltas in the node's
+// order along it, exact in integers, then its ratioCutCost().
+void ConnectionCosts::ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists)
+{
+  forEachChunk(parallel, 3, [&](size_t a) {
+    const uint32_t* list   = lists[a] + node.begin;
+    const int32_t*  deltas = m_itemDeltas[a].data();
+    float*          values = m_costs[a].data() + node.begin;
+    int32_t         cut    = 0;
+    for(uint32_t k = 0; k < node.count; ++k)
+    {
+      if(k + 16 < node.count)
+        __builtin_prefetch(&deltas[list[k + 16]]);
+      values[k] = float(cut);
+      cut += deltas[list[k]];
+    }
+    ratioCutCosts(values, node.count);
   });
 }
 

@@ -11,6 +11,16 @@
 // may read and rejects by their stamp, so records are read and written through
 // relaxed atomics. Per-position costs are kept per axis, indexed like the
 // lists, so nodes never share any of them.
+//
+// The ratio cut needs, per item and axis, its delta: the weight of its
+// connections to items after it in the node's list minus those before it. A
+// child's lists keep its parent's order, so a child item's delta is its
+// parent's minus the connections that now cross to the sibling. When every
+// sum of weights is exact in float (integer weights of total at most 2^24),
+// the deltas are kept per item as integers: a split subtracts its crossing
+// connections (removeCrossingDeltas()) and a child reads them instead of
+// recounting every connection. Otherwise each node recounts them, in the
+// order whose float rounding is the reference.
 #pragma once
 
 #include "connectivity.hpp"
@@ -39,7 +49,18 @@ public:
 
   // The per-position costs of every axis of `node`: the ratio cut when there
   // are weights, plus the vertex underfill when it is on. Needs addsCosts().
-  void compute(bool parallel, const Node& node, const SortedLists& lists);
+  // inheritsDeltas: the node's item deltas were left by its parent's
+  // removeCrossingDeltas().
+  void compute(bool parallel, const Node& node, const SortedLists& lists, bool inheritsDeltas);
+  // Whether compute() keeps item deltas that removeCrossingDeltas() updates.
+  bool keepsItemDeltas() const { return !m_itemDeltas[0].empty(); }
+  // After compute() of `node`, while its split is applied: takes the
+  // connections between its two sides (sides[item] differs; every item of
+  // the node has 0 or 1) out of the deltas of the items at positions
+  // [begin, end) of `list`, so that each child's are its own. Needs
+  // keepsItemDeltas().
+  void removeCrossingDeltas(bool parallel, const Node& node, const uint32_t* list, const uint8_t* sides, uint32_t begin,
+                            uint32_t end);
   // After compute(): the node's costs along `axis`, per position.
   const float* costs(uint32_t axis, const Node& node) const { return m_costs[axis].data() + node.begin; }
 
@@ -76,6 +97,8 @@ private:
     return isInNode(records, item, stamp) ? positionOf(records, item, axis, node) : kInvalid;
   }
   void computeRatioCut(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp);
+  void computeItemDeltas(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp);
+  void ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists);
   void addVertexUnderfill(const Node& node, uint32_t axis, const uint32_t* list, uint32_t stamp);
 
   Connections                          m_connections;
@@ -84,7 +107,8 @@ private:
   bool                                 m_addsCosts;
   std::vector<PositionRecord>          m_records;  // per item, when there are connections
   std::atomic<uint32_t>                m_nextStamp{1};
-  std::vector<float>                   m_costs[3];  // per position of each axis's list
+  std::vector<float>                   m_costs[3];       // per position of each axis's list
+  std::vector<int32_t>                 m_itemDeltas[3];  // per item, when the weights' sums are exact
 };
 
 }  // namespace nvcluster

@@ -36,6 +36,9 @@ struct Node
   std::array<uint32_t, 3> keptBegin{};
   std::array<uint32_t, 3> keptEnd{};
   uint32_t                parentEnd = 0;
+  // The node's connection deltas were left by its parent's split
+  // (connection_costs.hpp).
+  bool inheritsConnectionDeltas = false;
 };
 
 // Cut along `axis` before `position`: [0, position) left, the rest right.

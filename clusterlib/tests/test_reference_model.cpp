@@ -1,13 +1,17 @@
 // The library against a naive implementation of the reference algorithm
 // (doc/algorithm.md, "Splitting a node"), written for clarity from the pure cost
 // model: full sorts, every position of every axis evaluated with splitCost(),
-// std::stable_partition. The library's SIMD sweep, its pruning of positions
-// that cannot win, its chunking and its parallel scheduling must all give
+// std::stable_partition, and, with connection weights, every node's cut
+// recounted from its connections. The library's SIMD sweep, its pruning of
+// positions that cannot win, its chunking, its parallel scheduling and the
+// connection deltas it hands from a node to its children must all give
 // exactly the same clusters.
 #include "../src/bisection.hpp"
 #include "../src/cost_model.hpp"
 #include "../src/split_sweep.hpp"
 #include "test_util.hpp"
+
+#include <nvcluster/nvcluster_connections.hpp>
 
 #include <algorithm>
 #include <array>
@@ -23,6 +27,34 @@ struct NaiveClusterer
   nvcluster_Config                     config;
   std::array<std::vector<uint32_t>, 3> lists;
   std::vector<nvcluster_Range>         clusters;
+  // Optional, with integer weights: then every sum of them is exact, in
+  // float as here in int64, whatever its order.
+  const nvcluster::ItemConnections* connections = nullptr;
+
+  // cut[i] for the node's list along one axis: for every item before i, the
+  // weight of its connections to node items after it minus those to items
+  // before it (the ratio cut's definition, doc/algorithm.md).
+  std::vector<float> cuts(const uint32_t* list, uint32_t n) const
+  {
+    std::vector<int64_t> position(items.size(), -1);
+    for(uint32_t k = 0; k < n; ++k)
+      position[list[k]] = k;
+    std::vector<float> cut(n, 0.0f);
+    int64_t            sum = 0;
+    for(uint32_t k = 0; k < n; ++k)
+    {
+      cut[k]                  = float(sum);
+      const nvcluster_Range r = connections->itemConnectionRanges[list[k]];
+      for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+      {
+        const int64_t p = position[connections->connectionTargetItems[c]];
+        const auto    w = int64_t(connections->connectionWeights[c]);
+        if(p >= 0 && p != int64_t(k))
+          sum += p > int64_t(k) ? w : -w;
+      }
+    }
+    return cut;
+  }
 
   nvcluster::Aabb box(uint32_t item) const
   {
@@ -72,16 +104,19 @@ struct NaiveClusterer
         std::vector<nvcluster::Aabb> right(n + 1, nvcluster::kEmptyAabb);
         for(uint32_t k = n; k-- > 0;)
           right[k] = nvcluster::unite(right[k + 1], box(list[k]));
-        const float     nodeHalfArea = nvcluster::halfArea(right[0]);
-        nvcluster::Aabb left         = nvcluster::kEmptyAabb;
+        const float              nodeHalfArea = nvcluster::halfArea(right[0]);
+        nvcluster::Aabb          left         = nvcluster::kEmptyAabb;
+        const std::vector<float> cut          = connections ? cuts(list, n) : std::vector<float>{};
         for(uint32_t i = 1; i < n; ++i)
         {
           left = nvcluster::unite(left, box(list[i - 1]));
           if(!nvcluster::isAdmissibleSplit(i, n, minSize, maxSize, relaxed))
             continue;
           const uint32_t underfill = nvcluster::underfillItems(i, maxSize) + nvcluster::underfillItems(n - i, maxSize);
-          const float cost = nvcluster::splitCost(i, n, left, right[i], nodeHalfArea, underfill, config.costUnderfill,
-                                                  config.costOverlap);
+          float cost = nvcluster::splitCost(i, n, left, right[i], nodeHalfArea, underfill, config.costUnderfill,
+                                            config.costOverlap);
+          if(connections)
+            cost += nvcluster::ratioCutCost(cut[i], i, n);
           if(cost < bestCost)
           {
             bestCost     = cost;
@@ -105,13 +140,20 @@ struct NaiveClusterer
   }
 };
 
-void expectSameAsNaive(const Items& items, const nvcluster_Config& config)
+void expectSameAsNaive(const Items& items, const nvcluster_Config& config,
+                       const nvcluster::ItemConnections* connections = nullptr)
 {
-  NaiveClusterer naive{items, config, {}, {}};
+  NaiveClusterer naive{items, config, {}, {}, connections};
   naive.run();
+  nvcluster_Input input = items.input();
+  if(connections)
+  {
+    connections->attach(input);
+    input.connectionVertexBits = nullptr;
+  }
   for(bool parallel : {false, true})
   {
-    const nvcluster::ClusterStorage result = cluster(items, config, parallel);
+    const nvcluster::ClusterStorage result = cluster(input, config, parallel);
     EXPECT_EQ(result.items, naive.lists[0]) << (parallel ? "parallel" : "sequential");
     ASSERT_EQ(result.clusterItemRanges.size(), naive.clusters.size());
     for(size_t c = 0; c < naive.clusters.size(); ++c)
@@ -296,4 +338,48 @@ TEST(ReferenceModel, SimdSweepEqualsScalarSweep)
       ASSERT_EQ(a.right.hi[k], b.right.hi[k]);
     }
   }
+}
+
+// Integer weights: the library keeps each item's deltas and takes a split's
+// crossing connections out of them instead of recounting every node, which
+// must give the clusters of a recount. Meshes whose nodes are large enough to
+// be split in parallel, and a random graph with one-way, repeated and self
+// connections.
+TEST(ReferenceModel, RatioCutOfIntegerWeights)
+{
+  const Mesh grid   = gridMesh(190, 180);  // 68,400 triangles
+  const Mesh sphere = icosphere(4);        // 5,120
+  for(const Mesh* mesh : {&grid, &sphere})
+  {
+    const std::vector<uint32_t> indices = flatIndices(*mesh);
+    const uint32_t              count   = uint32_t(mesh->triangles.size());
+    for(const nvcluster::TriangleAdjacency adjacency :
+        {nvcluster::TriangleAdjacency::SharedEdges, nvcluster::TriangleAdjacency::SharedVertices})
+    {
+      const nvcluster::ItemConnections connections =
+          nvcluster::makeTriangleConnections(indices.data(), count, adjacency);
+      for(const nvcluster_Config& config : {makeConfig(32, 128), makeConfig(8, 32, 0.0f, 1.0f)})
+      {
+        SCOPED_TRACE(std::to_string(count) + " triangles, [" + std::to_string(config.minClusterSize) + "," +
+                     std::to_string(config.maxClusterSize) + "], adjacency " + std::to_string(int(adjacency)));
+        expectSameAsNaive(mesh->items(), config, &connections);
+      }
+    }
+  }
+  std::mt19937                       random(5);
+  const Items                        items = randomBoxes(3000, 11, 2.0f);
+  nvcluster::ItemConnections         graph;
+  std::uniform_int_distribution<int> target(0, 2999), weight(0, 9), degree(0, 6);
+  for(uint32_t item = 0; item < items.size(); ++item)
+  {
+    const uint32_t offset = uint32_t(graph.connectionTargetItems.size());
+    const int      d      = degree(random);
+    for(int c = 0; c < d; ++c)
+    {
+      graph.connectionTargetItems.push_back(c == 0 && item % 7 == 0 ? item : uint32_t(target(random)));
+      graph.connectionWeights.push_back(float(weight(random)));
+    }
+    graph.itemConnectionRanges.push_back({offset, uint32_t(d)});
+  }
+  expectSameAsNaive(items, makeConfig(16, 64, 0.1f, 0.5f), &graph);
 }
