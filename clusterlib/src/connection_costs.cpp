@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cmath>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -26,14 +25,17 @@ ConnectionCosts::ConnectionCosts(const Connections& connections, size_t itemCoun
   // Integer weights whose total is at most 2^24: every partial sum the ratio
   // cut takes, of a delta or of a cut, is an integer of at most that size,
   // exact in float whatever the order of the additions.
-  double total = 0.0;
-  bool   exact = !connections.weights.empty();
-  for(const float w : connections.weights)
+  // (Weights are finite and non-negative: the C boundary checked them.)
+  constexpr float kExactLimit = float(1u << 24);
+  double          total       = 0.0;
+  bool            exact       = !connections.weights.empty();
+  for(size_t c = 0; exact && c < connections.weights.size(); ++c)
   {
-    exact = exact && w == std::floor(w);
+    const float w = connections.weights[c];
+    exact         = w <= kExactLimit && float(int32_t(w)) == w;
     total += double(w);
   }
-  if(exact && total <= double(1u << 24))
+  if(exact && total <= double(kExactLimit))
     for(std::vector<int32_t>& deltas : m_itemDeltas)
       deltas.resize(itemCount);
 }
@@ -52,20 +54,31 @@ void ConnectionCosts::writePositions(const Node& node, const uint32_t* list, uin
 void ConnectionCosts::compute(bool parallel, const Node& node, const SortedLists& lists, bool inheritsDeltas)
 {
   NVCLUSTER_ASSERT(m_addsCosts);
-  const uint32_t stamp = newStamp();
-  forEachChunk(parallel, 3, [&](size_t axis) { writePositions(node, lists[axis], uint32_t(axis), stamp); });
+  const uint32_t stamp             = newStamp();
+  const auto     writeAllPositions = [&] {
+    forEachChunk(parallel, 3, [&](size_t axis) { writePositions(node, lists[axis], uint32_t(axis), stamp); });
+  };
   if(keepsItemDeltas())
   {
+    // The prefix sums read every list in order, so they write the records;
+    // counting the deltas needs them first.
     if(!inheritsDeltas)
+    {
+      writeAllPositions();
       computeItemDeltas(parallel, node, lists[0] + node.begin, stamp);
-    ratioCutFromItemDeltas(parallel, node, lists);
+    }
+    ratioCutFromItemDeltas(parallel, node, lists, stamp);
   }
-  else if(!m_connections.weights.empty())
-    computeRatioCut(parallel, node, lists[0] + node.begin, stamp);
   else
-    forEachChunk(parallel, 3, [&](size_t axis) {
-      std::fill(m_costs[axis].data() + node.begin, m_costs[axis].data() + node.begin + node.count, 0.0f);
-    });
+  {
+    writeAllPositions();
+    if(!m_connections.weights.empty())
+      computeRatioCut(parallel, node, lists[0] + node.begin, stamp);
+    else
+      forEachChunk(parallel, 3, [&](size_t axis) {
+        std::fill(m_costs[axis].data() + node.begin, m_costs[axis].data() + node.begin + node.count, 0.0f);
+      });
+  }
   if(m_vertexUnderfill)
     forEachChunk(parallel, 3,
                  [&](size_t axis) { addVertexUnderfill(node, uint32_t(axis), lists[axis] + node.begin, stamp); });
@@ -295,22 +308,30 @@ void ConnectionCosts::removeCrossingDeltas(bool parallel, const Node& node, cons
 }
 
 // cut(k) per axis: the exclusive prefix sum of the item deltas in the node's
-// order along it, exact in integers, then its ratioCutCost().
-void ConnectionCosts::ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists)
+// order along it, exact in integers, then its ratioCutCost(). On the way it
+// writes each item's position record for the axis (and, along x, the stamp),
+// as writePositions() would.
+void ConnectionCosts::ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists, uint32_t stamp)
 {
   forEachChunk(parallel, 3, [&](size_t a) {
-    const uint32_t* list   = lists[a] + node.begin;
-    const int32_t*  deltas = m_itemDeltas[a].data();
-    float*          values = m_costs[a].data() + node.begin;
-    int32_t         cut    = 0;
-    for(uint32_t k = 0; k < node.count; ++k)
+    const uint32_t* list    = lists[a];
+    const int32_t*  deltas  = m_itemDeltas[a].data();
+    float*          values  = m_costs[a].data();
+    PositionRecord* records = m_records.data();
+    const uint32_t  end     = node.begin + node.count;
+    int32_t         cut     = 0;
+    for(uint32_t p = node.begin; p < end; ++p)
     {
-      if(k + 16 < node.count)
-        __builtin_prefetch(&deltas[list[k + 16]]);
-      values[k] = float(cut);
-      cut += deltas[list[k]];
+      if(p + 16 < end)
+        __builtin_prefetch(&deltas[list[p + 16]]);
+      const uint32_t item = list[p];
+      values[p]           = float(cut);
+      cut += deltas[item];
+      std::atomic_ref<uint32_t>(records[item].position[a]).store(p, std::memory_order_relaxed);
+      if(a == 0)
+        std::atomic_ref<uint32_t>(records[item].stamp).store(stamp, std::memory_order_relaxed);
     }
-    ratioCutCosts(values, node.count);
+    ratioCutCosts(values + node.begin, node.count);
   });
 }
 

@@ -98,7 +98,7 @@ private:
   }
   void computeRatioCut(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp);
   void computeItemDeltas(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp);
-  void ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists);
+  void ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists, uint32_t stamp);
   void addVertexUnderfill(const Node& node, uint32_t axis, const uint32_t* list, uint32_t stamp);
 
   Connections                          m_connections;

@@ -343,8 +343,8 @@ TEST(ReferenceModel, SimdSweepEqualsScalarSweep)
 // Integer weights: the library keeps each item's deltas and takes a split's
 // crossing connections out of them instead of recounting every node, which
 // must give the clusters of a recount. Meshes whose nodes are large enough to
-// be split in parallel, and a random graph with one-way, repeated and self
-// connections.
+// be split in parallel, a random graph with one-way, repeated and self
+// connections, and weights too heavy to keep.
 TEST(ReferenceModel, RatioCutOfIntegerWeights)
 {
   const Mesh grid   = gridMesh(190, 180);  // 68,400 triangles
@@ -382,4 +382,14 @@ TEST(ReferenceModel, RatioCutOfIntegerWeights)
     graph.itemConnectionRanges.push_back({offset, uint32_t(d)});
   }
   expectSameAsNaive(items, makeConfig(16, 64, 0.1f, 0.5f), &graph);
+
+  // Weights scaled by 2^20: their total is above 2^24, so every node recounts
+  // its cut in float, which is exact here too (multiples of 2^20 far below
+  // 2^44), and must match the naive model as well.
+  const std::vector<uint32_t> indices = flatIndices(sphere);
+  nvcluster::ItemConnections  heavy   = nvcluster::makeTriangleConnections(
+         indices.data(), uint32_t(sphere.triangles.size()), nvcluster::TriangleAdjacency::SharedVertices);
+  for(float& w : heavy.connectionWeights)
+    w *= float(1u << 20);
+  expectSameAsNaive(sphere.items(), makeConfig(8, 32), &heavy);
 }
