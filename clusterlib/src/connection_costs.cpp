@@ -22,22 +22,32 @@ ConnectionCosts::ConnectionCosts(const Connections& connections, size_t itemCoun
   if(m_addsCosts)
     for(std::vector<float>& costs : m_costs)
       costs.resize(itemCount);
-  // Integer weights whose total is at most 2^24: every partial sum the ratio
-  // cut takes, of a delta or of a cut, is an integer of at most that size,
-  // exact in float whatever the order of the additions.
-  // (Weights are finite and non-negative: the C boundary checked them.)
-  constexpr float kExactLimit = float(1u << 24);
-  double          total       = 0.0;
-  bool            exact       = !connections.weights.empty();
-  for(size_t c = 0; exact && c < connections.weights.size(); ++c)
-  {
-    const float w = connections.weights[c];
-    exact         = w <= kExactLimit && float(int32_t(w)) == w;
-    total += double(w);
-  }
-  if(exact && total <= double(kExactLimit))
+  if(deltasAreExact(connections))
     for(std::vector<int32_t>& deltas : m_itemDeltas)
       deltas.resize(itemCount);
+}
+
+// Integer weights, and every item's at most 2^24 in sum: every partial sum of
+// a delta is then an integer of at most that size, exact in float whatever the
+// order of its additions, so an integer delta is the bits of the float one.
+// (Weights are finite and non-negative: the C boundary checked them.)
+bool ConnectionCosts::deltasAreExact(const Connections& connections)
+{
+  constexpr float kExactLimit = float(1u << 24);
+  if(connections.weights.empty())
+    return false;
+  for(const float w : connections.weights)
+    if(!(w <= kExactLimit && float(int32_t(w)) == w))
+      return false;
+  for(const nvcluster_Range& r : connections.ranges)
+  {
+    double sum = 0.0;
+    for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+      sum += double(connections.weights[c]);
+    if(sum > double(kExactLimit))
+      return false;
+  }
+  return true;
 }
 
 void ConnectionCosts::writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp)
@@ -308,7 +318,8 @@ void ConnectionCosts::removeCrossingDeltas(bool parallel, const Node& node, cons
 }
 
 // cut(k) per axis: the exclusive prefix sum of the item deltas in the node's
-// order along it, exact in integers, then its ratioCutCost(). On the way it
+// order along it, in float and in position order as computeRatioCut() sums
+// its (bit-equal) float deltas, then its ratioCutCost(). On the way it
 // writes each item's position record for the axis (and, along x, the stamp),
 // as writePositions() would.
 void ConnectionCosts::ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists, uint32_t stamp)
@@ -319,14 +330,14 @@ void ConnectionCosts::ratioCutFromItemDeltas(bool parallel, const Node& node, co
     float*          values  = m_costs[a].data();
     PositionRecord* records = m_records.data();
     const uint32_t  end     = node.begin + node.count;
-    int32_t         cut     = 0;
+    float           cut     = 0.0f;
     for(uint32_t p = node.begin; p < end; ++p)
     {
       if(p + 16 < end)
         __builtin_prefetch(&deltas[list[p + 16]]);
       const uint32_t item = list[p];
-      values[p]           = float(cut);
-      cut += deltas[item];
+      values[p]           = cut;
+      cut += float(deltas[item]);
       std::atomic_ref<uint32_t>(records[item].position[a]).store(p, std::memory_order_relaxed);
       if(a == 0)
         std::atomic_ref<uint32_t>(records[item].stamp).store(stamp, std::memory_order_relaxed);

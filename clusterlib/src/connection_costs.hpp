@@ -16,11 +16,12 @@
 // connections to items after it in the node's list minus those before it. A
 // child's lists keep its parent's order, so a child item's delta is its
 // parent's minus the connections that now cross to the sibling. When every
-// sum of weights is exact in float (integer weights of total at most 2^24),
-// the deltas are kept per item as integers: a split subtracts its crossing
+// delta is exact in float (integer weights, at most 2^24 per item), the
+// deltas are kept per item as integers: a split subtracts its crossing
 // connections (removeCrossingDeltas()) and a child reads them instead of
-// recounting every connection. Otherwise each node recounts them, in the
-// order whose float rounding is the reference.
+// recounting every connection; its cut is then summed in float in position
+// order, as the recount does. Otherwise each node recounts its deltas, in
+// the order whose float rounding is the reference.
 #pragma once
 
 #include "connectivity.hpp"
@@ -76,8 +77,9 @@ private:
     uint32_t stamp;
   };
 
-  uint32_t newStamp() { return m_nextStamp.fetch_add(1, std::memory_order_relaxed); }
-  void     writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp);
+  static bool deltasAreExact(const Connections& connections);
+  uint32_t    newStamp() { return m_nextStamp.fetch_add(1, std::memory_order_relaxed); }
+  void        writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp);
   // The hot loops read records through a local pointer, so these take it;
   // defined here so that they inline into those loops.
   static bool isInNode(const PositionRecord* records, uint32_t item, uint32_t stamp)

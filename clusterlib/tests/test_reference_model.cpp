@@ -383,13 +383,13 @@ TEST(ReferenceModel, RatioCutOfIntegerWeights)
   }
   expectSameAsNaive(items, makeConfig(16, 64, 0.1f, 0.5f), &graph);
 
-  // Weights scaled by 2^20: their total is above 2^24, so every node recounts
-  // its cut in float, which is exact here too (multiples of 2^20 far below
-  // 2^44), and must match the naive model as well.
+  // Weights scaled by 2^22: an item's sum is above 2^24, so every node
+  // recounts its cut in float, which is exact here too (multiples of 2^22 far
+  // below 2^46), and must match the naive model as well.
   const std::vector<uint32_t> indices = flatIndices(sphere);
   nvcluster::ItemConnections  heavy   = nvcluster::makeTriangleConnections(
          indices.data(), uint32_t(sphere.triangles.size()), nvcluster::TriangleAdjacency::SharedVertices);
   for(float& w : heavy.connectionWeights)
-    w *= float(1u << 20);
+    w *= float(1u << 22);
   expectSameAsNaive(sphere.items(), makeConfig(8, 32), &heavy);
 }
