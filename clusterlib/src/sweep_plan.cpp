@@ -10,6 +10,7 @@ namespace nvcluster {
 namespace {
 
 constexpr uint32_t kBlocksPerTask = 64;
+constexpr uint32_t kGroupBlocks   = 32;  // blocks per group of the plan's first bounds
 
 // Per axis, with m blocks: prefix[k] is the union of blocks [0, k) (the left
 // box at the start of block k), suffix[k] that of blocks [k, m) (the right
@@ -94,22 +95,19 @@ float boundaryCost(const SweepPlanInput& in, uint32_t axis, uint32_t i, const Aa
   return cost;
 }
 
-// The cheapest admissible block boundary, the first of equal costs in axis
-// then position order.
-Split seedSplit(const SweepPlanInput& in, const BlockBoxes& b)
+// Makes the boundary at block k along `axis` the seed when it is admissible
+// and cheaper, or as cheap and earlier in axis then position order: whatever
+// order the boundaries come in, the seed is the first cheapest. (A cost that
+// is not below the float maximum never makes a seed.)
+void considerBoundary(const SweepPlanInput& in, const BlockBoxes& b, uint32_t axis, uint32_t k, Split& seed)
 {
-  Split best;
-  for(uint32_t axis = 0; axis < 3; ++axis)
-    for(uint32_t k = 1; k < b.blockCount; ++k)
-    {
-      const uint32_t i = planBlockStart(k, in.firstBlockSize);
-      if(in.underfill[i] == kNotAdmissible)
-        continue;
-      const float cost = boundaryCost(in, axis, i, b.prefix[axis][k], b.suffix[axis][k]);
-      if(cost < best.cost)
-        best = Split{cost, axis, i, b.prefix[axis][k], b.suffix[axis][k]};
-    }
-  return best;
+  const uint32_t i = planBlockStart(k, in.firstBlockSize);
+  if(in.underfill[i] == kNotAdmissible)
+    return;
+  const float cost    = boundaryCost(in, axis, i, b.prefix[axis][k], b.suffix[axis][k]);
+  const bool  earlier = axis < seed.axis || (axis == seed.axis && i < seed.position);
+  if(cost < seed.cost || (cost == seed.cost && seed.valid() && earlier))
+    seed = Split{cost, axis, i, b.prefix[axis][k], b.suffix[axis][k]};
 }
 
 // Per block, the smallest underfill of its admissible positions (the table is
@@ -147,16 +145,17 @@ private:
   std::vector<uint32_t>     m_values;
 };
 
-// The smallest extra cost of block k's positions.
-float minExtraCost(const SweepPlanInput& in, uint32_t axis, uint32_t k)
+// The smallest extra cost of the positions of blocks [kBegin, kEnd).
+float minExtraCost(const SweepPlanInput& in, uint32_t axis, uint32_t kBegin, uint32_t kEnd)
 {
-  const uint32_t a   = planBlockStart(k, in.firstBlockSize),
-                 end = std::min(in.nodeCount, planBlockStart(k + 1, in.firstBlockSize));
+  const uint32_t a   = planBlockStart(kBegin, in.firstBlockSize),
+                 end = std::min(in.nodeCount, planBlockStart(kEnd, in.firstBlockSize));
   return *std::min_element(in.extra[axis] + std::max(a, 1u), in.extra[axis] + end);
 }
 
-// A lower bound of the cost of every admissible position of block k (with
-// minUnderfill its smallest underfill and minExtra its smallest extra cost).
+// A lower bound of the cost of every admissible position of blocks [k, kEnd)
+// (with minUnderfill their smallest underfill and minExtra their smallest
+// extra cost; the blocks are read as one block below).
 // For i in [a, b) the left box contains the boxes [0, a) and the right box
 // those [b - 1, n) and so [b, n); float rounding is monotone, so with
 // non-negative cost weights each term is at least its value for those boxes
@@ -178,19 +177,19 @@ float minExtraCost(const SweepPlanInput& in, uint32_t axis, uint32_t k)
 // does (split_sweep.cpp). At high overlap costs this prunes the middle of
 // a node whose best cut peels a small piece off one end, where a bound
 // without it let every block through.
-float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t axis, uint32_t k, uint32_t minUnderfill,
-                      float minExtra)
+float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t axis, uint32_t k, uint32_t kEnd,
+                      uint32_t minUnderfill, float minExtra)
 {
   const uint32_t n = in.nodeCount, a = planBlockStart(k, in.firstBlockSize);
-  const uint32_t end   = std::min(n, planBlockStart(k + 1, in.firstBlockSize));
+  const uint32_t end   = std::min(n, planBlockStart(kEnd, in.firstBlockSize));
   const float    left  = a == 0 ? 0.0f : halfArea(b.prefix[axis][k]) * float(a);
-  const float    right = end == n ? 0.0f : halfArea(b.suffix[axis][k + 1]) * float(n - (end - 1));
+  const float    right = end == n ? 0.0f : halfArea(b.suffix[axis][kEnd]) * float(n - (end - 1));
   float          bound = left + right;
   bound += in.nodeHalfArea * float(minUnderfill) * in.costUnderfill;
   if(in.costOverlap > 0.0f && a > 0 && end < n)
   {
     const Aabb& before = b.prefix[axis][k];
-    const Aabb& after  = b.suffix[axis][k + 1];
+    const Aabb& after  = b.suffix[axis][kEnd];
     const float slack  = 8.0f * std::numeric_limits<float>::epsilon() * in.maxAbsCoordinate;
     float       extent[3];
     for(int j = 0; j < 3; ++j)
@@ -211,11 +210,42 @@ float blockLowerBound(const SweepPlanInput& in, const BlockBoxes& b, uint32_t ax
 
 SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
 {
-  const BlockBoxes  b = blockBoxes(parallel, in);
-  SweepPlan         plan{seedSplit(in, b), {}};
-  const bool        prune = plan.seed.valid() && in.costUnderfill >= 0.0f && in.costOverlap >= 0.0f;
-  const uint32_t    n     = in.nodeCount;
-  BlockMinUnderfill minUnderfill(in, b.blockCount);
+  const BlockBoxes b                = blockBoxes(parallel, in);
+  const uint32_t   n                = in.nodeCount;
+  const uint32_t   m                = b.blockCount;
+  const bool       nonNegativeCosts = in.costUnderfill >= 0.0f && in.costOverlap >= 0.0f;
+
+  // Groups of kGroupBlocks blocks are bounded first, against a seed from the
+  // group boundaries and the boundaries of the first and last group (where a
+  // peel cuts). A group whose bound exceeds it holds no block whose bound
+  // does not (each block bound is at least its group's, term by term), and
+  // no boundary as cheap as the seed; so the seed of the boundaries left is
+  // the seed of all of them, and the runs are those of bounding every block.
+  SweepPlan plan;
+  for(uint32_t axis = 0; axis < 3; ++axis)
+    for(uint32_t k = 1; k < m; ++k)
+      if(k % kGroupBlocks == 0 || k < kGroupBlocks || k + kGroupBlocks >= m)
+        considerBoundary(in, b, axis, k, plan.seed);
+  const uint32_t       groupCount  = (m + kGroupBlocks - 1) / kGroupBlocks;
+  const Split          firstSeed   = plan.seed;
+  const bool           pruneGroups = firstSeed.valid() && nonNegativeCosts && groupCount > 1;
+  std::vector<uint8_t> groupPruned[3];
+  for(uint32_t axis = 0; axis < 3; ++axis)
+  {
+    groupPruned[axis].assign(groupCount, 0);
+    for(uint32_t g = 0; pruneGroups && g < groupCount; ++g)
+    {
+      const uint32_t kBegin = g * kGroupBlocks, kEnd = std::min(m, kBegin + kGroupBlocks);
+      const float    minExtra = in.extra[axis] ? minExtraCost(in, axis, kBegin, kEnd) : 0.0f;
+      groupPruned[axis][g]    = blockLowerBound(in, b, axis, kBegin, kEnd, 0, minExtra) > firstSeed.cost;
+    }
+    for(uint32_t k = 1; k < m; ++k)
+      if(!groupPruned[axis][k / kGroupBlocks])
+        considerBoundary(in, b, axis, k, plan.seed);
+  }
+
+  const bool        prune = plan.seed.valid() && nonNegativeCosts;
+  BlockMinUnderfill minUnderfill(in, m);
   for(uint32_t axis = 0; axis < 3; ++axis)
   {
     uint32_t runBegin = kInvalid;  // first block of the open run
@@ -232,10 +262,12 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
       // A block without admissible positions has nothing to sweep. With
       // non-negative weights the bound only grows with the underfill term,
       // so a block that the bound without it prunes is pruned with it.
-      const float minExtra = prune && in.extra[axis] ? minExtraCost(in, axis, k) : 0.0f;
-      const bool  needed   = !(prune && blockLowerBound(in, b, axis, k, 0, minExtra) > plan.seed.cost) &&
-                          minUnderfill(k) != kNoneAdmissible &&
-                          !(prune && blockLowerBound(in, b, axis, k, minUnderfill(k), minExtra) > plan.seed.cost);
+      const bool  inPrunedGroup = groupPruned[axis][k / kGroupBlocks] != 0;
+      const float minExtra      = prune && !inPrunedGroup && in.extra[axis] ? minExtraCost(in, axis, k, k + 1) : 0.0f;
+      const bool  needed =
+          !inPrunedGroup && !(prune && blockLowerBound(in, b, axis, k, k + 1, 0, minExtra) > plan.seed.cost) &&
+          minUnderfill(k) != kNoneAdmissible &&
+          !(prune && blockLowerBound(in, b, axis, k, k + 1, minUnderfill(k), minExtra) > plan.seed.cost);
       if(!needed)
         closeRun(k);
       else
