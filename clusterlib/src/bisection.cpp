@@ -265,6 +265,7 @@ void Bisection::processNode(Node node)
     // Children of a planned node inherit its block unions where their lists
     // kept the parent's order.
     if(node.count >= kPlanMinItems)
+    {
       for(uint32_t axis = 0; axis < 3; ++axis)
       {
         left.keptBegin[axis]  = node.begin;
@@ -272,8 +273,8 @@ void Bisection::processNode(Node node)
         right.keptBegin[axis] = node.begin + moved[axis].end;
         right.keptEnd[axis]   = end;
       }
-    if(node.count >= kPlanMinItems)
       left.parentEnd = right.parentEnd = end;
+    }
     left.inheritsConnectionDeltas  = m_connectionCosts.keepsItemDeltas() && !isCompleteBySize(left.count);
     right.inheritsConnectionDeltas = m_connectionCosts.keepsItemDeltas() && !isCompleteBySize(right.count);
     const bool leftIsSmaller       = left.count < right.count;

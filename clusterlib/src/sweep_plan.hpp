@@ -7,17 +7,21 @@
 // every block boundary: the cost at each boundary is known without a sweep
 // (the seed), and every block gets a lower bound of the cost of its positions.
 // Blocks whose bound exceeds the seed cannot hold the cheapest position and
-// are not swept; the rest are swept in runs. Pruning only drops positions
-// strictly worse than a real candidate, so the cheapest position (first in
-// axis then position order) is the one a full sweep finds.
+// are not swept; the rest are swept in runs. Groups of blocks are bounded
+// first, so that a pruned group's blocks are never looked at one by one.
+// Pruning only drops positions strictly worse than a real candidate, so the
+// cheapest position (first in axis then position order) is the one a full
+// sweep finds.
 //
 // Block unions are kept between nodes: a block that starts inside a node is
 // stored at its index in the whole list. A child's list along the axis its
-// parent was cut on is a piece of the parent's list, so every block of it but
-// the one at the cut has the union the parent stored; only the other two axes
-// (partitioned, so in a new order) and the blocks at its ends are gathered
-// again. That saves a third of the plan's box gathers, which are random reads
-// of the caller's boxes and the most expensive part of a large node's plan.
+// parent was cut on is a piece of the parent's list, and along the other two
+// the stable partition leaves a run at each end in place (Node::keptBegin,
+// keptEnd); every stored block inside those parts but one cut short at the
+// child's end has the union the parent stored, and only the others are
+// gathered again. That saves at least a third of the plan's box gathers,
+// which are random reads of the caller's boxes and the most expensive part
+// of a large node's plan.
 #pragma once
 
 #include "cost_model.hpp"
