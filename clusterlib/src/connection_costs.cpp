@@ -191,22 +191,19 @@ void ratioCutCosts(float* values, uint32_t n)
 
 }  // namespace
 
-// The ratio cut of all three axes: one pass over the node's connections gives
-// each item's delta (+w to neighbours after it, -w to those before, in each
-// axis's order), stored at its position in each list; then per axis the
-// prefix sum in position order gives cut(i), the weight crossing position i
-// (connections are listed in both directions), and its ratioCutCost().
-void ConnectionCosts::computeRatioCut(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp)
+// For each item of the node, in x order: its delta along each axis, +w for
+// each neighbour in the node after it in that axis's order and -w for each
+// one before it, summed in Delta in connection order; then store(item, its
+// positions k[3], the deltas).
+template <typename Delta, typename Store>
+void ConnectionCosts::sumItemDeltas(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp,
+                                    const Store& store) const
 {
-  const uint32_t         n       = node.count;
   const nvcluster_Range* ranges  = m_connections.ranges.data();
   const uint32_t*        targets = m_connections.targets.data();
   const float*           weights = m_connections.weights.data();
   const PositionRecord*  records = m_records.data();
-  // The deltas are written into each axis's costs, then turned into the
-  // ratio cut in place.
-  float* deltas[3]{m_costs[0].data() + node.begin, m_costs[1].data() + node.begin, m_costs[2].data() + node.begin};
-  forEachRange(parallel, n, kPartitionChunk, [&](ChunkRange chunk) {
+  forEachRange(parallel, node.count, kPartitionChunk, [&](ChunkRange chunk) {
     const uint32_t end = uint32_t(chunk.end);
     for(uint32_t kx = uint32_t(chunk.begin); kx < end; ++kx)
     {
@@ -214,22 +211,38 @@ void ConnectionCosts::computeRatioCut(bool parallel, const Node& node, const uin
         __builtin_prefetch(&ranges[listX[kx + 8]]);
       const uint32_t        item = listX[kx];
       const uint32_t        k[3]{kx, positionOf(records, item, 1, node), positionOf(records, item, 2, node)};
-      float                 delta[3]{0.0f, 0.0f, 0.0f};
+      Delta                 delta[3]{Delta(0), Delta(0), Delta(0)};
       const nvcluster_Range r = ranges[item];
       for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
       {
         const uint32_t target = targets[c];
         if(target == item || !isInNode(records, target, stamp))
           continue;  // a self-connection, or outside the node
-        const uint32_t px = positionOf(records, target, 0, node);
-        const float    w  = weights[c];
-        const uint32_t p[3]{px, positionOf(records, target, 1, node), positionOf(records, target, 2, node)};
+        const Delta    w = Delta(weights[c]);
+        const uint32_t p[3]{positionOf(records, target, 0, node), positionOf(records, target, 1, node),
+                            positionOf(records, target, 2, node)};
         for(int a = 0; a < 3; ++a)
           delta[a] += p[a] > k[a] ? w : -w;
       }
-      for(int a = 0; a < 3; ++a)
-        deltas[a][k[a]] = delta[a];
+      store(item, k, delta);
     }
+  });
+}
+
+// The ratio cut of all three axes: one pass over the node's connections gives
+// each item's delta (+w to neighbours after it, -w to those before, in each
+// axis's order), stored at its position in each list; then per axis the
+// prefix sum in position order gives cut(i), the weight crossing position i
+// (connections are listed in both directions), and its ratioCutCost().
+void ConnectionCosts::computeRatioCut(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp)
+{
+  const uint32_t n = node.count;
+  // The deltas are written into each axis's costs, then turned into the
+  // ratio cut in place.
+  float* deltas[3]{m_costs[0].data() + node.begin, m_costs[1].data() + node.begin, m_costs[2].data() + node.begin};
+  sumItemDeltas<float>(parallel, node, listX, stamp, [&](uint32_t, const uint32_t(&k)[3], const float(&delta)[3]) {
+    for(int a = 0; a < 3; ++a)
+      deltas[a][k[a]] = delta[a];
   });
   forEachChunk(parallel, 3, [&](size_t a) {
     float* values = deltas[a];
@@ -249,35 +262,11 @@ void ConnectionCosts::computeRatioCut(bool parallel, const Node& node, const uin
 // integers, stored at the item.
 void ConnectionCosts::computeItemDeltas(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp)
 {
-  const nvcluster_Range* ranges  = m_connections.ranges.data();
-  const uint32_t*        targets = m_connections.targets.data();
-  const float*           weights = m_connections.weights.data();
-  const PositionRecord*  records = m_records.data();
-  forEachRange(parallel, node.count, kPartitionChunk, [&](ChunkRange chunk) {
-    const uint32_t end = uint32_t(chunk.end);
-    for(uint32_t kx = uint32_t(chunk.begin); kx < end; ++kx)
-    {
-      if(kx + 8 < end)
-        __builtin_prefetch(&ranges[listX[kx + 8]]);
-      const uint32_t        item = listX[kx];
-      const uint32_t        k[3]{kx, positionOf(records, item, 1, node), positionOf(records, item, 2, node)};
-      int32_t               delta[3]{0, 0, 0};
-      const nvcluster_Range r = ranges[item];
-      for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
-      {
-        const uint32_t target = targets[c];
-        if(target == item || !isInNode(records, target, stamp))
-          continue;  // a self-connection, or outside the node
-        const int32_t  w = int32_t(weights[c]);
-        const uint32_t p[3]{positionOf(records, target, 0, node), positionOf(records, target, 1, node),
-                            positionOf(records, target, 2, node)};
-        for(int a = 0; a < 3; ++a)
-          delta[a] += p[a] > k[a] ? w : -w;
-      }
-      for(int a = 0; a < 3; ++a)
-        m_itemDeltas[a][item] = delta[a];
-    }
-  });
+  sumItemDeltas<int32_t>(parallel, node, listX, stamp,
+                         [&](uint32_t item, const uint32_t(&)[3], const int32_t(&delta)[3]) {
+                           for(int a = 0; a < 3; ++a)
+                             m_itemDeltas[a][item] = delta[a];
+                         });
 }
 
 // Connections between the two sides of the split node: both ends carry the

@@ -100,6 +100,8 @@ private:
   }
   void computeRatioCut(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp);
   void computeItemDeltas(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp);
+  template <typename Delta, typename Store>
+  void sumItemDeltas(bool parallel, const Node& node, const uint32_t* listX, uint32_t stamp, const Store& store) const;
   void ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists, uint32_t stamp);
   void addVertexUnderfill(const Node& node, uint32_t axis, const uint32_t* list, uint32_t stamp);
 
