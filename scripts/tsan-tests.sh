@@ -10,7 +10,11 @@
 # our own tasks must still be reported, and a correct fork and join must not.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-supp="suppressions=$PWD/scripts/tsan.supp second_deadlock_stack=1"
+# history_size=7 (TSan's largest): with the default, the stack of an access
+# made long before the report cannot be restored, and a report on TBB's own
+# wait and tree nodes (suppressed by their frames in tsan.supp) then comes
+# with no frames to match and fails the run.
+supp="suppressions=$PWD/scripts/tsan.supp second_deadlock_stack=1 history_size=7"
 for racy in sibling-tasks sibling-chunks; do
   set +e
   report=$(TSAN_OPTIONS="$supp exitcode=66" build/tsan/clusterlib/tests/tsan_canary "$racy" 2>&1)
