@@ -221,10 +221,13 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
   // does not (each block bound is at least its group's, term by term), and
   // no boundary as cheap as the seed; so the seed of the boundaries left is
   // the seed of all of them, and the runs are those of bounding every block.
-  SweepPlan plan;
+  SweepPlan  plan;
+  const auto inFirstSeed = [&](uint32_t k) {
+    return k % kGroupBlocks == 0 || k < kGroupBlocks || k + kGroupBlocks >= m;
+  };
   for(uint32_t axis = 0; axis < 3; ++axis)
     for(uint32_t k = 1; k < m; ++k)
-      if(k % kGroupBlocks == 0 || k < kGroupBlocks || k + kGroupBlocks >= m)
+      if(inFirstSeed(k))
         considerBoundary(in, b, axis, k, plan.seed);
   const uint32_t       groupCount  = (m + kGroupBlocks - 1) / kGroupBlocks;
   const Split          firstSeed   = plan.seed;
@@ -240,7 +243,7 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
       groupPruned[axis][g]    = blockLowerBound(in, b, axis, kBegin, kEnd, 0, minExtra) > firstSeed.cost;
     }
     for(uint32_t k = 1; k < m; ++k)
-      if(!groupPruned[axis][k / kGroupBlocks])
+      if(!inFirstSeed(k) && !groupPruned[axis][k / kGroupBlocks])
         considerBoundary(in, b, axis, k, plan.seed);
   }
 
