@@ -56,7 +56,7 @@ public:
   Bisection(bool parallel, const BisectionConfig& config, const BisectionInput& input, std::span<uint32_t> items)
       : m_parallel(parallel), m_config(config), m_boxes(input.boxes), m_centroids(input.centroids),
         m_listY(items.size()), m_listZ(items.size()), m_sides(items.size()),
-        m_connectionCosts(input.connections, items.size(), config.itemVertexCount,
+        m_connectionCosts(parallel, input.connections, input.centroids, config.itemVertexCount,
                           vertexUnderfillOf(config, input.connections))
   {
     m_lists = {items.data(), m_listY.data(), m_listZ.data()};
@@ -508,7 +508,7 @@ std::array<MovedRange, 3> Bisection::applySplit(const Node& node, uint32_t axis,
     // Only for the children that will be split: a cluster needs no deltas.
     const uint32_t begin = isCompleteBySize(position) ? position : 0;
     const uint32_t end   = isCompleteBySize(node.count - position) ? position : node.count;
-    m_connectionCosts.removeCrossingDeltas(parallel, node, m_lists[axis], m_sides.data(), begin, end);
+    m_connectionCosts.removeCrossingDeltas(parallel, node, m_lists, axis, position, m_sides.data(), begin, end);
   }
   std::array<MovedRange, 3> moved{};
   for(uint32_t other = 0; other < 3; ++other)

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
+#include <ranges>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -12,19 +14,24 @@
 
 namespace nvcluster {
 
-ConnectionCosts::ConnectionCosts(const Connections& connections, size_t itemCount, uint32_t itemVertexCount,
+ConnectionCosts::ConnectionCosts(bool parallel, const Connections& connections,
+                                 std::span<const nvcluster_Vec3f> centroids, uint32_t itemVertexCount,
                                  std::optional<VertexUnderfillConfig> vertexUnderfill)
-    : m_connections(connections), m_itemVertexCount(itemVertexCount), m_vertexUnderfill(vertexUnderfill),
-      m_addsCosts(vertexUnderfill.has_value() || !connections.weights.empty())
+    : m_connections(connections), m_centroids(centroids), m_itemVertexCount(itemVertexCount),
+      m_vertexUnderfill(vertexUnderfill), m_addsCosts(vertexUnderfill.has_value() || !connections.weights.empty())
 {
+  const size_t itemCount = centroids.size();
   if(!connections.empty())
     m_records.resize(itemCount);
   if(m_addsCosts)
     for(std::vector<float>& costs : m_costs)
       costs.resize(itemCount);
   if(deltasAreExact(connections))
+  {
     for(std::vector<int32_t>& deltas : m_itemDeltas)
       deltas.resize(itemCount);
+    m_cutReach = measureCutReach(parallel, connections, centroids);
+  }
 }
 
 // Integer weights, and every item's at most 2^24 in sum: every partial sum of
@@ -48,6 +55,55 @@ bool ConnectionCosts::deltasAreExact(const Connections& connections)
       return false;
   }
   return true;
+}
+
+// One pass over every connection. Minima and maxima are exact, so chunks
+// combine in any order. The differences of two floats and the thresholds that
+// removeCrossingDeltas() makes from them round by at most a few 2^-53 of the
+// largest coordinate; the margin, 2^-30 of it, covers that with room to spare
+// and widens the band of items checked by far less than a float's step there.
+ConnectionCosts::CutReach ConnectionCosts::measureCutReach(bool parallel, const Connections& connections,
+                                                           std::span<const nvcluster_Vec3f> centroids)
+{
+  struct Extent
+  {
+    std::array<double, 3> lowest{}, highest{};  // of target - item, and 0
+    double                largest = 0.0;        // |coordinate|, over every item
+  };
+  const uint32_t      itemCount = uint32_t(centroids.size());
+  std::vector<Extent> chunks(chunkCountOf(itemCount, kPartitionChunk));
+  forEachRange(parallel, itemCount, kPartitionChunk, [&](ChunkRange chunk) {
+    Extent& e = chunks[chunk.index];
+    for(uint32_t item = uint32_t(chunk.begin); item < uint32_t(chunk.end); ++item)
+    {
+      const nvcluster_Vec3f& from = centroids[item];
+      e.largest = std::max({e.largest, std::abs(double(from.x)), std::abs(double(from.y)), std::abs(double(from.z))});
+      const nvcluster_Range r = connections.ranges[item];
+      for(uint32_t c = r.offset; c < r.offset + r.count; ++c)
+      {
+        const nvcluster_Vec3f& to = centroids[connections.targets[c]];
+        const double d[3]{double(to.x) - double(from.x), double(to.y) - double(from.y), double(to.z) - double(from.z)};
+        for(uint32_t a = 0; a < 3; ++a)
+        {
+          e.lowest[a]  = std::min(e.lowest[a], d[a]);
+          e.highest[a] = std::max(e.highest[a], d[a]);
+        }
+      }
+    }
+  });
+  CutReach reach;
+  double   largest = 0.0;
+  for(const Extent& e : chunks)
+  {
+    for(uint32_t a = 0; a < 3; ++a)
+    {
+      reach.forward[a]  = std::max(reach.forward[a], e.highest[a]);
+      reach.backward[a] = std::max(reach.backward[a], -e.lowest[a]);
+    }
+    largest = std::max(largest, e.largest);
+  }
+  reach.margin = std::ldexp(largest, -30);
+  return reach;
 }
 
 void ConnectionCosts::writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp)
@@ -272,18 +328,42 @@ void ConnectionCosts::computeItemDeltas(bool parallel, const Node& node, const u
 // Connections between the two sides of the split node: both ends carry the
 // node's stamp (compute() wrote them) and differ in side. Each item takes
 // its own connections out of its own deltas, so chunks share nothing.
-void ConnectionCosts::removeCrossingDeltas(bool parallel, const Node& node, const uint32_t* list, const uint8_t* sides,
-                                           uint32_t begin, uint32_t end)
+//
+// Only items near the cut can have such a connection. With c(k) the
+// centroid coordinate along the cut axis at position k (non-decreasing along
+// the list) and the cut before position i, a left item with a neighbour on the
+// right has c >= c(i) - forward, and a right item with one on the left has
+// c <= c(i - 1) + backward:
+//
+//      left items               | right items
+//   .......... [ checked band   |   checked band ] ..........
+//              ^ c(i) - forward |   c(i-1) + backward ^
+//
+// so only the positions of that band are read, found by binary search.
+void ConnectionCosts::removeCrossingDeltas(bool parallel, const Node& node, const SortedLists& lists, uint32_t axis,
+                                           uint32_t position, const uint8_t* sides, uint32_t begin, uint32_t end)
 {
-  NVCLUSTER_ASSERT(keepsItemDeltas());
+  NVCLUSTER_ASSERT(keepsItemDeltas() && begin <= position && position <= end && 0 < position && position < node.count);
+  const uint32_t* items      = lists[axis] + node.begin;
+  const auto      coordinate = [&](uint32_t k) { return double((&m_centroids[items[k]].x)[axis]); };
+  const double    lowest     = coordinate(position) - m_cutReach.forward[axis] - m_cutReach.margin;
+  const double    highest    = coordinate(position - 1) + m_cutReach.backward[axis] + m_cutReach.margin;
+  // The first position of [from, to) at which `before` is false; it is true
+  // on a prefix of them.
+  const auto firstNotBefore = [](uint32_t from, uint32_t to, const auto& before) {
+    const auto positions = std::views::iota(from, to);
+    return from + uint32_t(std::ranges::partition_point(positions, before) - positions.begin());
+  };
+  const uint32_t bandBegin = firstNotBefore(begin, position, [&](uint32_t k) { return coordinate(k) < lowest; });
+  const uint32_t bandEnd   = firstNotBefore(position, end, [&](uint32_t k) { return coordinate(k) <= highest; });
+
   const nvcluster_Range* ranges  = m_connections.ranges.data();
   const uint32_t*        targets = m_connections.targets.data();
   const float*           weights = m_connections.weights.data();
   const PositionRecord*  records = m_records.data();
-  const uint32_t*        items   = list + node.begin + begin;
-  forEachRange(parallel, end - begin, kPartitionChunk, [&](ChunkRange chunk) {
-    const uint32_t chunkEnd = uint32_t(chunk.end);
-    for(uint32_t k = uint32_t(chunk.begin); k < chunkEnd; ++k)
+  forEachRange(parallel, bandEnd - bandBegin, kPartitionChunk, [&](ChunkRange chunk) {
+    const uint32_t chunkBegin = bandBegin + uint32_t(chunk.begin), chunkEnd = bandBegin + uint32_t(chunk.end);
+    for(uint32_t k = chunkBegin; k < chunkEnd; ++k)
     {
       if(k + 8 < chunkEnd)
         __builtin_prefetch(&ranges[items[k + 8]]);

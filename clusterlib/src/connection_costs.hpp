@@ -22,15 +22,24 @@
 // recounting every connection; its cut is then summed in float in position
 // order, as the recount does. Otherwise each node recounts its deltas, in
 // the order whose float rounding is the reference.
+//
+// A connection can only cross a cut if its ends are on either side of the
+// cut's plane, so only items whose centroid is within the longest connection
+// (along the cut axis) of the plane read their connections when a split
+// takes the crossing ones out (CutReach).
 #pragma once
 
 #include "connectivity.hpp"
 #include "cost_model.hpp"
 #include "node.hpp"
 
+#include <nvcluster/nvcluster.h>
+
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace nvcluster {
@@ -41,8 +50,8 @@ public:
   // vertexUnderfill: the vertex-underfill model's parameters when it replaces
   // the item underfill (a vertex limit with costUnderfillVertices != 0 and
   // vertex bits), else none.
-  ConnectionCosts(const Connections& connections, size_t itemCount, uint32_t itemVertexCount,
-                  std::optional<VertexUnderfillConfig> vertexUnderfill);
+  ConnectionCosts(bool parallel, const Connections& connections, std::span<const nvcluster_Vec3f> centroids,
+                  uint32_t itemVertexCount, std::optional<VertexUnderfillConfig> vertexUnderfill);
 
   // Whether compute() has anything to add: weights or the vertex underfill.
   bool addsCosts() const { return m_addsCosts; }
@@ -55,13 +64,13 @@ public:
   void compute(bool parallel, const Node& node, const SortedLists& lists, bool inheritsDeltas);
   // Whether compute() keeps item deltas that removeCrossingDeltas() updates.
   bool keepsItemDeltas() const { return !m_itemDeltas[0].empty(); }
-  // After compute() of `node`, while its split is applied: takes the
-  // connections between its two sides (sides[item] differs; every item of
-  // the node has 0 or 1) out of the deltas of the items at positions
-  // [begin, end) of `list`, so that each child's are its own. Needs
-  // keepsItemDeltas().
-  void removeCrossingDeltas(bool parallel, const Node& node, const uint32_t* list, const uint8_t* sides, uint32_t begin,
-                            uint32_t end);
+  // After compute() of `node`, while its split before `position` of the
+  // sorted list along `axis` is applied: takes the connections between its
+  // two sides (sides[item] differs; every item of the node has 0 or 1) out
+  // of the deltas of the items at positions [begin, end) of that list, so
+  // that each child's are its own. Needs keepsItemDeltas().
+  void removeCrossingDeltas(bool parallel, const Node& node, const SortedLists& lists, uint32_t axis, uint32_t position,
+                            const uint8_t* sides, uint32_t begin, uint32_t end);
   // After compute(): the node's costs along `axis`, per position.
   const float* costs(uint32_t axis, const Node& node) const { return m_costs[axis].data() + node.begin; }
 
@@ -77,9 +86,22 @@ private:
     uint32_t stamp;
   };
 
-  static bool deltasAreExact(const Connections& connections);
-  uint32_t    newStamp() { return m_nextStamp.fetch_add(1, std::memory_order_relaxed); }
-  void        writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp);
+  // How far, along each axis, a connection reaches from its item's centroid
+  // to its target's: the largest target - item and item - target
+  // differences over all connections, computed in double, and a margin that
+  // covers the rounding of those and of the thresholds made from them.
+  struct CutReach
+  {
+    std::array<double, 3> forward{};   // max(target - item)
+    std::array<double, 3> backward{};  // max(item - target)
+    double                margin = 0.0;
+  };
+
+  static bool     deltasAreExact(const Connections& connections);
+  static CutReach measureCutReach(bool parallel, const Connections& connections,
+                                  std::span<const nvcluster_Vec3f> centroids);
+  uint32_t        newStamp() { return m_nextStamp.fetch_add(1, std::memory_order_relaxed); }
+  void            writePositions(const Node& node, const uint32_t* list, uint32_t axis, uint32_t stamp);
   // The hot loops read records through a local pointer, so these take it;
   // defined here so that they inline into those loops.
   static bool isInNode(const PositionRecord* records, uint32_t item, uint32_t stamp)
@@ -106,6 +128,7 @@ private:
   void addVertexUnderfill(const Node& node, uint32_t axis, const uint32_t* list, uint32_t stamp);
 
   Connections                          m_connections;
+  std::span<const nvcluster_Vec3f>     m_centroids;
   uint32_t                             m_itemVertexCount;
   std::optional<VertexUnderfillConfig> m_vertexUnderfill;
   bool                                 m_addsCosts;
@@ -113,6 +136,7 @@ private:
   std::atomic<uint32_t>                m_nextStamp{1};
   std::vector<float>                   m_costs[3];       // per position of each axis's list
   std::vector<int32_t>                 m_itemDeltas[3];  // per item, when the weights' sums are exact
+  CutReach                             m_cutReach;       // with the item deltas
 };
 
 }  // namespace nvcluster

@@ -393,3 +393,33 @@ TEST(ReferenceModel, RatioCutOfIntegerWeights)
     w *= float(1u << 22);
   expectSameAsNaive(sphere.items(), makeConfig(8, 32), &heavy);
 }
+
+// A chain of items along x, each connected one way to the next item: along
+// x every connection reaches forward and none backward, so a split that took
+// one reach for the other, and so looked for crossing connections not far
+// enough before its cut, would keep a crossing in a child's deltas, and the
+// child's cut would differ from the naive recount. (Symmetric connections, as
+// in the test above, reach as far both ways.)
+TEST(ReferenceModel, RatioCutOfOneWayChain)
+{
+  std::mt19937                          random(17);
+  std::uniform_real_distribution<float> jitter(0.0f, 0.2f), spread(0.0f, 40.0f);
+  std::uniform_int_distribution<int>    weight(1, 4);
+  constexpr uint32_t                    kCount = 6000;
+  Items                                 items;
+  nvcluster::ItemConnections            chain;
+  for(uint32_t k = 0; k < kCount; ++k)
+  {
+    const float x = float(k) + jitter(random), y = spread(random), z = spread(random);
+    items.add({{x - 0.3f, y - 0.3f, z - 0.3f}, {x + 0.3f, y + 0.3f, z + 0.3f}});
+    const bool linked = k + 1 < kCount;
+    chain.itemConnectionRanges.push_back({uint32_t(chain.connectionTargetItems.size()), linked ? 1u : 0u});
+    if(linked)
+    {
+      chain.connectionTargetItems.push_back(k + 1);
+      chain.connectionWeights.push_back(float(weight(random)));
+    }
+  }
+  expectSameAsNaive(items, makeConfig(16, 64), &chain);
+  expectSameAsNaive(items, makeConfig(8, 32, 0.0f, 1.0f), &chain);
+}
