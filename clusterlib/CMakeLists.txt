@@ -41,6 +41,11 @@ if(CLUSTERLAB_SANITIZE)
 endif()
 # Costs must round the same in every build of the sweep: no contraction into FMA.
 target_compile_options(clusterlib PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# Hot loops at fixed alignments: with GCC's defaults (functions at 16 bytes,
+# loops at 16 when 10 bytes of padding or fewer do it) a change to one file
+# moved the other files' loops and slowed untouched code by 5% on the AMD EPYC
+# we measure on (bench_clustering, identical callgrind counts).
+target_compile_options(clusterlib PRIVATE $<$<CXX_COMPILER_ID:GNU>:-falign-functions=64 -falign-loops=32>)
 target_link_libraries(clusterlib PRIVATE TBB::tbb)
 clusterlab_set_warnings(clusterlib)
 
