@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 namespace nvcluster {
 namespace {
 
@@ -145,12 +149,41 @@ private:
   std::vector<uint32_t>     m_values;
 };
 
-// The smallest extra cost of the positions of blocks [kBegin, kEnd).
-float minExtraCost(const SweepPlanInput& in, uint32_t axis, uint32_t kBegin, uint32_t kEnd)
+// The smallest of values[0, count), +infinity when there are none; four
+// at a time where SSE is there. (A NaN cost never wins, so whether the
+// minimum skips it or not, it bounds every position that can.)
+float smallestOf(const float* values, uint32_t count)
 {
-  const uint32_t a   = planBlockStart(kBegin, in.firstBlockSize),
-                 end = std::min(in.nodeCount, planBlockStart(kEnd, in.firstBlockSize));
-  return *std::min_element(in.extra[axis] + std::max(a, 1u), in.extra[axis] + end);
+  float    smallest = std::numeric_limits<float>::infinity();
+  uint32_t i        = 0;
+#if defined(__SSE2__)
+  if(count >= 4)
+  {
+    __m128 lanes = _mm_loadu_ps(values);
+    for(i = 4; i + 4 <= count; i += 4)
+      lanes = _mm_min_ps(lanes, _mm_loadu_ps(values + i));
+    alignas(16) float four[4];
+    _mm_store_ps(four, lanes);
+    smallest = std::min({four[0], four[1], four[2], four[3]});
+  }
+#endif
+  for(; i < count; ++i)
+    smallest = std::min(smallest, values[i]);
+  return smallest;
+}
+
+// Per block of one axis, the smallest extra cost of its positions (block 0
+// starts at position 1: position 0 is no split), in one pass over the node.
+std::vector<float> blockMinExtraCosts(const SweepPlanInput& in, uint32_t axis, uint32_t blockCount)
+{
+  std::vector<float> smallest(blockCount);
+  for(uint32_t k = 0; k < blockCount; ++k)
+  {
+    const uint32_t a   = std::max(planBlockStart(k, in.firstBlockSize), 1u),
+                   end = std::min(in.nodeCount, planBlockStart(k + 1, in.firstBlockSize));
+    smallest[k]        = end > a ? smallestOf(in.extra[axis] + a, end - a) : std::numeric_limits<float>::infinity();
+  }
+  return smallest;
 }
 
 // A lower bound of the cost of every admissible position of blocks [k, kEnd)
@@ -233,14 +266,18 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
   const Split          firstSeed   = plan.seed;
   const bool           pruneGroups = firstSeed.valid() && nonNegativeCosts && groupCount > 1;
   std::vector<uint8_t> groupPruned[3];
+  std::vector<float>   minExtra[3];  // per block, with extra costs
   for(uint32_t axis = 0; axis < 3; ++axis)
   {
+    if(in.extra[axis])
+      minExtra[axis] = blockMinExtraCosts(in, axis, m);
     groupPruned[axis].assign(groupCount, 0);
     for(uint32_t g = 0; pruneGroups && g < groupCount; ++g)
     {
       const uint32_t kBegin = g * kGroupBlocks, kEnd = std::min(m, kBegin + kGroupBlocks);
-      const float    minExtra = in.extra[axis] ? minExtraCost(in, axis, kBegin, kEnd) : 0.0f;
-      groupPruned[axis][g]    = blockLowerBound(in, b, axis, kBegin, kEnd, 0, minExtra) > firstSeed.cost;
+      const float    groupMinExtra =
+          in.extra[axis] ? *std::min_element(minExtra[axis].begin() + kBegin, minExtra[axis].begin() + kEnd) : 0.0f;
+      groupPruned[axis][g] = blockLowerBound(in, b, axis, kBegin, kEnd, 0, groupMinExtra) > firstSeed.cost;
     }
     for(uint32_t k = 1; k < m; ++k)
       if(!inFirstSeed(k) && !groupPruned[axis][k / kGroupBlocks])
@@ -266,11 +303,11 @@ SweepPlan planSweep(bool parallel, const SweepPlanInput& in)
       // non-negative weights the bound only grows with the underfill term,
       // so a block that the bound without it prunes is pruned with it.
       const bool  inPrunedGroup = groupPruned[axis][k / kGroupBlocks] != 0;
-      const float minExtra      = prune && !inPrunedGroup && in.extra[axis] ? minExtraCost(in, axis, k, k + 1) : 0.0f;
+      const float blockMinExtra = prune && !inPrunedGroup && in.extra[axis] ? minExtra[axis][k] : 0.0f;
       const bool  needed =
-          !inPrunedGroup && !(prune && blockLowerBound(in, b, axis, k, k + 1, 0, minExtra) > plan.seed.cost) &&
+          !inPrunedGroup && !(prune && blockLowerBound(in, b, axis, k, k + 1, 0, blockMinExtra) > plan.seed.cost) &&
           minUnderfill(k) != kNoneAdmissible &&
-          !(prune && blockLowerBound(in, b, axis, k, k + 1, minUnderfill(k), minExtra) > plan.seed.cost);
+          !(prune && blockLowerBound(in, b, axis, k, k + 1, minUnderfill(k), blockMinExtra) > plan.seed.cost);
       if(!needed)
         closeRun(k);
       else
