@@ -2,6 +2,7 @@
 
 #include "debug_assert.hpp"
 #include "parallel.hpp"
+#include "presort.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -378,9 +379,10 @@ void ConnectionCosts::removeCrossingDeltas(bool parallel, const Node& node, cons
         // written by another thread splitting its own node.
         if(!isInNode(records, target, stamp) || sides[target] == side)
           continue;  // outside the node, or on the same side (or itself)
+        // The item's delta counted +w for a neighbour after it, -w before.
         const int32_t w = int32_t(weights[c]);
         for(uint32_t a = 0; a < 3; ++a)
-          m_itemDeltas[a][item] -= positionOf(records, target, a, node) > positionOf(records, item, a, node) ? w : -w;
+          m_itemDeltas[a][item] -= centroidPrecedes(m_centroids, item, target, a) ? w : -w;
       }
     }
   });
@@ -388,29 +390,44 @@ void ConnectionCosts::removeCrossingDeltas(bool parallel, const Node& node, cons
 
 // cut(k) per axis: the exclusive prefix sum of the item deltas in the node's
 // order along it, in float and in position order as computeRatioCut() sums
-// its (bit-equal) float deltas, then its ratioCutCost(). On the way it
-// writes each item's position record for the axis (and, along x, the stamp),
-// as writePositions() would.
+// its (bit-equal) float deltas, then its ratioCutCost(). On the way, along x,
+// it writes each item's stamp, which is all that removeCrossingDeltas()
+// reads of the records (it orders neighbours by the presort's order); the
+// positions too only when addVertexUnderfill() will read them.
 void ConnectionCosts::ratioCutFromItemDeltas(bool parallel, const Node& node, const SortedLists& lists, uint32_t stamp)
 {
+  const bool writesPositions = m_vertexUnderfill.has_value();
   forEachChunk(parallel, 3, [&](size_t a) {
     const uint32_t* list    = lists[a];
     const int32_t*  deltas  = m_itemDeltas[a].data();
     float*          values  = m_costs[a].data();
     PositionRecord* records = m_records.data();
     const uint32_t  end     = node.begin + node.count;
-    float           cut     = 0.0f;
-    for(uint32_t p = node.begin; p < end; ++p)
-    {
-      if(p + 16 < end)
-        __builtin_prefetch(&deltas[list[p + 16]]);
-      const uint32_t item = list[p];
-      values[p]           = cut;
-      cut += float(deltas[item]);
-      std::atomic_ref<uint32_t>(records[item].position[a]).store(p, std::memory_order_relaxed);
-      if(a == 0)
-        std::atomic_ref<uint32_t>(records[item].stamp).store(stamp, std::memory_order_relaxed);
-    }
+    const auto      sumCuts = [&](const auto& writeRecord) {
+      float cut = 0.0f;
+      for(uint32_t p = node.begin; p < end; ++p)
+      {
+        if(p + 16 < end)
+          __builtin_prefetch(&deltas[list[p + 16]]);
+        const uint32_t item = list[p];
+        values[p]           = cut;
+        cut += float(deltas[item]);
+        writeRecord(records[item], p);
+      }
+    };
+    const auto writeStamp = [&](PositionRecord& record) {
+      std::atomic_ref<uint32_t>(record.stamp).store(stamp, std::memory_order_relaxed);
+    };
+    if(writesPositions)
+      sumCuts([&](PositionRecord& record, uint32_t p) {
+        std::atomic_ref<uint32_t>(record.position[a]).store(p, std::memory_order_relaxed);
+        if(a == 0)
+          writeStamp(record);
+      });
+    else if(a == 0)
+      sumCuts([&](PositionRecord& record, uint32_t) { writeStamp(record); });
+    else
+      sumCuts([](PositionRecord&, uint32_t) {});
     ratioCutCosts(values + node.begin, node.count);
   });
 }

@@ -51,20 +51,7 @@ struct CentroidLess
 {
   std::span<const nvcluster_Vec3f> centroids;
   uint32_t                         axis;
-  bool                             operator()(uint32_t a, uint32_t b) const
-  {
-    for(uint32_t k = 0; k < 3; ++k)
-    {
-      const uint32_t axisK = (axis + k) % 3;
-      const float    ca    = coordinate(centroids, a, axisK);
-      const float    cb    = coordinate(centroids, b, axisK);
-      if(ca < cb)
-        return true;
-      if(cb < ca)
-        return false;
-    }
-    return a < b;
-  }
+  bool operator()(uint32_t a, uint32_t b) const { return centroidPrecedes(centroids, a, b, axis); }
 };
 
 using Histograms = std::array<std::array<uint32_t, kBuckets>, kDigits>;

@@ -27,6 +27,23 @@ struct SortScratch
 void sortByCentroid(bool parallel, std::span<uint32_t> items, std::span<const nvcluster_Vec3f> centroids, uint32_t axis,
                     SortScratch& scratch);
 
+// Whether item a comes before item b in that order along `axis`: in every
+// sorted list, and so in every node's range of it, since stable partitions
+// keep the order.
+inline bool centroidPrecedes(std::span<const nvcluster_Vec3f> centroids, uint32_t a, uint32_t b, uint32_t axis)
+{
+  for(uint32_t k = 0; k < 3; ++k)
+  {
+    const uint32_t axisK = (axis + k) % 3;
+    const float    ca = (&centroids[a].x)[axisK], cb = (&centroids[b].x)[axisK];
+    if(ca < cb)
+      return true;
+    if(cb < ca)
+      return false;
+  }
+  return a < b;
+}
+
 // Sorts `items` along `axis` by that coordinate alone, keeping the input order
 // among equal coordinates. Given the list sorted along axis + 1 (mod 3), that
 // order is (axis + 1, axis + 2, index) among items of equal `axis`, so the
