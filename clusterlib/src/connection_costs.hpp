@@ -9,8 +9,11 @@
 // carries another stamp is outside the node. Nodes being split at the same
 // time on other threads write the records of their own items, which this node
 // may read and rejects by their stamp, so records are read and written through
-// relaxed atomics. Per-position costs are kept per axis, indexed like the
-// lists, so nodes never share any of them.
+// relaxed atomics. (With kept deltas and no vertex underfill a node writes
+// only the stamps: what it needs of a neighbour is whether it is in the node
+// and, for the crossing check, whether it comes before or after the item,
+// which the presort's order of their centroids tells.) Per-position costs
+// are kept per axis, indexed like the lists, so nodes never share any of them.
 //
 // The ratio cut needs, per item and axis, its delta: the weight of its
 // connections to items after it in the node's list minus those before it. A
