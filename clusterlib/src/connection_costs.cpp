@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <ranges>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -349,11 +348,20 @@ void ConnectionCosts::removeCrossingDeltas(bool parallel, const Node& node, cons
   const auto      coordinate = [&](uint32_t k) { return double((&m_centroids[items[k]].x)[axis]); };
   const double    lowest     = coordinate(position) - m_cutReach.forward[axis] - m_cutReach.margin;
   const double    highest    = coordinate(position - 1) + m_cutReach.backward[axis] + m_cutReach.margin;
-  // The first position of [from, to) at which `before` is false; it is true
-  // on a prefix of them.
+  // The first position of [from, to) at which `before` is false, by binary
+  // search: it is true on a prefix of them. (Written out: clang 14 cannot
+  // compile libstdc++ 12's ranges, which would give std::ranges::partition_point
+  // over std::views::iota.)
   const auto firstNotBefore = [](uint32_t from, uint32_t to, const auto& before) {
-    const auto positions = std::views::iota(from, to);
-    return from + uint32_t(std::ranges::partition_point(positions, before) - positions.begin());
+    while(from < to)
+    {
+      const uint32_t middle = from + (to - from) / 2;
+      if(before(middle))
+        from = middle + 1;
+      else
+        to = middle;
+    }
+    return from;
   };
   const uint32_t bandBegin = firstNotBefore(begin, position, [&](uint32_t k) { return coordinate(k) < lowest; });
   const uint32_t bandEnd   = firstNotBefore(position, end, [&](uint32_t k) { return coordinate(k) <= highest; });
