@@ -39,7 +39,7 @@ if(CLUSTERLAB_BUILD_TESTS)
 endif()
 
 add_subdirectory(clusterlib)
-# harness/ also holds the scene modules (clusterlab_scene) that the benchmarks
+# harness/ also holds the core folders (scene, cluster, records, ...) that the benchmarks
 # and clusterlib's scene tests link.
 if(CLUSTERLAB_BUILD_HARNESS OR CLUSTERLAB_BUILD_BENCH OR (CLUSTERLAB_BUILD_TESTS AND CLUSTERLAB_BUILD_SCENE_TESTS)
    OR CLUSTERLAB_LIBFUZZER)

@@ -3,7 +3,7 @@ find_package(TBB REQUIRED)
 
 # Clustering speed, working set and quality.
 add_executable(bench_clustering bench_clustering.cpp heap_counter.cpp)
-target_link_libraries(bench_clustering PRIVATE clusterlab_scene benchmark::benchmark TBB::tbb)
+target_link_libraries(bench_clustering PRIVATE clusterlab_cluster benchmark::benchmark TBB::tbb)
 clusterlab_set_warnings(bench_clustering)
 
 # Traversal and structure builds, through the harness's own code.

@@ -26,7 +26,7 @@ set(CLUSTERLAB_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 pybind11_add_module(clusterlab_native MODULE src/native_module.cpp)
 set_target_properties(clusterlab_native PROPERTIES OUTPUT_NAME _native
                                                    LIBRARY_OUTPUT_DIRECTORY ${CLUSTERLAB_PYTHON_DIR}/clusterlab)
-target_link_libraries(clusterlab_native PRIVATE clusterlab_scene TBB::tbb)
+target_link_libraries(clusterlab_native PRIVATE clusterlab_cluster TBB::tbb)
 clusterlab_set_warnings(clusterlab_native)
 # pybind11's headers are not clean under -Wconversion and -Wpedantic.
 target_compile_options(clusterlab_native PRIVATE -Wno-conversion -Wno-sign-conversion -Wno-pedantic)

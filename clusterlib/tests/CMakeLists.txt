@@ -24,10 +24,10 @@ include(GoogleTest)
 gtest_discover_tests(clusterlib_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The same checks on the shared glTF scenes, through the harness's scene
-# loader (clusterlab_scene, harness/CMakeLists.txt).
+# loader (clusterlab_scene and clusterlab_cluster, harness/CMakeLists.txt).
 if(CLUSTERLAB_BUILD_SCENE_TESTS)
   add_executable(clusterlib_scene_tests test_scenes.cpp scene_meshes.cpp)
-  target_link_libraries(clusterlib_scene_tests PRIVATE clusterlib_test_util clusterlab_scene GTest::gtest_main)
+  target_link_libraries(clusterlib_scene_tests PRIVATE clusterlib_test_util clusterlab_cluster GTest::gtest_main)
   clusterlab_set_warnings(clusterlib_scene_tests)
   gtest_discover_tests(clusterlib_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()

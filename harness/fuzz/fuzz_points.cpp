@@ -6,10 +6,10 @@
 // record it keeps has a key, and the bytes it keeps are whole lines.
 #include "base/json_file.hpp"
 #include "fuzz_files.hpp"
-#include "sweep/grid_lists.hpp"
-#include "sweep/record_key.hpp"
-#include "sweep/sweep_folder.hpp"
-#include "sweep/sweep_points.hpp"
+#include "records/grid_lists.hpp"
+#include "records/record_key.hpp"
+#include "records/sweep_folder.hpp"
+#include "records/sweep_points.hpp"
 
 #include <filesystem>
 #include <stdexcept>

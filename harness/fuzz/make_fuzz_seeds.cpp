@@ -4,11 +4,11 @@
 // Each seed is checked to load before it is written.
 #include "cluster/clu_file.hpp"
 #include "compare/compare_input.hpp"
+#include "records/grid_lists.hpp"
+#include "records/sweep_folder.hpp"
+#include "records/sweep_points.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/mesh.hpp"
-#include "sweep/grid_lists.hpp"
-#include "sweep/sweep_folder.hpp"
-#include "sweep/sweep_points.hpp"
 
 #include <nlohmann/json.hpp>
 

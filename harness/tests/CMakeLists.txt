@@ -15,6 +15,12 @@ clusterlab_set_warnings(harness_tests)
 include(GoogleTest)
 gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
+# The glTF loader's tests: the scene folder alone.
+add_executable(gltf_loader_tests test_gltf.cpp test_gltf_hostile.cpp test_gltf_conformance.cpp)
+target_link_libraries(gltf_loader_tests PRIVATE clusterlab_scene GTest::gtest_main)
+clusterlab_set_warnings(gltf_loader_tests)
+gtest_discover_tests(gltf_loader_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # The command itself: --help, a small run, and clear errors for a bad scene and a bad value.
 add_test(NAME harness.help COMMAND clusterlab --help)
 add_test(NAME harness.run_small COMMAND clusterlab run --triangles 20000 --width 64 --height 48 ${CLUSTERLAB_TEST_NO_IMAGES}
@@ -26,32 +32,13 @@ add_test(NAME harness.bad_option COMMAND clusterlab run --width 0 --out ${CMAKE_
 set_tests_properties(harness.bad_option PROPERTIES WILL_FAIL TRUE)
 # --pin: a CPU the process may not use is refused with the reason, exit 1, nothing written (run and sweep);
 # a pin to CPU 0 runs and records it.
-add_test(NAME harness.pin COMMAND bash -c [=[
-  out=$1/run_pin; rm -rf "$out" "$out-bad"
-  err=$("$0" run --scene foliage --triangles 2000 --width 16 --height 12 --no-images --pin 1023 --out "$out-bad" 2>&1)
-  [ $? -eq 1 ] && [[ $err == *"--pin 1023: the system refused"* ]] && [ ! -e "$out-bad" ] || { echo "refusal: $err"; exit 1; }
-  err=$("$0" sweep --scene foliage --triangles 2000 --width 16 --height 12 --no-images --underfill 0,1 --pin 1023 --out "$out-bad" 2>&1)
-  [ $? -eq 1 ] && [[ $err == *"--pin 1023: the system refused"* ]] && [ ! -e "$out-bad" ] || { echo "sweep refusal: $err"; exit 1; }
-  "$0" run --scene foliage --triangles 2000 --width 16 --height 12 --no-images --pin 0 --out "$out" > /dev/null || exit 1
-  grep -q '"cpus": "0"' "$out/run.json" || { echo "run.json does not record cpus 0"; exit 1; }
-  ]=] $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME harness.pin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pin_option.sh
+                                   $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
 
 # --up: a value other than x, y or z is refused with the choices; z is recorded in settings.up, and its
 # top view looks down -z.
-add_test(NAME harness.up_axis COMMAND bash -c [=[
-  out=$1/run_up; rm -rf "$out" "$out-bad"
-  err=$("$0" run --scene foliage --triangles 2000 --width 16 --height 12 --no-images --up w --out "$out-bad" 2>&1)
-  [ $? -ne 0 ] && [[ $err == *"--up 'w': x, y or z"* ]] && [ ! -e "$out-bad" ] || { echo "refusal: $err"; exit 1; }
-  "$0" run --scene foliage --triangles 2000 --width 16 --height 12 --no-images --up z --out "$out" > /dev/null || exit 1
-  /usr/bin/python3 -c "
-import json, sys
-s = json.load(open(sys.argv[1]))['settings']
-top = s['cameras'][2]
-forward = [t - e for t, e in zip(top['target'], top['eye'])]
-assert s['up'] == 'z', s['up']
-assert forward[2] < -0.999 * sum(f * f for f in forward) ** 0.5, forward
-" "$out/run.json" || exit 1
-  ]=] $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME harness.up_axis COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/up_axis.sh
+                                   $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
 
 # The regression gate (scripts/gate.sh, results/reference): it fails on a
 # deliberately worse clustering, and passes with the shared scenes absent.
@@ -67,9 +54,8 @@ add_test(NAME harness.interrupt_int COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/int
 add_test(NAME harness.interrupt_term COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_run.sh $<TARGET_FILE:clusterlab>
                                              ${CMAKE_CURRENT_BINARY_DIR}/interrupt_term TERM 143)
 # --export-clusters inside --out: the .clu files land with the folder.
-add_test(NAME harness.export_inside_out
-         COMMAND bash -c "rm -rf \"$1\" && \"$0\" run --triangles 2000 --width 32 --height 24 --no-images --method morton --out \"$1\" --export-clusters \"$1/clu\" && test -s \"$1/clu/morton.clu\" && test -s \"$1/run.json\""
-                 $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/export_inside)
+add_test(NAME harness.export_inside_out COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_inside_out.sh
+                                                 $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/export_inside)
 # An image that cannot fit in memory is refused from the estimate, at once.
 add_test(NAME harness.memory_estimate COMMAND clusterlab run --width 16384 --height 16384 --ao-samples 1024
                                               --out ${CMAKE_CURRENT_BINARY_DIR}/run_memory)
@@ -117,9 +103,9 @@ if(CLUSTERLAB_IMAGES)  # writes images
                                                   ${PROJECT_SOURCE_DIR}/../shared/scenes)
   set_tests_properties(harness.every_scene_small PROPERTIES TIMEOUT 1200)
 endif()
-# The catalogue of bad inputs (scripts/hostile-inputs.sh): each is refused with
+# The catalogue of bad inputs (hostile_inputs.sh): each is refused with
 # its exit code and one line, none ends by a signal.
-add_test(NAME harness.hostile_inputs COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/hostile-inputs.sh
+add_test(NAME harness.hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh
                                              $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR}/hostile)
 set_tests_properties(harness.hostile_inputs PROPERTIES TIMEOUT 900)
 # Scale: the harness on a 4-million-triangle built-in scene, kept quick (tiny
@@ -147,49 +133,18 @@ add_test(NAME harness.tune_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_s
 # The floor plan of harness/src (CONTRIBUTING.md, "Harness layout"): the tree
 # follows it, and each rule broken on purpose in a scratch copy is caught.
 add_test(NAME floorplan.include_rules COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-includes.py --self-test)
+# The one map (doc/layout.md) names every folder and source file; a scratch copy with an unlisted one fails.
+add_test(NAME floorplan.layout_map COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layout.py --self-test)
 
 # doc/clu-format.md's Python writer, run as the page gives it: its chunks of 64 measure as index's at
 # --max-size 64 do, cluster for cluster.
-add_test(NAME harness.clu_python_writer COMMAND bash -c [=[
-  out=$2/clu_python; rm -rf "$out"; mkdir -p "$out"
-  /usr/bin/python3 - "$1" "$out/write_clu.py" <<'PY' || exit 1
-import re, sys
-page = open(sys.argv[1]).read()
-blocks = re.findall(r"```python\n(.*?)```", page, re.S)
-assert len(blocks) == 1, "one python block"
-assert len(blocks[0].splitlines()) <= 25, "a short example"
-open(sys.argv[2], "w").write(blocks[0])
-PY
-  "$0" run --scene foliage --triangles 3000 --width 32 --height 24 --no-images --method flat --out "$out/count" > /dev/null || exit 1
-  n=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['scene']['triangles'])" "$out/count/run.json")
-  /usr/bin/python3 "$out/write_clu.py" "$n" "$out/mine.clu" || exit 1
-  "$0" run --scene foliage --triangles 3000 --width 32 --height 24 --no-images --method index --max-size 64 \
-    --clusters "mine=$out/mine.clu" --out "$out/run" > /dev/null || exit 1
-  /usr/bin/python3 -c "
-import json, sys
-m = json.load(open(sys.argv[1]))['methods']
-assert [x['method'] for x in m] == ['index', 'mine'], m
-for key in ('cluster_count', 'pierced_per_primary_ray', 'pierced_per_ao_ray', 'cost_ratio_primary'):
-    assert m[0][key] == m[1][key], (key, m[0][key], m[1][key])
-assert m[1]['config']['clusters_hash'].startswith('fnv1a64:'), m[1]['config']
-" "$out/run/run.json" || exit 1
-  ]=] $<TARGET_FILE:clusterlab> ${PROJECT_SOURCE_DIR}/doc/clu-format.md ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME harness.clu_python_writer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clu_python_writer.sh $<TARGET_FILE:clusterlab>
+                                                 ${PROJECT_SOURCE_DIR}/doc/clu-format.md ${CMAKE_CURRENT_BINARY_DIR})
 
 # The build without OpenImageIO (scripts/build.sh noimages): a run that asks for images is refused
 # with the reason before any work, nothing written; with --no-images it runs; --version says so; the
 # command links no OpenImageIO.
 if(NOT CLUSTERLAB_IMAGES)
-  add_test(NAME harness.images_not_built COMMAND bash -c [=[
-    out=$1/run_noimages; rm -rf "$out" "$out-refused"
-    err=$("$0" run --triangles 2000 --width 16 --height 12 --out "$out-refused" 2>&1)
-    [ $? -eq 1 ] && [[ $err == *"built without OpenImageIO"*"pass --no-images"* ]] && [ ! -e "$out-refused" ] \
-      || { echo "refusal: $err"; exit 1; }
-    err=$("$0" sweep --triangles 2000 --width 16 --height 12 --underfill 0,1 --out "$out-refused" 2>&1)
-    [ $? -eq 1 ] && [[ $err == *"built without OpenImageIO"* ]] && [ ! -e "$out-refused" ] \
-      || { echo "sweep refusal: $err"; exit 1; }
-    "$0" run --triangles 2000 --width 16 --height 12 --no-images --out "$out" > /dev/null || exit 1
-    [ -s "$out/run.json" ] && [ -s "$out/clusterlib_clusters.csv" ] && ! ls "$out"/*.png 2> /dev/null || exit 1
-    "$0" --version | grep -q "without OpenImageIO" || { echo "--version does not say so"; exit 1; }
-    ! ldd "$0" | grep -i openimageio
-    ]=] $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME harness.images_not_built COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/images_not_built.sh
+                                   $<TARGET_FILE:clusterlab> ${CMAKE_CURRENT_BINARY_DIR})
 endif()

@@ -8,7 +8,7 @@
 #pragma once
 
 #include "measure/run_options.hpp"
-#include "sweep/knob_lists.hpp"
+#include "records/knob_lists.hpp"
 
 #include <CLI/CLI.hpp>
 

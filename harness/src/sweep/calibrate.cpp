@@ -1,6 +1,6 @@
 #include "sweep/calibrate.hpp"
 
-#include "sweep/sweep_points.hpp"
+#include "records/sweep_points.hpp"
 #include "sweep/sweep_summary.hpp"
 #include "trace/cost_model.hpp"
 

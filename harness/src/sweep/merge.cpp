@@ -3,9 +3,9 @@
 #include "base/json_file.hpp"
 #include "base/metric_catalogue.hpp"
 #include "base/results_folder.hpp"
-#include "sweep/sweep_folder.hpp"
+#include "records/sweep_folder.hpp"
+#include "records/sweep_points.hpp"
 #include "sweep/sweep_grid.hpp"
-#include "sweep/sweep_points.hpp"
 #include "sweep/sweep_summary.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 #include "sweep/sweep_grid.hpp"
 
-#include "sweep/record_key.hpp"
+#include "records/record_key.hpp"
 
 #include "measure/options_check.hpp"
 #include "report/run_report.hpp"

@@ -6,9 +6,9 @@
 
 #include "cluster/methods.hpp"
 #include "measure/run_options.hpp"
-#include "sweep/grid_lists.hpp"
-#include "sweep/knob_lists.hpp"
-#include "sweep/record_key.hpp"
+#include "records/grid_lists.hpp"
+#include "records/knob_lists.hpp"
+#include "records/record_key.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 

@@ -10,7 +10,7 @@
 #pragma once
 
 #include "base/folder_lock.hpp"
-#include "sweep/sweep_points.hpp"
+#include "records/sweep_points.hpp"
 
 #include <nlohmann/json.hpp>
 

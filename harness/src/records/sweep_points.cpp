@@ -1,10 +1,10 @@
-#include "sweep/sweep_points.hpp"
+#include "records/sweep_points.hpp"
 
 #include "base/checked_write.hpp"
 #include "base/json_csv.hpp"
 #include "base/json_depth.hpp"
 #include "base/outside_file.hpp"
-#include "sweep/record_key.hpp"
+#include "records/record_key.hpp"
 
 #include <cerrno>
 #include <cstring>

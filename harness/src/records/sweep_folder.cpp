@@ -1,4 +1,4 @@
-#include "sweep/sweep_folder.hpp"
+#include "records/sweep_folder.hpp"
 
 #include "base/checked_write.hpp"
 #include "base/json_file.hpp"

@@ -11,15 +11,15 @@
 # that is accepted is quick, and the script prints a Markdown table: input | exit code | message
 # (the first line the command printed on stderr that is not a warning, or
 # "(runs)" for accepted ones).
-#   scripts/hostile-inputs.sh [CLUSTERLAB] [WORK_FOLDER]
+#   harness/tests/hostile_inputs.sh [CLUSTERLAB] [WORK_FOLDER]
 # defaults: build/release/harness/clusterlab, a temporary folder (removed).
 # Exits 1 if any case ends by a signal (a crash or an abort) or by an exit
 # code other than the one its row expects, so it is a test too (ctest
 # harness.hostile_inputs, in the release and the sanitizer builds).
 set -uo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 exe=$(realpath "${1:-$root/build/release/harness/clusterlab}")
-[ -x "$exe" ] || { echo "hostile-inputs.sh: no clusterlab at $exe" >&2; exit 2; }
+[ -x "$exe" ] || { echo "hostile_inputs.sh: no clusterlab at $exe" >&2; exit 2; }
 if [ -n "${2:-}" ]; then work=$2; rm -rf "$work"; mkdir -p "$work"; else work=$(mktemp -d); trap 'rm -rf "$work"' EXIT; fi
 cd "$work" || exit 2
 
@@ -265,7 +265,7 @@ case_ 0 "--triangles with a glTF scene (a warning)" --scene good.glb --triangles
 # --- the files clusterlab reads back: sweeps, merges, compare, replay, tune --
 # A small sweep (4 points), a run, and damaged copies of them.
 sweep_args=(--scene terrain --triangles 2000 --method morton,index --max-size 64,128 "${small[@]}")
-"$exe" sweep "${sweep_args[@]}" --out sw > /dev/null 2>&1 || { echo "hostile-inputs.sh: the small sweep failed" >&2; exit 2; }
+"$exe" sweep "${sweep_args[@]}" --out sw > /dev/null 2>&1 || { echo "hostile_inputs.sh: the small sweep failed" >&2; exit 2; }
 "$exe" run --triangles 2000 --method morton "${small[@]}" --out r1 > /dev/null 2>&1 || exit 2
 copy() { rm -rf "$1"; cp -r "${2:-sw}" "$1"; }
 # edit FILE PYTHON: FILE's JSON `d` changed by a Python statement.

@@ -3,7 +3,7 @@
 // converted. Light: no Embree, no options.
 #pragma once
 
-#include "sweep/knob_lists.hpp"
+#include "records/knob_lists.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "sweep/grid_lists.hpp"
+#include "records/grid_lists.hpp"
 
 #include "cluster/knobs.hpp"
 

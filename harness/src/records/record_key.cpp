@@ -1,4 +1,4 @@
-#include "sweep/record_key.hpp"
+#include "records/record_key.hpp"
 
 #include <stdexcept>
 
