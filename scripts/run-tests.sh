@@ -22,6 +22,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 bash scripts/install-deps.sh
 echo "== the floor plan of harness/src"
 /usr/bin/python3 scripts/check-includes.py
+/usr/bin/python3 scripts/check-layout.py
 echo "== release build and tests"
 bash scripts/build.sh release
 ctest --test-dir build/release --output-on-failure --timeout 900 -j"$jobs"
