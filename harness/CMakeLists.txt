@@ -30,6 +30,7 @@ function(clusterlab_folder name)
   add_library(clusterlab_${name} STATIC ${sources})
   target_include_directories(clusterlab_${name} PUBLIC src)
   target_link_libraries(clusterlab_${name} PUBLIC ${arg_USES} ${arg_LINKS})
+  target_compile_features(clusterlab_${name} PUBLIC cxx_std_20)
   # Position-independent, as clusterlib is: the Python module links the core
   # into a shared object.
   set_target_properties(clusterlab_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
