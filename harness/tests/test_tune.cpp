@@ -284,7 +284,7 @@ TEST(SweepPlots, FindsTheScriptAndFailsSoftly)
 }
 
 // The verification's rule (tune/verification.hpp) on synthetic timings.
-TEST(TuneVerification, TheSignTestDecides)
+TEST(TuneVerification, SignTestTails)
 {
   using namespace clusterlab::tune;
   // Binomial tails, by hand: 5-0: 2 * 1/32; 4-1: 2 * (1 + 5)/32; 3-2: capped at 1;
@@ -294,27 +294,87 @@ TEST(TuneVerification, TheSignTestDecides)
   EXPECT_DOUBLE_EQ(signTestP(3, 2), 1.0);
   EXPECT_DOUBLE_EQ(signTestP(8, 2), 112.0 / 1024.0);
   EXPECT_DOUBLE_EQ(signTestP(0, 0), 1.0);
+}
 
-  const std::vector<double> base{0.70, 0.71, 0.69, 0.70, 0.72};
-  const Verdict             faster = verdictOf(base, {0.80, 0.79, 0.82, 0.78, 0.81});
-  EXPECT_EQ(faster.wins, 5u);
+// Synthetic rounds: round r of `pattern` is won ('1': the best's throughput
+// ratio above the default's), lost ('0') or tied ('=').
+static std::pair<std::vector<double>, std::vector<double>> rounds(const std::string& pattern)
+{
+  std::vector<double> defaults, best;
+  for(size_t r = 0; r < pattern.size(); ++r)
+  {
+    defaults.push_back(0.70 + 0.001 * double(r % 3));
+    best.push_back(defaults.back() + (pattern[r] == '1' ? 0.05 : pattern[r] == '0' ? -0.05 : 0.0));
+  }
+  return {defaults, best};
+}
+
+TEST(TuneVerification, TheSequentialRuleDecides)
+{
+  using namespace clusterlab::tune;
+  // By hand, with s = 0.8, alpha 0.05, beta 0.1: a win adds ln 1.6 = 0.470,
+  // a loss ln 0.4 = -0.916; "faster" at ln 18 = 2.890, "no difference" with
+  // both at or below ln(0.1/0.95) = -2.251.
+  // Clearly faster: 6 wins (2.820) are not enough, 7 (3.290) are.
+  auto [d6, b6] = rounds("111111");
+  EXPECT_FALSE(sequentialVerdict(d6, b6).decided);
+  EXPECT_EQ(sequentialVerdict(d6, b6).verdict, "cannot tell");
+  auto [d7, b7]        = rounds("1111111");
+  const Verdict faster = sequentialVerdict(d7, b7);
+  EXPECT_TRUE(faster.decided);
   EXPECT_EQ(faster.verdict, "faster");
-  const Verdict slower = verdictOf(base, {0.60, 0.61, 0.59, 0.62, 0.58});
-  EXPECT_EQ(slower.losses, 5u);
-  EXPECT_EQ(slower.verdict, "slower");
-  // Noise: 3 rounds better, 2 worse.
-  const Verdict noise = verdictOf(base, {0.71, 0.70, 0.70, 0.69, 0.73});
-  EXPECT_EQ(noise.wins, 3u);
-  EXPECT_EQ(noise.losses, 2u);
-  EXPECT_EQ(noise.verdict, "not distinguishable");
-  // 4-1 is not enough at 5 rounds, 9-1 is at 10 (p = 2 * 11/1024).
-  EXPECT_EQ(verdictOf(base, {0.80, 0.79, 0.82, 0.78, 0.70}).verdict, "not distinguishable");
-  std::vector<double> ten(10, 0.5), better(10, 0.6);
-  better[3]             = 0.4;
-  const Verdict nineOne = verdictOf(ten, better);
-  EXPECT_DOUBLE_EQ(nineOne.p, 22.0 / 1024.0);
-  EXPECT_EQ(nineOne.verdict, "faster");
-  const Verdict ties = verdictOf({0.5, 0.5}, {0.5, 0.5});
-  EXPECT_EQ(ties.ties, 2u);
-  EXPECT_EQ(ties.verdict, "not distinguishable");
+  EXPECT_EQ(faster.wins, 7u);
+  // 9 wins and 1 loss: 9 * 0.470 - 0.916 = 3.314, faster; 8-1: 2.844, not yet.
+  auto [d81, b81] = rounds("111101111");
+  EXPECT_FALSE(sequentialVerdict(d81, b81).decided);
+  auto [d91, b91] = rounds("1111011111");
+  EXPECT_EQ(sequentialVerdict(d91, b91).verdict, "faster");
+  // Clearly slower: the mirror.
+  auto [ds, bs] = rounds("0000000");
+  EXPECT_EQ(sequentialVerdict(ds, bs).verdict, "slower");
+  // Indistinguishable: 5-5 puts both at 5 * (0.470 - 0.916) = -2.231, just
+  // above -2.251; 6-6 (-2.677) decides "no difference".
+  auto [d55, b55] = rounds("1010101010");
+  EXPECT_FALSE(sequentialVerdict(d55, b55).decided);
+  auto [d66, b66]     = rounds("101010101010");
+  const Verdict level = sequentialVerdict(d66, b66);
+  EXPECT_TRUE(level.decided);
+  EXPECT_EQ(level.verdict, "no difference");
+  // Ties are dropped: they move neither way.
+  auto [dt, bt] = rounds("1111111===");
+  EXPECT_EQ(sequentialVerdict(dt, bt).ties, 3u);
+  EXPECT_EQ(sequentialVerdict(dt, bt).verdict, "faster");
+  // The cap: undecided after 4-1, the verdict says how many more rounds the
+  // rule would need at a share of 0.8: the ratio is 4 * 0.470 - 0.916 =
+  // 0.964, its step 0.8 * 0.470 + 0.2 * -0.916 = 0.193, so (2.890 - 0.964) /
+  // 0.193 = 9.996, 10 rounds.
+  auto [dc, bc]          = rounds("11011");
+  const Verdict atTheCap = sequentialVerdict(dc, bc);
+  EXPECT_FALSE(atTheCap.decided);
+  EXPECT_EQ(atTheCap.verdict, "cannot tell");
+  EXPECT_EQ(atTheCap.roundsMore, 10u);
+  // 3-2: both ratios fall, toward "no difference". "Faster" is at
+  // 3 * 0.470 - 2 * 0.916 = -0.423 with a step of 0.6 * 0.470 + 0.4 * -0.916
+  // = -0.085: (-0.423 + 2.251) / 0.085 = 21.6; "slower" (-1.809, step -0.362)
+  // needs 1.2. The later one counts: 22.
+  auto [d32, b32] = rounds("11100");
+  EXPECT_EQ(sequentialVerdict(d32, b32).roundsMore, 22u);
+  EXPECT_EQ(sequentialVerdict({}, {}).roundsMore, 0u);
+}
+
+TEST(TuneVerification, TheDecisionLine)
+{
+  using namespace clusterlab::tune;
+  const auto verdict = [](const char* v) {
+    Verdict x;
+    x.verdict = v;
+    x.decided = std::string(v) != "cannot tell";
+    return x;
+  };
+  EXPECT_EQ(decisionOf({verdict("faster"), verdict("faster")}), "take the best");
+  EXPECT_EQ(decisionOf({verdict("faster"), verdict("slower")}), "keep the default");
+  EXPECT_EQ(decisionOf({verdict("no difference"), verdict("no difference")}), "keep the default");
+  EXPECT_EQ(decisionOf({verdict("faster"), verdict("cannot tell")}), "cannot tell");
+  EXPECT_EQ(decisionOf({verdict("no difference"), verdict("cannot tell")}), "cannot tell");
+  EXPECT_EQ(decisionOf({}), "cannot tell");
 }

@@ -21,12 +21,17 @@ assert len(lines) == 12 + 3, len(lines)
 assert [l["method"] for l in lines[-3:]] == ["morton", "index", "meshopt"]
 assert tune["metric"] == "cost_ratio_ao", tune["metric"]
 v = tune["verification"]
-assert v["repeats"] == 5, v
+assert v["max_rounds"] == 40, v
 if tune["best"]["index"] != 0:
     s = v["scenes"][0]
-    assert s["ao_ratio"]["default"]["n"] == 5 and s["ao_ratio"]["best"]["n"] == 5, s
-    assert s["ao_ratio"]["verdict"] in ("faster", "slower", "not distinguishable"), s
-    assert s["ao_ratio"]["wins"] + s["ao_ratio"]["losses"] + s["ao_ratio"]["ties"] == 5, s
+    n = v["rounds"]
+    assert 1 <= n <= 40, v
+    assert s["ao_ratio"]["default"]["n"] == n and s["ao_ratio"]["best"]["n"] == n, s
+    assert s["ao_ratio"]["verdict"] in ("faster", "slower", "no difference", "cannot tell"), s
+    assert s["ao_ratio"]["wins"] + s["ao_ratio"]["losses"] + s["ao_ratio"]["ties"] == n, s
+    assert (v["stopped"] == "decided") == s["ao_ratio"]["decided"], v
+    assert v["decision"] in ("take the best", "keep the default", "cannot tell"), v
+    assert v["decided_on"] == "AO", v
 else:
     assert v["note"], v
 for p in tune["points"]:
@@ -39,6 +44,8 @@ assert tune["nvcluster_config"].startswith("nvcluster_Config config{")
 PY
 grep -q "^clusterlab run --scene city " "$out/summary.txt"
 grep -q "^verification: " "$out/summary.txt"
+grep -q "^decision (AO rays, the objective's): \|^verification: .*nothing to verify" "$out/summary.txt" \
+  || { echo "tune_small: summary.txt has no decision line"; exit 1; }
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   test -s "$out/plots.json" && ls "$out"/heatmap-*.png "$out"/pareto-*.png > /dev/null
 fi

@@ -59,9 +59,14 @@ TuneCommand::TuneCommand(CLI::App& app)
       ->capture_default_str();
   m_command
       ->add_option("--verify-repeats", o.verifyRepeats,
-                   "Rounds that time the best against the default back to back at the end, with a sign-test "
-                   "verdict (faster, slower, not distinguishable; 0: no verification)" +
+                   "At most N rounds that time the best against the default back to back at the end; they stop "
+                   "once a sequential sign test decides on every scene (faster, slower, no difference), and the "
+                   "tune ends in one line: take the best, keep the default or cannot tell (0: no verification)" +
                        rangeText(0u, tune::kMaxVerifyRepeats))
+      ->capture_default_str();
+  m_command
+      ->add_option("--verify-seconds", o.verifySeconds,
+                   "At most S seconds of verification rounds (checked after each round)")
       ->capture_default_str();
   m_command->add_flag(
       "--tune-sizes", o.tuneSizes,

@@ -19,6 +19,7 @@
 #include "tune/tune_report.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -146,7 +147,8 @@ Evaluation evaluate(const std::vector<SceneFigures>& figures, const std::vector<
 }
 
 // The verification (verification.hpp): rounds of the default and the best
-// back to back, alternating which goes first.
+// back to back, alternating which goes first, until the sequential rule
+// decides on every scene for the objective's ray kind, or a cap is reached.
 void verifyBest(const TuneOptions& options, Tuner& tuner, TuneOutcome& outcome)
 {
   if(options.verifyRepeats == 0)
@@ -162,11 +164,17 @@ void verifyBest(const TuneOptions& options, Tuner& tuner, TuneOutcome& outcome)
   }
   const ClusterSettings& defaults = outcome.points[0].settings;
   const ClusterSettings& best     = outcome.points[outcome.best].settings;
+  const bool             primary  = options.objective.find("primary") != std::string::npos;
+  outcome.decidedOn               = primary ? "primary" : "AO";
   outcome.verification.resize(outcome.sceneNames.size());
+  const auto start   = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  outcome.verifyStopped = "the cap of " + std::to_string(options.verifyRepeats) + " rounds";
   for(uint32_t r = 0; r < options.verifyRepeats; ++r)
+  {
     for(const bool bestFirst : {r % 2 == 1, r % 2 == 0})
     {
-      progress("verifying the best against the default, round " + std::to_string(r + 1) + "/" +
+      progress("verifying the best against the default, round " + std::to_string(r + 1) + " of at most " +
                std::to_string(options.verifyRepeats) + (bestFirst ? ", best" : ", default"));
       const auto ratios = tuner.timeOnce(bestFirst ? best : defaults);
       for(size_t s = 0; s < ratios.size(); ++s)
@@ -176,11 +184,54 @@ void verifyBest(const TuneOptions& options, Tuner& tuner, TuneOutcome& outcome)
         (bestFirst ? v.bestAo : v.defaultAo).push_back(ratios[s].second);
       }
     }
-  for(TuneOutcome::SceneVerification& v : outcome.verification)
-  {
-    v.primary = verdictOf(v.defaultPrimary, v.bestPrimary);
-    v.ao      = verdictOf(v.defaultAo, v.bestAo);
+    outcome.verifyRoundsUsed = r + 1;
+    bool decided             = true;
+    for(TuneOutcome::SceneVerification& v : outcome.verification)
+    {
+      v.primary = sequentialVerdict(v.defaultPrimary, v.bestPrimary);
+      v.ao      = sequentialVerdict(v.defaultAo, v.bestAo);
+      decided   = decided && (primary ? v.primary : v.ao).decided;
+    }
+    if(decided)
+    {
+      outcome.verifyStopped = "decided";
+      break;
+    }
+    if(elapsed() > options.verifySeconds)
+    {
+      char text[96];
+      std::snprintf(text, sizeof(text), "the cap of %g s", options.verifySeconds);
+      outcome.verifyStopped = text;
+      break;
+    }
   }
+  outcome.verifySecondsUsed = elapsed();
+  std::vector<Verdict> verdicts;
+  for(const TuneOutcome::SceneVerification& v : outcome.verification)
+    verdicts.push_back(primary ? v.primary : v.ao);
+  outcome.decision = decisionOf(verdicts);
+
+  // What the best costs besides its trace: more clusters, slower clustering.
+  std::string costs;
+  for(size_t s = 0; s < outcome.sceneNames.size(); ++s)
+  {
+    const SceneFigures& d = outcome.points[0].scenes[s];
+    const SceneFigures& b = outcome.points[outcome.best].scenes[s];
+    char                text[192];
+    if(d.clusters > 0 && double(b.clusters) > kNotedClustersRatio * double(d.clusters))
+    {
+      std::snprintf(text, sizeof(text), "%s%s: %+.0f%% clusters", costs.empty() ? "" : "; ",
+                    outcome.sceneNames[s].c_str(), 100.0 * (double(b.clusters) / double(d.clusters) - 1.0));
+      costs += text;
+    }
+    if(d.clusteringSeconds > 0 && b.clusteringSeconds > kNotedClusteringSecondsRatio * d.clusteringSeconds)
+    {
+      std::snprintf(text, sizeof(text), "%s%s: clusters %.1fx slower", costs.empty() ? "" : "; ",
+                    outcome.sceneNames[s].c_str(), b.clusteringSeconds / d.clusteringSeconds);
+      costs += text;
+    }
+  }
+  outcome.decisionCosts = costs;
 }
 
 std::string describePoint(const std::vector<Knob>& knobs, const Point& point)
@@ -222,6 +273,8 @@ std::vector<std::string> validateTuneOptions(const TuneOptions& options)
   if(!(options.maxClusteringSecondsRatio >= 0 && options.maxClusteringSecondsRatio <= kMaxClustersRatio))
     throw std::runtime_error("--max-clustering-seconds-ratio must be 0 (no bound) to " +
                              std::to_string(int(kMaxClustersRatio)));
+  if(!(options.verifySeconds > 0) || options.verifySeconds > kMaxVerifySeconds)
+    throw std::runtime_error("--verify-seconds must be above 0 and at most " + std::to_string(int(kMaxVerifySeconds)));
   if(options.verifyRepeats > kMaxVerifyRepeats)
     throw std::runtime_error("--verify-repeats must be 0 (no verification) to " + std::to_string(kMaxVerifyRepeats));
   std::vector<std::string> warnings;

@@ -24,7 +24,8 @@ struct TuneOptions
   size_t                   budget                    = 40;
   double                   maxClustersRatio          = 0.0;                    // 0: no bound
   double                   maxClusteringSecondsRatio = 0.0;                    // 0: no bound
-  uint32_t                 verifyRepeats             = kDefaultVerifyRepeats;  // 0: no verification
+  uint32_t                 verifyRepeats             = kDefaultVerifyRepeats;  // the cap in rounds; 0: no verification
+  double                   verifySeconds             = kDefaultVerifySeconds;  // the cap in seconds
   bool                     tuneSizes                 = false;
   bool                     pictures                  = true;
 };
@@ -33,7 +34,11 @@ struct TuneOptions
 constexpr size_t   kMaxBudget        = 10'000;
 constexpr double   kMaxClustersRatio = 1000.0;
 constexpr uint32_t kMaxVerifyRepeats = 1000;
-constexpr size_t   kMaxScenes        = 64;
+constexpr double   kMaxVerifySeconds = 86'400;
+// A best that costs more than these over the default is named in the decision line.
+constexpr double kNotedClustersRatio          = 1.10;
+constexpr double kNotedClusteringSecondsRatio = 2.0;
+constexpr size_t kMaxScenes                   = 64;
 
 // What one point measured on one scene.
 struct SceneFigures
@@ -70,6 +75,13 @@ struct TuneOutcome
   };
   std::vector<SceneVerification> verification;
   std::string                    verifyNote;
+  uint32_t                       verifyRoundsUsed  = 0;
+  double                         verifySecondsUsed = 0.0;
+  std::string                    verifyStopped;  // why the rounds stopped: decided, or which cap
+  // "take the best", "keep the default" or "cannot tell" (decisionOf), on the
+  // objective's ray kind (`decidedOn`: "primary" or "AO"); empty when not verified.
+  std::string decision, decidedOn;
+  std::string decisionCosts;  // the best's extra clusters or clustering time, when above the noted ratios
 };
 
 }  // namespace clusterlab::tune

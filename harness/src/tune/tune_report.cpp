@@ -124,26 +124,38 @@ std::string spreadText(const std::vector<double>& samples)
 }
 
 // The verification's lines: per scene the median ratios with their ranges
-// and the verdicts.
+// and the verdicts, then the decision in one line.
 std::string verificationText(const TuneOptions& options, const TuneOutcome& outcome)
 {
   if(outcome.verification.empty())
     return "verification: " + outcome.verifyNote + "\n";
-  std::string text = "verification: " + std::to_string(options.verifyRepeats) +
-                     " rounds of default and best back to back; two-level/flat throughput, median (range); sign test, "
-                     "verdict at p < 0.1\n";
+  char head[256];
+  std::snprintf(head, sizeof(head),
+                "verification: %u rounds of default and best back to back (at most %u or %g s; stopped: %s), "
+                "%.0f s; two-level/flat throughput, higher is faster, median (range); sequential sign test\n",
+                outcome.verifyRoundsUsed, options.verifyRepeats, options.verifySeconds, outcome.verifyStopped.c_str(),
+                outcome.verifySecondsUsed);
+  std::string text = head;
+  const auto  said = [](const Verdict& v) {
+    return v.verdict == "cannot tell" && v.roundsMore > 0
+                ? v.verdict + " (about " + std::to_string(v.roundsMore) + " more rounds at this share of wins)"
+                : v.verdict;
+  };
   for(size_t s = 0; s < outcome.verification.size(); ++s)
   {
     const TuneOutcome::SceneVerification& v = outcome.verification[s];
-    char                                  line[512];
-    std::snprintf(line, sizeof(line), "  %s: primary %s -> %s, %u-%u, p %.3f: %s; AO %s -> %s, %u-%u, p %.3f: %s\n",
+    char                                  line[768];
+    std::snprintf(line, sizeof(line), "  %s: primary %s -> %s, %u-%u: %s; AO %s -> %s, %u-%u: %s\n",
                   outcome.sceneNames[s].c_str(), spreadText(v.defaultPrimary).c_str(),
-                  spreadText(v.bestPrimary).c_str(), v.primary.wins, v.primary.losses, v.primary.p,
-                  v.primary.verdict.c_str(), spreadText(v.defaultAo).c_str(), spreadText(v.bestAo).c_str(), v.ao.wins,
-                  v.ao.losses, v.ao.p, v.ao.verdict.c_str());
+                  spreadText(v.bestPrimary).c_str(), v.primary.wins, v.primary.losses, said(v.primary).c_str(),
+                  spreadText(v.defaultAo).c_str(), spreadText(v.bestAo).c_str(), v.ao.wins, v.ao.losses,
+                  said(v.ao).c_str());
     text += line;
   }
-  return text;
+  text += "decision (" + outcome.decidedOn + " rays, the objective's): " + outcome.decision;
+  if(!outcome.decisionCosts.empty())
+    text += "; the best costs more: " + outcome.decisionCosts;
+  return text + "\n";
 }
 
 json verdictJson(const Verdict& v, const std::vector<double>& defaults, const std::vector<double>& best)
@@ -154,6 +166,8 @@ json verdictJson(const Verdict& v, const std::vector<double>& defaults, const st
           {"losses", v.losses},
           {"ties", v.ties},
           {"p", v.p},
+          {"decided", v.decided},
+          {"rounds_more", v.roundsMore},
           {"verdict", v.verdict}};
 }
 
@@ -167,10 +181,22 @@ json verificationJson(const TuneOptions& options, const TuneOutcome& outcome)
                       {"primary_ratio", verdictJson(v.primary, v.defaultPrimary, v.bestPrimary)},
                       {"ao_ratio", verdictJson(v.ao, v.defaultAo, v.bestAo)}});
   }
-  return {{"repeats", options.verifyRepeats},
-          {"rule", "rounds of default and best back to back, alternating first; a round is won when the best's "
-                   "throughput ratio is higher; two-sided exact sign test, verdict at p < 0.1"},
+  char rule[512];
+  std::snprintf(rule, sizeof(rule),
+                "rounds of default and best back to back, alternating first; a round is won when the best's "
+                "throughput ratio is higher; Wald's sequential probability ratio test on the signs, sized for a "
+                "win share of %g, alpha %g, beta %g; stops when every scene is decided on the objective's rays",
+                kEffectWinShare, kSequentialAlpha, kSequentialBeta);
+  return {{"max_rounds", options.verifyRepeats},
+          {"max_seconds", options.verifySeconds},
+          {"rounds", outcome.verifyRoundsUsed},
+          {"seconds", outcome.verifySecondsUsed},
+          {"stopped", outcome.verifyStopped},
+          {"rule", rule},
           {"note", outcome.verifyNote},
+          {"decided_on", outcome.decidedOn},
+          {"decision", outcome.decision},
+          {"decision_costs", outcome.decisionCosts},
           {"scenes", scenes}};
 }
 
