@@ -7,7 +7,7 @@
 #include "cluster/cluster_metrics.hpp"
 #include "cluster/cluster_stats.hpp"
 #include "test_support.hpp"
-#include "trace/tracing.hpp"
+#include "trace/hit_agreement.hpp"
 
 #include <gtest/gtest.h>
 

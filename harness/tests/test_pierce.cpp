@@ -5,6 +5,7 @@
 #include "cluster/cluster_metrics.hpp"
 #include "measure/stages.hpp"
 #include "test_support.hpp"
+#include "trace/exact_counts.hpp"
 #include "trace/pierce.hpp"
 #include "trace/ray_queries.hpp"
 #include "trace/tracing.hpp"

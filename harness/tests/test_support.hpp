@@ -10,7 +10,7 @@
 #include "scene/shared_scenes.hpp"
 #include "test_scratch.hpp"
 #include "trace/embree_device.hpp"
-#include "trace/tracing.hpp"
+#include "trace/rays.hpp"
 
 #include <iostream>
 #include <stdexcept>

@@ -6,8 +6,8 @@
 #include "base/build_features.hpp"
 #include "cluster/methods.hpp"
 #include "scene/mesh.hpp"
+#include "trace/rays.hpp"
 #include "trace/traceable_scene.hpp"
-#include "trace/tracing.hpp"
 
 #include <cstddef>
 #include <cstdint>

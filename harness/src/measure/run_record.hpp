@@ -10,6 +10,8 @@
 #include "cluster/methods.hpp"
 #include "scene/scene_lookup.hpp"
 #include "trace/environment.hpp"
+#include "trace/exact_counts.hpp"
+#include "trace/hit_agreement.hpp"
 #include "trace/pierce.hpp"
 #include "trace/trace_results.hpp"
 #include "trace/tracing.hpp"

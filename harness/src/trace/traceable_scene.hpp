@@ -5,7 +5,7 @@
 #pragma once
 
 #include "scene/scene_lookup.hpp"
-#include "trace/tracing.hpp"
+#include "trace/rays.hpp"
 #include "trace/views.hpp"
 
 #include <string>

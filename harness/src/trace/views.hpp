@@ -2,7 +2,7 @@
 // or automatic views framed on the scene's vertices.
 #pragma once
 
-#include "trace/tracing.hpp"
+#include "trace/rays.hpp"
 
 #include <optional>
 #include <string>
