@@ -41,7 +41,7 @@ def strip(v):
         return {k: strip(x) for k, x in v.items()
                 if not any(t in k for t in ("seconds", "mrays", "bytes", "ratio_time"))
                 and k not in ("environment", "command_line", "version", "primary_ratio", "ao_ratio", "images", "source",
-                              "spread", "load", "repeats")}
+                              "spread", "estimators", "load", "repeats")}
     if isinstance(v, list):
         return [strip(x) for x in v]
     return v

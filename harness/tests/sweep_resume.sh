@@ -12,7 +12,7 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 grid=(--scene terrain --triangles 60000 --width 64 --height 48 --ao-samples 2 --threads 1 --no-images
       --method clusterlib --underfill 0,0.25,0.5,1 --overlap 0,1)
 strip='del(.clustering_seconds, .primary_mrays_flat, .ao_mrays_flat, .primary_mrays_two_level,
-           .ao_mrays_two_level, .primary_ratio, .ao_ratio, .build, .spread, .load)'
+           .ao_mrays_two_level, .primary_ratio, .ao_ratio, .build, .spread, .estimators, .load)'
 "$clusterlab" sweep "${grid[@]}" --out whole > /dev/null || fail "the uninterrupted sweep failed"
 jq -cS "$strip" whole/points.jsonl > whole.records
 [ "$(wc -l < whole.records)" -eq 8 ] || fail "expected 8 points"

@@ -29,7 +29,7 @@ parallel -j 2 "$clusterlab" sweep "${grid[@]}" --no-images --shard {}/3 --out sh
 
 # Everything but the timing (and Embree's byte counts, which are not figures of the clustering).
 strip='del(.clustering_seconds, .primary_mrays_flat, .ao_mrays_flat, .primary_mrays_two_level,
-           .ao_mrays_two_level, .primary_ratio, .ao_ratio, .build, .spread, .load)'
+           .ao_mrays_two_level, .primary_ratio, .ao_ratio, .build, .spread, .estimators, .load)'
 jq -cS "$strip" whole/points.jsonl > whole.records
 jq -cS "$strip" merged/points.jsonl > merged.records
 diff whole.records merged.records > records.diff || fail "merged shards differ from the unsharded sweep: $(head -c 600 records.diff)"

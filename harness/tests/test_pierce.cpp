@@ -327,8 +327,9 @@ nlohmann::json deterministicFields(const nlohmann::json& v)
   {
     bool drop = key.find("seconds") != std::string::npos || key.find("mrays") != std::string::npos ||
                 key.find("bytes") != std::string::npos;
-    for(const char* k : {"environment", "command_line", "version", "primary_ratio", "ao_ratio", "images", "source",
-                         "embree_config", "visits_per_primary_ray", "visits_per_ao_ray", "spread", "load"})
+    for(const char* k :
+        {"environment", "command_line", "version", "primary_ratio", "ao_ratio", "images", "source", "embree_config",
+         "visits_per_primary_ray", "visits_per_ao_ray", "spread", "estimators", "load"})
       drop = drop || key == k;
     if(!drop)
       out[key] = deterministicFields(x);

@@ -6,13 +6,16 @@
 #include "base/machine_load.hpp"
 #include "base/spread.hpp"
 #include "base/thread_limit.hpp"
+#include "base/timing_estimators.hpp"
 #include "measure/stages.hpp"
 #include "measure/timing_protocol.hpp"
 #include "test_support.hpp"
 #include "trace/embree_device.hpp"
+#include "trace/rays.hpp"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -173,4 +176,70 @@ TEST(TimingProtocol, EveryRepeatIsTimedAndTheCountsAreMadeOnce)
   const MethodResult flatItself = measured.measure(o, "flat");
   EXPECT_TRUE(flatItself.timing.primaryRatio.empty());
   EXPECT_EQ(flatItself.primaryRatio(), 1.0);
+}
+
+// The estimators (base/timing_estimators.hpp) on synthetic repeats: 4 tiles,
+// 100 rays each side; flat's tiles take 1 s, two-level's 2 s (ratio 0.5).
+static TimedPasses passes(std::vector<std::vector<double>> tiles)
+{
+  TimedPasses p;
+  for(const std::vector<double>& r : tiles)
+  {
+    double wall = 0;
+    for(double t : r)
+      wall += t;
+    p.rays.push_back(100);
+    p.wallSeconds.push_back(wall / 2);  // two workers
+    p.tileWall.push_back(r);
+    p.tileCpu.push_back(r);
+  }
+  return p;
+}
+
+TEST(TimingEstimators, APreemptedTileDoesNotMoveTheTileMinimum)
+{
+  const TimedPasses flat     = passes({{1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}});
+  TimedPasses       twoLevel = passes({{2, 2, 2, 2}, {2, 2, 2, 2}, {2, 2, 2, 2}});
+  for(TimingEstimator e : kTimingEstimators)
+    EXPECT_DOUBLE_EQ(estimateRatio(e, flat, twoLevel).ratio, 0.5) << estimatorName(e);
+
+  // Two-level's repeats 1 and 2 each have one tile preempted for 4 s (in its
+  // wall time, not its CPU time): their passes take 6 s, not 4. By hand:
+  // the repeats' ratios are (100/4)/(100/2) = 0.5, then 1/3 and 1/3, so
+  // wall_median is 1/3; every tile still has a 2 s repeat, so tile_min is
+  // 0.5, with any one repeat left out too.
+  twoLevel          = passes({{2, 2, 2, 2}, {2, 2, 6, 2}, {2, 6, 2, 2}});
+  twoLevel.tileCpu  = {{2, 2, 2, 2}, {2, 2, 2, 2}, {2, 2, 2, 2}};
+  const auto median = estimateRatio(TimingEstimator::wallMedian, flat, twoLevel);
+  EXPECT_DOUBLE_EQ(median.ratio, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(median.low, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(median.high, 0.5);
+  const auto tile = estimateRatio(TimingEstimator::tileMin, flat, twoLevel);
+  EXPECT_DOUBLE_EQ(tile.ratio, 0.5);
+  EXPECT_DOUBLE_EQ(tile.low, 0.5);  // leaving any one repeat out, each tile still has a 2
+  EXPECT_DOUBLE_EQ(tile.high, 0.5);
+  EXPECT_DOUBLE_EQ(estimateRatio(TimingEstimator::cpuMedian, flat, twoLevel).ratio, 0.5);
+  // wall_min: two-level's fastest repeat is repeat 0 (4 s), flat's 2 s.
+  EXPECT_DOUBLE_EQ(estimateRatio(TimingEstimator::wallMin, flat, twoLevel).ratio, 0.5);
+  // Leaving repeat 0 out, two-level's fastest is 6 s: 1/3.
+  EXPECT_DOUBLE_EQ(estimateRatio(TimingEstimator::wallMin, flat, twoLevel).low, 1.0 / 3.0);
+
+  EXPECT_DOUBLE_EQ(sumOfTileMinima({{3, 1, 2}, {1, 4, 2}, {2, 2, 5}}), 1 + 1 + 2);
+  EXPECT_DOUBLE_EQ(sumOfTileMinima({}), 0.0);
+  EXPECT_THROW(estimateRatio(TimingEstimator::tileMin, flat, passes({{2, 2, 2, 2}})), std::invalid_argument);
+  // Without tiles (pixel times, packets of the counting structure), the tile
+  // estimators fall back to the wall-clock median.
+  TimedPasses noTiles = twoLevel;
+  noTiles.tileWall.clear(), noTiles.tileCpu.clear();
+  EXPECT_DOUBLE_EQ(estimateRatio(TimingEstimator::tileMin, flat, noTiles).ratio, median.ratio);
+}
+
+// The CPU-time clock leaves out a sleep; the wall clock does not.
+TEST(TimingEstimators, ThreadCpuTimeLeavesOutASleep)
+{
+  const double wall0 = steadySeconds(), cpu0 = threadCpuSeconds();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const double wall = steadySeconds() - wall0, cpu = threadCpuSeconds() - cpu0;
+  EXPECT_GE(wall, 0.049);
+  EXPECT_LT(cpu, 0.5 * wall);
 }

@@ -5,6 +5,7 @@
 
 #include "base/machine_load.hpp"
 #include "base/spread.hpp"
+#include "base/timing_estimators.hpp"
 #include "cluster/cluster_metrics.hpp"
 #include "cluster/cluster_table.hpp"
 #include "cluster/methods.hpp"
@@ -124,6 +125,9 @@ struct TimedSamples
   std::vector<double> primaryMraysFlat, aoMraysFlat, primaryMraysTwoLevel, aoMraysTwoLevel;
   std::vector<double> primaryRatio, aoRatio;
   MachineLoad         loadBefore, loadAfter;  // around the timed traces
+  // The repeats per structure and ray kind, with their tiles, for the
+  // estimators (base/timing_estimators.hpp); empty for flat.
+  TimedPasses primaryFlat, primaryTwoLevel, aoFlat, aoTwoLevel;
 };
 
 struct MethodResult

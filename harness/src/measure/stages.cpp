@@ -121,13 +121,28 @@ TimedRepeats timeRepeats(const TraceTarget& flat, const TraceTarget& twoLevel, c
     const bool isFlat = target == 0;
     progress(name + ": timing repeat " + std::to_string(r + 1) + "/" + std::to_string(repeats) +
              (isFlat ? ", flat" : ", two-level"));
-    RayTotals totals;
+    RayTotals    totals;
+    TimedPasses& primary = isFlat ? s.primaryFlat : s.primaryTwoLevel;
+    TimedPasses& ao      = isFlat ? s.aoFlat : s.aoTwoLevel;
+    for(TimedPasses* p : {&primary, &ao})
+      p->tileWall.emplace_back(), p->tileCpu.emplace_back();
     for(uint32_t v = 0; v < scene.views.size(); ++v)
     {
       TracedView& view = !isFlat && r == 0 ? out.firstPass[v] : scratch;
       traceView(isFlat ? flat : twoLevel, scene.views[v], v, scene.bounds, trace, view);
       totals.add(view);
+      const auto append = [](std::vector<double>& to, const std::vector<double>& from) {
+        to.insert(to.end(), from.begin(), from.end());
+      };
+      append(primary.tileWall.back(), view.times.primaryTiles.wall);
+      append(primary.tileCpu.back(), view.times.primaryTiles.cpu);
+      append(ao.tileWall.back(), view.times.aoTiles.wall);
+      append(ao.tileCpu.back(), view.times.aoTiles.cpu);
     }
+    primary.rays.push_back(double(totals.primaryRays));
+    primary.wallSeconds.push_back(totals.primarySeconds);
+    ao.rays.push_back(double(totals.aoRays));
+    ao.wallSeconds.push_back(totals.aoSeconds);
     (isFlat ? s.primaryMraysFlat : s.primaryMraysTwoLevel).push_back(totals.primaryMrays());
     (isFlat ? s.aoMraysFlat : s.aoMraysTwoLevel).push_back(totals.aoMrays());
     if(!isFlat && r == 0)

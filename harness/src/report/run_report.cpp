@@ -11,6 +11,7 @@
 #include <fstream>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 namespace clusterlab {
 namespace {
@@ -55,6 +56,30 @@ json spreadJson(const std::vector<double>& samples)
   return {{"n", s.n},   {"median", s.median}, {"min", s.min},   {"max", s.max},
           {"q1", s.q1}, {"q3", s.q3},         {"iqr", s.iqr()}, {"samples", samples}};
 }
+
+namespace {
+
+// Every timing estimator's ratio with its interval (base/timing_estimators.hpp).
+json estimatorsJson(const TimedSamples& t)
+{
+  json out = json::object();
+  for(const auto& [kind, flat, twoLevel] :
+      {std::tuple{"primary", &t.primaryFlat, &t.primaryTwoLevel}, std::tuple{"ao", &t.aoFlat, &t.aoTwoLevel}})
+  {
+    if(flat->repeats() == 0 || flat->repeats() != twoLevel->repeats())
+      continue;
+    json estimates = json::object();
+    for(TimingEstimator e : kTimingEstimators)
+    {
+      const RatioEstimate r       = estimateRatio(e, *flat, *twoLevel);
+      estimates[estimatorName(e)] = {{"ratio", r.ratio}, {"low", r.low}, {"high", r.high}};
+    }
+    out[kind] = estimates;
+  }
+  return out;
+}
+
+}  // namespace
 
 namespace {
 
@@ -143,15 +168,16 @@ json methodRecordJson(const MethodResult& r, const FlatFigures& flat)
   clusterFields(m, r, flat);
   if(const TimedSamples& t = r.timing; !t.primaryRatio.empty())
   {
-    m["repeats"] = t.primaryRatio.size();
-    m["spread"]  = {{"clustering_seconds", spreadJson(t.clusteringSeconds)},
-                    {"primary_mrays_flat", spreadJson(t.primaryMraysFlat)},
-                    {"ao_mrays_flat", spreadJson(t.aoMraysFlat)},
-                    {"primary_mrays_two_level", spreadJson(t.primaryMraysTwoLevel)},
-                    {"ao_mrays_two_level", spreadJson(t.aoMraysTwoLevel)},
-                    {"primary_ratio", spreadJson(t.primaryRatio)},
-                    {"ao_ratio", spreadJson(t.aoRatio)}};
-    m["load"]    = {{"before", loadJson(t.loadBefore)}, {"after", loadJson(t.loadAfter)}};
+    m["repeats"]    = t.primaryRatio.size();
+    m["spread"]     = {{"clustering_seconds", spreadJson(t.clusteringSeconds)},
+                       {"primary_mrays_flat", spreadJson(t.primaryMraysFlat)},
+                       {"ao_mrays_flat", spreadJson(t.aoMraysFlat)},
+                       {"primary_mrays_two_level", spreadJson(t.primaryMraysTwoLevel)},
+                       {"ao_mrays_two_level", spreadJson(t.aoMraysTwoLevel)},
+                       {"primary_ratio", spreadJson(t.primaryRatio)},
+                       {"ao_ratio", spreadJson(t.aoRatio)}};
+    m["estimators"] = estimatorsJson(t);
+    m["load"]       = {{"before", loadJson(t.loadBefore)}, {"after", loadJson(t.loadAfter)}};
   }
   return m;
 }

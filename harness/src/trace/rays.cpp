@@ -2,7 +2,9 @@
 
 #include "base/vec3.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <ctime>
 
 namespace clusterlab {
 namespace {
@@ -19,6 +21,18 @@ uint32_t hash(uint32_t x)
 }
 
 }  // namespace
+
+double threadCpuSeconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+double steadySeconds()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 HitFrame exactHitFrame(const TriangleMesh& mesh, uint32_t triangle, const float origin[3], const float direction[3])
 {

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 namespace clusterlab {
 
@@ -89,18 +90,43 @@ HitFrame exactHitFrame(const TriangleMesh& mesh, uint32_t triangle, const float 
 
 inline constexpr uint32_t kTile = 16;  // the image is traced in tiles of kTile x kTile pixels
 
+// The clocks of a timed pass, per tile: the wall seconds it took (steady
+// clock) and the CPU seconds of the thread that ran it
+// (CLOCK_THREAD_CPUTIME_ID, which leaves out the time the thread waited or
+// was preempted). A tile runs start to end on one thread, so a preemption
+// lands in one tile's wall time, and per-tile estimators can set it aside
+// (base/timing_estimators.hpp).
+struct TileTimes
+{
+  std::vector<double> wall, cpu;  // per tile, in tile order
+};
+double threadCpuSeconds();
+double steadySeconds();
+
 // Runs body(y, x0, x1) over the rows of the image's tiles (pixels x0 to
 // x1 - 1 of row y), the tiles in parallel, in an arena of the requested
-// thread count.
-template <class Body> void forEachTileRow(uint32_t width, uint32_t height, int threads, const Body& body)
+// thread count; with `clock`, each tile's times are recorded in it.
+template <class Body>
+void forEachTileRow(uint32_t width, uint32_t height, int threads, const Body& body, TileTimes* clock = nullptr)
 {
   const uint32_t tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
-  auto           tiles = [&] {
+  if(clock)
+  {
+    clock->wall.assign(size_t(tilesX) * tilesY, 0.0);
+    clock->cpu.assign(size_t(tilesX) * tilesY, 0.0);
+  }
+  auto tiles = [&] {
     parallelFor(tilesX * tilesY, [&](uint32_t tile) {
+      const double   wall0 = clock ? steadySeconds() : 0.0, cpu0 = clock ? threadCpuSeconds() : 0.0;
       const uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       const uint32_t x1 = std::min(width, x0 + kTile), y1 = std::min(height, y0 + kTile);
       for(uint32_t y = y0; y < y1; ++y)
         body(y, x0, x1);
+      if(clock)
+      {
+        clock->cpu[tile]  = threadCpuSeconds() - cpu0;
+        clock->wall[tile] = steadySeconds() - wall0;
+      }
     });
   };
   if(threads > 0)
@@ -110,12 +136,16 @@ template <class Body> void forEachTileRow(uint32_t width, uint32_t height, int t
 }
 
 // Runs body(x, y) for every pixel, tile by tile.
-template <class Body> void forEachTile(uint32_t width, uint32_t height, int threads, const Body& body)
+template <class Body>
+void forEachTile(uint32_t width, uint32_t height, int threads, const Body& body, TileTimes* clock = nullptr)
 {
-  forEachTileRow(width, height, threads, [&](uint32_t y, uint32_t x0, uint32_t x1) {
-    for(uint32_t x = x0; x < x1; ++x)
-      body(x, y);
-  });
+  forEachTileRow(
+      width, height, threads,
+      [&](uint32_t y, uint32_t x0, uint32_t x1) {
+        for(uint32_t x = x0; x < x1; ++x)
+          body(x, y);
+      },
+      clock);
 }
 
 // The AO rays of one hit pixel from its hit point and its normal facing the

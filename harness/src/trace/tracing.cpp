@@ -42,32 +42,35 @@ void tracePrimaryPackets(const TraceTarget& target, const CameraRays& rays, cons
 {
   constexpr uint32_t kBlockWidth = 4, kBlockHeight = uint32_t(N) / kBlockWidth;
   const bool         timed = s.pixelTimes;
-  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-    if(x % kBlockWidth != 0 || y % kBlockHeight != 0)
-      return;
-    bool  active[N];
-    float origins[N][3], directions[N][3];
-    for(uint32_t i = 0; i < uint32_t(N); ++i)
-    {
-      const uint32_t px = x + i % kBlockWidth, py = y + i / kBlockWidth;
-      active[i] = px < s.width && py < s.height;
-      for(int a = 0; a < 3; ++a)
-        origins[i][a] = rays.origin()[a];
-      rays.direction(std::min(px, s.width - 1), std::min(py, s.height - 1), directions[i]);
-    }
-    const uint64_t c0 = timed ? cycleCounter() : 0;
-    Hit            hits[N];
-    intersectPacket<N>(target, active, origins, directions, kHuge, hits);
-    const float share = timed ? float(cycleCounter() - c0) / float(N) : 0.0f;
-    for(uint32_t i = 0; i < uint32_t(N); ++i)
-      if(active[i])
-      {
-        const size_t pixel      = size_t(y + i / kBlockWidth) * s.width + x + i % kBlockWidth;
-        out.primary.hits[pixel] = hits[i];
-        if(timed)
-          out.cycles[pixel] = share;
-      }
-  });
+  forEachTile(
+      s.width, s.height, s.threads,
+      [&](uint32_t x, uint32_t y) {
+        if(x % kBlockWidth != 0 || y % kBlockHeight != 0)
+          return;
+        bool  active[N];
+        float origins[N][3], directions[N][3];
+        for(uint32_t i = 0; i < uint32_t(N); ++i)
+        {
+          const uint32_t px = x + i % kBlockWidth, py = y + i / kBlockWidth;
+          active[i] = px < s.width && py < s.height;
+          for(int a = 0; a < 3; ++a)
+            origins[i][a] = rays.origin()[a];
+          rays.direction(std::min(px, s.width - 1), std::min(py, s.height - 1), directions[i]);
+        }
+        const uint64_t c0 = timed ? cycleCounter() : 0;
+        Hit            hits[N];
+        intersectPacket<N>(target, active, origins, directions, kHuge, hits);
+        const float share = timed ? float(cycleCounter() - c0) / float(N) : 0.0f;
+        for(uint32_t i = 0; i < uint32_t(N); ++i)
+          if(active[i])
+          {
+            const size_t pixel      = size_t(y + i / kBlockWidth) * s.width + x + i % kBlockWidth;
+            out.primary.hits[pixel] = hits[i];
+            if(timed)
+              out.cycles[pixel] = share;
+          }
+      },
+      timed ? nullptr : &out.times.primaryTiles);
 }
 
 // The primary hits of every pixel, and their cycles with pixelTimes.
@@ -102,15 +105,18 @@ void tracePrimary(const TraceTarget& target, const CameraRays& rays, const Trace
   // context per tile row, as a renderer would keep it.
   const uint32_t width = s.width;
   Hit* const     hits  = out.primary.hits.data();
-  forEachTileRow(s.width, s.height, s.threads, [&](uint32_t y, uint32_t x0, uint32_t x1) {
-    RayContext context;
-    for(uint32_t x = x0; x < x1; ++x)
-    {
-      float d[3];
-      rays.direction(x, y, d);
-      context.intersect(target, rays.origin(), d, kHuge, hits[size_t(y) * width + x]);
-    }
-  });
+  forEachTileRow(
+      s.width, s.height, s.threads,
+      [&](uint32_t y, uint32_t x0, uint32_t x1) {
+        RayContext context;
+        for(uint32_t x = x0; x < x1; ++x)
+        {
+          float d[3];
+          rays.direction(x, y, d);
+          context.intersect(target, rays.origin(), d, kHuge, hits[size_t(y) * width + x]);
+        }
+      },
+      &out.times.primaryTiles);
 }
 
 // The unoccluded AO rays of one hit, `samples` of them from `point` around
@@ -170,23 +176,26 @@ uint64_t traceAo(const TraceTarget& target, const CameraRays& rays, uint32_t vie
   const float           aoDistance = s.aoDistance * bounds.diagonal();
   const float           epsilon    = 1e-5f * bounds.diagonal();
   std::atomic<uint64_t> aoRays{0};
-  forEachTile(s.width, s.height, s.threads, [&](uint32_t x, uint32_t y) {
-    const uint32_t pixel = y * s.width + x;
-    const Hit&     hit   = out.primary.hits[pixel];
-    out.ao[pixel]        = 1.0f;
-    if(hit.triangle == kNoHit)
-      return;
-    aoRays.fetch_add(s.aoSamples, std::memory_order_relaxed);
-    const uint64_t c0 = timed ? cycleCounter() : 0;
-    float          d[3];
-    rays.direction(x, y, d);
-    const HitFrame frame = exactHitFrame(*target.mesh, hit.triangle, rays.origin(), d);
-    const uint32_t open =
-        openAoRays(target, width, frame.point, frame.normal, viewIndex, pixel, s.aoSamples, epsilon, aoDistance);
-    out.ao[pixel] = float(open) / float(s.aoSamples);
-    if(timed)
-      out.cycles[pixel] += float(cycleCounter() - c0);
-  });
+  forEachTile(
+      s.width, s.height, s.threads,
+      [&](uint32_t x, uint32_t y) {
+        const uint32_t pixel = y * s.width + x;
+        const Hit&     hit   = out.primary.hits[pixel];
+        out.ao[pixel]        = 1.0f;
+        if(hit.triangle == kNoHit)
+          return;
+        aoRays.fetch_add(s.aoSamples, std::memory_order_relaxed);
+        const uint64_t c0 = timed ? cycleCounter() : 0;
+        float          d[3];
+        rays.direction(x, y, d);
+        const HitFrame frame = exactHitFrame(*target.mesh, hit.triangle, rays.origin(), d);
+        const uint32_t open =
+            openAoRays(target, width, frame.point, frame.normal, viewIndex, pixel, s.aoSamples, epsilon, aoDistance);
+        out.ao[pixel] = float(open) / float(s.aoSamples);
+        if(timed)
+          out.cycles[pixel] += float(cycleCounter() - c0);
+      },
+      timed || target.kind == Structure::counting ? nullptr : &out.times.aoTiles);
   return aoRays.load();
 }
 
@@ -208,6 +217,8 @@ void traceView(const TraceTarget& target, const Camera& camera, uint32_t viewInd
   out.ao.resize(s.aoSamples > 0 ? pixels : 0);
   out.cycles.resize(s.pixelTimes ? pixels : 0);
   const CameraRays rays(camera, s.width, s.height);
+  out.times.primaryTiles.wall.clear(), out.times.primaryTiles.cpu.clear();
+  out.times.aoTiles.wall.clear(), out.times.aoTiles.cpu.clear();
 
   auto start = std::chrono::steady_clock::now();
   tracePrimary(target, rays, s, out);

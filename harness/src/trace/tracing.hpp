@@ -22,6 +22,9 @@ struct TraceTimes
   double   aoSeconds      = 0.0;
   uint64_t primaryRays    = 0;
   uint64_t aoRays         = 0;
+  // Per tile, of the passes that measure rays per second (empty with
+  // pixelTimes and for the counting structure).
+  TileTimes primaryTiles, aoTiles;
 };
 
 // Traces a view with a structure: primary hits, AO (fraction unoccluded) per
