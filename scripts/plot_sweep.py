@@ -61,7 +61,7 @@ import stat
 import sys
 import textwrap
 
-DEFAULT_METRIC = "visits_per_ao_ray"
+DEFAULT_METRIC = "cost_ratio_ao"  # the tune's objective, as base/metric_catalogue.hpp's kDefaultRankingMetric
 
 # What each metric of a run.json `methods` entry is: its label, its unit and
 # which way is better ("min", "max" or None when neither is), from the metric

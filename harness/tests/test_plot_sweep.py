@@ -45,6 +45,11 @@ def write_points(folder, points, extra_lines=()):
 
 
 def run(folder, *arguments):
+    # The synthetic points carry visits_per_ao_ray; the default metric
+    # (cost_ratio_ao) is tested on its own.
+    if "--metric" not in arguments and "--default-metric" not in arguments:
+        arguments = ("--metric", "visits_per_ao_ray") + arguments
+    arguments = tuple(a for a in arguments if a != "--default-metric")
     return subprocess.run([sys.executable, SCRIPT, folder, *arguments], capture_output=True, text=True, timeout=300)
 
 
@@ -78,6 +83,13 @@ def line_points():
 
 
 class PlotSweep(unittest.TestCase):
+
+    def test_the_default_metric_is_the_tunes_objective(self):
+        folder = os.path.join(WORKDIR, "default_metric")
+        write_points(folder, grid_points())  # they carry visits_per_ao_ray only
+        result = run(folder, "--default-metric")
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("has the metric 'cost_ratio_ao'", result.stderr)
 
     def test_heatmap_cells_hold_their_grid_points(self):
         folder = os.path.join(WORKDIR, "grid")
@@ -208,7 +220,7 @@ class PlotSweep(unittest.TestCase):
         write_points(folder, line_points())
         with open(os.path.join(folder, "sweep.json"), "w", encoding="utf-8") as file:
             json.dump({"metric": "cluster_count"}, file)
-        self.assertEqual(run(folder).returncode, 0)
+        self.assertEqual(run(folder, "--default-metric").returncode, 0)
         with open(os.path.join(folder, "plots.json"), encoding="utf-8") as file:
             self.assertEqual(json.load(file)["metric"], "cluster_count")
 

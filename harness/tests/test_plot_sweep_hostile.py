@@ -194,7 +194,8 @@ def limit_memory():
 def run(folder):
     """(exit code, stderr) of SCRIPT on `folder`; (None, why) when it overran the time limit."""
     try:
-        result = subprocess.run([sys.executable, SCRIPT, folder, "--quiet"], capture_output=True, timeout=TIMEOUT,
+        result = subprocess.run([sys.executable, SCRIPT, folder, "--quiet", "--metric", "visits_per_ao_ray"],
+                                capture_output=True, timeout=TIMEOUT,
                                 preexec_fn=limit_memory, stdin=subprocess.DEVNULL)
     except subprocess.TimeoutExpired:
         return None, f"still running after {TIMEOUT} s"

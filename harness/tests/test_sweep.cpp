@@ -247,6 +247,44 @@ TEST(SweepSummary, CorrelatesPerMethodWithPAndTheNoiseCeiling)
   EXPECT_TRUE(correlationSummary(records)[0].contains("note"));
 }
 
+// The table does not over-claim: a rho above the noise ceiling is marked,
+// rows are sorted by AO rho, metrics that rank alike share a row, and each
+// ray kind gets a verdict from the credible rows only.
+TEST(SweepSummary, TheTableMarksWhatIsAboveTheCeiling)
+{
+  const auto rho = [](double r, double p) { return json{{"rho", r}, {"p", p}, {"n", 16}}; };
+  json       g{{"scene", "s"}, {"method", "clusterlib"}, {"points", 16}};
+  g["noise"]   = {{"primary_time_ratio", nullptr},
+                  {"ao_time_ratio", {{"split_half_rho", 0.33}, {"ceiling", 0.5}, {"n", 16}}}};
+  g["metrics"] = {
+      {"m_above", {{"primary_time_ratio", nullptr}, {"ao_time_ratio", rho(0.9, 0.001)}}},
+      {"m_low", {{"primary_time_ratio", nullptr}, {"ao_time_ratio", rho(-0.2, 0.4)}}},
+      {"m_twin_a", {{"primary_time_ratio", nullptr}, {"ao_time_ratio", rho(0.4, 0.01)}}},
+      {"m_twin_b", {{"primary_time_ratio", nullptr}, {"ao_time_ratio", rho(0.4, 0.01)}}},
+      {"m_unsure", {{"primary_time_ratio", nullptr}, {"ao_time_ratio", rho(0.45, 0.2)}}},
+  };
+  const std::string table = correlationTable(json::array({g}));
+  const size_t above = table.find("m_above"), unsure = table.find("m_unsure"), twins = table.find("m_twin_a, m_twin_b"),
+               low = table.find("m_low");
+  ASSERT_NE(twins, std::string::npos) << table;  // one row for the two
+  EXPECT_EQ(table.find("m_twin_b", twins + std::string("m_twin_a, m_twin_b").size()), std::string::npos) << table;
+  EXPECT_LT(above, unsure);
+  EXPECT_LT(unsure, twins);
+  EXPECT_LT(twins, low);
+  // Only the row above the ceiling carries the mark.
+  const std::string aboveRow = table.substr(above, table.find('\n', above) - above);
+  EXPECT_NE(aboveRow.find("!"), std::string::npos) << aboveRow;
+  EXPECT_EQ(table.substr(twins, table.find('\n', twins) - twins).find("!"), std::string::npos) << table;
+  EXPECT_NE(table.find("!: above the noise ceiling, not credible"), std::string::npos) << table;
+  // The verdict: not m_above (above the ceiling) nor m_unsure (p 0.2).
+  EXPECT_NE(table.find("AO: m_twin_a follows the clock best (+0.400, ceiling 0.500)"), std::string::npos) << table;
+  EXPECT_NE(table.find("primary: no verdict"), std::string::npos) << table;
+  // With only the impossible row, no metric follows the clock credibly.
+  g["metrics"].erase("m_twin_a"), g["metrics"].erase("m_twin_b");
+  EXPECT_NE(correlationTable(json::array({g})).find("AO: no metric follows the clock credibly (ceiling 0.500)"),
+            std::string::npos);
+}
+
 TEST(SweepSummary, ShardsOfDifferentEnvironmentsAreCorrelatedApart)
 {
   std::vector<json> records;

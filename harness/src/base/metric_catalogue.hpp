@@ -12,6 +12,10 @@
 
 namespace clusterlab {
 
+// The metric a tune minimises and a sweep ranks its points by, unless told
+// otherwise: the modelled AO cost of both levels against flat.
+inline constexpr const char* kDefaultRankingMetric = "cost_ratio_ao";
+
 enum class Better
 {
   lower,

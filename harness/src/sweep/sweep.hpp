@@ -6,6 +6,7 @@
 // for an unsharded sweep with images, the comparison sheets.
 #pragma once
 
+#include "base/metric_catalogue.hpp"
 #include "measure/run_options.hpp"
 #include "measure/run_record.hpp"
 #include "sweep/sweep_grid.hpp"
@@ -20,7 +21,7 @@ struct SweepOptions
   KnobLists   lists;
   Shard       shard;
   bool        resume    = false;
-  std::string metric    = "visits_per_ao_ray";    // ranks points for the sheets, named in sweep.json
+  std::string metric    = kDefaultRankingMetric;  // ranks points for the sheets, named in sweep.json
   uint64_t    maxPoints = kDefaultMaxGridPoints;  // --max-points: larger grids are refused before any work
 };
 

@@ -195,6 +195,52 @@ std::string noiseText(const json& noise)
 
 }  // namespace
 
+namespace {
+
+// A rho is credible when its permutation p is below 0.05 and it does not
+// exceed the noise ceiling: no metric can follow the clock better than the
+// clock follows itself, so a rho above the ceiling is chance.
+constexpr double kCredibleP = 0.05;
+
+bool aboveCeiling(const json& value, const json& noise)
+{
+  return value.is_object() && noise.is_object() && value["rho"].get<double>() > noise["ceiling"].get<double>();
+}
+
+bool credible(const json& value, const json& noise)
+{
+  return value.is_object() && noise.is_object() && value["p"].get<double>() < kCredibleP &&
+         value["rho"].get<double>() > 0 && !aboveCeiling(value, noise);
+}
+
+double rhoOr(const json& value, double otherwise)
+{
+  return value.is_object() ? value["rho"].get<double>() : otherwise;
+}
+
+// One ray kind's verdict: the metric that follows its clock best, and
+// whether any does credibly.
+std::string verdictOf(const json& metrics, const char* ratioKey, const json& noise)
+{
+  std::string best;
+  double      bestRho = -2.0;
+  for(auto it = metrics.begin(); it != metrics.end(); ++it)
+    if(credible(it.value()[ratioKey], noise) && rhoOr(it.value()[ratioKey], -2.0) > bestRho)
+      best = it.key(), bestRho = rhoOr(it.value()[ratioKey], -2.0);
+  char text[192];
+  if(!noise.is_object())
+    std::snprintf(text, sizeof(text), "no verdict (the noise ceiling needs --repeat 2 or more)");
+  else if(best.empty())
+    std::snprintf(text, sizeof(text), "no metric follows the clock credibly (ceiling %.3f)",
+                  noise["ceiling"].get<double>());
+  else
+    std::snprintf(text, sizeof(text), "%s follows the clock best (%+.3f, ceiling %.3f)", best.c_str(), bestRho,
+                  noise["ceiling"].get<double>());
+  return text;
+}
+
+}  // namespace
+
 std::string correlationTable(const json& summary)
 {
   std::string table;
@@ -210,19 +256,52 @@ std::string correlationTable(const json& summary)
       table += line;
       continue;
     }
+    const json& primaryNoise = g["noise"]["primary_time_ratio"];
+    const json& aoNoise      = g["noise"]["ao_time_ratio"];
     std::snprintf(line, sizeof(line),
                   "rank correlation (Spearman, permutation p) with the median two-level/flat time ratio, %s, "
-                  "%zu points:\n  %-36s %18s %18s\n",
+                  "%zu points, by AO rho:\n  %-36s %19s %19s\n",
                   where.c_str(), g["points"].get<size_t>(), "metric", "primary", "AO");
     table += line;
+    // Rows by AO rho, highest first; metrics with the same two values are
+    // one row (they rank the points alike).
+    std::vector<std::pair<std::string, const json*>> rows;
     for(auto it = g["metrics"].begin(); it != g["metrics"].end(); ++it)
     {
-      std::snprintf(line, sizeof(line), "  %-36s %18s %18s\n", it.key().c_str(),
-                    rhoCell(it.value()["primary_time_ratio"]).c_str(), rhoCell(it.value()["ao_time_ratio"]).c_str());
+      bool merged = false;
+      for(auto& [names, value] : rows)
+        if((*value)["primary_time_ratio"] == it.value()["primary_time_ratio"] &&
+           (*value)["ao_time_ratio"] == it.value()["ao_time_ratio"])
+        {
+          names += ", " + it.key();
+          merged = true;
+          break;
+        }
+      if(!merged)
+        rows.emplace_back(it.key(), &it.value());
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+      return rhoOr((*a.second)["ao_time_ratio"], -2.0) > rhoOr((*b.second)["ao_time_ratio"], -2.0);
+    });
+    bool flagged = false;
+    for(const auto& [names, value] : rows)
+    {
+      const auto cell = [&](const json& v, const json& noise) {
+        const bool above = aboveCeiling(v, noise);
+        flagged          = flagged || above;
+        return rhoCell(v) + (above ? "!" : " ");
+      };
+      std::snprintf(line, sizeof(line), "  %-36s %19s %19s\n", names.c_str(),
+                    cell((*value)["primary_time_ratio"], primaryNoise).c_str(),
+                    cell((*value)["ao_time_ratio"], aoNoise).c_str());
       table += line;
     }
-    table += "  noise: primary " + noiseText(g["noise"]["primary_time_ratio"]) + "; AO " +
-             noiseText(g["noise"]["ao_time_ratio"]) + "\n";
+    table += "  noise: primary " + noiseText(primaryNoise) + "; AO " + noiseText(aoNoise) + "\n";
+    if(flagged)
+      table += "  !: above the noise ceiling, not credible (no metric can follow the clock better than the clock "
+               "follows itself)\n";
+    table += "  verdict: primary: " + verdictOf(g["metrics"], "primary_time_ratio", primaryNoise) +
+             "; AO: " + verdictOf(g["metrics"], "ao_time_ratio", aoNoise) + "\n";
   }
   return table;
 }

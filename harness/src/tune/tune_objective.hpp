@@ -3,6 +3,7 @@
 // answer on every run of a machine.
 #pragma once
 
+#include "base/metric_catalogue.hpp"
 #include "measure/run_record.hpp"
 
 #include <string>
@@ -12,7 +13,7 @@ namespace clusterlab::tune {
 // The default objective: the exact count of cluster boxes an AO ray's
 // segment pierces. Unlike Embree's visits it does not depend on the CPU's
 // ISA (4- or 8-wide BVHs), so a tune gives the same answer on every machine.
-inline constexpr const char* kDefaultObjective = "cost_ratio_ao";
+inline constexpr const char* kDefaultObjective = kDefaultRankingMetric;
 
 // "pierced_per_ao_ray, pierced_per_primary_ray, visits_per_ao_ray, ...": the
 // names --objective takes, for the help and the error.
