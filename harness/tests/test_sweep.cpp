@@ -3,6 +3,7 @@
 // (measuring, shards through GNU parallel, merge, kill and resume) is tested
 // by sweep_shards.sh and sweep_resume.sh.
 #include "base/json_csv.hpp"
+#include "base/least_squares.hpp"
 #include "base/rank_correlation.hpp"
 #include "base/spread.hpp"
 #include "records/sweep_points.hpp"
@@ -359,65 +360,142 @@ TEST(SweepPoints, CsvFlattensNestedFieldsAndQuotes)
                                  "b,m,2,,,,3.5\n");
 }
 
-// The calibration's least squares (sweep/calibrate.hpp) recovers weights it
-// was given, and says when the counts cannot separate them.
-TEST(Calibrate, RecoversKnownWeights)
+// Non-negative least squares (base/least_squares.hpp) on data with known
+// answers.
+TEST(LeastSquares, NonNegativeFitsKnownAnswers)
 {
-  // seconds per ray = base[scene] + 2 * nodes + 7 * instances + 3 * triangles
-  // (units of 1e-9 s), base 5 for scene 0 and 40 for scene 1.
-  const double                   base[2] = {5.0, 40.0};
-  std::vector<CalibrationSample> samples;
-  for(int k = 0; k < 12; ++k)
-  {
-    CalibrationSample s;
-    s.scene         = size_t(k % 2);
-    s.topNodes      = 1.0 + k % 3;
-    s.nodes         = 4.0 + (k * 7) % 5;
-    s.instances     = 0.5 + (k * 3) % 4;
-    s.triangles     = 2.0 + (k * k) % 6;
-    s.secondsPerRay = 1e-9 * (base[s.scene] + 2 * (s.topNodes + s.nodes) + 7 * s.instances + 3 * s.triangles);
-    samples.push_back(s);
-  }
-  const CalibrationFit fit = fitCostWeights(samples);
-  ASSERT_TRUE(fit.solved);
-  ASSERT_EQ(fit.base.size(), 2u);
-  EXPECT_NEAR(fit.base[0] * 1e9, 5.0, 1e-6);
-  EXPECT_NEAR(fit.base[1] * 1e9, 40.0, 1e-6);
-  EXPECT_NEAR(fit.node * 1e9, 2.0, 1e-6);
-  EXPECT_NEAR(fit.instance * 1e9, 7.0, 1e-6);
-  EXPECT_NEAR(fit.triangle * 1e9, 3.0, 1e-6);
-  EXPECT_NEAR(fit.rSquared, 1.0, 1e-9);
-  EXPECT_LT(fit.nodeError, 1e-15);  // exact data: no residual, no error
-  // With noise (+-0.5e-9 s, alternating) the errors grow above zero and the
-  // true weights lie within a few of them.
-  std::vector<CalibrationSample> noisy = samples;
-  for(size_t k = 0; k < noisy.size(); ++k)
-    noisy[k].secondsPerRay += (k % 2 ? 0.5e-9 : -0.5e-9) * double(1 + k % 3);
-  const CalibrationFit rough = fitCostWeights(noisy);
-  ASSERT_TRUE(rough.solved);
-  EXPECT_GT(rough.nodeError, 0.0);
-  EXPECT_GT(rough.instanceError, 0.0);
-  EXPECT_GT(rough.triangleError, 0.0);
-  EXPECT_NEAR(rough.node, 2e-9, 4 * rough.nodeError);
-  EXPECT_NEAR(rough.instance, 7e-9, 4 * rough.instanceError);
-  EXPECT_NEAR(rough.triangle, 3e-9, 4 * rough.triangleError);
-  // One shared base cannot explain two scenes' different bases.
-  std::vector<CalibrationSample> pooled = samples;
-  for(CalibrationSample& s : pooled)
-    s.scene = 0;
-  const CalibrationFit shared = fitCostWeights(pooled);
-  ASSERT_TRUE(shared.solved);
-  EXPECT_LT(shared.rSquared, 0.99);
-  // Instances always twice the triangles: the two weights cannot be told apart.
-  for(CalibrationSample& s : samples)
-    s.instances = 2 * s.triangles;
-  EXPECT_FALSE(fitCostWeights(samples).solved);
-  EXPECT_FALSE(fitCostWeights({samples.begin(), samples.begin() + 5}).solved);  // too few: 5 unknowns
+  // y = 2 * a + 3 * b exactly: both free, recovered.
+  const Matrix              a = {{1, 0}, {0, 1}, {1, 1}, {2, 1}};
+  const std::vector<double> y = {2, 3, 5, 7};
+  NonNegativeFit            f = nonNegativeLeastSquares(a, y);
+  ASSERT_TRUE(f.solved);
+  EXPECT_NEAR(f.x[0], 2.0, 1e-9);
+  EXPECT_NEAR(f.x[1], 3.0, 1e-9);
+  EXPECT_FALSE(f.atZero[0] || f.atZero[1]);
+  EXPECT_NEAR(f.residual, 0.0, 1e-12);
+
+  // y falls with the second column: unconstrained, y = 5 - 1 * c, a negative
+  // weight. Held at zero, the first takes the mean of y, 2.5.
+  const Matrix              falling = {{1, 1}, {1, 2}, {1, 3}, {1, 4}};
+  const std::vector<double> down    = {4, 3, 2, 1};
+  std::vector<double>       unconstrained;
+  ASSERT_TRUE(solveLinear({{4, 10}, {10, 30}}, {10, 20}, unconstrained));  // its normal equations
+  EXPECT_NEAR(unconstrained[0], 5.0, 1e-9);
+  EXPECT_NEAR(unconstrained[1], -1.0, 1e-9);
+  f = nonNegativeLeastSquares(falling, down);
+  ASSERT_TRUE(f.solved);
+  EXPECT_NEAR(f.x[0], 2.5, 1e-9);
+  EXPECT_EQ(f.x[1], 0.0);
+  EXPECT_TRUE(f.atZero[1]);
+  EXPECT_FALSE(f.atZero[0]);
+  EXPECT_NEAR(f.residual, 2.25 + 0.25 + 0.25 + 2.25, 1e-9);
+  EXPECT_EQ(f.errors[1], 0.0);
+  EXPECT_GT(f.errors[0], 0.0);
+
+  // A column of zeros and all-negative targets: nothing can be fitted, so
+  // all stay at zero (and the solve does not loop).
+  f = nonNegativeLeastSquares({{0, 1}, {0, 2}}, {-1, -2});
+  ASSERT_TRUE(f.solved);
+  EXPECT_EQ(f.x, (std::vector<double>{0, 0}));
+  EXPECT_TRUE(f.atZero[0] && f.atZero[1]);
+  // Two equal columns: the first freed takes it all, the second is not freed
+  // (its gradient is then zero); no division by a singular system.
+  f = nonNegativeLeastSquares({{1, 1}, {2, 2}}, {2, 4});
+  ASSERT_TRUE(f.solved);
+  EXPECT_NEAR(f.x[0] + f.x[1], 2.0, 1e-9);
 }
 
-// Samples from points.jsonl records: one flat sample per scene, one
-// two-level sample per point, scenes indexed in order of appearance.
-TEST(Calibrate, SamplesIndexScenesInOrder)
+// Synthetic points of `base.size()` scenes: ns per ray = base[scene] + 2 * nodes
+// + 30 * instances + 10 * triangles (triangle = `triangle` when given),
+// with counts that vary apart.
+std::vector<CalibrationPoint> syntheticPoints(const std::vector<double>& base, double triangle = 10.0)
+{
+  std::vector<CalibrationPoint> points;
+  for(size_t scene = 0; scene < base.size(); ++scene)
+    for(int k = 0; k < 8; ++k)
+    {
+      CalibrationPoint p;
+      p.scene              = scene;
+      p.flat.nodes         = 20.0 + double(scene) * 5;
+      p.flat.triangles     = 4.0 + double(scene);
+      p.twoLevel.topNodes  = 1.0 + k % 3;
+      p.twoLevel.nodes     = 4.0 + (k * 7) % 5 + double(scene);
+      p.twoLevel.instances = 0.5 + (k * 3) % 4;
+      p.twoLevel.triangles = 2.0 + (k * k) % 6;
+      for(TimedStructure* s : {&p.flat, &p.twoLevel})
+        s->secondsPerRay =
+            1e-9 * (base[scene] + 2 * (s->topNodes + s->nodes) + 30 * s->instances + triangle * s->triangles);
+      points.push_back(p);
+    }
+  return points;
+}
+
+// The calibration (sweep/calibrate.hpp) recovers the model it was given,
+// never fits a negative weight, and checks itself on scenes left out.
+TEST(Calibrate, RecoversKnownWeightsWithoutNegativeOnes)
+{
+  // One base of 50 ns in every scene: the ratios are exactly the model's.
+  const std::vector<CalibrationPoint> points = syntheticPoints({50.0, 50.0, 50.0});
+  const CostFit                       fit    = fitCostModel(points);
+  ASSERT_TRUE(fit.solved);
+  EXPECT_EQ(fit.points, 24u);
+  EXPECT_NEAR(fit.weights.ray, 50.0, 1e-6);
+  EXPECT_NEAR(fit.weights.node, 2.0, 1e-6);
+  EXPECT_NEAR(fit.weights.instance, 30.0, 1e-6);
+  EXPECT_NEAR(fit.weights.triangle, 10.0, 1e-6);
+  EXPECT_NEAR(fit.rSquared, 1.0, 1e-9);
+  EXPECT_FALSE(fit.nodeHeld || fit.instanceHeld || fit.triangleHeld);
+  for(const CalibrationPoint& p : points)
+    EXPECT_NEAR(predictedRatio(p, fit.weights), measuredRatio(p), 1e-9);
+  // With different bases per scene (50, 80, 60) no one base is exact, but
+  // the fit still explains most of the ratios.
+  const CostFit rough = fitCostModel(syntheticPoints({50.0, 80.0, 60.0}));
+  ASSERT_TRUE(rough.solved);
+  EXPECT_LT(rough.rSquared, 1.0);
+  EXPECT_GT(rough.rSquared, 0.5);
+
+  // Triangles that make a ray faster (-3 ns each): the unconstrained fit
+  // would say so; this one holds a weight at zero, and none is negative.
+  const CostFit held = fitCostModel(syntheticPoints({50.0, 50.0, 50.0}, -3.0));
+  ASSERT_TRUE(held.solved);
+  EXPECT_TRUE(held.nodeHeld || held.instanceHeld || held.triangleHeld);
+  EXPECT_GE(held.weights.ray, 0.0);
+  EXPECT_GE(held.weights.node, 0.0);
+  EXPECT_GE(held.weights.instance, 0.0);
+  EXPECT_GE(held.weights.triangle, 0.0);
+  EXPECT_LT(held.rSquared, 1.0);
+
+  // Three points are too few for three weights and a residual.
+  EXPECT_FALSE(fitCostModel({points.begin(), points.begin() + 3}).solved);
+  EXPECT_TRUE(fitCostModel({points.begin(), points.begin() + 4}).solved);
+}
+
+TEST(Calibrate, LeavesOneSceneOut)
+{
+  // Three scenes of one base: left out, each is predicted exactly from the
+  // other two. A fourth scene of a far larger base is not: its left-out
+  // error is the largest, and the fixed wrong weights' error is above zero.
+  const CostWeights       fixed{0.0, 1.0, 30.0, 10.0};
+  std::vector<SceneCheck> c = checkScenes(syntheticPoints({60.0, 60.0, 60.0}), 3, fixed);
+  ASSERT_EQ(c.size(), 3u);
+  for(const SceneCheck& s : c)
+  {
+    EXPECT_EQ(s.points, 8u);
+    EXPECT_NEAR(s.leftOutError, 0.0, 1e-9);
+    EXPECT_NEAR(s.fittedError, 0.0, 1e-9);
+    EXPECT_GT(s.fixedError, 0.01);  // no base, node 1: every ratio too far from 1
+    EXPECT_TRUE(std::isfinite(s.fixedRho));
+  }
+  c = checkScenes(syntheticPoints({60.0, 60.0, 60.0, 600.0}), 4, fixed);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_GT(c[3].leftOutError, 0.01);
+  for(size_t k = 0; k < 3; ++k)
+    EXPECT_LT(c[k].leftOutError, c[3].leftOutError);
+}
+
+// Points from points.jsonl records: the flat and the two-level timing of
+// each record, scenes indexed in order of appearance.
+TEST(Calibrate, PointsIndexScenesInOrder)
 {
   auto record = [](const std::string& scene, double instances) {
     return json{{"scene", scene},
@@ -430,21 +508,21 @@ TEST(Calibrate, SamplesIndexScenesInOrder)
                 {"two_level_nodes_per_primary_ray", 9.0},
                 {"two_level_triangles_per_primary_ray", 6.0}};
   };
-  std::vector<std::string>             scenes;
-  const std::vector<CalibrationSample> s =
-      calibrationSamples({record("b", 1.0), record("a", 2.0), record("b", 3.0)}, false, scenes);
+  std::vector<std::string>            scenes;
+  const std::vector<CalibrationPoint> p =
+      calibrationPoints({record("b", 1.0), record("a", 2.0), record("b", 3.0)}, false, scenes);
   ASSERT_EQ(scenes, (std::vector<std::string>{"b", "a"}));
-  ASSERT_EQ(s.size(), 5u);  // flat b, b, flat a, a, b
-  EXPECT_EQ(s[0].scene, 0u);
-  EXPECT_DOUBLE_EQ(s[0].nodes, 20.0);
-  EXPECT_DOUBLE_EQ(s[0].instances, 0.0);
-  EXPECT_DOUBLE_EQ(s[0].secondsPerRay, 1e-7);
-  EXPECT_EQ(s[2].scene, 1u);
-  EXPECT_EQ(s[3].scene, 1u);
-  EXPECT_DOUBLE_EQ(s[3].instances, 2.0);
-  EXPECT_EQ(s[4].scene, 0u);
-  EXPECT_DOUBLE_EQ(s[4].secondsPerRay, 2e-7);
-  EXPECT_TRUE(calibrationSamples({record("a", 1.0)}, true, scenes).empty());  // no AO fields
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].scene, 0u);
+  EXPECT_EQ(p[1].scene, 1u);
+  EXPECT_EQ(p[2].scene, 0u);
+  EXPECT_DOUBLE_EQ(p[0].flat.nodes, 20.0);
+  EXPECT_DOUBLE_EQ(p[0].flat.instances, 0.0);
+  EXPECT_DOUBLE_EQ(p[0].flat.secondsPerRay, 1e-7);
+  EXPECT_DOUBLE_EQ(p[1].twoLevel.instances, 2.0);
+  EXPECT_DOUBLE_EQ(p[2].twoLevel.secondsPerRay, 2e-7);
+  EXPECT_DOUBLE_EQ(measuredRatio(p[2]), 2.0);
+  EXPECT_TRUE(calibrationPoints({record("a", 1.0)}, true, scenes).empty());  // no AO fields
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "base/timing_estimators.hpp"
 #include "measure/stages.hpp"
 #include "measure/timing_protocol.hpp"
+#include "report/model_check.hpp"
 #include "test_support.hpp"
 #include "trace/embree_device.hpp"
 #include "trace/rays.hpp"
@@ -158,14 +159,17 @@ TEST(TimingProtocol, EveryRepeatIsTimedAndTheCountsAreMadeOnce)
                              &t.aoMraysTwoLevel, &t.primaryRatio, &t.aoRatio})
     EXPECT_EQ(samples->size(), 4u);
   EXPECT_EQ(once.timing.primaryRatio.size(), 1u);
-  // Each ratio is taken within its repeat, and the reported figure is their median.
+  // Each repeat's ratio is taken within its repeat; the reported figure is
+  // the default estimator's over the repeats' passes.
   for(size_t r = 0; r < 4; ++r)
   {
     EXPECT_DOUBLE_EQ(t.primaryRatio[r], t.primaryMraysTwoLevel[r] / t.primaryMraysFlat[r]);
     EXPECT_DOUBLE_EQ(t.aoRatio[r], t.aoMraysTwoLevel[r] / t.aoMraysFlat[r]);
   }
-  EXPECT_DOUBLE_EQ(four.primaryRatio(), spreadOf(t.primaryRatio).median);
-  EXPECT_DOUBLE_EQ(four.aoRatio(), spreadOf(t.aoRatio).median);
+  EXPECT_DOUBLE_EQ(four.primaryRatio(), estimateRatio(kDefaultTimingEstimator, t.primaryFlat, t.primaryTwoLevel).ratio);
+  EXPECT_DOUBLE_EQ(four.aoRatio(), estimateRatio(kDefaultTimingEstimator, t.aoFlat, t.aoTwoLevel).ratio);
+  EXPECT_EQ(t.primaryFlat.repeats(), 4u);
+  EXPECT_EQ(t.aoTwoLevel.repeats(), 4u);
   EXPECT_DOUBLE_EQ(four.clusters->clusteringSeconds, spreadOf(t.clusteringSeconds).median);
   // The deterministic counts do not depend on the repeats.
   EXPECT_EQ(once.clusters->piercedPerPrimaryRay, four.clusters->piercedPerPrimaryRay);
@@ -242,4 +246,29 @@ TEST(TimingEstimators, ThreadCpuTimeLeavesOutASleep)
   const double wall = steadySeconds() - wall0, cpu = threadCpuSeconds() - cpu0;
   EXPECT_GE(wall, 0.049);
   EXPECT_LT(cpu, 0.5 * wall);
+}
+
+// The model against the clock (report/model_check.hpp) on synthetic
+// methods: a disagreement when the intervals separate in the wrong order,
+// none when they overlap or agree.
+TEST(ModelCheck, DisagreesOnlyWhenTheIntervalsSeparateTheWrongWay)
+{
+  // a is modelled cheaper than b (1.5 < 1.9) but measured slower: a's
+  // fastest (0.82) is below b's slowest (1.02).
+  const ModelAndClock a{"a", 1.5, {0.81, 0.80, 0.82}}, b{"b", 1.9, {1.04, 1.02, 1.05}};
+  const auto          found = disagreements({a, b});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].cheaper.method, "a");
+  EXPECT_EQ(found[0].dearer.method, "b");
+  const std::string line = disagreementLine("AO", found);
+  EXPECT_NE(line.find("model and clock disagree on AO rays: a is modelled cheaper than b"), std::string::npos) << line;
+  // Overlapping intervals: the clock cannot tell them apart.
+  EXPECT_TRUE(disagreements({a, {"b", 1.9, {0.9, 0.81, 1.0}}}).empty());
+  // The same order on both: agreement.
+  EXPECT_TRUE(disagreements({{"a", 1.5, {1.04, 1.02, 1.05}}, {"b", 1.9, {0.81, 0.80, 0.82}}}).empty());
+  EXPECT_EQ(disagreementLine("AO", {}), "");
+  // Several pairs: the line names the first and counts the rest.
+  const ModelAndClock c{"c", 2.5, {1.3, 1.2, 1.4}};
+  EXPECT_EQ(disagreements({a, b, c}).size(), 3u);  // a < b, a < c, b < c
+  EXPECT_NE(disagreementLine("primary", disagreements({a, b, c})).find("and 2 more pair(s)"), std::string::npos);
 }

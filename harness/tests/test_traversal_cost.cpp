@@ -97,18 +97,24 @@ TEST(TraversalCost, TwoClustersInARow)
 
   // Through both clusters, hitting nothing: 3 top-level boxes (root, two
   // instance leaves), 2 instances, 2 bottom-level leaves, 4 triangles.
-  // With the default weights (node 1, instance 30, triangle 10):
+  // With no per-ray base, node 1, instance 30, triangle 10:
   // cost = 1 * (3 + 2) + 30 * 2 + 10 * 4 = 105; flat: 1 node + 10 * 4 triangles = 41.
-  const RayCount  through = alongX(100.0f, kNoBox);
-  TraversalCounts c       = twoLevelRayCost(two, through);
+  const CostWeights w{0.0, 1.0, 30.0, 10.0};
+  const RayCount    through = alongX(100.0f, kNoBox);
+  TraversalCounts   c       = twoLevelRayCost(two, through);
   EXPECT_EQ(c.topNodes, 3u);
   EXPECT_EQ(c.instances, 2u);
   EXPECT_EQ(c.nodes, 2u);
   EXPECT_EQ(c.triangles, 4u);
-  EXPECT_DOUBLE_EQ(modelledCost(c), 105.0);
+  EXPECT_DOUBLE_EQ(modelledCost(c, w), 105.0);
   const TraversalCounts f = flatRayCost(flat, through);
-  EXPECT_DOUBLE_EQ(modelledCost(f), 41.0);
-  EXPECT_DOUBLE_EQ(costRatio(c, f), 105.0 / 41.0);
+  EXPECT_DOUBLE_EQ(modelledCost(f, w), 41.0);
+  EXPECT_DOUBLE_EQ(costRatio(c, f, w), 105.0 / 41.0);
+  // A per-ray base of 60 (one ray) is paid by both: (60 + 105) / (60 + 41).
+  // It pulls the ratio toward 1, as the time's is on scenes of short rays.
+  const CostWeights based{60.0, 1.0, 30.0, 10.0};
+  EXPECT_DOUBLE_EQ(modelledCost(f, based), 101.0);
+  EXPECT_DOUBLE_EQ(costRatio(c, f, based), 165.0 / 101.0);
 
   // A hit on T1 (x = 2, t = 3) ends the ray in the first cluster: the second
   // is never entered. Root + cluster 0's leaf, 1 instance, its leaf, 2
@@ -118,7 +124,7 @@ TEST(TraversalCost, TwoClustersInARow)
   EXPECT_EQ(c.instances, 1u);
   EXPECT_EQ(c.nodes, 1u);
   EXPECT_EQ(c.triangles, 2u);
-  EXPECT_DOUBLE_EQ(modelledCost(c), 53.0);
+  EXPECT_DOUBLE_EQ(modelledCost(c, w), 53.0);
 
   // Across cluster 0 at x = 1.5, between its triangles: the cluster is
   // entered and both its triangles tested, though the ray hits neither.
@@ -129,7 +135,7 @@ TEST(TraversalCost, TwoClustersInARow)
   EXPECT_EQ(c.triangles, 2u);
 
   // Other weights: nodes and triangles alike, an instance entry worth 10.
-  const CostWeights heavy{1.0, 10.0, 1.0};
+  const CostWeights heavy{0.0, 1.0, 10.0, 1.0};
   EXPECT_DOUBLE_EQ(modelledCost(twoLevelRayCost(two, through), heavy), 5.0 + 20.0 + 4.0);
 }
 

@@ -92,6 +92,22 @@ RatioEstimate jackknifed(const TimedPasses& flat, const TimedPasses& twoLevel, M
 
 }  // namespace
 
+const char* estimatorSummary(TimingEstimator estimator)
+{
+  switch(estimator)
+  {
+  case TimingEstimator::wallMedian:
+    return "the median of the repeats' ratios, interval their range";
+  case TimingEstimator::cpuMedian:
+    return "the median of the repeats' ratios of thread CPU time, interval their range";
+  case TimingEstimator::wallMin:
+    return "each side's fastest repeat, interval with each repeat left out in turn";
+  case TimingEstimator::tileMin:
+    return "each tile's fastest repeat, summed, interval with each repeat left out in turn";
+  }
+  return "";
+}
+
 const char* estimatorName(TimingEstimator estimator)
 {
   switch(estimator)

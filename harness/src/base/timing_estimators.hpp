@@ -55,8 +55,15 @@ enum class TimingEstimator
 };
 inline constexpr TimingEstimator kTimingEstimators[] = {TimingEstimator::wallMedian, TimingEstimator::cpuMedian,
                                                         TimingEstimator::wallMin, TimingEstimator::tileMin};
+// The estimator whose ratios a run reports (primary_ratio, ao_ratio) and
+// whose interval its verdicts read: the one whose ratios agreed best with
+// themselves over two identical sweeps, quiet and beside
+// scripts/background-load.sh (doc/run.md, "Timing estimators").
+inline constexpr TimingEstimator kDefaultTimingEstimator = TimingEstimator::tileMin;
 // "wall_median", "cpu_median", "wall_min", "tile_min": the names run.json uses.
 const char* estimatorName(TimingEstimator estimator);
+// What it takes and what its interval is, in a few words (summary.txt).
+const char* estimatorSummary(TimingEstimator estimator);
 
 // The estimate of two-level against flat. Both sides need the same number
 // of repeats, at least one; the tile estimators also need the same tiles in

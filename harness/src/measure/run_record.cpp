@@ -46,13 +46,37 @@ std::vector<double> pooled(const std::vector<MethodResult>& methods, std::vector
 
 }  // namespace
 
+namespace {
+
+// The default estimator's ratio and interval when the repeats have their
+// passes; else the repeats' median and range (1 without repeats).
+RatioEstimate estimateOr(const TimedPasses& flat, const TimedPasses& twoLevel, const std::vector<double>& ratios)
+{
+  if(flat.repeats() > 0 && flat.repeats() == twoLevel.repeats())
+    return estimateRatio(kDefaultTimingEstimator, flat, twoLevel);
+  if(ratios.empty())
+    return {};
+  const Spread s = spreadOf(ratios);
+  return {s.median, s.min, s.max};
+}
+
+}  // namespace
+
+RatioEstimate MethodResult::primaryEstimate() const
+{
+  return estimateOr(timing.primaryFlat, timing.primaryTwoLevel, timing.primaryRatio);
+}
+RatioEstimate MethodResult::aoEstimate() const
+{
+  return estimateOr(timing.aoFlat, timing.aoTwoLevel, timing.aoRatio);
+}
 double MethodResult::primaryRatio() const
 {
-  return medianOr(timing.primaryRatio, 1.0);
+  return primaryEstimate().ratio;
 }
 double MethodResult::aoRatio() const
 {
-  return medianOr(timing.aoRatio, 1.0);
+  return aoEstimate().ratio;
 }
 double MethodResult::primaryMraysTwoLevel() const
 {

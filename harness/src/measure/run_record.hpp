@@ -141,10 +141,14 @@ struct MethodResult
   ClusterTable                  clusterTable;  // per cluster (METHOD_clusters.csv); empty for flat
   std::optional<MethodPictures> pictures;      // when the run makes pictures
 
-  // The reported figures: the medians of the repeats; flat against itself
-  // is 1, and a flat method reports the flat reference's own pass.
-  double primaryRatio() const;
-  double aoRatio() const;
+  // The reported ratios: the default timing estimator's
+  // (base/timing_estimators.hpp), with its interval; flat against itself is 1.
+  RatioEstimate primaryEstimate() const;
+  RatioEstimate aoEstimate() const;
+  double        primaryRatio() const;
+  double        aoRatio() const;
+  // The reported throughputs: the medians of the repeats; a flat method
+  // reports the flat reference's own pass.
   double primaryMraysTwoLevel() const;
   double aoMraysTwoLevel() const;
   // Flat's throughput paired with this method: its repeats' median, or the

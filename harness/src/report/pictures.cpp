@@ -17,15 +17,21 @@ std::vector<float> aoOrOpen(const std::vector<float>& ao, size_t pixels)
   return ao.empty() ? std::vector<float>(pixels, 1.0f) : ao;
 }
 
-std::string caption(const MethodResult& m)
+// The method's figures beside its pictures: the modelled cost (lower is
+// cheaper) and the measured throughput (higher is faster), both two-level
+// over flat, so that a reader sees at once whether they agree.
+std::string caption(const MethodResult& m, const FlatFigures& flat)
 {
   const ClusterFigures& c = *m.clusters;
-  char                  text[256];
+  char                  text[384];
   std::snprintf(text, sizeof(text),
                 "%s\n%u clusters, fill %.2f\nSA ratio %.2f\nover every view:\nvisits/primary %.2f\npierced/primary "
-                "%.2f\nvisits/AO %.2f\npierced/AO %.2f\ntwo-level/flat\nthroughput %.2f",
+                "%.2f\nvisits/AO %.2f\npierced/AO %.2f\ntwo-level/flat,\nprimary / AO:\nmodelled cost %.2f / %.2f\n"
+                "throughput %.2f / %.2f",
                 m.method.c_str(), c.metrics.basic.clusterCount, c.metrics.basic.fill, c.metrics.basic.saRatio,
-                c.visitsPerPrimaryRay, c.piercedPerPrimaryRay, c.visitsPerAoRay, c.piercedPerAoRay, m.primaryRatio());
+                c.visitsPerPrimaryRay, c.piercedPerPrimaryRay, c.visitsPerAoRay, c.piercedPerAoRay,
+                costRatio(c.primaryCost, flat.primaryCost, kPrimaryCostWeights),
+                costRatio(c.aoCost, flat.aoCost, kAoCostWeights), m.primaryRatio(), m.aoRatio());
   return text;
 }
 
@@ -160,7 +166,7 @@ PictureFiles writePictures(const std::string& folder, const FlatReference& flat,
         writeExr((out / names.timeExr).string(), p.cycles, w, h);
         files.methods.push_back(names);
       }
-      rows.push_back({caption(m), {clusters, visits, pierced, aoVisits, aoPierced, cycles}});
+      rows.push_back({caption(m, flat.figures), {clusters, visits, pierced, aoVisits, aoPierced, cycles}});
     }
     const std::string viewTitle = "view " + std::to_string(v + 1) + " of " + std::to_string(flat.views.size());
     files.comparisons.push_back(sheetName(v));

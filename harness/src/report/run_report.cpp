@@ -2,6 +2,7 @@
 
 #include "base/checked_write.hpp"
 #include "base/json_csv.hpp"
+#include "report/model_check.hpp"
 #include "trace/views.hpp"
 
 #include <nlohmann/json.hpp>
@@ -59,10 +60,11 @@ json spreadJson(const std::vector<double>& samples)
 
 namespace {
 
-// Every timing estimator's ratio with its interval (base/timing_estimators.hpp).
+// Every timing estimator's ratio with its interval (base/timing_estimators.hpp),
+// and the name of the one primary_ratio and ao_ratio report.
 json estimatorsJson(const TimedSamples& t)
 {
-  json out = json::object();
+  json out{{"default", estimatorName(kDefaultTimingEstimator)}};
   for(const auto& [kind, flat, twoLevel] :
       {std::tuple{"primary", &t.primaryFlat, &t.primaryTwoLevel}, std::tuple{"ao", &t.aoFlat, &t.aoTwoLevel}})
   {
@@ -135,8 +137,8 @@ void clusterFields(json& m, const MethodResult& r, const FlatFigures& flat)
     m["two_level_nodes" + per]     = perRayOf(cost->nodes, *cost);
     m["two_level_triangles" + per] = perRayOf(cost->triangles, *cost);
   }
-  m["cost_ratio_primary"]            = costRatio(c.primaryCost, flat.primaryCost);
-  m["cost_ratio_ao"]                 = costRatio(c.aoCost, flat.aoCost);
+  m["cost_ratio_primary"]            = costRatio(c.primaryCost, flat.primaryCost, kPrimaryCostWeights);
+  m["cost_ratio_ao"]                 = costRatio(c.aoCost, flat.aoCost, kAoCostWeights);
   m["hit_ties"]                      = c.agreement.ties;
   m["hit_edge_cracks"]               = c.agreement.edgeCracks;
   m["build"]["bottom_seconds"]       = c.bottom.seconds;
@@ -196,12 +198,13 @@ std::string cell(std::optional<double> value, const char* format)
 
 // The summary table's columns: the exact pierced counts (the same on every
 // machine) before Embree's visits on this CPU, then the throughput ratios.
-constexpr const char* kRowFormat = "%-11s %9s %6s %8s %8s %9s %10s %9s %9s %9s %10s\n";
+constexpr const char* kRowFormat = "%-11s %9s %6s %8s %8s %9s %10s %9s %9s %7s %8s %9s %10s\n";
 
-std::string tableRow(const MethodResult& r)
+std::string tableRow(const MethodResult& r, const FlatFigures& flat)
 {
-  std::optional<double> clusters, fill, saRatio, piercedPrimary, piercedAo, visitsPrimary, visitsAo;
-  double                sahRatio = 1.0, primaryRatio = 1.0, aoRatio = 1.0;  // flat against itself
+  std::optional<double> clusters, fill, saRatio, piercedPrimary, piercedAo, visitsPrimary, visitsAo, costPrimary,
+      costAo;
+  double sahRatio = 1.0, primaryRatio = 1.0, aoRatio = 1.0;  // flat against itself
   if(r.clusters)
   {
     const ClusterFigures& c = *r.clusters;
@@ -213,6 +216,8 @@ std::string tableRow(const MethodResult& r)
     piercedAo               = c.piercedPerAoRay;
     visitsPrimary           = c.visitsPerPrimaryRay;
     visitsAo                = c.visitsPerAoRay;
+    costPrimary             = costRatio(c.primaryCost, flat.primaryCost, kPrimaryCostWeights);
+    costAo                  = costRatio(c.aoCost, flat.aoCost, kAoCostWeights);
     primaryRatio            = r.primaryRatio();
     aoRatio                 = r.aoRatio();
   }
@@ -220,8 +225,8 @@ std::string tableRow(const MethodResult& r)
   std::snprintf(line, sizeof(line), kRowFormat, r.method.c_str(), cell(clusters, "%.0f").c_str(),
                 cell(fill, "%.3f").c_str(), cell(saRatio, "%.3f").c_str(), cell(sahRatio, "%.3f").c_str(),
                 cell(piercedPrimary, "%.3f").c_str(), cell(piercedAo, "%.3f").c_str(),
-                cell(visitsPrimary, "%.3f").c_str(), cell(visitsAo, "%.3f").c_str(), cell(primaryRatio, "%.3f").c_str(),
-                cell(aoRatio, "%.3f").c_str());
+                cell(visitsPrimary, "%.3f").c_str(), cell(visitsAo, "%.3f").c_str(), cell(costPrimary, "%.3f").c_str(),
+                cell(costAo, "%.3f").c_str(), cell(primaryRatio, "%.3f").c_str(), cell(aoRatio, "%.3f").c_str());
   return line;
 }
 
@@ -268,6 +273,48 @@ json environmentJson(const Environment& env, int threads)
           {"git_dirty", env.gitDirty}};
 }
 
+namespace {
+
+// The model against the clock (model_check.hpp), per ray kind: the
+// clustered methods' cost_ratio_* and their measured ratios with the
+// default estimator's interval.
+std::vector<std::pair<std::string, std::vector<Disagreement>>> modelChecks(const RunRecord& r)
+{
+  std::vector<ModelAndClock> primary, ao;
+  for(const MethodResult& m : r.methods)
+  {
+    const TimedSamples& t = m.timing;
+    if(!m.clusters || t.primaryFlat.repeats() == 0 || t.primaryFlat.repeats() != t.primaryTwoLevel.repeats())
+      continue;
+    primary.push_back({m.method, costRatio(m.clusters->primaryCost, r.flat.primaryCost, kPrimaryCostWeights),
+                       estimateRatio(kDefaultTimingEstimator, t.primaryFlat, t.primaryTwoLevel)});
+    if(t.aoFlat.repeats() > 0 && t.aoFlat.repeats() == t.aoTwoLevel.repeats())
+      ao.push_back({m.method, costRatio(m.clusters->aoCost, r.flat.aoCost, kAoCostWeights),
+                    estimateRatio(kDefaultTimingEstimator, t.aoFlat, t.aoTwoLevel)});
+  }
+  return {{"primary", disagreements(primary)}, {"AO", disagreements(ao)}};
+}
+
+json modelCheckJson(const RunRecord& r)
+{
+  json out{{"estimator", estimatorName(kDefaultTimingEstimator)},
+           {"rule", "a pair disagrees when the model calls one method cheaper (lower cost_ratio) and the other's "
+                    "slowest measured ratio is above its fastest"}};
+  for(const auto& [kind, found] : modelChecks(r))
+  {
+    json pairs = json::array();
+    for(const Disagreement& d : found)
+      pairs.push_back({{"modelled_cheaper", d.cheaper.method},
+                       {"measured_faster", d.dearer.method},
+                       {"cost_ratios", {d.cheaper.modelled, d.dearer.modelled}},
+                       {"throughput_ratios", {d.cheaper.measured.ratio, d.dearer.measured.ratio}}});
+    out[kind == "AO" ? "ao" : "primary"] = {{"disagreements", pairs}, {"line", disagreementLine(kind, found)}};
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string runJson(const RunRecord& r)
 {
   json methods = json::array();
@@ -308,6 +355,7 @@ std::string runJson(const RunRecord& r)
                                   {"sah_cost", r.flat.sahCost},
                                   {"mean_ao", r.flat.totals.meanAo()}}},
            {"methods", methods},
+           {"model_check", modelCheckJson(r)},
            {"images", imagesJson(r.images)},
            {"total_seconds", r.totalSeconds},
            {"load", {{"start", loadJson(r.loadAtStart)}, {"end", loadJson(r.loadAtEnd)}}}};
@@ -333,21 +381,25 @@ namespace {
 // reader needs to tell a difference from noise.
 std::string timingLine(const RunRecord& r)
 {
-  std::string text = r.repeats > 1 ? "times: medians of " + std::to_string(r.repeats) +
-                                         " repeats, flat and each method back to back in alternating order; ranges"
-                                   : std::string("times: one pass each (--repeat 1), no spread");
-  char        part[160];
+  if(r.repeats <= 1)
+    return "times: one pass each (--repeat 1), no interval; cost: modelled, two-level/flat (lower is cheaper)\n";
+  std::string text = std::string("times: ") + estimatorName(kDefaultTimingEstimator) + " over " +
+                     std::to_string(r.repeats) +
+                     " repeats of flat and each method back to back in alternating order (" +
+                     estimatorSummary(kDefaultTimingEstimator) + "):";
+  char part[160];
   for(const MethodResult& m : r.methods)
   {
-    if(m.timing.primaryRatio.empty() || r.repeats <= 1)
+    if(m.timing.primaryRatio.empty())
       continue;
-    const Spread p = spreadOf(m.timing.primaryRatio), a = spreadOf(m.timing.aoRatio);
-    std::snprintf(part, sizeof(part), " %s P %.3f-%.3f AO %.3f-%.3f;", m.method.c_str(), p.min, p.max, a.min, a.max);
+    const RatioEstimate p = m.primaryEstimate(), a = m.aoEstimate();
+    std::snprintf(part, sizeof(part), " %s P %.3f-%.3f AO %.3f-%.3f;", m.method.c_str(), p.low, p.high, a.low, a.high);
     text += part;
   }
   if(text.back() == ';')
     text.pop_back();
-  return text + "\n";
+  return text +
+         "\ncost: modelled, two-level/flat (lower is cheaper); 2L/flat: measured throughput (higher is faster)\n";
 }
 
 }  // namespace
@@ -360,10 +412,10 @@ std::string summaryTable(const RunRecord& r)
                 r.sceneName.c_str(), r.triangles, r.trace.width, r.trace.height, r.views, r.trace.aoSamples);
   table += line;
   std::snprintf(line, sizeof(line), kRowFormat, "method", "clusters", "fill", "SA-ratio", "SAH/flat", "pierced/P",
-                "pierced/AO", "visits/P", "visits/AO", "P 2L/flat", "AO 2L/flat");
+                "pierced/AO", "visits/P", "visits/AO", "cost/P", "cost/AO", "P 2L/flat", "AO 2L/flat");
   table += line;
   for(const MethodResult& m : r.methods)
-    table += tableRow(m);
+    table += tableRow(m, r.flat);
   for(size_t v = 0; v < r.cameras.size(); ++v)
   {
     std::snprintf(line, sizeof(line), "view %zu (%s): %.1f%% of primary rays hit; --camera %s\n", v + 1,
@@ -376,6 +428,9 @@ std::string summaryTable(const RunRecord& r)
                 r.totalSeconds);
   table += line;
   table += timingLine(r);
+  for(const auto& [kind, found] : modelChecks(r))
+    if(const std::string line = disagreementLine(kind, found); !line.empty())
+      table += line + "\n";
   return table;
 }
 

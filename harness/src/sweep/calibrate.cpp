@@ -1,8 +1,9 @@
 #include "sweep/calibrate.hpp"
 
+#include "base/least_squares.hpp"
+#include "base/rank_correlation.hpp"
 #include "records/sweep_points.hpp"
 #include "sweep/sweep_summary.hpp"
-#include "trace/cost_model.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -18,64 +19,35 @@ namespace clusterlab {
 namespace {
 
 using nlohmann::json;
-using Matrix = std::vector<std::vector<double>>;
 
-// The sample's row of the design matrix: a one for its scene's base, then
-// its node, instance and triangle counts.
-std::vector<double> row(const CalibrationSample& s, size_t scenes)
+// The counts as the three weighed columns: boxes entered (top level and
+// bottom), instances entered, triangles tested.
+std::array<double, 3> columns(const TimedStructure& s)
 {
-  std::vector<double> r(scenes + 3, 0.0);
-  r[s.scene]    = 1.0;
-  r[scenes]     = s.topNodes + s.nodes;
-  r[scenes + 1] = s.instances;
-  r[scenes + 2] = s.triangles;
-  return r;
+  return {s.topNodes + s.nodes, s.instances, s.triangles};
 }
 
-// Solves a * x = b by Gaussian elimination with partial pivoting; false
-// when a pivot is (relatively) zero.
-bool solve(Matrix a, std::vector<double> b, std::vector<double>& x)
+double median(std::vector<double> v)
 {
-  const size_t n     = b.size();
-  double       scale = 0;
-  for(const auto& r : a)
-    for(double v : r)
-      scale = std::max(scale, std::fabs(v));
-  for(size_t c = 0; c < n; ++c)
-  {
-    size_t pivot = c;
-    for(size_t r = c + 1; r < n; ++r)
-      if(std::fabs(a[r][c]) > std::fabs(a[pivot][c]))
-        pivot = r;
-    if(!(std::fabs(a[pivot][c]) > 1e-12 * scale))
-      return false;
-    std::swap(a[c], a[pivot]);
-    std::swap(b[c], b[pivot]);
-    for(size_t r = c + 1; r < n; ++r)
-    {
-      const double f = a[r][c] / a[c][c];
-      for(size_t k = c; k < n; ++k)
-        a[r][k] -= f * a[c][k];
-      b[r] -= f * b[c];
-    }
-  }
-  x.assign(n, 0.0);
-  for(size_t c = n; c-- > 0;)
-  {
-    double v = b[c];
-    for(size_t k = c + 1; k < n; ++k)
-      v -= a[c][k] * x[k];
-    x[c] = v / a[c][c];
-  }
-  return true;
+  if(v.empty())
+    return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return (v[(n - 1) / 2] + v[n / 2]) / 2;
 }
 
-double dot(const std::vector<double>& a, const std::vector<double>& b)
+double modelledNs(const TimedStructure& s, const CostWeights& w)
 {
-  double sum = 0;
-  for(size_t i = 0; i < a.size(); ++i)
-    sum += a[i] * b[i];
-  return sum;
+  return w.ray + w.node * (s.topNodes + s.nodes) + w.instance * s.instances + w.triangle * s.triangles;
+}
+
+double medianError(const std::vector<CalibrationPoint>& points, size_t scene, const CostWeights& w)
+{
+  std::vector<double> errors;
+  for(const CalibrationPoint& p : points)
+    if(p.scene == scene)
+      errors.push_back(std::fabs(predictedRatio(p, w) - measuredRatio(p)) / measuredRatio(p));
+  return median(errors);
 }
 
 double number(const json& record, const std::string& key)
@@ -84,96 +56,155 @@ double number(const json& record, const std::string& key)
   return std::isfinite(v) ? v : std::nan("");
 }
 
+bool finite(const TimedStructure& s)
+{
+  return std::isfinite(s.topNodes) && std::isfinite(s.instances) && std::isfinite(s.nodes) &&
+         std::isfinite(s.triangles) && std::isfinite(s.secondsPerRay) && s.secondsPerRay > 0;
+}
+
 }  // namespace
 
-CalibrationFit fitCostWeights(const std::vector<CalibrationSample>& samples)
+double predictedRatio(const CalibrationPoint& p, const CostWeights& w)
 {
-  CalibrationFit fit;
-  fit.samples   = samples.size();
-  size_t scenes = 0;
-  for(const CalibrationSample& s : samples)
-    scenes = std::max(scenes, s.scene + 1);
-  const size_t unknowns = scenes + 3;
-  if(samples.size() < unknowns + 1)
+  const double flat = modelledNs(p.flat, w);
+  return flat > 0 ? modelledNs(p.twoLevel, w) / flat : std::nan("");
+}
+
+double measuredRatio(const CalibrationPoint& p)
+{
+  return p.twoLevel.secondsPerRay / p.flat.secondsPerRay;
+}
+
+CostFit fitCostModel(const std::vector<CalibrationPoint>& points)
+{
+  CostFit fit;
+  fit.points = points.size();
+  if(points.size() < 4)
     return fit;
-  Matrix              ata(unknowns, std::vector<double>(unknowns, 0.0));
-  std::vector<double> atb(unknowns, 0.0), x;
-  for(const CalibrationSample& s : samples)
+  std::array<double, 3> w{0, 0, 0};  // in units of the base
+  NonNegativeFit        f;
+  for(int pass = 0; pass < 3; ++pass)
   {
-    const std::vector<double> r = row(s, scenes);
-    for(size_t i = 0; i < unknowns; ++i)
+    Matrix              a;
+    std::vector<double> y;
+    for(const CalibrationPoint& p : points)
     {
-      atb[i] += r[i] * s.secondsPerRay;
-      for(size_t j = 0; j < unknowns; ++j)
-        ata[i][j] += r[i] * r[j];
+      const double                r    = measuredRatio(p);
+      const std::array<double, 3> flat = columns(p.flat), two = columns(p.twoLevel);
+      const double                scale = 1.0 / (r * (1.0 + w[0] * flat[0] + w[1] * flat[1] + w[2] * flat[2]));
+      a.push_back({(r * flat[0] - two[0]) * scale, (r * flat[1] - two[1]) * scale, (r * flat[2] - two[2]) * scale});
+      y.push_back((1.0 - r) * scale);
     }
+    f = nonNegativeLeastSquares(a, y);
+    if(!f.solved)
+      return fit;
+    w = {f.x[0], f.x[1], f.x[2]};
   }
-  if(!solve(ata, atb, x))
-    return fit;
-  fit.solved = true;
-  fit.base.assign(x.begin(), x.begin() + std::ptrdiff_t(scenes));
-  fit.node = x[scenes], fit.instance = x[scenes + 1], fit.triangle = x[scenes + 2];
-  double mean = 0;
-  for(const CalibrationSample& s : samples)
-    mean += s.secondsPerRay / double(samples.size());
-  double residual = 0, total = 0;
-  for(const CalibrationSample& s : samples)
+  // The base in nanoseconds: what each point's flat time says it is.
+  std::vector<double> bases;
+  for(const CalibrationPoint& p : points)
   {
-    const double predicted = dot(row(s, scenes), x);
-    residual += (s.secondsPerRay - predicted) * (s.secondsPerRay - predicted);
-    total += (s.secondsPerRay - mean) * (s.secondsPerRay - mean);
+    const std::array<double, 3> flat = columns(p.flat);
+    bases.push_back(p.flat.secondsPerRay * 1e9 / (1.0 + w[0] * flat[0] + w[1] * flat[1] + w[2] * flat[2]));
+  }
+  const double base = median(bases);
+  fit.solved        = true;
+  fit.weights       = {base, w[0] * base, w[1] * base, w[2] * base};
+  fit.errors        = {0.0, f.errors[0] * base, f.errors[1] * base, f.errors[2] * base};
+  fit.nodeHeld = f.atZero[0], fit.instanceHeld = f.atZero[1], fit.triangleHeld = f.atZero[2];
+  double mean = 0;
+  for(const CalibrationPoint& p : points)
+    mean += measuredRatio(p) / double(points.size());
+  double residual = 0, total = 0;
+  for(const CalibrationPoint& p : points)
+  {
+    const double r = measuredRatio(p), e = predictedRatio(p, fit.weights) - r;
+    residual += e * e;
+    total += (r - mean) * (r - mean);
   }
   fit.rSquared = total > 0 ? 1.0 - residual / total : 0.0;
-  // Standard errors: sqrt(sigma^2 * (A^T A)^-1 [i][i]), sigma^2 the
-  // residual variance with samples - unknowns degrees of freedom.
-  const double           variance = residual / double(samples.size() - unknowns);
-  std::array<double*, 3> errors   = {&fit.nodeError, &fit.instanceError, &fit.triangleError};
-  for(size_t k = 0; k < 3; ++k)
-  {
-    std::vector<double> unit(unknowns, 0.0), column;
-    unit[scenes + k] = 1.0;
-    if(solve(ata, unit, column))
-      *errors[k] = std::sqrt(std::max(0.0, variance * column[scenes + k]));
-  }
   return fit;
 }
 
-std::vector<CalibrationSample> calibrationSamples(const std::vector<json>& records, bool ao,
-                                                  std::vector<std::string>& scenes)
+std::vector<SceneCheck> checkScenes(const std::vector<CalibrationPoint>& points, size_t scenes,
+                                    const CostWeights& fixed)
 {
-  const std::string              per = ao ? "_per_ao_ray" : "_per_primary_ray", kind = ao ? "ao" : "primary";
-  std::vector<CalibrationSample> samples;
-  std::map<std::string, size_t>  sceneIndex;
+  std::vector<SceneCheck> checks(scenes);
+  const CostFit           all = fitCostModel(points);
+  for(size_t k = 0; k < scenes; ++k)
+  {
+    SceneCheck&                   c = checks[k];
+    std::vector<CalibrationPoint> others;
+    std::vector<double>           modelled, measured;
+    for(const CalibrationPoint& p : points)
+      if(p.scene != k)
+        others.push_back(p);
+      else
+      {
+        ++c.points;
+        modelled.push_back(predictedRatio(p, fixed));
+        measured.push_back(measuredRatio(p));
+      }
+    const CostFit leftOut = fitCostModel(others);
+    c.fixedError          = medianError(points, k, fixed);
+    c.fittedError         = all.solved ? medianError(points, k, all.weights) : std::nan("");
+    c.leftOutError        = leftOut.solved ? medianError(points, k, leftOut.weights) : std::nan("");
+    c.fixedRho            = spearman(modelled, measured).value_or(std::nan(""));
+  }
+  return checks;
+}
+
+std::vector<CalibrationPoint> calibrationPoints(const std::vector<json>& records, bool ao,
+                                                std::vector<std::string>& scenes)
+{
+  const std::string             per = ao ? "_per_ao_ray" : "_per_primary_ray", kind = ao ? "ao" : "primary";
+  std::vector<CalibrationPoint> points;
+  std::map<std::string, size_t> sceneIndex;
   scenes.clear();
   for(const json& r : records)
   {
-    const double      flatMrays = number(r, kind + "_mrays_flat"), twoMrays = number(r, kind + "_mrays_two_level");
+    const double     flatMrays = number(r, kind + "_mrays_flat"), twoMrays = number(r, kind + "_mrays_two_level");
+    CalibrationPoint p;
+    p.flat.nodes             = number(r, "flat_nodes" + per);
+    p.flat.triangles         = number(r, "flat_triangles" + per);
+    p.flat.secondsPerRay     = flatMrays > 0 ? 1e-6 / flatMrays : std::nan("");
+    p.twoLevel.topNodes      = number(r, "two_level_top_nodes" + per);
+    p.twoLevel.instances     = number(r, "two_level_instances" + per);
+    p.twoLevel.nodes         = number(r, "two_level_nodes" + per);
+    p.twoLevel.triangles     = number(r, "two_level_triangles" + per);
+    p.twoLevel.secondsPerRay = twoMrays > 0 ? 1e-6 / twoMrays : std::nan("");
+    if(!finite(p.flat) || !finite(p.twoLevel))
+      continue;
     const std::string scene = r.value("scene", std::string());
     const auto [it, first]  = sceneIndex.emplace(scene, scenes.size());
     if(first)
-    {
       scenes.push_back(scene);
-      CalibrationSample flat;
-      flat.scene         = it->second;
-      flat.nodes         = number(r, "flat_nodes" + per);
-      flat.triangles     = number(r, "flat_triangles" + per);
-      flat.secondsPerRay = flatMrays > 0 ? 1e-6 / flatMrays : std::nan("");
-      if(std::isfinite(flat.nodes) && std::isfinite(flat.triangles) && std::isfinite(flat.secondsPerRay))
-        samples.push_back(flat);
-    }
-    CalibrationSample two;
-    two.scene         = it->second;
-    two.topNodes      = number(r, "two_level_top_nodes" + per);
-    two.instances     = number(r, "two_level_instances" + per);
-    two.nodes         = number(r, "two_level_nodes" + per);
-    two.triangles     = number(r, "two_level_triangles" + per);
-    two.secondsPerRay = twoMrays > 0 ? 1e-6 / twoMrays : std::nan("");
-    if(std::isfinite(two.topNodes) && std::isfinite(two.instances) && std::isfinite(two.nodes) &&
-       std::isfinite(two.triangles) && std::isfinite(two.secondsPerRay))
-      samples.push_back(two);
+    p.scene = it->second;
+    points.push_back(p);
   }
-  return samples;
+  return points;
 }
+
+namespace {
+
+std::string percent(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), std::isfinite(v) ? "%.1f%%" : "-", v * 100);
+  return text;
+}
+
+std::string weight(double value, double error, bool held)
+{
+  char text[64];
+  if(held)
+    std::snprintf(text, sizeof(text), "0 (held)");
+  else
+    std::snprintf(text, sizeof(text), "%.3g +- %.2g", value, error);
+  return text;
+}
+
+}  // namespace
 
 std::string calibrate(const std::vector<std::string>& folders)
 {
@@ -189,37 +220,62 @@ std::string calibrate(const std::vector<std::string>& folders)
       records.push_back(std::move(r));
   }
   std::string text = "calibrate: " + std::to_string(records.size()) + " points from " + std::to_string(folders.size()) +
-                     " folder(s); seconds per ray = base[scene] + node * nodes + " +
-                     "instance * instances + triangle * triangles, least squares\n";
-  const CostWeights fixed = kDefaultCostWeights;
-  char              line[400];
+                     " folder(s)\n  cost per ray = base + node * nodes + instance * instances + triangle * "
+                     "triangles; two-level cost / flat cost fitted to the measured time ratios, non-negative least "
+                     "squares\n";
+  char line[512];
   for(const bool ao : {false, true})
   {
-    std::vector<std::string> scenes;
-    const CalibrationFit     f = fitCostWeights(calibrationSamples(records, ao, scenes));
+    const char*                         kind  = ao ? "AO" : "primary";
+    const CostWeights                   fixed = ao ? kAoCostWeights : kPrimaryCostWeights;
+    std::vector<std::string>            scenes;
+    const std::vector<CalibrationPoint> points = calibrationPoints(records, ao, scenes);
+    const CostFit                       f      = fitCostModel(points);
     if(!f.solved)
     {
-      std::snprintf(line, sizeof(line),
-                    "  %-7s %zu samples: no fit (at least scenes + 4 = %zu, with counts that vary apart)\n",
-                    ao ? "AO" : "primary", f.samples, scenes.size() + 4);
+      std::snprintf(line, sizeof(line), "  %-7s %zu points: no fit (at least 4)\n", kind, f.points);
       text += line;
       continue;
     }
     std::snprintf(line, sizeof(line),
-                  "  %-7s %zu samples: R^2 %.3f; node %.3g +- %.2g ns, instance %.3g +- %.2g ns, triangle %.3g +- %.2g "
-                  "ns; relative to a node: instance %.2f, triangle %.2f (the fixed model: %.2f, %.2f)\n",
-                  ao ? "AO" : "primary", f.samples, f.rSquared, f.node * 1e9, f.nodeError * 1e9, f.instance * 1e9,
-                  f.instanceError * 1e9, f.triangle * 1e9, f.triangleError * 1e9,
-                  f.node != 0 ? f.instance / f.node : 0.0, f.node != 0 ? f.triangle / f.node : 0.0,
-                  fixed.instance / fixed.node, fixed.triangle / fixed.node);
+                  "  %-7s %zu points, %zu scenes: R^2 %.3f of the ratios; base %.3g ns, node %s ns, instance %s ns, "
+                  "triangle %s ns\n          the fixed model: base %.3g, node %.3g, instance %.3g, triangle %.3g ns\n",
+                  kind, f.points, scenes.size(), f.rSquared, f.weights.ray,
+                  weight(f.weights.node, f.errors.node, f.nodeHeld).c_str(),
+                  weight(f.weights.instance, f.errors.instance, f.instanceHeld).c_str(),
+                  weight(f.weights.triangle, f.errors.triangle, f.triangleHeld).c_str(), fixed.ray, fixed.node,
+                  fixed.instance, fixed.triangle);
     text += line;
-    if(!(f.nodeError < std::fabs(f.node) && f.instanceError < std::fabs(f.instance) &&
-         f.triangleError < std::fabs(f.triangle)))
+    if(f.nodeHeld || f.instanceHeld || f.triangleHeld)
+      text += "          (held: at 0, where the best fit would take that weight below zero, which no cost is: over "
+              "these points its count adds nothing the others do not explain)\n";
+    if(!((f.nodeHeld || f.errors.node < f.weights.node) && (f.instanceHeld || f.errors.instance < f.weights.instance) &&
+         (f.triangleHeld || f.errors.triangle < f.weights.triangle)))
       text += "          (a weight's standard error (+-) is as large as the weight: these points do not tell it "
               "apart from the others; sweep knobs that move the counts apart, or more scenes)\n";
+    std::snprintf(line, sizeof(line), "          %-24s %6s  %-34s %s\n", "scene", "points",
+                  "ratio error: fixed / fitted / left out", "rho fixed");
+    text += line;
+    const std::vector<SceneCheck> checks = checkScenes(points, scenes.size(), fixed);
     for(size_t k = 0; k < scenes.size(); ++k)
     {
-      std::snprintf(line, sizeof(line), "          base %-24s %.3g ns\n", scenes[k].c_str(), f.base[k] * 1e9);
+      const SceneCheck& c = checks[k];
+      const std::string errors =
+          percent(c.fixedError) + " / " + percent(c.fittedError) + " / " + percent(c.leftOutError);
+      char rho[16];
+      std::snprintf(rho, sizeof(rho), std::isfinite(c.fixedRho) ? "%+.2f" : "-", c.fixedRho);
+      std::snprintf(line, sizeof(line), "          %-24s %6zu  %-34s %s\n", scenes[k].c_str(), c.points, errors.c_str(),
+                    rho);
+      text += line;
+    }
+    size_t worst = 0;
+    for(size_t k = 1; k < checks.size(); ++k)
+      if(!(checks[k].leftOutError <= checks[worst].leftOutError))
+        worst = k;
+    if(!checks.empty() && std::isfinite(checks[worst].leftOutError))
+    {
+      std::snprintf(line, sizeof(line), "          left out, the worst predicted scene: %s, %s median ratio error\n",
+                    scenes[worst].c_str(), percent(checks[worst].leftOutError).c_str());
       text += line;
     }
   }

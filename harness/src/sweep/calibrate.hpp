@@ -1,22 +1,39 @@
-// `clusterlab calibrate`: fits the cost model's weights (trace/cost_model.hpp)
-// to this machine's timings, so that a user can check how well the model
-// explains the time on their CPU. The defaults stay fixed constants; this
-// only reports.
+// `clusterlab calibrate`: fits the cost model (trace/cost_model.hpp) to this
+// machine's timings, and checks it on scenes it was not fitted on. The
+// defaults stay fixed constants; this reports, and is how they were made.
 //
-// Model, per ray kind (primary, AO), over every point and both structures:
+// Model, per ray kind (primary, AO), the one cost_ratio uses:
 //
-//   seconds per ray = base[scene] + node * (top nodes + nodes) + instance * instances + triangle * triangles
+//   cost = base + node * (top nodes + nodes) + instance * instances + triangle * triangles   (per ray)
+//   predicted ratio = two-level cost / flat cost
 //
-// where `base[scene]` is the per-ray work outside traversal (ray generation,
-// the AO directions, the hit record), one unknown per scene because it
-// differs between scenes (how many rays hit, how far they go) but not between
-// a scene's points; a flat point gives one sample (its flat counts and
-// 1 / flat Mrays/s) and a clustered one another (its two-level counts and
-// 1 / two-level Mrays/s). Ordinary least squares; R^2 is the share of the
-// samples' variance the fit explains. A single shared base was the first
-// model: pooled over scenes it has to absorb their differences, and on
-// three shared scenes it explained less (R^2 0.75 against 0.88, doc/tune.md).
+// fitted to what it predicts, each point's measured ratio r (two-level
+// seconds per ray over flat's, the two timed interleaved). In units of the
+// base, r * (1 + w . flat) = 1 + w . two-level is linear in the weights w:
+//
+//   w . (r * flat - two-level) = 1 - r
+//
+// solved by non-negative least squares (base/least_squares.hpp: no weight
+// below zero, ever; an unconstrained fit gives them whenever two counts rise
+// together over a knob grid), each row divided by r * (1 + w . flat) from
+// the previous solve, so that the residual is the relative error of the
+// predicted ratio (three passes; the first with w = 0). The base in
+// nanoseconds is then the median over the points of flat seconds per ray /
+// (1 + w . flat): what the flat times say the base is; the weights in
+// nanoseconds follow. A fit to the seconds per ray themselves, with a base
+// per scene (this command's first model), explained 99% of their variance
+// and predicted the ratios worse (median errors of 20 to 44% on the shared
+// scenes), since what differs between scenes dwarfs what differs between a
+// scene's points.
+//
+// The check: ratio error = median over a scene's points of
+// |predicted - measured| / measured, with the fixed weights, the fit on
+// all scenes, and the fit on every scene but this one (leave one scene
+// out), and the rank correlation of the fixed cost_ratio with the measured
+// ratio over the scene's points.
 #pragma once
+
+#include "trace/cost_model.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -25,37 +42,55 @@
 
 namespace clusterlab {
 
-// One timed structure: its per-ray counts and its measured seconds per ray.
-struct CalibrationSample
+// Per-ray counts and time of one timed structure.
+struct TimedStructure
 {
-  size_t scene    = 0;  // index of its base, 0 .. scenes - 1
   double topNodes = 0, instances = 0, nodes = 0, triangles = 0;
   double secondsPerRay = 0;
 };
 
-struct CalibrationFit
+// One point: its flat BVH and its two-level structure, timed interleaved.
+struct CalibrationPoint
 {
-  size_t              samples = 0;
-  bool                solved  = false;  // false: too few samples or the counts do not vary independently
-  std::vector<double> base;             // seconds, per scene
-  double              node = 0, instance = 0, triangle = 0;  // seconds
-  // Their standard errors (seconds), from the residuals: a weight whose
-  // error is near its size is not told apart from the others by these
-  // points (node and triangle counts often rise together).
-  double nodeError = 0, instanceError = 0, triangleError = 0;
-  double rSquared = 0;
+  size_t         scene = 0;  // index of its scene, 0 .. scenes - 1
+  TimedStructure flat, twoLevel;
 };
 
-// Least squares of the model above; unsolved with fewer samples than
-// unknowns + 1 (scenes + 3) or when the normal equations are singular.
-CalibrationFit fitCostWeights(const std::vector<CalibrationSample>& samples);
+struct CostFit
+{
+  bool        solved = false;  // false: fewer than 4 points
+  size_t      points = 0;
+  CostWeights weights;  // ns
+  CostWeights errors;   // standard errors of the weights, ns (ray: none, 0)
+  bool        nodeHeld = false, instanceHeld = false, triangleHeld = false;  // at 0 by the constraint
+  double      rSquared = 0;  // the share of the measured ratios' variance the predicted ones explain
+};
 
-// The samples of points.jsonl records (a sweep's or a tune's), for the
+// The fit above over `points`.
+CostFit fitCostModel(const std::vector<CalibrationPoint>& points);
+
+// cost_ratio of a point under `w`, and the point's measured time ratio.
+double predictedRatio(const CalibrationPoint& p, const CostWeights& w);
+double measuredRatio(const CalibrationPoint& p);
+
+struct SceneCheck
+{
+  size_t points     = 0;
+  double fixedError = 0, fittedError = 0, leftOutError = 0;  // median relative ratio errors; NaN unfitted
+  double fixedRho = 0;  // Spearman of the fixed cost_ratio with the measured ratio; NaN under 3 points
+};
+
+// Per scene (0 .. scenes - 1): the ratio errors of the fixed weights, of
+// the fit on all scenes, and of the fit on all the others; the fixed
+// model's rank correlation.
+std::vector<SceneCheck> checkScenes(const std::vector<CalibrationPoint>& points, size_t scenes,
+                                    const CostWeights& fixed);
+
+// The points of points.jsonl records (a sweep's or a tune's), for the
 // primary (ao = false) or the AO rays: records without counts or timing are
-// skipped. The flat sample of one flat reference is taken once per scene;
-// `scenes` receives the scene names in the order of their indices.
-std::vector<CalibrationSample> calibrationSamples(const std::vector<nlohmann::json>& records, bool ao,
-                                                  std::vector<std::string>& scenes);
+// skipped; `scenes` receives the scene names in the order of their indices.
+std::vector<CalibrationPoint> calibrationPoints(const std::vector<nlohmann::json>& records, bool ao,
+                                                std::vector<std::string>& scenes);
 
 // Reads FOLDER/points.jsonl of every folder, fits both ray kinds and returns
 // the report. Throws std::runtime_error for an unreadable folder.

@@ -7,28 +7,25 @@
 //              entered cluster's bottom-level nodes and triangles)
 // Flat:        cost = node * nodes + triangle * triangles
 //
-// cost_ratio = two-level cost / flat cost, summed over the rays of a kind:
-// above 1 the clustering costs more than the flat BVH (it predicts the
-// inverse of the measured throughput ratio).
+// Both add a per-ray base, `ray * rays`: the work every ray pays whatever
+// the clustering (its generation, the call into Embree, the root box, the
+// hit record). Without it the ratio of two small counts overstates every
+// difference: on a flat board an AO ray enters about 3 flat nodes, so a
+// clustering that adds 3 more looks twice as dear though the time grows by
+// a sixth.
+//
+// cost_ratio = (base + two-level cost) / (base + flat cost), summed over the
+// rays of a kind: above 1 the clustering costs more than the flat BVH (it
+// predicts the inverse of the measured throughput ratio).
 //
 // The default weights are fixed constants, never fitted on the machine at
 // hand, so that the gate and tune give the same answer on every CPU. They
-// are this project's calibration, rounded: `clusterlab calibrate` with one
-// base per scene over 6 shared scenes x 16 points at --repeat 3 (doc/tune.md)
-// fitted, per AO ray, node 1.04 ns, instance 29.2 ns, triangle 10.6 ns
-// (R^2 0.93), and per primary ray 2.7, 44 and 12.5 ns (R^2 0.88). Only the
-// instance entry is well determined (+-7 ns; a second session's sweeps gave
-// 30 +- 5 ns): over a knob grid a scene's node and triangle counts rise
-// together, so their split (+-3 ns and +-30 ns) is the first fit's point
-// estimate, not a measurement. An
-// instance entry is dear because Embree transforms the ray and starts a new
-// traversal; a triangle test dearer than one box of our binary reference BVH
-// because Embree's wide nodes test four boxes in one instruction. The first
-// model (node 1, instance 2, triangle 1, after Embree's SAH convention
-// travCost = intCost = 1) ranked the AO points of q3_oacmpctf3 and
-// kicad_samtec_fmc worse against their median times (Spearman +0.78 and
-// -0.12, against +0.91 and +0.18 with these). `clusterlab calibrate` fits them to a user's machine and
-// prints how well the model explains its timings.
+// are this project's calibration, rounded, in nanoseconds: `clusterlab
+// calibrate` (sweep/calibrate.hpp: non-negative least squares with one base
+// per scene, the model's base their median) over the seven shared scenes'
+// sweeps (doc/run.md, "The traversal cost of both levels", has the fit, its
+// errors and its leave-one-scene-out check). Primary and AO rays differ:
+// an AO ray is any-hit, shorter, and starts where a primary one ended.
 #pragma once
 
 #include <cstdint>
@@ -49,20 +46,22 @@ struct TraversalCounts
   }
 };
 
+// Nanoseconds per ray, per box entered, per instance entered, per triangle.
 struct CostWeights
 {
-  double node = 1.0, instance = 30.0, triangle = 10.0;
+  double ray = 0.0, node = 1.0, instance = 30.0, triangle = 10.0;
 };
-inline constexpr CostWeights kDefaultCostWeights{};
+inline constexpr CostWeights kPrimaryCostWeights{50.0, 0.0, 28.0, 0.0};
+inline constexpr CostWeights kAoCostWeights{95.0, 0.0, 17.0, 0.0};
 
-inline double modelledCost(const TraversalCounts& c, const CostWeights& w = kDefaultCostWeights)
+inline double modelledCost(const TraversalCounts& c, const CostWeights& w)
 {
-  return w.node * double(c.topNodes + c.nodes) + w.instance * double(c.instances) + w.triangle * double(c.triangles);
+  return w.ray * double(c.rays) + w.node * double(c.topNodes + c.nodes) + w.instance * double(c.instances) +
+         w.triangle * double(c.triangles);
 }
 
 // Two-level over flat; 0 when flat costs nothing (no rays).
-inline double costRatio(const TraversalCounts& twoLevel, const TraversalCounts& flat,
-                        const CostWeights& w = kDefaultCostWeights)
+inline double costRatio(const TraversalCounts& twoLevel, const TraversalCounts& flat, const CostWeights& w)
 {
   const double f = modelledCost(flat, w);
   return f > 0.0 ? modelledCost(twoLevel, w) / f : 0.0;

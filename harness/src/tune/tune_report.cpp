@@ -256,8 +256,9 @@ std::string tuneSummary(const TuneOptions& options, const TuneOutcome& outcome)
     text += "coarse grid's best: " + settingsText(outcome.points[outcome.coarseBest].settings) + ", score " +
             number(outcome.points[outcome.coarseBest].evaluation.value) + "\n";
   text += sceneTable(outcome, best);
-  text += "(objective per scene; the baselines at the best point's max size; AO 2L/flat: measured throughput "
-          "ratio, timing)\n";
+  text += "(objective per scene; the baselines at the best point's max size; AO 2L/flat: two-level/flat "
+          "throughput, higher is faster, the search's timed repeats; the verification below uses the same ratio, "
+          "over its own rounds)\n";
   text += verificationText(options, outcome);
   for(const std::string& scene : options.scenes)
     text += runCommandFor(scene, best.settings, options) + "\n";
