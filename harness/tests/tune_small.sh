@@ -44,7 +44,7 @@ assert tune["nvcluster_config"].startswith("nvcluster_Config config{")
 PY
 grep -q "^clusterlab run --scene city " "$out/summary.txt"
 grep -q "^verification: " "$out/summary.txt"
-grep -q "^decision (AO rays, the objective's): \|^verification: .*nothing to verify" "$out/summary.txt" \
+grep -q "^decision (AO rays, the objective's): \|^decision: keep the default" "$out/summary.txt" \
   || { echo "tune_small: summary.txt has no decision line"; exit 1; }
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   test -s "$out/plots.json" && ls "$out"/heatmap-*.png "$out"/pareto-*.png > /dev/null

@@ -2,6 +2,7 @@
 
 #include "base/build_features.hpp"
 #include "base/cpu_pin.hpp"
+#include "base/timing_estimators.hpp"
 #include "cli/terminal.hpp"
 
 #include "cluster/methods.hpp"
@@ -172,7 +173,9 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
   command
       .add_option(option::kRepeat, options.repeats,
                   std::string("Timed repeats of every method, each tracing flat and the method back to back in "
-                              "alternating order; the figures are their medians, with the spread in the results") +
+                              "alternating order; the ratios are the ") +
+                      estimatorName(kDefaultTimingEstimator) + " estimate over them (" +
+                      estimatorSummary(kDefaultTimingEstimator) + "), the other estimators in the results" +
                       rangeText(1u, kMaxRepeats) + (run ? "" : "; per point: the many points make the trend"))
       ->capture_default_str();
   command.add_option(option::kEmbreeConfig, options.embreeConfig,

@@ -151,15 +151,19 @@ Evaluation evaluate(const std::vector<SceneFigures>& figures, const std::vector<
 // decides on every scene for the objective's ray kind, or a cap is reached.
 void verifyBest(const TuneOptions& options, Tuner& tuner, TuneOutcome& outcome)
 {
-  if(options.verifyRepeats == 0)
-  {
-    outcome.verifyNote = "not verified (--verify-repeats 0)";
-    return;
-  }
+  // Unverified, the run still ends in one decision line.
   if(outcome.best == kNone || outcome.best == 0)
   {
     outcome.verifyNote =
         outcome.best == 0 ? "the default config is the best: nothing to verify" : "no feasible best: nothing to verify";
+    outcome.decision = outcome.best == 0 ? "keep the default (no point searched models cheaper)"
+                                         : "keep the default (no point searched meets the limits)";
+    return;
+  }
+  if(options.verifyRepeats == 0)
+  {
+    outcome.verifyNote = "not verified (--verify-repeats 0)";
+    outcome.decision   = "cannot tell (the clock was not asked: --verify-repeats 0)";
     return;
   }
   const ClusterSettings& defaults = outcome.points[0].settings;

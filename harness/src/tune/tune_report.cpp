@@ -128,7 +128,7 @@ std::string spreadText(const std::vector<double>& samples)
 std::string verificationText(const TuneOptions& options, const TuneOutcome& outcome)
 {
   if(outcome.verification.empty())
-    return "verification: " + outcome.verifyNote + "\n";
+    return "verification: " + outcome.verifyNote + "\ndecision: " + outcome.decision + "\n";
   char head[256];
   std::snprintf(head, sizeof(head),
                 "verification: %u rounds of default and best back to back (at most %u or %g s; stopped: %s), "
