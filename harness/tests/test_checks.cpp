@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -127,6 +128,39 @@ TEST(MemoryEstimate, AHugeImageIsRefusedByValidateOptions)
   EXPECT_THROW(validateOptions(o), std::runtime_error);
   o.ignoreMemoryEstimate = true;
   EXPECT_NO_THROW(validateOptions(o));
+}
+
+// --repeat-until and its caps: out of range or a cap below --repeat is
+// refused, each in one line naming the option.
+TEST(Conflicts, RepeatUntilNeedsSaneCaps)
+{
+  RunOptions o;
+  o.triangles = 2000;
+  EXPECT_NO_THROW(validateOptions(o));
+  const auto refusal = [&](const RunOptions& bad) {
+    try
+    {
+      validateOptions(bad);
+    }
+    catch(const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  RunOptions bad  = o;
+  bad.repeatUntil = -0.1;
+  EXPECT_EQ(refusal(bad), "--repeat-until must be 0 to 1 (got -0.1)");
+  bad.repeatUntil = std::nan("");
+  EXPECT_NE(refusal(bad).find("--repeat-until must be 0 to 1"), std::string::npos);
+  bad             = o;
+  bad.repeatUntil = 0.01;
+  bad.repeats     = 4;
+  bad.maxRepeats  = 2;
+  EXPECT_EQ(refusal(bad), "--max-repeats 2 is below --repeat 4: the cap cannot be under the repeats always made");
+  bad.maxRepeats    = 4;
+  bad.repeatSeconds = -1;
+  EXPECT_NE(refusal(bad).find("--repeat-seconds must be 0 to"), std::string::npos);
 }
 
 TEST(Conflicts, ADuplicateMethodIsRefused)

@@ -180,6 +180,20 @@ TEST(TimingProtocol, EveryRepeatIsTimedAndTheCountsAreMadeOnce)
   const MethodResult flatItself = measured.measure(o, "flat");
   EXPECT_TRUE(flatItself.timing.primaryRatio.empty());
   EXPECT_EQ(flatItself.primaryRatio(), 1.0);
+
+  // --repeat-until: with no time left after the first repeat (seconds 0) it
+  // stops at --repeat; with an interval no clock can reach, at its cap.
+  o.repeats       = 2;
+  o.repeatUntil   = 1e-9;
+  o.maxRepeats    = 50;
+  o.repeatSeconds = 0;
+  EXPECT_EQ(measured.measure(o).timing.primaryRatio.size(), 2u);
+  o.maxRepeats              = 5;
+  o.repeatSeconds           = 1e6;
+  const MethodResult capped = measured.measure(o);
+  EXPECT_EQ(capped.timing.primaryRatio.size(), 5u);
+  EXPECT_EQ(capped.timing.primaryTwoLevel.repeats(), 5u);
+  EXPECT_EQ(capped.clusters->piercedPerAoRay, once.clusters->piercedPerAoRay);
 }
 
 // The estimators (base/timing_estimators.hpp) on synthetic repeats: 4 tiles,
@@ -236,6 +250,33 @@ TEST(TimingEstimators, APreemptedTileDoesNotMoveTheTileMinimum)
   TimedPasses noTiles = twoLevel;
   noTiles.tileWall.clear(), noTiles.tileCpu.clear();
   EXPECT_DOUBLE_EQ(estimateRatio(TimingEstimator::tileMin, flat, noTiles).ratio, median.ratio);
+}
+
+// --repeat-until's rule (intervalWithin): a narrow interval stops the
+// repeats, a wide one and fewer than 3 repeats do not; the loop stops after
+// the whole repeat that satisfies it, or at its cap.
+TEST(TimingEstimators, RepeatUntilStopsOnANarrowInterval)
+{
+  const TimingEstimator tile = TimingEstimator::tileMin;
+  const TimedPasses     flat = passes({{1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}});
+  EXPECT_TRUE(intervalWithin(tile, flat, passes({{2, 2, 2, 2}, {2, 2, 2, 2}, {2, 2, 2, 2}}), 0.01));
+  EXPECT_FALSE(intervalWithin(tile, passes({{1, 1, 1, 1}, {1, 1, 1, 1}}), passes({{2, 2, 2, 2}, {2, 2, 2, 2}}), 0.5));
+  // Tile 0 of two-level ran in 1.6 s in one repeat only: tile_min sums
+  // 7.6 s, ratio 4 / 7.6 = 0.526; without that repeat 8 s, 0.5. The
+  // interval reaches 5% below the ratio: not within 1%, within 10%.
+  const TimedPasses once = passes({{2, 2, 2, 2}, {1.6, 2, 2, 2}, {2, 2, 2, 2}});
+  EXPECT_NEAR(estimateRatio(tile, flat, once).ratio, 4 / 7.6, 1e-12);
+  EXPECT_FALSE(intervalWithin(tile, flat, once, 0.01));
+  EXPECT_TRUE(intervalWithin(tile, flat, once, 0.1));
+
+  std::vector<std::pair<uint32_t, uint32_t>> traced;
+  const auto record = [&](uint32_t target, uint32_t r) { traced.push_back({target, r}); };
+  EXPECT_EQ(forEachTimedTraceUntil(2, 10, record, [](uint32_t made) { return made == 4; }), 4u);
+  ASSERT_EQ(traced.size(), 8u);
+  EXPECT_EQ(traced[6], (std::pair<uint32_t, uint32_t>{1, 3}));  // repeat 3: two-level first
+  traced.clear();
+  EXPECT_EQ(forEachTimedTraceUntil(2, 5, record, [](uint32_t) { return false; }), 5u);
+  EXPECT_EQ(traced.size(), 10u);
 }
 
 // The CPU-time clock leaves out a sleep; the wall clock does not.

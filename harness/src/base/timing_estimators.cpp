@@ -92,36 +92,42 @@ RatioEstimate jackknifed(const TimedPasses& flat, const TimedPasses& twoLevel, M
 
 }  // namespace
 
-const char* estimatorSummary(TimingEstimator estimator)
+namespace {
+
+// Each estimator's run.json name and its few words, in enum order.
+struct EstimatorText
 {
-  switch(estimator)
-  {
-  case TimingEstimator::wallMedian:
-    return "the median of the repeats' ratios, interval their range";
-  case TimingEstimator::cpuMedian:
-    return "the median of the repeats' ratios of thread CPU time, interval their range";
-  case TimingEstimator::wallMin:
-    return "each side's fastest repeat, interval with each repeat left out in turn";
-  case TimingEstimator::tileMin:
-    return "each tile's fastest repeat, summed, interval with each repeat left out in turn";
-  }
-  return "";
+  TimingEstimator estimator;
+  const char*     name;
+  const char*     summary;
+};
+constexpr EstimatorText kEstimatorTexts[] = {
+    {TimingEstimator::wallMedian, "wall_median", "the median of the repeats' ratios, interval their range"},
+    {TimingEstimator::cpuMedian, "cpu_median",
+     "the median of the repeats' ratios of thread CPU time, interval their range"},
+    {TimingEstimator::wallMin, "wall_min", "each side's fastest repeat, interval with each repeat left out in turn"},
+    {TimingEstimator::tileMin, "tile_min",
+     "each tile's fastest repeat, summed, interval with each repeat left out in turn"},
+};
+
+const EstimatorText& textOf(TimingEstimator estimator)
+{
+  for(const EstimatorText& t : kEstimatorTexts)
+    if(t.estimator == estimator)
+      return t;
+  return kEstimatorTexts[0];  // unreachable: every enumerator has a row
 }
+
+}  // namespace
 
 const char* estimatorName(TimingEstimator estimator)
 {
-  switch(estimator)
-  {
-  case TimingEstimator::wallMedian:
-    return "wall_median";
-  case TimingEstimator::cpuMedian:
-    return "cpu_median";
-  case TimingEstimator::wallMin:
-    return "wall_min";
-  case TimingEstimator::tileMin:
-    return "tile_min";
-  }
-  return "?";
+  return textOf(estimator).name;
+}
+
+const char* estimatorSummary(TimingEstimator estimator)
+{
+  return textOf(estimator).summary;
 }
 
 double sumOfTileMinima(const std::vector<std::vector<double>>& repeats)
@@ -161,6 +167,14 @@ RatioEstimate estimateRatio(TimingEstimator estimator, const TimedPasses& flat, 
     return jackknifed(flat, twoLevel, tileMinOver);
   }
   return {};
+}
+
+bool intervalWithin(TimingEstimator estimator, const TimedPasses& flat, const TimedPasses& twoLevel, double share)
+{
+  if(flat.repeats() < 3 || flat.repeats() != twoLevel.repeats())
+    return false;
+  const RatioEstimate e = estimateRatio(estimator, flat, twoLevel);
+  return e.ratio - e.low <= share * e.ratio && e.high - e.ratio <= share * e.ratio;
 }
 
 }  // namespace clusterlab

@@ -71,6 +71,12 @@ const char* estimatorSummary(TimingEstimator estimator);
 // std::invalid_argument on sides of different repeat counts.
 RatioEstimate estimateRatio(TimingEstimator estimator, const TimedPasses& flat, const TimedPasses& twoLevel);
 
+// Whether the estimate's interval lies within `share` of its ratio on each
+// side (ratio - low and high - ratio both <= share * ratio): the stopping
+// rule of --repeat-until. False with fewer than 3 repeats, whose interval
+// (a range, or a jackknife of 1 or 2) says too little.
+bool intervalWithin(TimingEstimator estimator, const TimedPasses& flat, const TimedPasses& twoLevel, double share);
+
 // Sum over tiles of each tile's smallest time over `repeats` (all the same size).
 double sumOfTileMinima(const std::vector<std::vector<double>>& repeats);
 

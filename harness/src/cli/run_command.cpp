@@ -178,6 +178,19 @@ void addRunOptions(CLI::App& command, RunOptions& options, RunText& text, Option
                       estimatorSummary(kDefaultTimingEstimator) + "), the other estimators in the results" +
                       rangeText(1u, kMaxRepeats) + (run ? "" : "; per point: the many points make the trend"))
       ->capture_default_str();
+  command
+      .add_option(option::kRepeatUntil, options.repeatUntil,
+                  "After --repeat, repeat on until each ratio's interval (primary and AO) is within this share of "
+                  "it, e.g. 0.01; 0: exactly --repeat (0 to 1)")
+      ->capture_default_str();
+  command
+      .add_option(option::kMaxRepeats, options.maxRepeats,
+                  "With --repeat-until: at most this many repeats per method" + rangeText(1u, kMaxRepeats))
+      ->capture_default_str();
+  command
+      .add_option(option::kRepeatSeconds, options.repeatSeconds,
+                  "With --repeat-until: no new repeat after this many seconds of a method's timing (0 to 86400)")
+      ->capture_default_str();
   command.add_option(option::kEmbreeConfig, options.embreeConfig,
                      "Appended to Embree's device configuration, e.g. isa=sse4.2 or verbose=1 (not threads; the ISA "
                      "Embree chose is in run.json's environment). Changes Embree's visits, never the exact pierced "

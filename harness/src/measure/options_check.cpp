@@ -205,6 +205,12 @@ CheckedOptions validateOptions(const RunOptions& options)
                              std::to_string(kMaxCameras));
   requireRange("--ao-samples", t.aoSamples, 0u, kMaxAoSamples);
   requireRange("--repeat", options.repeats, 1u, kMaxRepeats);
+  requireRange("--repeat-until", options.repeatUntil, 0.0, 1.0);
+  requireRange("--max-repeats", options.maxRepeats, 1u, kMaxRepeats);
+  requireRange("--repeat-seconds", options.repeatSeconds, 0.0, kMaxRepeatSeconds);
+  if(options.repeatUntil > 0 && options.maxRepeats < options.repeats)
+    throw std::runtime_error("--max-repeats " + std::to_string(options.maxRepeats) + " is below --repeat " +
+                             std::to_string(options.repeats) + ": the cap cannot be under the repeats always made");
   if(t.packets != 1 && t.packets != 4 && t.packets != 8 && t.packets != 16)
     throw std::runtime_error("--packets must be 1, 4, 8 or 16 (got " + std::to_string(t.packets) + ")");
   requireRange("--ao-distance", t.aoDistance, 0.0f, kMaxAoDistance);

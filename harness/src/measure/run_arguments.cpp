@@ -97,6 +97,12 @@ std::string runArguments(const RunOptions& o)
     text += std::string(" ") + option::kPin + " " + cpuListText(o.pinCpus);
   text += ifChanged(option::kPackets, o.trace.packets, byDefault.trace.packets);
   text += ifChanged(option::kRepeat, o.repeats, byDefault.repeats);
+  if(o.repeatUntil > 0)
+  {
+    text += ifChanged(option::kRepeatUntil, o.repeatUntil, byDefault.repeatUntil);
+    text += ifChanged(option::kMaxRepeats, o.maxRepeats, byDefault.maxRepeats);
+    text += ifChanged(option::kRepeatSeconds, o.repeatSeconds, byDefault.repeatSeconds);
+  }
   if(!o.embreeConfig.empty())
     text += std::string(" ") + option::kEmbreeConfig + " " + shellQuote(o.embreeConfig);
   return text;

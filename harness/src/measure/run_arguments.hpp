@@ -12,22 +12,25 @@
 namespace clusterlab {
 
 namespace option {
-inline constexpr const char* kScene        = "--scene";
-inline constexpr const char* kTriangles    = "--triangles";
-inline constexpr const char* kMethod       = "--method";
-inline constexpr const char* kClusters     = "--clusters";
-inline constexpr const char* kWidth        = "--width";
-inline constexpr const char* kHeight       = "--height";
-inline constexpr const char* kViews        = "--views";
-inline constexpr const char* kCamera       = "--camera";
-inline constexpr const char* kUp           = "--up";
-inline constexpr const char* kAoSamples    = "--ao-samples";
-inline constexpr const char* kAoDistance   = "--ao-distance";
-inline constexpr const char* kPackets      = "--packets";
-inline constexpr const char* kThreads      = "--threads";
-inline constexpr const char* kPin          = "--pin";
-inline constexpr const char* kRepeat       = "--repeat";
-inline constexpr const char* kEmbreeConfig = "--embree-config";
+inline constexpr const char* kScene         = "--scene";
+inline constexpr const char* kTriangles     = "--triangles";
+inline constexpr const char* kMethod        = "--method";
+inline constexpr const char* kClusters      = "--clusters";
+inline constexpr const char* kWidth         = "--width";
+inline constexpr const char* kHeight        = "--height";
+inline constexpr const char* kViews         = "--views";
+inline constexpr const char* kCamera        = "--camera";
+inline constexpr const char* kUp            = "--up";
+inline constexpr const char* kAoSamples     = "--ao-samples";
+inline constexpr const char* kAoDistance    = "--ao-distance";
+inline constexpr const char* kPackets       = "--packets";
+inline constexpr const char* kThreads       = "--threads";
+inline constexpr const char* kPin           = "--pin";
+inline constexpr const char* kRepeat        = "--repeat";
+inline constexpr const char* kRepeatUntil   = "--repeat-until";
+inline constexpr const char* kMaxRepeats    = "--max-repeats";
+inline constexpr const char* kRepeatSeconds = "--repeat-seconds";
+inline constexpr const char* kEmbreeConfig  = "--embree-config";
 }  // namespace option
 
 // " --scene S --min-size N --max-size N --underfill W --overlap W" always,

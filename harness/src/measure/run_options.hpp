@@ -38,13 +38,20 @@ struct RunOptions
   // A run times 3 by default (a median and a range); a sweep and a tune 1,
   // since their many points make the trend, and tune verifies its winner
   // with repeats of its own.
-  uint32_t            repeats    = 3;
-  uint32_t            views      = 3;      // automatic views: used when there is no --camera nor a glTF camera
-  bool                viewsGiven = false;  // --views given: automatic views even when the file has cameras
-  std::vector<Camera> cameras;             // --camera: these views, nothing else
-  UpAxis              up = UpAxis::y;      // --up: the scene's up axis for the automatic views
-  std::string         embreeConfig;        // appended to Embree's device configuration
-  std::string         out;                 // results folder; default results/runs/SCENE-TIME
+  uint32_t repeats = 3;
+  // --repeat-until: after `repeats`, repeat on until the default estimator's
+  // interval (base/timing_estimators.hpp) is within this share of the ratio
+  // on each side, for primary and AO rays (0: off, `repeats` exactly), but
+  // at most `maxRepeats` repeats and `repeatSeconds` seconds per method.
+  double              repeatUntil   = 0.0;
+  uint32_t            maxRepeats    = 30;
+  double              repeatSeconds = 60.0;
+  uint32_t            views         = 3;      // automatic views: used when there is no --camera nor a glTF camera
+  bool                viewsGiven    = false;  // --views given: automatic views even when the file has cameras
+  std::vector<Camera> cameras;                // --camera: these views, nothing else
+  UpAxis              up = UpAxis::y;         // --up: the scene's up axis for the automatic views
+  std::string         embreeConfig;           // appended to Embree's device configuration
+  std::string         out;                    // results folder; default results/runs/SCENE-TIME
   // A run's images; off by default in a build without OpenImageIO, whose
   // command line asks for them unless --no-images (validateOptions refuses).
   bool images               = kImagesBuilt;
@@ -67,15 +74,16 @@ struct RunOptions
 // that no product of them overflows.
 namespace limits {
 constexpr uint32_t kMinTriangles = 2, kMaxTriangles = uint32_t(kMaxSceneTriangles);  // a built-in scene's budget
-constexpr float    kMaxCostWeight   = 1000.0f;  // underfill, overlap, underfill-vertices
-constexpr uint32_t kMaxImageSide    = 16384;
-constexpr uint32_t kMaxViews        = 3;   // the automatic views there are
-constexpr size_t   kMaxCameras      = 64;  // --camera
-constexpr uint32_t kMaxAoSamples    = 1024;
-constexpr float    kMaxAoDistance   = 10.0f;  // scene diagonals
-constexpr int      kMaxThreads      = 1024;
-constexpr uint32_t kMaxRepeats      = 1000;
-constexpr size_t   kMaxEmbreeConfig = 256;  // characters of --embree-config
+constexpr float    kMaxCostWeight    = 1000.0f;  // underfill, overlap, underfill-vertices
+constexpr uint32_t kMaxImageSide     = 16384;
+constexpr uint32_t kMaxViews         = 3;   // the automatic views there are
+constexpr size_t   kMaxCameras       = 64;  // --camera
+constexpr uint32_t kMaxAoSamples     = 1024;
+constexpr float    kMaxAoDistance    = 10.0f;  // scene diagonals
+constexpr int      kMaxThreads       = 1024;
+constexpr uint32_t kMaxRepeats       = 1000;
+constexpr double   kMaxRepeatSeconds = 86400.0;
+constexpr size_t   kMaxEmbreeConfig  = 256;  // characters of --embree-config
 }  // namespace limits
 
 // What a run needs, roughly, measured as peak resident memory of

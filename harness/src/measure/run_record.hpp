@@ -183,9 +183,11 @@ struct RunRecord
   Environment               environment;
   std::string               embreeConfig;
   TraceSettings             trace;
-  uint32_t                  repeats = 1;    // timed repeats of every method (timing_protocol.hpp)
-  std::string               upAxis  = "y";  // --up
-  int                       threads = 0;    // what the run's parallel steps could use (usedThreads)
+  uint32_t                  repeats     = 1;  // timed repeats of every method (timing_protocol.hpp)
+  double                    repeatUntil = 0.0, repeatSeconds = 0.0;  // --repeat-until and its caps
+  uint32_t                  maxRepeats = 0;
+  std::string               upAxis     = "y";  // --up
+  int                       threads    = 0;    // what the run's parallel steps could use (usedThreads)
   std::string               sceneName, sceneSource, cameraSource;  // PreparedScene's
   uint32_t                  triangles = 0, triangleBudget = 0;     // the budget: built-in scenes only, else 0
   size_t                    vertices = 0, views = 0;

@@ -11,6 +11,7 @@
 #include "trace/traceable_scene.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -106,8 +107,24 @@ struct TimedRepeats
   RayTotals               firstTotals;
 };
 
+// The repeats' rule: `repeats` at least; with --repeat-until on, more until
+// the default estimator's intervals of both ray kinds are narrow enough, at
+// most maxRepeats and repeatSeconds.
+struct RepeatRule
+{
+  uint32_t repeats = 1, maxRepeats = 1;
+  double   until = 0.0, seconds = 0.0;
+};
+
+RepeatRule repeatRule(const RunOptions& o)
+{
+  if(o.repeatUntil <= 0)
+    return {o.repeats, o.repeats, 0.0, 0.0};
+  return {o.repeats, std::max(o.repeats, o.maxRepeats), o.repeatUntil, o.repeatSeconds};
+}
+
 TimedRepeats timeRepeats(const TraceTarget& flat, const TraceTarget& twoLevel, const PreparedScene& scene,
-                         const std::string& name, const TraceSettings& trace, uint32_t repeats)
+                         const std::string& name, const TraceSettings& trace, const RepeatRule& rule)
 {
   warmUp(flat, scene, trace);
   warmUp(twoLevel, scene, trace);
@@ -115,12 +132,16 @@ TimedRepeats timeRepeats(const TraceTarget& flat, const TraceTarget& twoLevel, c
   TimedSamples& s = out.samples;
   s.loadBefore    = currentLoad();
   out.firstPass.resize(scene.views.size());
-  TracedView scratch;
-  forEachTimedTrace(2, repeats, [&](uint32_t target, uint32_t r) {
+  TracedView        scratch;
+  const auto        start  = std::chrono::steady_clock::now();
+  const std::string of     = rule.until > 0 ? " (at most " + std::to_string(rule.maxRepeats) +
+                                              ", until the intervals "
+                                                  "are narrow enough)"
+                                            : "/" + std::to_string(rule.repeats);
+  const auto        trace1 = [&](uint32_t target, uint32_t r) {
     checkInterrupt();
     const bool isFlat = target == 0;
-    progress(name + ": timing repeat " + std::to_string(r + 1) + "/" + std::to_string(repeats) +
-             (isFlat ? ", flat" : ", two-level"));
+    progress(name + ": timing repeat " + std::to_string(r + 1) + of + (isFlat ? ", flat" : ", two-level"));
     RayTotals    totals;
     TimedPasses& primary = isFlat ? s.primaryFlat : s.primaryTwoLevel;
     TimedPasses& ao      = isFlat ? s.aoFlat : s.aoTwoLevel;
@@ -147,8 +168,19 @@ TimedRepeats timeRepeats(const TraceTarget& flat, const TraceTarget& twoLevel, c
     (isFlat ? s.aoMraysFlat : s.aoMraysTwoLevel).push_back(totals.aoMrays());
     if(!isFlat && r == 0)
       out.firstTotals = totals;
-  });
-  s.loadAfter = currentLoad();
+  };
+  const auto enough = [&](uint32_t made) {
+    if(made < rule.repeats)
+      return false;
+    if(rule.until <= 0)
+      return true;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return seconds >= rule.seconds ||
+           (intervalWithin(kDefaultTimingEstimator, s.primaryFlat, s.primaryTwoLevel, rule.until) &&
+            intervalWithin(kDefaultTimingEstimator, s.aoFlat, s.aoTwoLevel, rule.until));
+  };
+  const uint32_t repeats = forEachTimedTraceUntil(2, rule.maxRepeats, trace1, enough);
+  s.loadAfter            = currentLoad();
   for(uint32_t r = 0; r < repeats; ++r)
   {
     s.primaryRatio.push_back(throughputRatio(s.primaryMraysTwoLevel[r], s.primaryMraysFlat[r]));
@@ -304,8 +336,8 @@ MethodResult measureMethod(EmbreeDevice& device, const PreparedScene& scene, con
   progress(name + ": reference BVHs of the two levels");
   const TwoLevelReference costReference =
       twoLevelReference(scene.items.boxes, boxes, structures.clustering().ranges, structures.clustering().items);
-  TimedRepeats timed =
-      timeRepeats(flat.structure->target(), structures.twoLevelTarget(), scene, name, options.trace, options.repeats);
+  TimedRepeats timed = timeRepeats(flat.structure->target(), structures.twoLevelTarget(), scene, name, options.trace,
+                                   repeatRule(options));
   MethodTraces traces =
       traceMethod(structures, pierce, costReference, scene, flat, name, options.trace, options.images, timed);
   figures.primaryCost             = traces.primaryCost;
@@ -341,6 +373,9 @@ RunRecord assembleRecord(const RunOptions& options, const PreparedScene& scene, 
   r.embreeConfig   = options.embreeConfig;
   r.trace          = options.trace;
   r.repeats        = options.repeats;
+  r.repeatUntil    = options.repeatUntil;
+  r.maxRepeats     = options.maxRepeats;
+  r.repeatSeconds  = options.repeatSeconds;
   r.upAxis         = upAxisName(options.up);
   r.threads        = usedThreads();
   r.sceneName      = scene.loaded.name;

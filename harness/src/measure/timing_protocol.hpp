@@ -27,13 +27,27 @@ namespace clusterlab {
 // The targets of repeat `repeat`, in the order they are traced.
 std::vector<uint32_t> traceOrder(uint32_t targets, uint32_t repeat);
 
-// Calls trace(target, repeat) for every repeat and target, in the protocol's
-// order: the only loop that decides it.
-template <class Trace> void forEachTimedTrace(uint32_t targets, uint32_t repeats, Trace&& trace)
+// Calls trace(target, repeat) for every target of repeats 0, 1, ... in the
+// protocol's order, until `maxRepeats` repeats are made or, after a whole
+// repeat r, enough(r + 1) says so (--repeat-until): the only loop that
+// decides the order. Returns the repeats made.
+template <class Trace, class Enough>
+uint32_t forEachTimedTraceUntil(uint32_t targets, uint32_t maxRepeats, Trace&& trace, Enough&& enough)
 {
-  for(uint32_t r = 0; r < repeats; ++r)
+  for(uint32_t r = 0; r < maxRepeats; ++r)
+  {
     for(uint32_t target : traceOrder(targets, r))
       trace(target, r);
+    if(enough(r + 1))
+      return r + 1;
+  }
+  return maxRepeats;
+}
+
+// Exactly `repeats` repeats.
+template <class Trace> void forEachTimedTrace(uint32_t targets, uint32_t repeats, Trace&& trace)
+{
+  forEachTimedTraceUntil(targets, repeats, trace, [](uint32_t) { return false; });
 }
 
 }  // namespace clusterlab

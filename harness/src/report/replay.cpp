@@ -163,7 +163,13 @@ RunOptions recordedOptions(const std::string& path)
   o.trace.aoDistance   = float(r.number<double>(settings, "ao_distance", "settings."));
   o.trace.packets      = r.number<uint32_t>(settings, "packets", "settings.");
   // Runs before the timing protocol timed once.
-  o.repeats      = settings.contains("repeats") ? r.number<uint32_t>(settings, "repeats", "settings.") : 1u;
+  o.repeats = settings.contains("repeats") ? r.number<uint32_t>(settings, "repeats", "settings.") : 1u;
+  if(settings.contains("repeat_until"))  // runs before --repeat-until: exactly --repeat
+  {
+    o.repeatUntil   = r.number<double>(settings, "repeat_until", "settings.");
+    o.maxRepeats    = r.number<uint32_t>(settings, "max_repeats", "settings.");
+    o.repeatSeconds = r.number<double>(settings, "repeat_seconds", "settings.");
+  }
   o.embreeConfig = r.text(settings, "embree_config", "settings.");
   if(settings.contains("up"))  // runs before --up: y
   {

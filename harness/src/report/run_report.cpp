@@ -345,6 +345,9 @@ std::string runJson(const RunRecord& r)
                                   {"ao_distance", r.trace.aoDistance},
                                   {"packets", r.trace.packets},
                                   {"repeats", r.repeats},
+                                  {"repeat_until", r.repeatUntil},
+                                  {"max_repeats", r.maxRepeats},
+                                  {"repeat_seconds", r.repeatSeconds},
                                   {"embree_config", r.embreeConfig}}},
            {"flat",
                                  {{"build_seconds", r.flat.build.seconds},
@@ -381,19 +384,26 @@ namespace {
 // reader needs to tell a difference from noise.
 std::string timingLine(const RunRecord& r)
 {
-  if(r.repeats <= 1)
+  size_t most = 0;
+  for(const MethodResult& m : r.methods)
+    most = std::max(most, m.timing.primaryRatio.size());
+  if(most <= 1)
     return "times: one pass each (--repeat 1), no interval; cost: modelled, two-level/flat (lower is cheaper)\n";
   std::string text = std::string("times: ") + estimatorName(kDefaultTimingEstimator) + " over " +
                      std::to_string(r.repeats) +
                      " repeats of flat and each method back to back in alternating order (" +
                      estimatorSummary(kDefaultTimingEstimator) + "):";
-  char part[160];
+  char part[200];
   for(const MethodResult& m : r.methods)
   {
-    if(m.timing.primaryRatio.empty())
+    const size_t repeats = m.timing.primaryRatio.size();
+    if(repeats == 0)
       continue;
     const RatioEstimate p = m.primaryEstimate(), a = m.aoEstimate();
-    std::snprintf(part, sizeof(part), " %s P %.3f-%.3f AO %.3f-%.3f;", m.method.c_str(), p.low, p.high, a.low, a.high);
+    // --repeat-until: a method's own count where it differs from --repeat.
+    const std::string made = repeats != r.repeats ? " (" + std::to_string(repeats) + " repeats)" : "";
+    std::snprintf(part, sizeof(part), " %s%s P %.3f-%.3f AO %.3f-%.3f;", m.method.c_str(), made.c_str(), p.low, p.high,
+                  a.low, a.high);
     text += part;
   }
   if(text.back() == ';')
