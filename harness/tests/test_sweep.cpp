@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -491,6 +492,66 @@ TEST(Calibrate, LeavesOneSceneOut)
   EXPECT_GT(c[3].leftOutError, 0.01);
   for(size_t k = 0; k < 3; ++k)
     EXPECT_LT(c[k].leftOutError, c[3].leftOutError);
+}
+
+// calibrate's refusals: a folder given twice (by another spelling too), a
+// copy of a folder, a damaged line; an implausible time is no point.
+TEST(Calibrate, RefusesWhatWouldCountTwiceOrIsDamaged)
+{
+  const auto record = [](int k, double mrays) {
+    return json{{"schema_version", 1},
+                {"scene", "s"},
+                {"method", "clusterlib"},
+                {"config", {{"k", k}}},
+                {"primary_mrays_flat", 10.0},
+                {"primary_mrays_two_level", mrays},
+                {"flat_nodes_per_primary_ray", 20.0},
+                {"flat_triangles_per_primary_ray", 4.0},
+                {"two_level_top_nodes_per_primary_ray", 3.0 + k},
+                {"two_level_instances_per_primary_ray", 1.0 + k % 3},
+                {"two_level_nodes_per_primary_ray", 9.0 + k % 2},
+                {"two_level_triangles_per_primary_ray", 6.0}};
+  };
+  const auto write = [](const std::filesystem::path& folder, const std::string& text) {
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "points.jsonl") << text;
+  };
+  std::string lines;
+  for(int k = 0; k < 6; ++k)
+    lines += record(k, 8.0 - k * 0.5).dump() + "\n";
+  const std::filesystem::path a = test::scratch("calibrate/a"), copy = test::scratch("calibrate/copy");
+  write(a, lines);
+  write(copy, lines);
+  EXPECT_NE(calibrate({a.string()}).find("primary 6 points, 1 scenes"), std::string::npos);
+  const auto refusal = [](const std::vector<std::string>& folders) {
+    try
+    {
+      calibrate(folders);
+    }
+    catch(const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal({a.string(), a.string() + "/"}).find("is given twice"), std::string::npos);
+  EXPECT_NE(refusal({a.string(), (a / ".." / "a").string()}).find("is given twice"), std::string::npos);
+  EXPECT_NE(refusal({a.string(), copy.string()}).find("holds a point that"), std::string::npos);
+  const std::filesystem::path cut = test::scratch("calibrate/cut");
+  write(cut, lines + record(9, 7.0).dump().substr(0, 40));
+  EXPECT_NE(refusal({cut.string()}).find("damaged"), std::string::npos);
+  EXPECT_NE(refusal({test::scratch("calibrate/none").string()}).find("no points.jsonl"), std::string::npos);
+  // 1e-300 Mrays/s is no time a CPU takes: the point is left out, and with
+  // the rest too few for a fit the report says so, without NaN.
+  std::string slow;
+  for(int k = 0; k < 3; ++k)
+    slow += record(k, 8.0).dump() + "\n";
+  slow += record(5, 1e-300).dump() + "\n";
+  const std::filesystem::path odd = test::scratch("calibrate/odd");
+  write(odd, slow);
+  const std::string report = calibrate({odd.string()});
+  EXPECT_NE(report.find("primary 3 points: no fit"), std::string::npos) << report;
+  EXPECT_EQ(report.find("nan"), std::string::npos) << report;
 }
 
 // Points from points.jsonl records: the flat and the two-level timing of

@@ -50,8 +50,9 @@ int main(int argc, char** argv)
   const TuneCommand        tune(app);
   std::vector<std::string> calibrateFolders;
   CLI::App*                calibrateCommand = app.add_subcommand(
-                     "calibrate", "Fit the traversal cost model's weights to this machine's timings in sweep or tune folders, and "
-                                                 "print how well it explains them (R^2); the model's fixed weights stay as they are");
+                     "calibrate", "Fit the traversal cost model's per-ray base and weights (non-negative) to the time ratios "
+                                                 "of sweep or tune folders on this machine, and check it on each scene left out of the fit; the "
+                                                 "model's fixed weights stay as they are");
   calibrateCommand->add_option("FOLDER", calibrateFolders, "Sweep or tune folders (their points.jsonl)")->required();
 
   try

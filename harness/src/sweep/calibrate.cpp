@@ -14,11 +14,13 @@
 #include <filesystem>
 #include <map>
 #include <stdexcept>
+#include <system_error>
 
 namespace clusterlab {
 namespace {
 
 using nlohmann::json;
+namespace fs = std::filesystem;
 
 // The counts as the three weighed columns: boxes entered (top level and
 // bottom), instances entered, triangles tested.
@@ -56,10 +58,12 @@ double number(const json& record, const std::string& key)
   return std::isfinite(v) ? v : std::nan("");
 }
 
-bool finite(const TimedStructure& s)
+// Finite counts and a time per ray a CPU can take: from a picosecond to a
+// second (a record of 1e-300 Mrays/s is damage, not a measurement).
+bool plausible(const TimedStructure& s)
 {
   return std::isfinite(s.topNodes) && std::isfinite(s.instances) && std::isfinite(s.nodes) &&
-         std::isfinite(s.triangles) && std::isfinite(s.secondsPerRay) && s.secondsPerRay > 0;
+         std::isfinite(s.triangles) && s.secondsPerRay >= 1e-12 && s.secondsPerRay <= 1.0;
 }
 
 }  // namespace
@@ -123,6 +127,14 @@ CostFit fitCostModel(const std::vector<CalibrationPoint>& points)
     total += (r - mean) * (r - mean);
   }
   fit.rSquared = total > 0 ? 1.0 - residual / total : 0.0;
+  // A fit the arithmetic could not carry (overflowing counts) is no fit.
+  for(const double v : {fit.weights.ray, fit.weights.node, fit.weights.instance, fit.weights.triangle, fit.rSquared})
+    if(!std::isfinite(v))
+    {
+      CostFit none;
+      none.points = points.size();
+      return none;
+    }
   return fit;
 }
 
@@ -173,7 +185,7 @@ std::vector<CalibrationPoint> calibrationPoints(const std::vector<json>& records
     p.twoLevel.nodes         = number(r, "two_level_nodes" + per);
     p.twoLevel.triangles     = number(r, "two_level_triangles" + per);
     p.twoLevel.secondsPerRay = twoMrays > 0 ? 1e-6 / twoMrays : std::nan("");
-    if(!finite(p.flat) || !finite(p.twoLevel))
+    if(!plausible(p.flat) || !plausible(p.twoLevel))
       continue;
     const std::string scene = r.value("scene", std::string());
     const auto [it, first]  = sceneIndex.emplace(scene, scenes.size());
@@ -210,14 +222,31 @@ std::string calibrate(const std::vector<std::string>& folders)
 {
   if(folders.empty())
     throw std::runtime_error("calibrate needs at least one sweep or tune folder");
-  std::vector<json> records;
+  // Each folder once, each point once: a folder given twice (or a copy of
+  // one) would count its points twice and narrow the errors for nothing.
+  std::vector<json>                  records;
+  std::map<std::string, std::string> seenFolders, seenPoints;
   for(const std::string& folder : folders)
   {
-    const std::string path = (std::filesystem::path(folder) / "points.jsonl").string();
-    if(!std::filesystem::exists(path))
+    const fs::path  path = fs::path(folder) / "points.jsonl";
+    std::error_code error;
+    if(!fs::is_regular_file(path, error))
       throw std::runtime_error(folder + ": no points.jsonl (a sweep's or a tune's folder)");
-    for(json& r : readPointLines(path, LastLine::dropIfTruncated).records)
+    const std::string real = fs::weakly_canonical(fs::path(folder), error).string();
+    if(error)
+      throw std::runtime_error(folder + ": cannot resolve the folder's path (" + error.message() + ")");
+    if(const auto [it, fresh] = seenFolders.emplace(real, folder); !fresh)
+      throw std::runtime_error("calibrate: " + folder + " is given twice (also as " + it->second +
+                               "): its points would count twice");
+    // Every line whole: a damaged line is refused, not dropped unseen.
+    for(json& r : readPointLines(path.string(), LastLine::mustBeWhole).records)
+    {
+      const std::string text = r.dump();
+      if(const auto [it, fresh] = seenPoints.emplace(text, folder); !fresh)
+        throw std::runtime_error("calibrate: " + folder + " holds a point that " + it->second +
+                                 " holds too (the same record): a copy of a folder counts its points twice");
       records.push_back(std::move(r));
+    }
   }
   std::string text = "calibrate: " + std::to_string(records.size()) + " points from " + std::to_string(folders.size()) +
                      " folder(s)\n  cost per ray = base + node * nodes + instance * instances + triangle * "
@@ -233,7 +262,10 @@ std::string calibrate(const std::vector<std::string>& folders)
     const CostFit                       f      = fitCostModel(points);
     if(!f.solved)
     {
-      std::snprintf(line, sizeof(line), "  %-7s %zu points: no fit (at least 4)\n", kind, f.points);
+      std::snprintf(
+          line, sizeof(line),
+          "  %-7s %zu points: no fit (it needs at least 4 points of plausible times, whose counts vary apart)\n", kind,
+          f.points);
       text += line;
       continue;
     }
