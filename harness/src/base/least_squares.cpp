@@ -69,40 +69,45 @@ bool solveFree(const Matrix& ata, const std::vector<double>& atb, const std::vec
 
 }  // namespace
 
-NonNegativeFit nonNegativeLeastSquares(const Matrix& a, const std::vector<double>& y)
+namespace {
+
+// The normal equations of the problem with every column scaled to unit
+// length (an all-zero column keeps length 0 and stays out).
+struct ScaledNormalEquations
 {
-  const size_t   rows = a.size(), n = rows ? a[0].size() : 0;
-  NonNegativeFit fit;
-  fit.x.assign(n, 0.0);
-  fit.atZero.assign(n, true);
-  fit.errors.assign(n, 0.0);
-  // Column lengths: the scaled problem's columns are unit vectors.
-  std::vector<double> length(n, 0.0);
+  Matrix              ata;
+  std::vector<double> atb, length;
+};
+
+ScaledNormalEquations scaledNormalEquations(const Matrix& a, const std::vector<double>& y, size_t n)
+{
+  ScaledNormalEquations e{Matrix(n, std::vector<double>(n, 0.0)), std::vector<double>(n, 0.0),
+                          std::vector<double>(n, 0.0)};
   for(const auto& r : a)
     for(size_t j = 0; j < n; ++j)
-      length[j] += r[j] * r[j];
-  double yLength = 0;
-  for(double v : y)
-    yLength += v * v;
-  yLength = std::sqrt(yLength);
-  for(double& l : length)
+      e.length[j] += r[j] * r[j];
+  for(double& l : e.length)
     l = std::sqrt(l);
-  Matrix              ata(n, std::vector<double>(n, 0.0));
-  std::vector<double> atb(n, 0.0);
-  for(size_t r = 0; r < rows; ++r)
+  for(size_t r = 0; r < a.size(); ++r)
     for(size_t i = 0; i < n; ++i)
     {
-      if(length[i] == 0)
+      if(e.length[i] == 0)
         continue;
-      const double ai = a[r][i] / length[i];
-      atb[i] += ai * y[r];
+      const double ai = a[r][i] / e.length[i];
+      e.atb[i] += ai * y[r];
       for(size_t j = 0; j < n; ++j)
-        if(length[j] > 0)
-          ata[i][j] += ai * a[r][j] / length[j];
+        if(e.length[j] > 0)
+          e.ata[i][j] += ai * a[r][j] / e.length[j];
     }
-  const double        tolerance = 1e-10 * std::max(yLength, 1e-300);
-  std::vector<bool>   free(n, false);
-  std::vector<double> x(n, 0.0), s;
+  return e;
+}
+
+// Lawson and Hanson's iterations on the scaled equations: `free` and `x`
+// (scaled) in and out; false when a free set's system is singular.
+bool activeSet(const ScaledNormalEquations& e, double tolerance, std::vector<bool>& free, std::vector<double>& x)
+{
+  const size_t        n = x.size();
+  std::vector<double> s;
   // Each outer step frees one unknown; each inner step holds at least one
   // again, so 3n outer steps is far more than the method needs (it ends in
   // a finite number, Lawson and Hanson's theorem 23.3).
@@ -112,21 +117,21 @@ NonNegativeFit nonNegativeLeastSquares(const Matrix& a, const std::vector<double
     double gradient = tolerance;
     for(size_t j = 0; j < n; ++j)
     {
-      if(free[j] || length[j] == 0)
+      if(free[j] || e.length[j] == 0)
         continue;
-      double w = atb[j];
+      double w = e.atb[j];
       for(size_t k = 0; k < n; ++k)
-        w -= ata[j][k] * x[k];
+        w -= e.ata[j][k] * x[k];
       if(w > gradient)
         gradient = w, best = j;
     }
     if(best == n)
-      break;
+      return true;
     free[best] = true;
     for(size_t inner = 0; inner <= n; ++inner)
     {
-      if(!solveFree(ata, atb, free, s))
-        return fit;
+      if(!solveFree(e.ata, e.atb, free, s))
+        return false;
       bool   feasible = true;
       double alpha    = 1.0;
       for(size_t i = 0; i < n; ++i)
@@ -145,11 +150,31 @@ NonNegativeFit nonNegativeLeastSquares(const Matrix& a, const std::vector<double
       }
     }
   }
+  return true;
+}
+
+}  // namespace
+
+NonNegativeFit nonNegativeLeastSquares(const Matrix& a, const std::vector<double>& y)
+{
+  const size_t   rows = a.size(), n = rows ? a[0].size() : 0;
+  NonNegativeFit fit;
+  fit.x.assign(n, 0.0);
+  fit.atZero.assign(n, true);
+  fit.errors.assign(n, 0.0);
+  const ScaledNormalEquations e       = scaledNormalEquations(a, y, n);
+  double                      yLength = 0;
+  for(double v : y)
+    yLength += v * v;
+  std::vector<bool>   free(n, false);
+  std::vector<double> x(n, 0.0);
+  if(!activeSet(e, 1e-10 * std::max(std::sqrt(yLength), 1e-300), free, x))
+    return fit;
   fit.solved       = true;
   size_t freeCount = 0;
   for(size_t j = 0; j < n; ++j)
   {
-    fit.x[j]      = length[j] > 0 ? std::max(0.0, x[j]) / length[j] : 0.0;
+    fit.x[j]      = e.length[j] > 0 ? std::max(0.0, x[j]) / e.length[j] : 0.0;
     fit.atZero[j] = !free[j];
     freeCount += free[j] ? 1 : 0;
   }
@@ -170,8 +195,8 @@ NonNegativeFit nonNegativeLeastSquares(const Matrix& a, const std::vector<double
         continue;
       std::vector<double> unit(n, 0.0), column;
       unit[k] = 1.0;
-      if(solveFree(ata, unit, free, column))
-        fit.errors[k] = std::sqrt(std::max(0.0, variance * column[k])) / length[k];
+      if(solveFree(e.ata, unit, free, column))
+        fit.errors[k] = std::sqrt(std::max(0.0, variance * column[k])) / e.length[k];
     }
   }
   return fit;

@@ -236,11 +236,6 @@ ClusterSettings settingsFromConfigs(const std::vector<const ClusteringMethod*>& 
   return settings;
 }
 
-const std::vector<ClusteringMethod>& clusteringMethods()
-{
-  return kMethods;
-}
-
 const ClusteringMethod* findMethod(const std::string& name)
 {
   for(const ClusteringMethod& m : kMethods)

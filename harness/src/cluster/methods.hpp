@@ -63,6 +63,7 @@ struct ClusteringMethod
 ClusterSettings settingsFromConfigs(const std::vector<const ClusteringMethod*>&  methods,
                                     const std::vector<std::vector<ConfigValue>>& configs, ClusterSettings settings);
 
+// The methods of the table (methods.cpp), in its order:
 //   clusterlib  nvcluster with the settings
 //   index       consecutive chunks of maxSize triangles in file order
 //   morton      chunks of maxSize after a Morton-code sort of the centroids
@@ -73,7 +74,6 @@ ClusterSettings settingsFromConfigs(const std::vector<const ClusteringMethod*>& 
 //               the sizes used; a maxSize below 4 is refused)
 //   flat        no clusters: the reference
 //   file        the clustering of a .clu file
-const std::vector<ClusteringMethod>& clusteringMethods();
 // The entry of that name, or null.
 const ClusteringMethod* findMethod(const std::string& name);
 // The names --method takes, comma-separated, in the table's order.
