@@ -322,6 +322,13 @@ cmd 1 "merge: a 16 KB sweep.json of 10^8 points" merge sw_huge --out m9
 cmd 1 "merge: a shard without environment" merge sw_no_env --out m10
 cmd 1 "sweep: 1000 x 1000 knob values" sweep --scene terrain --triangles 2000 --method morton --underfill "$(seq -s, 0 999)" --overlap "$(seq -s, 0 999)" "${small[@]}" --out sw_big
 cmd 2 "sweep: --max-points -1" sweep "${sweep_args[@]}" --max-points -1 --out sw_neg
+cmd 2 "sweep: --max-points 2^64 (CLI11: wraps to 0)" sweep "${sweep_args[@]}" --max-points 18446744073709551616 --out sw_wrap
+cmd 1 "run: --pin 0,1023 (the kernel: drops 1023 in silence)" run --triangles 2000 --method morton "${small[@]}" --pin 0,1023 --out r_pin
+cmd 1 "calibrate: one folder twice, by two spellings" calibrate sw ./sw/
+copy sw_copy
+cmd 1 "calibrate: a copy of a folder beside it" calibrate sw sw_copy
+copy sw_cut && printf '{"schema_version": 1, "scene": "t' >> sw_cut/points.jsonl
+cmd 1 "calibrate: a damaged last line" calibrate sw_cut
 cmd 0 "sweep --resume: only .sweep.json.tmp left (a kill before the first rename)" sweep --scene terrain --triangles 2000 --method morton "${small[@]}" --out sw_tmp_only --resume
 cmd 1 "run: a FIFO as run.json in --out" run --triangles 2000 --method morton "${small[@]}" --out r1_fifo
 cmd 1 "tune: a FIFO as run.json in --out" tune --scene terrain "${tune_small[@]}" --out r1_fifo

@@ -141,6 +141,19 @@ TEST(CpuPin, PinsWhileItLivesAndRestores)
   {
     EXPECT_THROW(CpuPin({kMaxPinCpu}), std::runtime_error);
     EXPECT_EQ(allowedCpus(), before);
+    // Beside a usable one too: the kernel would take the set and drop the
+    // unusable CPU in silence (issue 37: `--pin 0,7` ran on CPU 0 alone).
+    try
+    {
+      const CpuPin mixed({allowed.front(), kMaxPinCpu});
+      ADD_FAILURE() << "--pin " << allowed.front() << "," << kMaxPinCpu << " was accepted";
+    }
+    catch(const std::runtime_error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("CPU(s) " + std::to_string(kMaxPinCpu) + " are not ones"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(allowedCpus(), before);
   }
 }
 

@@ -102,6 +102,15 @@ CpuPin::CpuPin(const std::vector<int>& cpus)
     return;
 #if defined(__linux__)
   std::vector<int> previous = currentAffinity();
+  // The kernel takes a set with at least one usable CPU and drops the rest
+  // in silence: a CPU this process may not use is refused here instead.
+  std::vector<int> unusable;
+  for(int c : cpus)
+    if(!previous.empty() && !std::binary_search(previous.begin(), previous.end(), c))
+      unusable.push_back(c);
+  if(!unusable.empty())
+    throw std::runtime_error("--pin " + cpuListText(cpus) + ": CPU(s) " + cpuListText(unusable) +
+                             " are not ones this process may use (it may use CPUs " + cpuListText(previous) + ")");
   if(!setAffinity(cpus))
     throw std::runtime_error("--pin " + cpuListText(cpus) + ": the system refused (" +
                              std::system_category().message(errno) + "); this process may use CPUs " +

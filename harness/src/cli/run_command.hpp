@@ -12,8 +12,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cstdint>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace clusterlab {
@@ -65,6 +68,26 @@ inline CLI::Validator notNegative()
         return value.find('-') == std::string::npos ? std::string() : "a count, not negative (got " + value + ")";
       },
       "", "NOT_NEGATIVE");
+}
+
+// Refuses what is not a count that fits in 64 bits before CLI11 converts
+// it (which wraps 2^64 to 0, silently): digits only, no overflow.
+inline CLI::Validator count64()
+{
+  return CLI::Validator(
+      [](std::string& value) {
+        uint64_t    parsed = 0;
+        const char* end    = value.data() + value.size();
+        const auto  result = std::from_chars(value.data(), end, parsed);
+        if(!value.empty() && value[0] == '-')
+          return "a count, not negative (got " + value + ")";
+        if(value.empty() || result.ptr != end || result.ec == std::errc::invalid_argument)
+          return "a count, digits only (got " + value + ")";
+        if(result.ec == std::errc::result_out_of_range)
+          return "a count of at most 18446744073709551615 (got " + value + ")";
+        return std::string();
+      },
+      "", "COUNT64");
 }
 
 // "none, edges, vertices", for help texts and errors.

@@ -56,7 +56,7 @@ SweepCommand::SweepCommand(CLI::App& app)
       ->add_option("--max-points", t.sweep.maxPoints,
                    "Refuse a grid of more points than this before any work (raise it for a grid meant to be that "
                    "large, sharded over a cluster)")
-      ->check(notNegative())
+      ->check(count64())
       ->capture_default_str();
   m_command->footer("\nKnobs a method ignores do not multiply its points: the baselines run once per size.");
 }
@@ -87,7 +87,7 @@ MergeCommand::MergeCommand(CLI::App& app)
   m_command
       ->add_option("--max-points", m_text->maxPoints,
                    "Refuse shards whose grid has more points than this (as sweep --max-points)")
-      ->check(notNegative())
+      ->check(count64())
       ->capture_default_str();
 }
 

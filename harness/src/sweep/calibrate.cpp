@@ -236,14 +236,13 @@ std::string calibrate(const std::vector<std::string>& folders)
     if(error)
       throw std::runtime_error(folder + ": cannot resolve the folder's path (" + error.message() + ")");
     if(const auto [it, fresh] = seenFolders.emplace(real, folder); !fresh)
-      throw std::runtime_error("calibrate: " + folder + " is given twice (also as " + it->second +
-                               "): its points would count twice");
+      throw std::runtime_error(folder + " is given twice (also as " + it->second + "): its points would count twice");
     // Every line whole: a damaged line is refused, not dropped unseen.
     for(json& r : readPointLines(path.string(), LastLine::mustBeWhole).records)
     {
       const std::string text = r.dump();
       if(const auto [it, fresh] = seenPoints.emplace(text, folder); !fresh)
-        throw std::runtime_error("calibrate: " + folder + " holds a point that " + it->second +
+        throw std::runtime_error(folder + " holds a point that " + it->second +
                                  " holds too (the same record): a copy of a folder counts its points twice");
       records.push_back(std::move(r));
     }
