@@ -108,6 +108,43 @@ def test_read_clu_reads_back_clu_bytes(tmp_path):
         clusterlab.read_clu(path)
 
 
+def test_read_clu_never_reads_what_is_not_a_file(tmp_path):
+    import signal
+    fifo = tmp_path / "f.clu"
+    os.mkfifo(fifo)
+
+    def hung(signum, frame):
+        raise AssertionError("read_clu blocked on a FIFO")
+    previous = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(10)  # a hang becomes a failure, not a stuck test
+    try:
+        with pytest.raises(OSError, match="not a regular file"):
+            clusterlab.read_clu(fifo)  # blocked in open() before the fix
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    with pytest.raises(OSError, match="not a regular file"):
+        clusterlab.read_clu("/dev/zero")  # would read until memory runs out
+    claims = tmp_path / "big.clu"
+    claims.write_bytes(b"CLU1" + (1 << 28).to_bytes(4, "little") + (0).to_bytes(4, "little"))
+    with pytest.raises(ValueError, match="header says 268435456 clusters"):
+        clusterlab.read_clu(claims)
+
+
+def test_clu_bytes_refuses_what_it_would_misstate():
+    import numpy
+    good = clusterlab.Clusters(numpy.array([[0, 2]], dtype=numpy.uint32), numpy.array([1, 0], dtype=numpy.uint32))
+    assert len(clusterlab.clu_bytes(good)) == 12 + 8 + 8
+    with pytest.raises(ValueError, match=r"ranges must have shape \(n, 2\)"):
+        clusterlab.clu_bytes(clusterlab.Clusters(numpy.zeros((2, 3), dtype=numpy.uint32), good.items))
+    with pytest.raises(TypeError, match="ranges must be an integer array"):
+        clusterlab.clu_bytes(clusterlab.Clusters(numpy.array([[0.0, 2.5]]), good.items))
+    with pytest.raises(ValueError, match="items must lie in 0 to 2"):
+        clusterlab.clu_bytes(clusterlab.Clusters(good.ranges, numpy.array([0, 1 << 33], dtype=numpy.int64)))
+    with pytest.raises(ValueError, match="items must lie in 0 to 2"):
+        clusterlab.clu_bytes(clusterlab.Clusters(good.ranges, numpy.array([0, -1])))
+
+
 def test_the_documented_example_runs(command, tmp_path):
     out = tmp_path / "sweep"
     run(command, "sweep", *SCENE, "--method", "clusterlib", "--overlap", "0,0.5,1", "--underfill", "0,0.5",
