@@ -93,6 +93,24 @@ TEST(Compare, IdenticalInputsPass)
   EXPECT_NE(r.out.find("2 point(s) matched, 0 regression(s)"), std::string::npos) << r.out;
 }
 
+// How the timing was repeated is no condition of the counts: runs that
+// differ only in it are not noted as measured differently; a different
+// image size is.
+TEST(Compare, TimingRepeatsAreNoConditionOfTheCounts)
+{
+  json base           = runWith("terrain", {methodEntry("clusterlib")});
+  base["settings"]    = {{"width", 96}, {"repeats", 1}, {"repeat_until", 0.0}, {"max_repeats", 30}};
+  json fresh          = base;
+  fresh["settings"]   = {{"width", 96}, {"repeats", 3}, {"repeat_until", 0.01}, {"max_repeats", 12}};
+  const std::string b = writeRun("base", base);
+  Outcome           r = compare(b, writeRun("fresh", fresh));
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("measured differently"), std::string::npos) << r.out;
+  fresh["settings"]["width"] = 128;
+  r                          = compare(b, writeRun("wider", fresh));
+  EXPECT_NE(r.out.find("measured differently"), std::string::npos) << r.out;
+}
+
 TEST(Compare, WorseBeyondToleranceFailsNamingMetricAndPoint)
 {
   json worse          = methodEntry("clusterlib");

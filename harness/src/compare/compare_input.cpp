@@ -42,7 +42,9 @@ json conditionsOf(const json& run)
 {
   json conditions = run.contains("settings") ? run["settings"] : json::object();
   conditions.erase("embree_config");  // changes Embree's visits only
-  conditions.erase("repeats");        // changes how timing is summarised, never a count
+  // How the timing was repeated changes its summary, never a count.
+  for(const char* timingOnly : {"repeats", "repeat_until", "max_repeats", "repeat_seconds"})
+    conditions.erase(timingOnly);
   if(conditions.contains("cameras") && conditions["cameras"].is_array())
     for(json& camera : conditions["cameras"])
       if(camera.is_object())
