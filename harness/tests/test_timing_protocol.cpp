@@ -142,7 +142,7 @@ TEST(CpuPin, PinsWhileItLivesAndRestores)
     EXPECT_THROW(CpuPin({kMaxPinCpu}), std::runtime_error);
     EXPECT_EQ(allowedCpus(), before);
     // Beside a usable one too: the kernel would take the set and drop the
-    // unusable CPU in silence (issue 37: `--pin 0,7` ran on CPU 0 alone).
+    // unusable CPU in silence (`--pin 0,7` ran on CPU 0 alone).
     try
     {
       const CpuPin mixed({allowed.front(), kMaxPinCpu});
